@@ -51,6 +51,8 @@ def train_config_from_args(args):
         "ray",
         "seed",
         "checkpoint_every",
+        "validate_every",
+        "validate_episodes",
     ):
         v = getattr(args, name, None)
         if v is not None:
@@ -79,7 +81,8 @@ def cmd_train(args) -> int:
 
         saved = TrainConfig.from_dict(json.loads((out / "config.json").read_text())["config"])
         cfg = dataclasses.replace(saved, episodes=args.episodes or saved.episodes)
-    result = Trainer(cfg, out, resume=args.resume, progress=not args.quiet).run()
+    limit = None if args.time_limit is None else 60.0 * args.time_limit
+    result = Trainer(cfg, out, resume=args.resume, progress=not args.quiet, time_limit_s=limit).run()
     state = "interrupted; resume with --resume" if result["interrupted"] else "done"
     print(f"trained {result['episodes']} episodes ({state}); checkpoint {result['checkpoint']}")
     return 0
@@ -166,7 +169,13 @@ def _has_tabulate() -> bool:
 
 def register(sub) -> None:
     from symco_sumo.agents.networks import NETWORKS
-    from symco_sumo.cli import add_reward_args, add_scenario_args, nonneg_int, positive_int
+    from symco_sumo.cli import (
+        add_reward_args,
+        add_scenario_args,
+        nonneg_int,
+        positive_float,
+        positive_int,
+    )
 
     p = sub.add_parser(
         "train",
@@ -252,6 +261,24 @@ def register(sub) -> None:
         help="episodes between checkpoints",
     )
     p.add_argument(
+        "--validate-every",
+        dest="validate_every",
+        type=nonneg_int,
+        default=None,
+        metavar="N",
+        help="every N episodes run the current network greedily in every AV on the validation "
+        "seeds and keep the best so far as best.pt (0 = never; default: the preset's)",
+    )
+    p.add_argument(
+        "--validate-episodes",
+        dest="validate_episodes",
+        type=positive_int,
+        default=None,
+        metavar="M",
+        help="validation episodes per check (default 30; seeds 500000.., apart from training "
+        "and test seeds)",
+    )
+    p.add_argument(
         "--device",
         choices=("auto", "cpu", "cuda"),
         default=None,
@@ -260,6 +287,14 @@ def register(sub) -> None:
     p.add_argument("--out", required=True, metavar="DIR", help="run directory, e.g. runs/sc_hv")
     p.add_argument(
         "--resume", action="store_true", help="continue the run in --out from its last checkpoint"
+    )
+    p.add_argument(
+        "--time-limit",
+        dest="time_limit",
+        type=positive_float,
+        default=None,
+        metavar="MIN",
+        help="stop after MIN minutes of wall time, with a checkpoint (resume with --resume)",
     )
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_train)
@@ -286,11 +321,12 @@ def register(sub) -> None:
     add_scenario_args(p)
     add_reward_args(p)
     p.set_defaults(setting=None)
-    p.add_argument("--weights", choices=("auto", "latest", "disseminated"), default="auto",
-                   help="with a run directory: latest = policy.pt (the learner's current w+); "
+    p.add_argument("--weights", choices=("auto", "best", "latest", "disseminated"), default="auto",
+                   help="with a run directory: best = best.pt (the network that scored best on "
+                        "the validation seeds); latest = policy.pt (the learner's current w+); "
                         "disseminated = the last w+ given to all AVs at a phase end (what "
-                        "semi-sequential training deploys); auto (default): disseminated for "
-                        "semi-sequential runs, else latest")
+                        "semi-sequential training deploys); auto (default): best where the run "
+                        "has it, else disseminated for semi-sequential runs, else latest")
     p.add_argument(
         "--episodes", type=positive_int, default=200, metavar="N", help="episodes (default 200)"
     )

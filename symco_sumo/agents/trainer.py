@@ -34,6 +34,20 @@ from symco_sumo.agents.dqn import DQNAgent, DQNConfig
 from symco_sumo.errors import ConfigError
 
 SCHEDULES = ("semi-sequential", "simultaneous")
+# Episode seeds. Training episode e of a run with seed s: TRAIN_SEED + s * 1_000_003 + e;
+# validation episode i: VALIDATION_SEED + i; `symco evaluate` starts at 10,000 by default.
+# The three sets are disjoint for any run shorter than 500,000 episodes.
+TRAIN_SEED = 1_000_000
+VALIDATION_SEED = 500_000
+
+
+def validation_score(metrics: list[dict]) -> tuple[float, float]:
+    """Model-selection key (smaller is better): crash rate + merge-failed rate, then minus
+    the mean distance travelled."""
+    crashed = float(np.mean([m["crashed"] for m in metrics]))
+    failed = float(np.mean([m["merge_failed"] for m in metrics]))
+    distance = float(np.mean([m["distance_travelled_m"] for m in metrics]))
+    return crashed + failed, -distance
 
 
 @dataclass(frozen=True)
@@ -60,6 +74,11 @@ class TrainConfig:
     ray: str | None = None
     checkpoint_every: int = 50  # [episodes]
     updates_per_step: int = 1
+    # model selection: every `validate_every` episodes (0 = never) the current network runs
+    # greedily in every AV on `validate_episodes` validation seeds (VALIDATION_SEED + i, apart
+    # from training and test seeds); the best one so far is kept as best.pt
+    validate_every: int = 100
+    validate_episodes: int = 30
     dqn: DQNConfig = field(default_factory=DQNConfig.cpu)
 
     def __post_init__(self):
@@ -69,14 +88,13 @@ class TrainConfig:
                     f"TrainConfig.{name}: expected {rule}, got {getattr(self, name)!r}"
                 )
 
-        for name in ("episodes", "phase_episodes", "checkpoint_every", "workers", "history"):
+        for name in ("episodes", "phase_episodes", "checkpoint_every", "workers", "history",
+                     "validate_episodes"):
             v = getattr(self, name)
             need(isinstance(v, int) and not isinstance(v, bool) and v >= 1, name, "an integer >= 1")
-        need(
-            isinstance(self.updates_per_step, int) and self.updates_per_step >= 0,
-            "updates_per_step",
-            "an integer >= 0",
-        )
+        for name in ("updates_per_step", "validate_every"):
+            v = getattr(self, name)
+            need(isinstance(v, int) and not isinstance(v, bool) and v >= 0, name, "an integer >= 0")
         need(self.schedule in SCHEDULES, "schedule", f"one of {SCHEDULES}")
         need(self.setting in ("E", "C", "S", "SC"), "setting", "E, C, S or SC")
         need(self.mission in ("hv", "av"), "mission", "'hv' or 'av'")
@@ -104,6 +122,8 @@ class TrainConfig:
                 dqn=DQNConfig.paper(),
                 phase_episodes=100,
                 checkpoint_every=250,
+                validate_every=500,
+                validate_episodes=50,
             )
         else:
             raise ConfigError(f"preset: expected 'cpu' or 'paper', got {name!r}")
@@ -316,9 +336,18 @@ class Trainer:
     """Runs (or resumes) a training run in ``run_dir``."""
 
     def __init__(
-        self, config: TrainConfig, run_dir, *, resume: bool = False, progress: bool = True
+        self,
+        config: TrainConfig,
+        run_dir,
+        *,
+        resume: bool = False,
+        progress: bool = True,
+        time_limit_s: float | None = None,
     ):
+        """``time_limit_s``: stop (with a checkpoint, as on SIGTERM) once this much wall time
+        has passed in this invocation; ``--resume`` continues from there."""
         self.config = config
+        self.time_limit_s = time_limit_s
         self.run_dir = Path(run_dir)
         self.progress = progress
         self.ckpt_path = self.run_dir / "checkpoint.pt"
@@ -357,6 +386,44 @@ class Trainer:
         tmp = self.run_dir / ".trainer_state.json.tmp"
         tmp.write_text(json.dumps({"episode": state["episode"]}))
         os.replace(tmp, self.run_dir / "trainer_state.json")
+
+    def _validate(self, pool, agent: DQNAgent, episode: int, best: dict | None) -> dict | None:
+        """Runs the current network greedily in every AV on the validation seeds; keeps
+        it as best.pt (and best.json) when it beats ``best``. Returns the best record."""
+        import torch
+
+        cfg = self.config
+        weights = {k: v.detach().cpu() for k, v in agent.q_network.state_dict().items()}
+        metrics = []
+        seeds = [VALIDATION_SEED + i for i in range(cfg.validate_episodes)]
+        for i in range(0, len(seeds), max(1, cfg.workers)):
+            jobs = [(weights, None, 0.0, None, s) for s in seeds[i : i + max(1, cfg.workers)]]
+            metrics += [res["metrics"] for res in pool.map(jobs)]
+        score = validation_score(metrics)
+        record = {
+            "episode": episode,
+            "score": list(score),
+            "crashed": float(np.mean([m["crashed"] for m in metrics])),
+            "merge_failed": float(np.mean([m["merge_failed"] for m in metrics])),
+            "distance_travelled_m": -score[1],
+            "episodes": cfg.validate_episodes,
+        }
+        self._log_validation(record)
+        if best is None or tuple(score) < tuple(best["score"]):
+            state = agent.state_dict(include_replay=False)
+            tmp = self.run_dir / ".best.pt.tmp"
+            torch.save(state, tmp)
+            os.replace(tmp, self.run_dir / "best.pt")
+            tmp = self.run_dir / ".best.json.tmp"
+            tmp.write_text(json.dumps(record, indent=1))
+            os.replace(tmp, self.run_dir / "best.json")
+            return record
+        return best
+
+    def _log_validation(self, record: dict) -> None:
+        path = self.run_dir / "validation_log.csv"
+        row = {k: v for k, v in record.items() if k != "score"}
+        pd.DataFrame([row]).to_csv(path, mode="a", header=not path.exists(), index=False)
 
     def _handle_signal(self, signum, frame):
         self._stop = True
@@ -410,10 +477,20 @@ class Trainer:
             dynamic_ncols=True,
         )
         n_agents = len(pool_agents(cfg))
+        best_path = self.run_dir / "best.json"
+        best = json.loads(best_path.read_text()) if self.resume and best_path.exists() else None
+        if self.resume and (self.run_dir / "validation_log.csv").exists():
+            vlog = pd.read_csv(self.run_dir / "validation_log.csv")
+            vlog[vlog["episode"] <= state["episode"]].to_csv(
+                self.run_dir / "validation_log.csv", index=False
+            )
         recent: list[dict] = []
         t0 = time.perf_counter()
         try:
             while state["episode"] < cfg.episodes and not self._stop:
+                if self.time_limit_s is not None and time.perf_counter() - t0 >= self.time_limit_s:
+                    self._stop = True
+                    break
                 ep = state["episode"]
                 n_jobs = min(max(1, cfg.workers), cfg.episodes - ep)
                 weights = {k: v.detach().cpu() for k, v in agent.q_network.state_dict().items()}
@@ -425,7 +502,7 @@ class Trainer:
                         fw = frozen
                     else:
                         learner, fw = None, None
-                    jobs.append((weights, fw, agent.epsilon, learner, cfg.seed * 1_000_003 + e))
+                    jobs.append((weights, fw, agent.epsilon, learner, TRAIN_SEED + cfg.seed * 1_000_003 + e))
                 results = pool.map(jobs)
                 for j, res in enumerate(results):
                     e = ep + j
@@ -478,6 +555,12 @@ class Trainer:
                         merge=f"{np.mean([r['merged'] for r in recent]):.0%}",
                         eps=f"{agent.epsilon:.2f}",
                     )
+                    if cfg.validate_every and state["episode"] % cfg.validate_every == 0:
+                        best = self._validate(pool, agent, state["episode"], best)
+                        bar.write(
+                            f"validation @ {state['episode']}: best so far @ {best['episode']} "
+                            f"(crashed {best['crashed']:.0%}, merge failed {best['merge_failed']:.0%})"
+                        )
                     if state["episode"] % cfg.checkpoint_every == 0:
                         self._save(agent, state, frozen)
             self._save(agent, state, frozen)
@@ -542,7 +625,8 @@ def pool_agents(cfg: TrainConfig) -> list[str]:
     return [f"av_{i}" for i in range(n)] + (["mission"] if cfg.mission == "av" else [])
 
 
-WEIGHTS = ("auto", "latest", "disseminated")
+WEIGHTS = ("auto", "best", "latest", "disseminated")
+_WEIGHT_FILES = {"best": "best.pt", "latest": "policy.pt", "disseminated": "disseminated.pt"}
 
 
 def policy_file(run_or_file, weights: str = "auto") -> Path:
@@ -550,21 +634,27 @@ def policy_file(run_or_file, weights: str = "auto") -> Path:
 
     ``latest``: ``policy.pt``, the learner's current w+. ``disseminated``:
     ``disseminated.pt``, the last w+ handed to all allies at a phase end — what the
-    semi-sequential scheme deploys. ``auto``: disseminated for semi-sequential runs that
-    have one, else latest.
+    semi-sequential scheme deploys. ``best``: ``best.pt``, the network that scored best on
+    the validation seeds (runs with ``validate_every``). ``auto``: best where the run has
+    one, else disseminated for semi-sequential runs that have one, else latest.
     """
     path = Path(run_or_file)
     if not path.is_dir():
         return path
     if weights not in WEIGHTS:
         raise ConfigError(f"weights: expected one of {WEIGHTS}, got {weights!r}")
+    if weights == "auto" and (path / "best.pt").exists():
+        weights = "best"
     if weights == "auto":
         schedule = None
         if (path / "config.json").exists():
             schedule = json.loads((path / "config.json").read_text())["config"].get("schedule")
         use = schedule == "semi-sequential" and (path / "disseminated.pt").exists()
         weights = "disseminated" if use else "latest"
-    return path / ("disseminated.pt" if weights == "disseminated" else "policy.pt")
+    file = path / _WEIGHT_FILES[weights]
+    if not file.exists():
+        raise ConfigError(f"{path}: no {file.name} for --weights {weights}")
+    return file
 
 
 def greedy_policy(agent_or_path, device: str | None = None):

@@ -124,3 +124,43 @@ def test_reward_overrides_reach_the_env():
     assert (reward.lambda_e, reward.lambda_c, reward.lambda_s, reward.merge_reward) == (1.0, 1.0, 0.5, 10.0)
     with pytest.raises(ConfigError, match="merge_reward"):
         TrainConfig(merge_reward="big")
+
+
+def test_validation_keeps_the_best_network(tmp_path):
+    """validate_every: validation rows are logged, best.pt holds the best-scoring network
+    (its record is the minimum of the log), `auto` deploys it, resume keeps the record."""
+    import torch
+
+    from symco_sumo.agents.dqn import DQNConfig
+    from symco_sumo.agents.trainer import Trainer, policy_file, validation_score
+
+    cfg = TrainConfig.preset("cpu", episodes=4, phase_episodes=1, checkpoint_every=2, validate_every=1,
+                             validate_episodes=2,
+                             dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
+    Trainer(TrainConfig.from_dict(cfg.to_dict() | {"episodes": 2}), tmp_path / "run", progress=False).run()
+    Trainer(cfg, tmp_path / "run", resume=True, progress=False).run()
+    vlog = pd.read_csv(tmp_path / "run" / "validation_log.csv")
+    assert list(vlog["episode"]) == [1, 2, 3, 4] and (vlog["episodes"] == 2).all()
+    best = json.loads((tmp_path / "run" / "best.json").read_text())
+    keys = [(c + f, -d) for c, f, d in zip(vlog["crashed"], vlog["merge_failed"], vlog["distance_travelled_m"],
+                                         strict=True)]
+    assert tuple(best["score"]) == min(keys)
+    first_best = vlog.iloc[keys.index(min(keys))]["episode"]
+    assert best["episode"] == first_best  # ties keep the earlier network
+    assert policy_file(tmp_path / "run").name == "best.pt"
+    state = torch.load(tmp_path / "run" / "best.pt", weights_only=True)
+    assert set(state["q"]) == set(torch.load(tmp_path / "run" / "policy.pt", weights_only=True)["q"])
+    metrics = [{"crashed": True, "merge_failed": True, "distance_travelled_m": 10.0},
+               {"crashed": False, "merge_failed": False, "distance_travelled_m": 30.0}]
+    assert validation_score(metrics) == (1.0, -20.0)
+    with pytest.raises(ConfigError, match="validate_every"):
+        TrainConfig(validate_every=-1)
+
+
+def test_weights_choice_must_exist(tmp_path):
+    from symco_sumo.agents.trainer import policy_file
+
+    (tmp_path / "policy.pt").write_bytes(b"")
+    assert policy_file(tmp_path).name == "policy.pt"
+    with pytest.raises(ConfigError, match="best.pt"):
+        policy_file(tmp_path, "best")
