@@ -178,9 +178,10 @@ class EnvConfig:
     observation_options: dict = field(default_factory=dict)
     backend: str = "libsumo"  # "libsumo" | "traci"
     # how vehicle state is read once per policy step: "subscription" (one context
-    # subscription armed for the last SUMO step) or "calls" (one getter per attribute;
-    # measured slightly cheaper on this scenario, see docs/performance.md)
-    sumo_reader: str = "subscription"
+    # subscription armed for the last SUMO step), "calls" (one in-process getter per
+    # attribute) or "auto" (calls with libsumo, where they measured cheapest; the
+    # subscription with traci, where every call is a socket round trip). docs/performance.md
+    sumo_reader: str = "auto"
     gui: bool = False
     fcd_dir: str | None = None  # write SUMO's FCD output here, one file per episode
     fcd_period_s: float = 0.1
@@ -205,8 +206,10 @@ class EnvConfig:
         object.__setattr__(self, "speed_levels_mps", levels)
         if self.backend not in ("libsumo", "traci"):
             raise ConfigError(f"{name}.backend: expected 'libsumo' or 'traci', got {self.backend!r}")
-        if self.sumo_reader not in ("subscription", "calls"):
-            raise ConfigError(f"{name}.sumo_reader: expected 'subscription' or 'calls', got {self.sumo_reader!r}")
+        if self.sumo_reader not in ("auto", "subscription", "calls"):
+            raise ConfigError(
+                f"{name}.sumo_reader: expected 'auto', 'subscription' or 'calls', got {self.sumo_reader!r}"
+            )
         if self.gui and self.backend != "traci":
             raise ConfigError(f"{name}.gui: sumo-gui needs backend='traci', got backend={self.backend!r}")
         if self.observation not in ("velocity_map", "occupancy_grid", "kinematics"):

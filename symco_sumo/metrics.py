@@ -42,10 +42,12 @@ class EpisodeMetrics:
             self.crash_time_s = snap.time_s
         if self.merge_time_s is None and snap.mission_merged:
             self.merge_time_s = snap.time_s
+        n_roles = len(self._speeds)
+        counts = np.bincount(snap.role, minlength=n_roles)
+        sums = np.bincount(snap.role, weights=snap.speed, minlength=n_roles)
         for role, values in self._speeds.items():
-            sel = snap.role == role
-            if sel.any():
-                values.append(float(snap.speed[sel].mean()))
+            if counts[role]:
+                values.append(float(sums[role] / counts[role]))
 
     def result(self, distances_m: dict[str, float] | None = None) -> dict:
         """The metrics row; ``distances_m`` maps every vehicle id to its odometer [m]."""

@@ -34,20 +34,20 @@ def visibility(snap: Snapshot, agent_rows: Sequence[int], range_m: float, v2v: b
     With V2V on, every AV shares its perception, so each agent sees the union of all
     AVs' ranges (the paper's Ĩ, Ṽ). Returns one bool mask of length N per agent.
     """
-    xy = np.stack([snap.x, snap.y], axis=1)
+    rows = list(agent_rows)
+    dist = snap.distances()
     if v2v:
         is_sensor = snap.role == AV
-        is_sensor[list(agent_rows)] = True
-        sensors = np.flatnonzero(is_sensor)
-        dist = np.linalg.norm(xy[None, :, :] - xy[sensors, None, :], axis=-1)
-        union = (dist <= range_m).any(axis=0)
-        return [union.copy() for _ in agent_rows]
-    return [np.linalg.norm(xy - xy[r], axis=1) <= range_m for r in agent_rows]
+        is_sensor[rows] = True
+        union = (dist[is_sensor] <= range_m).any(axis=0)
+        return [union.copy() for _ in rows]
+    return list(dist[rows] <= range_m)
 
 
 def utility(speed: np.ndarray, cfg: RewardConfig) -> np.ndarray:
     """Scaled speed on [speed_low, speed_high] -> [0, 1] (the authors' lmap)."""
-    return np.clip((speed - cfg.speed_low_mps) / (cfg.speed_high_mps - cfg.speed_low_mps), 0.0, 1.0)
+    u = (speed - cfg.speed_low_mps) * (1.0 / (cfg.speed_high_mps - cfg.speed_low_mps))
+    return np.minimum(np.maximum(u, 0.0, out=u), 1.0, out=u)  # ufuncs: cheaper than np.clip
 
 
 def compute_rewards(
@@ -70,35 +70,37 @@ def compute_rewards(
         lane_changed: whether each agent commanded a lane change this step.
     """
     n_agents = len(agent_rows)
-    prev_accel = np.zeros(n_agents) if prev_accel is None else np.asarray(prev_accel, float)
-    lane_changed = [False] * n_agents if lane_changed is None else lane_changed
-    u = utility(snap.speed, cfg)
-    xy = np.stack([snap.x, snap.y], axis=1)
-    mission_rows = np.flatnonzero(snap.role == MISSION)
-    mission_is_agent = bool(len(mission_rows)) and int(mission_rows[0]) in set(int(r) for r in agent_rows)
-    r_m = np.zeros(len(snap))
-    if len(mission_rows) and snap.mission_merged:
-        r_m[mission_rows[0]] = cfg.merge_reward
-    is_ally = (snap.role == AV) | ((snap.role == MISSION) & mission_is_agent)
-    is_human = (snap.role == HV) | ((snap.role == MISSION) & ~mission_is_agent)
-
     if n_agents == 0:
         return []
-    rows = np.asarray(agent_rows, int)
-    vis = np.array(visible, bool).reshape(n_agents, len(snap))
+    n = len(snap)
+    rows = np.fromiter(agent_rows, np.intp, n_agents)
+    prev = np.zeros(n_agents) if prev_accel is None else np.asarray(prev_accel, float).reshape(n_agents)
+    changed = np.zeros(n_agents) if lane_changed is None else np.fromiter(lane_changed, float, n_agents)
+    u = utility(snap.speed, cfg)
+    role = snap.role
+    mission_rows = np.flatnonzero(role == MISSION)
+    mission_is_agent = bool(len(mission_rows)) and bool((rows == mission_rows[0]).any())
+    r_m = np.zeros(n)
+    if len(mission_rows) and snap.mission_merged:
+        r_m[mission_rows[0]] = cfg.merge_reward
+    is_mission = role == MISSION
+    is_ally = (role == AV) | is_mission if mission_is_agent else role == AV
+    is_human = (role == HV) | is_mission if not mission_is_agent else role == HV
+
+    vis = np.array(visible, bool).reshape(n_agents, n)
     vis[np.arange(n_agents), rows] = False  # nobody is its own ally or human
-    dist = np.linalg.norm(xy[None, :, :] - xy[rows, None, :], axis=-1)
-    dist = np.maximum(dist, cfg.min_distance_m)
-    speed_t = cfg.w_speed * u[rows]
-    collision_t = cfg.w_collision * snap.collided[rows].astype(float)
-    lane_t = cfg.w_lane_change * np.asarray(lane_changed, float).reshape(n_agents)
-    accel_t = cfg.w_accel_change * np.abs(snap.accel[rows] - prev_accel) / cfg.accel_range_mps2
-    mission_t = r_m[rows]  # the mission AV's own merge counts for itself (not in its own rS)
-    egoistic = speed_t + collision_t + lane_t + accel_t + mission_t
-    cooperative = (vis & is_ally) @ (u + r_m)
-    sympathy = np.where(vis & is_human, r_m[None, :] + u[None, :] / (cfg.eta * dist**cfg.psi), 0.0).sum(axis=1)
-    total = cfg.lambda_e * egoistic + cfg.lambda_c * cooperative + cfg.lambda_s * sympathy
-    columns = (speed_t, collision_t, lane_t, accel_t, egoistic, cooperative, sympathy, mission_t, total)
-    names = ("speed", "collision", "lane_change", "accel_change", "egoistic", "cooperative",
-             "sympathetic", "mission", "total")
-    return [dict(zip(names, values, strict=True)) for values in np.stack(columns, axis=1).tolist()]
+    dist = np.maximum(snap.distances()[rows], cfg.min_distance_m)
+    cols = np.empty((9, n_agents))
+    speed_t, collision_t, lane_t, accel_t, egoistic, cooperative, sympathy, mission_t, total = cols
+    np.multiply(u[rows], cfg.w_speed, out=speed_t)
+    np.multiply(snap.collided[rows], cfg.w_collision, out=collision_t)
+    np.multiply(changed, cfg.w_lane_change, out=lane_t)
+    np.multiply(np.abs(snap.accel[rows] - prev), cfg.w_accel_change / cfg.accel_range_mps2, out=accel_t)
+    mission_t[:] = r_m[rows]  # the mission AV's own merge counts for itself (not in its own rS)
+    egoistic[:] = speed_t + collision_t + lane_t + accel_t + mission_t
+    cooperative[:] = (vis & is_ally) @ (u + r_m)
+    # rS_ik = rM_k + u_k / (eta * d_ik^psi), summed over the visible humans k
+    decay = dist if cfg.psi == 1.0 else dist**cfg.psi
+    sympathy[:] = ((r_m + (u / cfg.eta) / decay) * (vis & is_human)).sum(axis=1)
+    total[:] = cfg.lambda_e * egoistic + cfg.lambda_c * cooperative + cfg.lambda_s * sympathy
+    return [dict(zip(TERMS, values, strict=True)) for values in cols.T.tolist()]

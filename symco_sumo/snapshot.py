@@ -81,6 +81,16 @@ class Snapshot:
     def __len__(self) -> int:
         return len(self.ids)
 
+    def distances(self) -> np.ndarray:
+        """(N, N) Euclidean distances [m] between vehicle centres, computed once per
+        snapshot (perception and reward both need them). Read-only."""
+        d = self.extras.get("_distances")
+        if d is None:
+            d = np.hypot(self.x[:, None] - self.x[None, :], self.y[:, None] - self.y[None, :])
+            d.flags.writeable = False
+            self.extras["_distances"] = d
+        return d
+
     def index(self, vehicle_id: str) -> int:
         """Row of ``vehicle_id``; raises KeyError if it is not in this snapshot."""
         try:

@@ -55,7 +55,7 @@ class SumoBackend:
 
     def __init__(self, info: NetworkInfo, *, vtypes: Path, step_length_s: float = 0.1,
                  backend: str = "libsumo", gui: bool = False, extra_routes: Path | None = None,
-                 fcd_period_s: float = 0.1, reader: str = "subscription"):
+                 fcd_period_s: float = 0.1, reader: str = "auto"):
         self.info = info
         self.vtypes = Path(vtypes)
         self.step_length_s = step_length_s
@@ -74,9 +74,13 @@ class SumoBackend:
         self._const = m
         self._vars = (m.VAR_POSITION, m.VAR_ANGLE, m.VAR_SPEED, m.VAR_ACCELERATION,
                       m.VAR_LANE_ID, m.VAR_LANE_INDEX, m.VAR_DISTANCE, m.VAR_TYPE)
+        # "auto": getter calls in process (libsumo), one subscription over a socket (traci)
+        if reader == "auto":
+            reader = "calls" if backend == "libsumo" else "subscription"
         self.reader = reader
         self._armed = False
         self._type_cache: dict[str, tuple] = {}
+        self._vtype: dict[str, str] = {}  # vehicle id -> vType id, this episode
         # a context subscription anchored on the merge junction reaches every vehicle
         self._anchor = None
         self._ctx_range = info.frame.length + 1000.0
@@ -123,6 +127,7 @@ class SumoBackend:
             raise SimulationError(f"SUMO could not load {self.info.net_path} with {routes}: {exc}") from None
         self._static_ids = None
         self._type_cache.clear()
+        self._vtype.clear()
         if self._anchor is None:
             self._anchor = self._conn.edge.getFromJunction(self.info.merge_edge)
         self._collided.clear()
@@ -218,8 +223,9 @@ class SumoBackend:
                                             self._ctx_range, self._vars, t_end - half, t_end + half)
 
     def _read_calls(self) -> dict:
-        """The same variables by one getter call each (used when a collision stopped the
-        policy step before the subscribed step, and by ``reader='calls'``)."""
+        """The subscribed variables by one getter call each, as a subscription-results dict
+        (the subscription reader's fallback when a collision stopped the policy step before
+        the subscribed step)."""
         v = self.conn.vehicle
         m = self._const
         return {vid: {m.VAR_POSITION: v.getPosition(vid), m.VAR_ANGLE: v.getAngle(vid),
@@ -227,6 +233,41 @@ class SumoBackend:
                       m.VAR_LANE_ID: v.getLaneID(vid), m.VAR_LANE_INDEX: v.getLaneIndex(vid),
                       m.VAR_DISTANCE: v.getDistance(vid), m.VAR_TYPE: v.getTypeID(vid)}
                 for vid in v.getIDList()}
+
+    def _columns(self):
+        """(ids, position (N, 2), angle, speed, acceleration, lane ids, lane index, odometer)
+        of every vehicle, by the configured reader."""
+        c = self.conn
+        if self.reader == "calls":
+            # in-process getters (libsumo): one comprehension per variable; the vType is
+            # read only for vehicles not seen before (see snapshot())
+            v = c.vehicle
+            ids = v.getIDList()
+            n = len(ids)
+            return (ids, np.array([v.getPosition(x) for x in ids], float).reshape(n, 2),
+                    np.array([v.getAngle(x) for x in ids], float).reshape(n),
+                    np.array([v.getSpeed(x) for x in ids], float).reshape(n),
+                    np.array([v.getAcceleration(x) for x in ids], float).reshape(n),
+                    [v.getLaneID(x) for x in ids],
+                    np.array([v.getLaneIndex(x) for x in ids], np.int16).reshape(n),
+                    [v.getDistance(x) for x in ids])
+        m = self._const
+        if self._armed:
+            results = c.junction.getContextSubscriptionResults(self._anchor)
+        else:
+            results = self._read_calls()
+        ids = tuple(results)
+        n = len(ids)
+        vals = list(results.values())
+        for vid, r in zip(ids, vals, strict=True):  # the type comes with the subscription
+            self._vtype.setdefault(vid, r[m.VAR_TYPE])
+        return (ids, np.array([r[m.VAR_POSITION] for r in vals], float).reshape(n, 2),
+                np.fromiter((r[m.VAR_ANGLE] for r in vals), float, n),
+                np.fromiter((r[m.VAR_SPEED] for r in vals), float, n),
+                np.fromiter((r[m.VAR_ACCELERATION] for r in vals), float, n),
+                [r[m.VAR_LANE_ID] for r in vals],
+                np.fromiter((r[m.VAR_LANE_INDEX] for r in vals), np.int16, n),
+                [r[m.VAR_DISTANCE] for r in vals])
 
     def _type_info(self, vtype: str) -> tuple:
         info = self._type_cache.get(vtype)
@@ -237,26 +278,17 @@ class SumoBackend:
 
     def snapshot(self) -> Snapshot:
         """Read every vehicle once and map it into the Frenet frame."""
-        c = self.conn
-        m = self._const
-        if self._armed and self.reader == "subscription":
-            results = c.junction.getContextSubscriptionResults(self._anchor)
-        else:
-            results = self._read_calls()
-        ids = tuple(results)
+        ids, pos, angle, speed, accel, lanes, lane_index, odometer = self._columns()
         n = len(ids)
-        vals = list(results.values())
-        # one comprehension per variable: no per-vehicle Python loop body
-        pos = np.array([r[m.VAR_POSITION] for r in vals], float).reshape(n, 2)
-        angle = np.fromiter((r[m.VAR_ANGLE] for r in vals), float, n)
-        speed = np.fromiter((r[m.VAR_SPEED] for r in vals), float, n)
-        accel = np.fromiter((r[m.VAR_ACCELERATION] for r in vals), float, n)
-        lane_index = np.fromiter((r[m.VAR_LANE_INDEX] for r in vals), np.int16, n)
         main_lanes = self.info.main_lanes_downstream
-        on_main = np.fromiter((r[m.VAR_LANE_ID] in main_lanes for r in vals), bool, n)
-        self.distance_m.update(zip(ids, (r[m.VAR_DISTANCE] for r in vals), strict=True))
+        on_main = np.fromiter((lane in main_lanes for lane in lanes), bool, n)
+        self.distance_m.update(zip(ids, odometer, strict=True))
         if ids != self._static_ids:  # vehicles came or went: rebuild the static columns
-            static = [self._type_info(r[m.VAR_TYPE]) for r in vals]
+            vtype = self._vtype
+            for vid in ids:
+                if vid not in vtype:
+                    vtype[vid] = self.conn.vehicle.getTypeID(vid)
+            static = [self._type_info(vtype[vid]) for vid in ids]
             self._static_cols = (np.array([s[0] for s in static], np.int8).reshape(n),
                                  np.array([s[1] for s in static], float).reshape(n),
                                  np.array([s[2] for s in static], float).reshape(n))

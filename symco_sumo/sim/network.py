@@ -53,6 +53,13 @@ class FrenetFrame:
         object.__setattr__(self, "_cum", np.concatenate([[0.0], np.cumsum(seg_len)]))
         object.__setattr__(self, "_dir", seg / seg_len[:, None])
         object.__setattr__(self, "_angle", np.arctan2(seg[:, 1], seg[:, 0]))
+        # clip bounds of the along-segment coordinate; the end segments extend forever
+        lo, hi = np.zeros_like(seg_len), seg_len.copy()
+        lo[0], hi[-1] = -np.inf, np.inf
+        object.__setattr__(self, "_t_lo", lo)
+        object.__setattr__(self, "_t_hi", hi)
+        object.__setattr__(self, "_start", self.points[:-1, 0] + 1j * self.points[:-1, 1])
+        object.__setattr__(self, "_rot", np.conj(self._dir[:, 0] + 1j * self._dir[:, 1]))
 
     @property
     def length(self) -> float:
@@ -64,21 +71,17 @@ class FrenetFrame:
         The first and last segments extend beyond the polyline ends so points upstream
         of the start or past the end still get a meaningful (s, d).
         """
-        p = np.stack([np.asarray(x, float), np.asarray(y, float)], axis=-1).reshape(-1, 2)
-        rel = p[:, None, :] - self.points[None, :-1, :]  # (N, S, 2)
-        t = np.einsum("nsk,sk->ns", rel, self._dir)  # along-segment coordinate [m]
-        lo = np.zeros_like(self._seg_len)
-        hi = self._seg_len.copy()
-        lo[0], hi[-1] = -np.inf, np.inf
-        tc = np.clip(t, lo, hi)
-        foot = self.points[None, :-1, :] + tc[..., None] * self._dir[None]
-        dist2 = np.sum((p[:, None, :] - foot) ** 2, axis=-1)
-        k = np.argmin(dist2, axis=1)
-        rows = np.arange(len(p))
+        # Complex arithmetic: (p - start) * conj(direction) is the point in each segment's
+        # own frame, real part along the segment, imaginary part to its left.
+        p = np.asarray(x, float).reshape(-1) + 1j * np.asarray(y, float).reshape(-1)
+        w = (p[:, None] - self._start) * self._rot  # (N, S)
+        t = w.real
+        tc = np.minimum(np.maximum(t, self._t_lo), self._t_hi)
+        along = t - tc  # offset from the foot point, along the segment
+        k = np.argmin(along * along + w.imag * w.imag, axis=1)
+        rows = np.arange(len(k))
         s = self._cum[k] + tc[rows, k]
-        r = rel[rows, k]
-        dirs = self._dir[k]
-        d = dirs[:, 0] * r[:, 1] - dirs[:, 1] * r[:, 0]  # cross product: + left of road
+        d = w.imag[rows, k]  # + left of the road
         return s, d, self._angle[k]
 
 
