@@ -49,7 +49,8 @@ class VehicleSpec:
 def _clipped(rng: np.random.Generator, std: float, clip_sigmas: float) -> float:
     if std == 0:
         return 0.0
-    return float(np.clip(rng.normal(0.0, std), -clip_sigmas * std, clip_sigmas * std))
+    bound = clip_sigmas * std
+    return max(-bound, min(bound, float(rng.normal(0.0, std))))
 
 
 def _locate(info: NetworkInfo, route: tuple[str, ...], offset_m: float, lane_of) -> tuple[tuple[str, ...], float, int]:
@@ -123,6 +124,12 @@ def spawn(info: NetworkInfo, traffic: TrafficConfig, *, mission: str, randomness
     return specs
 
 
+@functools.lru_cache(maxsize=4096)
+def _attr(text: str) -> str:
+    """An XML attribute value, quoted (the same few ids and routes every episode)."""
+    return quoteattr(text)
+
+
 def write_routes(specs: list[VehicleSpec], path: Path) -> Path:
     """Write the episode's vehicles as a SUMO route file."""
     lines = ["<routes>"]
@@ -131,11 +138,11 @@ def write_routes(specs: list[VehicleSpec], path: Path) -> Path:
         # must not delay or drop them. Later entries wait for room like any traffic.
         checks = ' insertionChecks="none"' if v.depart_s == 0 else ""
         lines.append(
-            f"    <vehicle id={quoteattr(v.vid)} type={quoteattr(v.vtype)} depart=\"{v.depart_s:.2f}\" "
+            f"    <vehicle id={_attr(v.vid)} type={_attr(v.vtype)} depart=\"{v.depart_s:.2f}\" "
             f"departPos=\"{v.depart_pos_m:.3f}\" departLane=\"{v.depart_lane}\" "
             f"departSpeed=\"{v.depart_speed_mps:.3f}\"{checks}>"
         )
-        lines.append(f"        <route edges={quoteattr(' '.join(v.edges))}/>")
+        lines.append(f"        <route edges={_attr(' '.join(v.edges))}/>")
         lines.append("    </vehicle>")
     lines.append("</routes>")
     path.write_text("\n".join(lines) + "\n")
