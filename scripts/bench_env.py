@@ -142,7 +142,7 @@ def main() -> None:
         rows["paper"].append(bench_env(max(2, args.episodes // 3), observation="velocity_map",
                                        observation_options={"preset": "paper", "dtype": "uint8"})[0])
         if args.highway_env:
-            hw_info = bench_highway_env(steps=15 * args.episodes)
+            hw_info = bench_highway_env(steps=30 * args.episodes)
             if hw_info is not None:
                 rows["hw"].append(hw_info[0])
     med = {k: statistics.median(v) for k, v in rows.items() if v}

@@ -28,11 +28,12 @@ TERMS = ("speed", "collision", "lane_change", "accel_change", "egoistic", "coope
          "sympathetic", "mission", "total")
 
 
-def visibility(snap: Snapshot, agent_rows: Sequence[int], range_m: float, v2v: bool) -> list[np.ndarray]:
+def visibility(snap: Snapshot, agent_rows: Sequence[int], range_m: float, v2v: bool) -> np.ndarray:
     """What each agent sees: vehicles within ``range_m`` of itself, or of any AV (V2V).
 
     With V2V on, every AV shares its perception, so each agent sees the union of all
-    AVs' ranges (the paper's Ĩ, Ṽ). Returns one bool mask of length N per agent.
+    AVs' ranges (the paper's Ĩ, Ṽ). Returns one bool mask of length N per agent, as
+    the rows of an (A, N) array.
     """
     rows = list(agent_rows)
     dist = snap.distances()
@@ -40,8 +41,8 @@ def visibility(snap: Snapshot, agent_rows: Sequence[int], range_m: float, v2v: b
         is_sensor = snap.role == AV
         is_sensor[rows] = True
         union = (dist[is_sensor] <= range_m).any(axis=0)
-        return [union.copy() for _ in rows]
-    return list(dist[rows] <= range_m)
+        return np.repeat(union[None, :], len(rows), axis=0)
+    return dist[rows] <= range_m
 
 
 def utility(speed: np.ndarray, cfg: RewardConfig) -> np.ndarray:

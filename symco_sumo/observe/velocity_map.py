@@ -299,8 +299,12 @@ class VelocityMapRasterizer:
 
         # Footprints in global pixels, once per snapshot; per ego only a shift and a
         # clip. Axis 0 is (s, d) throughout, so each step is one numpy call for both.
-        pos = np.stack((snap.s, snap.d)) * res
-        half = np.stack((snap.length, snap.width)) * (0.5 * res)
+        pos = np.empty((2, n))
+        np.multiply(snap.s, res, out=pos[0])
+        np.multiply(snap.d, res, out=pos[1])
+        half = np.empty((2, n))
+        np.multiply(snap.length, 0.5 * res, out=half[0])
+        np.multiply(snap.width, 0.5 * res, out=half[1])
         start, stop = _centre_rule(pos - half, pos + half, pos)
         origin = np.floor(pos[:, egos] - self._origin_offset + 0.5).astype(np.int64)  # (2, A)
         for a in range(n_egos):
@@ -328,19 +332,18 @@ class VelocityMapRasterizer:
         value[ar, egos] = 1.0
 
         a_idx, j_idx = np.nonzero(draw)
-        boxes = np.stack(
-            (
-                a_idx,
-                channel[a_idx, j_idx],
-                lo[0, a_idx, j_idx],
-                hi[0, a_idx, j_idx],
-                lo[1, a_idx, j_idx],
-                hi[1, a_idx, j_idx],
-            ),
-            axis=1,
-        ).tolist()
+        boxes = zip(
+            a_idx.tolist(),
+            channel[a_idx, j_idx].tolist(),
+            lo[0, a_idx, j_idx].tolist(),
+            hi[0, a_idx, j_idx].tolist(),
+            lo[1, a_idx, j_idx].tolist(),
+            hi[1, a_idx, j_idx].tolist(),
+            value[a_idx, j_idx].tolist(),
+            strict=True,
+        )
         # One slice per vehicle (<= ~20): cheaper than any whole-frame vectorised mask.
-        for (a, c, i0, i1, k0, k1), z in zip(boxes, value[a_idx, j_idx].tolist(), strict=True):
+        for a, c, i0, i1, k0, k1, z in boxes:
             view = out[a, c, i0:i1, k0:k1]
             np.maximum(view, z, out=view)
 

@@ -68,6 +68,7 @@ class SumoBackend:
         self._label = None
         self._static_ids = None
         self._static_cols = None
+        self._mission_row: int | None = None  # row of the mission vehicle in _static_ids
         self._collided: set[str] = set()
         self.collisions: list[tuple[str, str]] = []
         m = self._mod if backend == "libsumo" else self._mod.constants
@@ -293,6 +294,8 @@ class SumoBackend:
                                  np.array([s[1] for s in static], float).reshape(n),
                                  np.array([s[2] for s in static], float).reshape(n))
             self._static_ids = ids
+            mission_rows = np.flatnonzero(self._static_cols[0] == MISSION)
+            self._mission_row = int(mission_rows[0]) if len(mission_rows) else None
         role, length, width = self._static_cols
         # SUMO: position = front bumper; angle in degrees, 0 = north, clockwise.
         heading_world = np.radians(90.0 - angle)
@@ -305,9 +308,8 @@ class SumoBackend:
         rel = (heading_world - road_angle + math.pi) % (2 * math.pi) - math.pi
         collided = (np.fromiter((vid in self._collided for vid in ids), bool, n) if self._collided
                     else np.zeros(n, bool))
-        mission_rows = np.flatnonzero(role == MISSION)
-        mission_present = bool(len(mission_rows))
-        merged = bool(mission_present and on_main[mission_rows[0]])
+        mission_present = self._mission_row is not None
+        merged = bool(mission_present and on_main[self._mission_row])
         return Snapshot(
             time_s=self.time_s(), ids=ids, role=role, x=cx, y=cy, s=s, d=d, speed=speed,
             v_s=speed * np.cos(rel), v_d=speed * np.sin(rel), heading=rel, accel=accel,
