@@ -53,6 +53,7 @@ def train_config_from_args(args):
         "checkpoint_every",
         "validate_every",
         "validate_episodes",
+        "collision_reward",
     ):
         v = getattr(args, name, None)
         if v is not None:
@@ -65,6 +66,8 @@ def train_config_from_args(args):
         changes["dqn"] = cfg.dqn.replace(network=args.network)
     if args.device:
         changes["dqn"] = changes.get("dqn", cfg.dqn).replace(device=args.device)
+    if args.reward_scale is not None:
+        changes["dqn"] = changes.get("dqn", cfg.dqn).replace(reward_scale=args.reward_scale)
     try:
         return dataclasses.replace(cfg, **changes)
     except (TypeError, ValueError) as exc:
@@ -259,6 +262,22 @@ def register(sub) -> None:
         default=None,
         metavar="N",
         help="episodes between checkpoints",
+    )
+    p.add_argument(
+        "--collision-reward",
+        dest="collision_reward",
+        type=float,
+        default=None,
+        metavar="R",
+        help="collision weight w_collision of the egoistic reward (default -5, the authors')",
+    )
+    p.add_argument(
+        "--reward-scale",
+        dest="reward_scale",
+        type=positive_float,
+        default=None,
+        metavar="K",
+        help="multiply rewards by K in the TD target only (default 1 = the paper)",
     )
     p.add_argument(
         "--validate-every",

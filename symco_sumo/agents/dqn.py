@@ -80,6 +80,9 @@ class DQNConfig:
     """TD loss: "mse" (authors' code) or "huber" (smooth L1, delta 1)."""
     double_dqn: bool = False
     """Select the bootstrap action with the online network (van Hasselt et al. 2016)."""
+    reward_scale: float = 1.0
+    """Rewards are multiplied by this in the TD target (they are stored as observed): a
+    common DQN device to keep Q-values near the loss's scale; 1 = the paper."""
     grad_clip: float = 1.0
     """Clip threshold: each gradient element to [-c, c] ("value", authors' code) or the
     global norm to c ("norm")."""
@@ -143,6 +146,7 @@ class DQNConfig:
         need(self.loss in LOSSES, "loss", f"one of {LOSSES}")
         need(isinstance(self.double_dqn, bool), "double_dqn", "a bool")
         need(is_num(self.grad_clip) and self.grad_clip > 0, "grad_clip", "> 0")
+        need(is_num(self.reward_scale) and 0 < self.reward_scale < math.inf, "reward_scale", "a finite number > 0")
         need(self.grad_clip_mode in CLIP_MODES, "grad_clip_mode", f"one of {CLIP_MODES}")
         need(self.replay in REPLAYS, "replay", f"one of {REPLAYS}")
         need(is_num(self.merge_alpha) and self.merge_alpha >= 0, "merge_alpha", ">= 0")
@@ -414,6 +418,8 @@ class DQNAgent:
         next_obs = torch.from_numpy(batch.next_obs).to(dev, non_blocking=True)
         actions = torch.from_numpy(batch.actions).to(dev)
         rewards = torch.from_numpy(batch.rewards).to(dev)
+        if cfg.reward_scale != 1.0:
+            rewards = rewards * cfg.reward_scale
         dones = torch.from_numpy(batch.dones).to(dev)
         weights = torch.from_numpy(batch.weights).to(dev)
 

@@ -63,6 +63,7 @@ class TrainConfig:
     lambda_c: float | None = None
     lambda_s: float | None = None
     merge_reward: float | None = None  # override rM (paper: 1; the authors' code: 10)
+    collision_reward: float | None = None  # override w_collision (default: the authors' -5)
     mission: str = "hv"
     scenario: str | None = "merge_paper"
     net_path: str | None = None
@@ -105,7 +106,7 @@ class TrainConfig:
             "scenario",
             "a scenario name or a net_path",
         )
-        for name in ("lambda_e", "lambda_c", "lambda_s", "merge_reward"):
+        for name in ("lambda_e", "lambda_c", "lambda_s", "merge_reward", "collision_reward"):
             v = getattr(self, name)
             need(v is None or (isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)),
                  name, "a finite number or null")
@@ -134,6 +135,8 @@ class TrainConfig:
 
         overrides = {k: getattr(self, k) for k in ("lambda_e", "lambda_c", "lambda_s", "merge_reward")
                      if getattr(self, k) is not None}
+        if self.collision_reward is not None:
+            overrides["w_collision"] = self.collision_reward
         return dict(
             scenario=None if self.net_path else self.scenario,
             net_path=self.net_path,

@@ -328,3 +328,19 @@ def test_cuda_agent_trains_and_loads_on_cpu(tmp_path: Path) -> None:
     cpu = DQNAgent.load(tmp_path / "gpu.pt", device="cpu")
     obs = np.stack([render(0), render(1)])
     np.testing.assert_allclose(cpu.q_values(obs), agent.q_values(obs), atol=1e-5)
+
+
+def test_reward_scale_scales_the_td_target() -> None:
+    """reward_scale = k on rewards r trains exactly like reward_scale = 1 on k * r."""
+    scaled = DQNAgent(toy_config(reward_scale=0.25, learning_starts=16, batch_size=8), SHAPE, N_ACTIONS, seed=2)
+    plain = DQNAgent(toy_config(learning_starts=16, batch_size=8), SHAPE, N_ACTIONS, seed=2)
+    for t in range(16):
+        s = t % 2
+        scaled.observe(render(s), s, 4.0, render(1 - s), False)
+        plain.observe(render(s), s, 1.0, render(1 - s), False)
+    a, b = scaled.train_step(), plain.train_step()
+    assert a["target_mean"] == pytest.approx(b["target_mean"])
+    pa, pb = scaled.q_network.state_dict(), plain.q_network.state_dict()
+    assert all(torch.allclose(pa[k], pb[k]) for k in pa)
+    with pytest.raises(ValueError, match="reward_scale"):
+        toy_config(reward_scale=0.0)

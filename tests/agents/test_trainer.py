@@ -19,7 +19,7 @@ def symco(*args):
 def test_train_evaluate_and_resume(tmp_path):
     run = tmp_path / "run"
     r = symco("train", "--preset", "cpu", "--episodes", 3, "--phase-episodes", 2, "--checkpoint-every", 2,
-              "--out", run, "--quiet")
+              "--collision-reward", -20, "--reward-scale", 0.1, "--out", run, "--quiet")
     assert r.returncode == 0, r.stderr
     for f in ("config.json", "train_log.csv", "checkpoint.pt", "policy.pt", "frozen.pt", "disseminated.pt",
               "trainer_state.json"):
@@ -35,6 +35,7 @@ def test_train_evaluate_and_resume(tmp_path):
     assert all(torch.equal(frozen[k], deployed[k]) for k in frozen)
     manifest = json.loads((run / "config.json").read_text())
     assert manifest["config"]["setting"] == "SC" and "torch" in manifest["versions"]
+    assert manifest["config"]["collision_reward"] == -20 and manifest["config"]["dqn"]["reward_scale"] == 0.1
     assert len(pd.read_csv(run / "train_log.csv")) == 3
     # a second train into the same directory without --resume is refused
     r = symco("train", "--episodes", 3, "--out", run, "--quiet")
@@ -119,9 +120,11 @@ def test_parallel_rollouts_feed_one_learner(tmp_path, pool):
 
 
 def test_reward_overrides_reach_the_env():
-    cfg = TrainConfig.preset("cpu", setting="C", lambda_s=0.5, merge_reward=10.0)
+    cfg = TrainConfig.preset("cpu", setting="C", lambda_s=0.5, merge_reward=10.0, collision_reward=-50.0)
     reward = cfg.env_options()["reward"]
     assert (reward.lambda_e, reward.lambda_c, reward.lambda_s, reward.merge_reward) == (1.0, 1.0, 0.5, 10.0)
+    assert reward.w_collision == -50.0
+    assert TrainConfig.preset("cpu").env_options()["reward"].w_collision == -5.0
     with pytest.raises(ConfigError, match="merge_reward"):
         TrainConfig(merge_reward="big")
 
