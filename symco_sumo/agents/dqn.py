@@ -504,7 +504,9 @@ class DQNAgent:
                 f"checkpoint is for obs_shape {tuple(state['obs_shape'])} / "
                 f"{state['n_actions']} actions, agent has {self.obs_shape} / {self.n_actions}"
             )
-        saved = {k: v for k, v in state["config"].items() if k != "device"}
+        # fields added after a checkpoint was written take their defaults
+        saved = DQNConfig.from_dict(state["config"]).to_dict()
+        saved.pop("device")
         mine = {k: v for k, v in self.config.to_dict().items() if k != "device"}
         if saved != mine:
             diff = {k: (saved.get(k), mine.get(k)) for k in mine if saved.get(k) != mine.get(k)}

@@ -344,3 +344,15 @@ def test_reward_scale_scales_the_td_target() -> None:
     assert all(torch.allclose(pa[k], pb[k]) for k in pa)
     with pytest.raises(ValueError, match="reward_scale"):
         toy_config(reward_scale=0.0)
+
+
+def test_checkpoint_from_before_a_new_config_field_loads(tmp_path: Path) -> None:
+    """A checkpoint written before a DQNConfig field existed loads with its default."""
+    agent = DQNAgent(toy_config(), SHAPE, N_ACTIONS, seed=0)
+    path = agent.save(tmp_path / "a.pt", include_replay=False)
+    state = torch.load(path, weights_only=True)
+    del state["config"]["reward_scale"]
+    torch.save(state, path)
+    loaded = DQNAgent.load(path)
+    assert loaded.config.reward_scale == 1.0
+    assert all(torch.equal(v, loaded.q_network.state_dict()[k]) for k, v in agent.q_network.state_dict().items())
