@@ -9,8 +9,9 @@ observation, metrics.
 Part 2 — ms per policy step of SUMO alone on the same episodes, reading all vehicles
 (position, angle, speed, acceleration, lane, lane index, odometer, type) once per policy
 step in four ways: not at all (raw), per-vehicle subscriptions (evaluated by SUMO on every
-0.1 s step), one getter call per attribute and vehicle, and the env's way — one context
-subscription on the merge junction armed for the last step of the policy step.
+0.1 s step), one getter call per attribute and vehicle (the env's default with libsumo),
+and one context subscription on the merge junction armed for the last step of the policy
+step (the env's default with traci).
 """
 
 from __future__ import annotations

@@ -153,7 +153,8 @@ def test_traci_backend_runs_beside_libsumo(make_env):
 
 
 def test_both_sumo_readers_see_the_same_world(make_env):
-    a = make_env()
+    a = make_env(sumo_reader="subscription")
+    assert a.backend.reader == "subscription" and make_env().backend.reader == "calls"  # auto + libsumo
     a.reset(seed=5)
     for _ in range(4):
         a.step({x: IDLE for x in a.agents})
@@ -169,3 +170,6 @@ def test_both_sumo_readers_see_the_same_world(make_env):
         i, j = snap_a.index(vid), snap_b.index(vid)
         assert snap_a.s[i] == pytest.approx(snap_b.s[j]) and snap_a.speed[i] == pytest.approx(snap_b.speed[j])
         assert snap_a.role[i] == snap_b.role[j] and snap_a.on_main[i] == snap_b.on_main[j]
+        assert snap_a.accel[i] == pytest.approx(snap_b.accel[j]) and snap_a.d[i] == pytest.approx(snap_b.d[j])
+        assert snap_a.lane_index[i] == snap_b.lane_index[j] and snap_a.length[i] == snap_b.length[j]
+    assert a.backend.distance_m == pytest.approx(b.backend.distance_m)

@@ -7,12 +7,23 @@ process** (REFERENCE §4), so a second live libsumo backend raises
 runs SUMO (or sumo-gui) as a subprocess over a socket and allows several.
 
 Each episode is a fresh ``load`` of the network with that episode's route file and a
-concrete ``--seed``: same seed, same episode. Vehicle state is read through one libsumo *context subscription* (anchored on the merge
-junction, covering the network) armed for the last SUMO step of each policy step: one
-subscribe and one ``getContextSubscriptionResults`` call per policy step, not one call per
-attribute per vehicle, and SUMO does not collect the variables on the steps in between.
-Measured (docs/performance.md): per-vehicle subscriptions evaluated every 0.1 s step
-nearly doubled SUMO's step time on this scenario.
+concrete ``--seed``: same seed, same episode.
+
+Vehicle state is read once per policy step (after the last of its SUMO steps), never on
+the steps in between, by one of two readers (``reader``):
+
+- ``"calls"``: one in-process getter per attribute and vehicle. With libsumo a getter is
+  a direct C++ call (≈ 0.2 µs), and this measured the cheapest way to read here;
+- ``"subscription"``: one libsumo/TraCI *context subscription* anchored on the merge
+  junction and covering the network, armed (begin/end) for the last SUMO step of each
+  policy step: one subscribe and one ``getContextSubscriptionResults`` call per policy
+  step. Over TraCI's socket, where every call is a round trip, this is the way.
+
+``"auto"`` (default) picks calls for libsumo and the subscription for traci. Measured
+(``scripts/bench_breakdown.py``, docs/performance.md): SUMO's 10 steps plus one read of
+every vehicle cost 1.1× raw stepping with calls, 1.3× with the armed context
+subscription (SUMO searches the whole range for the context), and 1.5–1.8× with
+per-vehicle subscriptions, which SUMO evaluates on every 0.1 s step.
 """
 
 from __future__ import annotations
