@@ -1,4 +1,5 @@
-"""Plot one training run's curves (rolling return, crash rate, merge rate, epsilon).
+"""Plot one training run's curves (rolling return, crash rate, merge rate, epsilon, and the
+greedy validation checks with the selected best network when the run has them).
 
     python scripts/plot_training.py runs/cpu_sc_hv docs/img/learning_curve.png [--window 50]
 """
@@ -31,9 +32,20 @@ def main() -> None:
     b.plot(log["episode"], 100 * roll["crashed"], label="crashed %", color="tab:red")
     b.plot(log["episode"], 100 * roll["merge_failed"], label="merge failed %", color="tab:blue")
     b.plot(log["episode"], 100 * log["epsilon"], label="epsilon %", color="0.6", ls="--")
+    vpath = args.run / "validation_log.csv"
+    if vpath.exists():
+        val = pd.read_csv(vpath)
+        b.plot(val["episode"], 100 * val["crashed"], "v", color="tab:red", ms=4,
+               label="crashed %, greedy validation")
+        b.plot(val["episode"], 100 * val["merge_failed"], "^", color="tab:blue", ms=4,
+               label="merge failed %, greedy validation")
+        best = args.run / "best.json"
+        if best.exists():
+            b.axvline(pd.read_json(best, typ="series")["episode"], color="k", lw=0.8, ls=":",
+                      label="best.pt")
     b.set_xlabel("episode")
     b.set_ylim(0, 100)
-    b.legend()
+    b.legend(fontsize=7)
     b.grid(alpha=0.3)
     fig.suptitle(f"training {args.run.name}: {len(log)} episodes, {log['wall_s'].iloc[-1] / 60:.0f} min")
     fig.tight_layout()
