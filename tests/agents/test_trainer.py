@@ -167,3 +167,15 @@ def test_weights_choice_must_exist(tmp_path):
     assert policy_file(tmp_path).name == "policy.pt"
     with pytest.raises(ConfigError, match="best.pt"):
         policy_file(tmp_path, "best")
+
+
+def test_time_limit_stops_with_a_checkpoint_and_resumes(tmp_path):
+    from symco_sumo.agents.trainer import Trainer
+
+    cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=1, validate_every=0)
+    result = Trainer(cfg, tmp_path / "run", progress=False, time_limit_s=0.0).run()
+    assert result["interrupted"] and result["episodes"] == 0
+    assert (tmp_path / "run" / "checkpoint.pt").exists()
+    result = Trainer(cfg, tmp_path / "run", resume=True, progress=False).run()
+    assert result["episodes"] == 2 and not result["interrupted"]
+    assert list(pd.read_csv(tmp_path / "run" / "train_log.csv")["episode"]) == [0, 1]
