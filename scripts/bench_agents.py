@@ -1,7 +1,7 @@
 """Benchmark the learning core: gradient steps/s, batched inference latency, replay bytes.
 
-For every registered network, at the CPU preset (4 x 10 x 16 x 64) and at the paper's size
-(4 x 10 x 64 x 512): median gradient steps per second (batch 32, one ``DQNAgent.train_step`` each,
+For every registered network, at the CPU preset (4 x 10 x 64 x 16) and at the paper's size
+(4 x 10 x 512 x 64): median gradient steps per second (batch 32, one ``DQNAgent.train_step`` each,
 including replay sampling and the target forward pass) and median milliseconds per greedy query
 for 4 AVs batched. Then the replay's bytes per transition at the paper's size for 4
 interleaved agents in 18-step episodes. Uses CUDA when available (``--device auto``).
@@ -29,7 +29,7 @@ import torch
 from symco_sumo.agents import NETWORKS, DQNAgent, DQNConfig, UniformReplay
 from symco_sumo.agents.dqn import resolve_device
 
-SIZES = {"cpu": (4, 10, 16, 64), "paper": (4, 10, 64, 512)}
+SIZES = {"cpu": (4, 10, 64, 16), "paper": (4, 10, 512, 64)}  # (C, T, H, W) as the env gives them
 N_ACTIONS = 5
 N_AVS = 4
 
