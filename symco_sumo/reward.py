@@ -85,8 +85,9 @@ def compute_rewards(
     if len(mission_rows) and snap.mission_merged:
         r_m[mission_rows[0]] = cfg.merge_reward
     is_mission = role == MISSION
-    is_ally = (role == AV) | is_mission if mission_is_agent else role == AV
-    is_human = (role == HV) | is_mission if not mission_is_agent else role == HV
+    # the mission vehicle is an ally when it is an AV agent, else a human
+    is_ally = ((role == AV) | is_mission) if mission_is_agent else (role == AV)
+    is_human = (role == HV) if mission_is_agent else ((role == HV) | is_mission)
 
     vis = np.array(visible, bool).reshape(n_agents, n)
     vis[np.arange(n_agents), rows] = False  # nobody is its own ally or human

@@ -41,6 +41,18 @@ TRAIN_SEED = 1_000_000
 VALIDATION_SEED = 500_000
 
 
+def _replace_atomically(path: Path, write) -> None:
+    """``write(tmp)`` into a temporary beside ``path``, then rename it over ``path``."""
+    tmp = path.with_name(f".{path.name}.tmp")
+    write(tmp)
+    os.replace(tmp, path)
+
+
+def _append_row(path: Path, row: dict) -> None:
+    """One CSV row appended to ``path`` (header on the first)."""
+    pd.DataFrame([row]).to_csv(path, mode="a", header=not path.exists(), index=False)
+
+
 def validation_score(metrics: list[dict]) -> tuple[float, float]:
     """Model-selection key (smaller is better): crash rate + merge-failed rate, then minus
     the mean distance travelled."""
@@ -375,32 +387,25 @@ class Trainer:
         """Atomic checkpoint: learner (with replay), frozen allies' weights w-, schedule."""
         import torch
 
-        tmp = self.run_dir / ".frozen.pt.tmp"
-        torch.save(frozen, tmp)
-        os.replace(tmp, self.run_dir / "frozen.pt")
+        _replace_atomically(self.run_dir / "frozen.pt", lambda tmp: torch.save(frozen, tmp))
         agent.save(self.run_dir / "policy.pt", include_replay=False)
         # the last disseminated w+ (= the allies' w-): what semi-sequential training deploys
         deployed = agent.state_dict(include_replay=False)
         deployed["q"] = frozen
-        tmp = self.run_dir / ".disseminated.pt.tmp"
-        torch.save(deployed, tmp)
-        os.replace(tmp, self.run_dir / "disseminated.pt")
+        _replace_atomically(self.run_dir / "disseminated.pt", lambda tmp: torch.save(deployed, tmp))
         agent.save(self.ckpt_path)
-        tmp = self.run_dir / ".trainer_state.json.tmp"
-        tmp.write_text(json.dumps({"episode": state["episode"]}))
-        os.replace(tmp, self.run_dir / "trainer_state.json")
+        _replace_atomically(self.run_dir / "trainer_state.json",
+                            lambda tmp: tmp.write_text(json.dumps({"episode": state["episode"]})))
 
     def _validate(self, pool, agent: DQNAgent, episode: int, best: dict | None) -> dict | None:
         """Runs the current network greedily in every AV on the validation seeds; keeps
         it as best.pt (and best.json) when it beats ``best``. Returns the best record."""
-        import torch
-
         cfg = self.config
         weights = {k: v.detach().cpu() for k, v in agent.q_network.state_dict().items()}
         metrics = []
         seeds = [VALIDATION_SEED + i for i in range(cfg.validate_episodes)]
-        for i in range(0, len(seeds), max(1, cfg.workers)):
-            jobs = [(weights, None, 0.0, None, s) for s in seeds[i : i + max(1, cfg.workers)]]
+        for i in range(0, len(seeds), cfg.workers):
+            jobs = [(weights, None, 0.0, None, s) for s in seeds[i : i + cfg.workers]]
             metrics += [res["metrics"] for res in pool.map(jobs)]
         score = validation_score(metrics)
         record = {
@@ -413,20 +418,14 @@ class Trainer:
         }
         self._log_validation(record)
         if best is None or tuple(score) < tuple(best["score"]):
-            state = agent.state_dict(include_replay=False)
-            tmp = self.run_dir / ".best.pt.tmp"
-            torch.save(state, tmp)
-            os.replace(tmp, self.run_dir / "best.pt")
-            tmp = self.run_dir / ".best.json.tmp"
-            tmp.write_text(json.dumps(record, indent=1))
-            os.replace(tmp, self.run_dir / "best.json")
+            agent.save(self.run_dir / "best.pt", include_replay=False)
+            _replace_atomically(self.run_dir / "best.json",
+                                lambda tmp: tmp.write_text(json.dumps(record, indent=1)))
             return record
         return best
 
     def _log_validation(self, record: dict) -> None:
-        path = self.run_dir / "validation_log.csv"
-        row = {k: v for k, v in record.items() if k != "score"}
-        pd.DataFrame([row]).to_csv(path, mode="a", header=not path.exists(), index=False)
+        _append_row(self.run_dir / "validation_log.csv", {k: v for k, v in record.items() if k != "score"})
 
     def _handle_signal(self, signum, frame):
         self._stop = True
@@ -581,8 +580,7 @@ class Trainer:
         }
 
     def _log(self, row: dict) -> None:
-        header = not self.log_path.exists()
-        pd.DataFrame([row]).to_csv(self.log_path, mode="a", header=header, index=False)
+        _append_row(self.log_path, row)
 
     def _write_manifest(self) -> None:
         import platform

@@ -153,6 +153,10 @@ def test_validation_keeps_the_best_network(tmp_path):
     assert policy_file(tmp_path / "run").name == "best.pt"
     state = torch.load(tmp_path / "run" / "best.pt", weights_only=True)
     assert set(state["q"]) == set(torch.load(tmp_path / "run" / "policy.pt", weights_only=True)["q"])
+    # best.pt is the learner as it was at the chosen check: its transition count is the
+    # log's after the episode that ended just before that check
+    log = pd.read_csv(tmp_path / "run" / "train_log.csv")
+    assert state["steps"] == int(log.loc[log["episode"] == best["episode"] - 1, "transitions"].iloc[0])
     metrics = [{"crashed": True, "merge_failed": True, "distance_travelled_m": 10.0},
                {"crashed": False, "merge_failed": False, "distance_travelled_m": 30.0}]
     assert validation_score(metrics) == (1.0, -20.0)
