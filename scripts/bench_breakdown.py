@@ -11,7 +11,10 @@ Part 2 — ms per policy step of SUMO alone on the same episodes, reading all ve
 step in four ways: not at all (raw), per-vehicle subscriptions (evaluated by SUMO on every
 0.1 s step), one getter call per attribute and vehicle (the env's default with libsumo),
 and one context subscription on the merge junction armed for the last step of the policy
-step (the env's default with traci).
+step (the env's default with traci); the same with a 10 m range; one getter call's cost.
+
+Part 3 — ms per ``env.reset``, and how much of it is SUMO's own ``libsumo.load``; the
+per-episode route file's write to the system temp dir and to ``/dev/shm``.
 """
 
 from __future__ import annotations
@@ -112,28 +115,84 @@ def part2(episodes: int) -> None:
                     v.subscribe(vid, be._vars)
             t0 = time.perf_counter()
             for _ in range(17):
-                if mode == "context subscription, armed":
+                if mode.startswith("context subscription, armed"):
                     t_end = libsumo.simulation.getTime() + 1.0
-                    libsumo.junction.subscribeContext(anchor, D, be._ctx_range, be._vars, t_end - 0.05, t_end + 0.05)
+                    rng = 10.0 if mode.endswith("10 m range") else be._ctx_range
+                    libsumo.junction.subscribeContext(anchor, D, rng, be._vars, t_end - 0.05, t_end + 0.05)
                 for _ in range(10):
                     libsumo.simulationStep()
                 if mode == "per-vehicle subscriptions":
                     v.getAllSubscriptionResults()
                 elif mode == "getter calls":
                     calls()
-                elif mode == "context subscription, armed":
+                elif mode.startswith("context subscription, armed"):
                     libsumo.junction.getContextSubscriptionResults(anchor)
                 n += 1
             total += time.perf_counter() - t0
         return 1e3 * total / n
 
-    modes = ("raw (no reads)", "per-vehicle subscriptions", "getter calls", "context subscription, armed")
+    modes = ("raw (no reads)", "per-vehicle subscriptions", "getter calls", "context subscription, armed",
+             "context subscription, armed, 10 m range")
     results = {mode: run(mode) for mode in modes}
+    ids = v.getIDList()
+    t0 = time.perf_counter()
+    for _ in range(2000):
+        for vid in ids:
+            v.getSpeed(vid)
+    getter_us = 1e6 * (time.perf_counter() - t0) / (2000 * len(ids))
     libsumo.close()
     raw = results[modes[0]]
     print("SUMO alone, 10 x 0.1 s steps + one read of all vehicles:")
     for mode, ms in results.items():
-        print(f"  {mode:<32}{ms:>8.3f} ms  {ms / raw:>5.2f}x raw")
+        print(f"  {mode:<42}{ms:>8.3f} ms  {ms / raw:>5.2f}x raw")
+    print("  (the 10 m range reads almost no vehicle: it shows what the range search costs)")
+    print(f"one libsumo getter call (vehicle.getSpeed, {len(ids)} vehicles): {getter_us:.2f} us")
+
+
+def part3(episodes: int) -> None:
+    """A reset: SUMO's load against everything else, and the route file's write."""
+    import os
+    import tempfile
+    from pathlib import Path
+
+    import libsumo
+
+    from symco_sumo.env import MergeParallelEnv
+
+    env = MergeParallelEnv(observation="kinematics")
+    env.reset(seed=0)
+    load = 0.0
+    real_load = libsumo.load
+
+    def timed_load(args):
+        nonlocal load
+        t = time.perf_counter()
+        real_load(args)
+        load += time.perf_counter() - t
+
+    libsumo.load = timed_load
+    try:
+        t0 = time.perf_counter()
+        for ep in range(episodes):
+            env.reset(seed=100 + ep)
+        total = time.perf_counter() - t0
+    finally:
+        libsumo.load = real_load
+    text = (env._tmp / "episode.rou.xml").read_text()
+    env.close()
+    print(f"env.reset: {1e3 * total / episodes:.2f} ms per episode, of which libsumo.load "
+          f"{1e3 * load / episodes:.2f} ms ({episodes} episodes)")
+    dirs = {"system temp dir": tempfile.mkdtemp()}
+    if os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK):
+        dirs["/dev/shm"] = tempfile.mkdtemp(dir="/dev/shm")
+    for name, d in dirs.items():
+        path = Path(d) / "episode.rou.xml"
+        t0 = time.perf_counter()
+        for _ in range(200):
+            path.write_text(text)
+        print(f"route file write ({len(text)} bytes) to {name}: {1e3 * (time.perf_counter() - t0) / 200:.3f} ms")
+        path.unlink()
+        os.rmdir(d)
 
 
 def main() -> None:
@@ -143,6 +202,7 @@ def main() -> None:
     np.random.seed(0)
     part1(args.episodes)
     part2(args.episodes)
+    part3(3 * args.episodes)
 
 
 if __name__ == "__main__":

@@ -79,8 +79,8 @@ def make_config(config: EnvConfig | None = None, **options) -> EnvConfig:
 
 def _scratch_root() -> str | None:
     """Where an env writes its per-episode route file: RAM (/dev/shm) on Linux unless
-    TMPDIR says otherwise — a file write there costs ~10 µs against ~0.2 ms on a disk-backed
-    /tmp (measured here) — else the system temp dir."""
+    TMPDIR says otherwise — a file write there costs ~0.01 ms against ~0.2 ms on a
+    disk-backed /tmp (``scripts/bench_breakdown.py``, part 3) — else the system temp dir."""
     shm = "/dev/shm"
     if "TMPDIR" not in os.environ and os.path.isdir(shm) and os.access(shm, os.W_OK):
         return shm
