@@ -239,7 +239,7 @@ class MergeParallelEnv(ParallelEnv):
         if done:
             self.last_metrics = self.metrics.result(dict(self.backend.distance_m))
             for a in infos:
-                infos[a]["episode"] = self.last_metrics
+                infos[a]["metrics"] = self.last_metrics
             self.agents = []
         else:
             self.agents = [a for a in live if not terminations[a]]

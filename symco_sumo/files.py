@@ -1,0 +1,131 @@
+"""Every file the tool writes goes through here: written whole or not at all.
+
+:func:`atomic_write` writes into a temporary file beside the target, flushes and fsyncs
+it, renames it over the target (``os.replace`` is atomic on POSIX and Windows) and
+fsyncs the directory, so a crash or ``kill -9`` at any instant leaves either the old
+file or the new one — never a truncated one. Files get the usual ``0644`` mode (less the
+umask), not ``mkstemp``'s ``0600``.
+
+Example:
+    >>> import tempfile, pathlib
+    >>> d = pathlib.Path(tempfile.mkdtemp())
+    >>> write_json(d / "state.json", {"episode": 3})
+    PosixPath('...state.json')
+    >>> read_json(d / "state.json")
+    {'episode': 3}
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import tempfile
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import IO, Any
+
+from symco_sumo.errors import ConfigError
+
+_MODE = 0o644
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _fsync_dir(path: Path) -> None:
+    try:
+        fd = os.open(path, os.O_RDONLY)
+    except OSError:  # e.g. Windows: directories cannot be opened
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+@contextlib.contextmanager
+def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO]:
+    """Open a temporary file that replaces ``path`` when the block ends without error.
+
+    ``mode`` is ``"w"`` (text) or ``"wb"`` (binary). On an exception the temporary file
+    is removed and ``path`` is left as it was.
+    """
+    if mode not in ("w", "wb"):
+        raise ValueError(f"mode must be 'w' or 'wb', actual value: {mode!r}")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, mode, **({} if "b" in mode else {"encoding": "utf-8", "newline": ""})) as f:
+            yield f
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, _MODE & ~_umask())
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
+    _fsync_dir(path.parent)
+
+
+def atomic_write(path: str | os.PathLike[str], write: Callable[[IO], Any], binary: bool = False) -> Path:
+    """``write(f)`` into a temporary file that then replaces ``path`` atomically."""
+    with atomic_open(path, "wb" if binary else "w") as f:
+        write(f)
+    return Path(path)
+
+
+def write_text(path: str | os.PathLike[str], text: str) -> Path:
+    """Replace ``path`` with ``text`` atomically."""
+    return atomic_write(path, lambda f: f.write(text))
+
+
+def write_json(path: str | os.PathLike[str], data: Any, indent: int | None = 2) -> Path:
+    """Replace ``path`` with ``data`` as JSON atomically (non-JSON values as ``str``)."""
+    return write_text(path, json.dumps(data, indent=indent, default=str))
+
+
+def write_csv(path: str | os.PathLike[str], frame, **to_csv: Any) -> Path:
+    """Replace ``path`` with a pandas DataFrame as CSV (no index) atomically."""
+    to_csv.setdefault("index", False)
+    return atomic_write(path, lambda f: frame.to_csv(f, **to_csv))
+
+
+def write_torch(path: str | os.PathLike[str], obj: Any) -> Path:
+    """Replace ``path`` with ``torch.save(obj)`` atomically."""
+    import torch
+
+    return atomic_write(path, lambda f: torch.save(obj, f), binary=True)
+
+
+def append_csv_row(path: str | os.PathLike[str], row: dict) -> None:
+    """Append one row to a CSV log (header with the first row). A crash may cut the
+    last line short; :func:`read_csv_log` drops such a line."""
+    import pandas as pd
+
+    path = Path(path)
+    pd.DataFrame([row]).to_csv(path, mode="a", header=not path.exists() or path.stat().st_size == 0,
+                               index=False)
+
+
+def read_json(path: str | os.PathLike[str], what: str = "JSON file") -> Any:
+    """Parse ``path`` as JSON; a missing, empty, binary or corrupt file raises
+    :class:`ConfigError` naming it."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError(f"{path}: {what} not found") from None
+    except (UnicodeDecodeError, IsADirectoryError, PermissionError) as exc:
+        raise ConfigError(f"{path}: not a readable {what} ({type(exc).__name__})") from None
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise ConfigError(f"{path}: not a valid {what} ({exc.msg} at line {exc.lineno})") from None
