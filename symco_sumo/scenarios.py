@@ -11,10 +11,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from symco_sumo.errors import ScenarioError
+from symco_sumo.resources import data_dirs
 from symco_sumo.sim.network import load_scenario_file
 
-ROOT = Path(__file__).resolve().parents[1]
-NETWORKS_DIR = ROOT / "networks"
+NETWORKS_DIR = data_dirs().networks
 
 
 @dataclass(frozen=True)

@@ -21,11 +21,11 @@ from a ``scenario.toml`` beside the network (see :func:`load_scenario_file`).
 from __future__ import annotations
 
 import math
+import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import tomllib
 
 from symco_sumo.errors import ScenarioError
 from symco_sumo.snapshot import LaneStrip, RoadGeometry

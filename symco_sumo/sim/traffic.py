@@ -17,10 +17,10 @@ import numpy as np
 
 from symco_sumo.config import TrafficConfig
 from symco_sumo.errors import ScenarioError
+from symco_sumo.resources import data_dirs
 from symco_sumo.sim.network import NetworkInfo
 
-ROOT = Path(__file__).resolve().parents[2]
-VTYPES_PATH = ROOT / "routes" / "vtypes.add.xml"
+VTYPES_PATH = data_dirs().routes / "vtypes.add.xml"
 MISSION_ID = "mission"
 
 
