@@ -26,7 +26,7 @@ import numpy as np
 
 
 def part1(episodes: int) -> None:
-    from symco_sumo.env import MergeParallelEnv
+    from symco_sumo.environment import MergeParallelEnv
     from symco_sumo.reward import compute_rewards, visibility
 
     env = MergeParallelEnv(observation="kinematics")
@@ -74,7 +74,7 @@ def part1(episodes: int) -> None:
 def part2(episodes: int) -> None:
     import libsumo
 
-    from symco_sumo.env import MergeParallelEnv
+    from symco_sumo.environment import MergeParallelEnv
 
     env = MergeParallelEnv(observation="kinematics")
     env.reset(seed=0)
@@ -157,7 +157,7 @@ def part3(episodes: int) -> None:
 
     import libsumo
 
-    from symco_sumo.env import MergeParallelEnv
+    from symco_sumo.environment import MergeParallelEnv
 
     env = MergeParallelEnv(observation="kinematics")
     env.reset(seed=0)

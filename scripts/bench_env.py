@@ -24,7 +24,7 @@ import time
 def bench_env(episodes: int, **options) -> tuple[float, list[tuple[int, str, int]], float]:
     """Env policy steps/s; each episode's (seed, route file text, policy steps); and the
     mean number of vehicles in the simulation per policy step."""
-    from symco_sumo.env import MergeParallelEnv
+    from symco_sumo.environment import MergeParallelEnv
 
     env = MergeParallelEnv(**options)
     env.reset(seed=0)  # warm-up: starts SUMO
@@ -59,7 +59,7 @@ def bench_raw(episodes_run, substeps: int) -> float:
     import libsumo
     import sumolib
 
-    from symco_sumo.env import _network
+    from symco_sumo.environment import _network
     from symco_sumo.scenarios import resolve
     from symco_sumo.sim.backend import SumoBackend
     from symco_sumo.sim.traffic import VTYPES_PATH

@@ -13,7 +13,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from symco_sumo.cli import main as symco
+from symco_sumo.commands import main as symco
 
 EXPERIMENTS = ("settings", "architectures", "svo")
 

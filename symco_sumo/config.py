@@ -11,8 +11,25 @@ import math
 from dataclasses import dataclass, field
 
 from symco_sumo.errors import ConfigError
+from symco_sumo.observe.config import (
+    OBSERVATIONS,
+    ObservationConfig,
+    VelocityMapConfig,
+    observation_config,
+    observation_from_dict,
+    observation_to_dict,
+)
 
 RANDOMNESS_LEVELS = {"low": 1.0, "medium": 2.0, "high": 4.0}
+MISSIONS = ("hv", "av")  # the mission vehicle is human-driven, or an extra learning AV
+
+
+def randomness_name(value: float) -> str:
+    """``low`` / ``medium`` / ``high`` for their spreads, else the number (``3x``)."""
+    for name, v in RANDOMNESS_LEVELS.items():
+        if v == value:
+            return name
+    return f"{value:g}x"
 
 
 def parse_randomness(value) -> float:
@@ -174,8 +191,10 @@ class EnvConfig:
     perception_range_m: float = 100.0
     v2v: bool = True
     reward: RewardConfig = field(default_factory=RewardConfig)
-    observation: str = "velocity_map"  # "velocity_map" | "occupancy_grid" | "kinematics"
-    observation_options: dict = field(default_factory=dict)
+    # what each agent observes: a VelocityMapConfig, OccupancyGridConfig or KinematicsConfig
+    # (symco_sumo.observe.config); a kind name gives that kind's default, for VelocityMaps
+    # the cpu preset (VelocityMapConfig() itself is the paper's size)
+    observation: ObservationConfig = field(default_factory=VelocityMapConfig.cpu)
     backend: str = "libsumo"  # "libsumo" | "traci"
     # how vehicle state is read once per policy step: "subscription" (one context
     # subscription armed for the last SUMO step), "calls" (one in-process getter per
@@ -190,7 +209,7 @@ class EnvConfig:
         name = "EnvConfig"
         if self.scenario is None and self.net_path is None:
             raise ConfigError(f"{name}: give a scenario name or a net_path")
-        if self.mission not in ("hv", "av"):
+        if self.mission not in MISSIONS:
             raise ConfigError(f"{name}.mission: expected 'hv' or 'av', got {self.mission!r}")
         object.__setattr__(self, "randomness", parse_randomness(self.randomness))
         for f in ("episode_s", "policy_period_s", "step_length_s", "perception_range_m", "fcd_period_s"):
@@ -212,9 +231,14 @@ class EnvConfig:
             )
         if self.gui and self.backend != "traci":
             raise ConfigError(f"{name}.gui: sumo-gui needs backend='traci', got backend={self.backend!r}")
-        if self.observation not in ("velocity_map", "occupancy_grid", "kinematics"):
+        if isinstance(self.observation, str):
+            object.__setattr__(self, "observation", default_observation(self.observation))
+        elif isinstance(self.observation, dict):
+            object.__setattr__(self, "observation", observation_from_dict(self.observation))
+        if not isinstance(self.observation, tuple(OBSERVATIONS.values())):
             raise ConfigError(
-                f"{name}.observation: expected velocity_map, occupancy_grid or kinematics, got {self.observation!r}"
+                f"{name}.observation: expected a kind ({', '.join(OBSERVATIONS)}) or one of their "
+                f"configs, got {self.observation!r}"
             )
         if self.main_route is not None:
             object.__setattr__(self, "main_route", tuple(self.main_route))
@@ -231,11 +255,18 @@ class EnvConfig:
         return dataclasses.replace(self, **changes)
 
     def to_dict(self) -> dict:
-        return dataclasses.asdict(self)
+        d = dataclasses.asdict(self)
+        d["observation"] = observation_to_dict(self.observation)
+        return d
 
     @classmethod
     def from_dict(cls, data: dict) -> EnvConfig:
+        """Inverse of :meth:`to_dict`; also reads the layout before typed observations
+        (``observation`` a kind name plus an ``observation_options`` dict)."""
         data = dict(data)
+        if "observation_options" in data:
+            data["observation"] = observation_from_options(
+                data.get("observation", "velocity_map"), data.pop("observation_options"))
         known = {f.name for f in dataclasses.fields(cls)}
         unknown = set(data) - known
         if unknown:
@@ -247,6 +278,25 @@ class EnvConfig:
         if "speed_levels_mps" in data:
             data["speed_levels_mps"] = tuple(data["speed_levels_mps"])
         return cls(**data)
+
+
+def default_observation(kind: str) -> ObservationConfig:
+    """The environment's default config of an observation kind: VelocityMaps at the cpu
+    preset, the other kinds at their config defaults."""
+    return observation_config(kind, preset="cpu" if kind == "velocity_map" else None)
+
+
+def observation_from_options(kind, options: dict | None = None) -> ObservationConfig:
+    """A typed observation config from a kind (or config) and an options dict of fields,
+    with an optional ``"preset"`` (``cpu`` / ``paper``, VelocityMap) or ``"config"``."""
+    options = dict(options or {})
+    if not isinstance(kind, str):
+        return observation_config(kind.kind, **(dataclasses.asdict(kind) | options))
+    base = options.pop("config", None)
+    if base is not None:
+        return observation_config(kind, **(dataclasses.asdict(base) | options))
+    preset = options.pop("preset", "cpu" if kind == "velocity_map" else None)
+    return observation_config(kind, preset=preset, **options)
 
 
 def _from_dict(cls, data: dict, where: str):

@@ -2,15 +2,22 @@
 
 One policy step (``policy_period_s``, 1 s by default) is:
 
-1. each agent's meta-action reaches SUMO (:class:`symco_sumo.sim.control.Controller`);
+1. each agent's meta-action reaches SUMO (``SumoBackend.apply`` ->
+   :class:`symco_sumo.sim.control.Controller`);
 2. SUMO runs ``policy_period_s / step_length_s`` steps, stopping at a collision;
-3. one :class:`~symco_sumo.snapshot.Snapshot` is read (subscriptions) and handed to the
-   observer (:mod:`symco_sumo.observe`), the reward (:mod:`symco_sumo.reward`) and the
-   metrics (:mod:`symco_sumo.metrics`).
+3. one :class:`~symco_sumo.snapshot.Snapshot` is read and handed to the observer
+   (:mod:`symco_sumo.observe`), the reward (:mod:`symco_sumo.reward`) and the metrics
+   (:mod:`symco_sumo.metrics`). Nothing else reads SUMO: speed levels, lane changes and
+   odometers travel in the snapshot too.
 
 Agents are the AVs of the platoon (``av_0`` … front to back) and, with
 ``mission="av"``, the mission vehicle (``mission``). A crash ends the episode for all;
-it is truncated after ``episode_s``.
+it is truncated after ``episode_s``. At the episode's end every agent's ``info`` holds
+``info["metrics"]``, the episode's metrics row (:mod:`symco_sumo.metrics`); the key
+``"episode"`` is left to Gymnasium's ``RecordEpisodeStatistics`` and SB3's ``Monitor``.
+
+Seeds: any integer >= 0 (64-bit included) seeds an episode; SUMO's own ``--seed`` takes
+the seed itself below 2**31 - 1 and a fixed hash of it above (:func:`sumo_seed`).
 
 Example:
     >>> import symco_sumo
@@ -32,16 +39,34 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from symco_sumo.config import EnvConfig, RewardConfig, TrafficConfig
+from symco_sumo.config import EnvConfig, RewardConfig, TrafficConfig, observation_from_options
 from symco_sumo.errors import ConfigError
 from symco_sumo.metrics import EpisodeMetrics
 from symco_sumo.observe import make_observer
 from symco_sumo.policies import make_policy
 from symco_sumo.reward import compute_rewards, visibility
 from symco_sumo.scenarios import resolve
-from symco_sumo.sim.control import ACTION_NAMES, N_ACTIONS, Controller
+from symco_sumo.sim.control import ACTION_NAMES, N_ACTIONS
 from symco_sumo.sim.network import analyze_network
 from symco_sumo.snapshot import AV, Snapshot
+
+RENDER_MODES = ("rgb_array", "human")
+SUMO_SEED_LIMIT = 2**31 - 1  # SUMO parses --seed as a signed 32-bit integer
+
+
+def sumo_seed(seed: int) -> int:
+    """SUMO's ``--seed`` for an episode seed: the seed itself below 2**31 - 1, else a
+    fixed hash of it into that range (same seed, same episode)."""
+    if seed < SUMO_SEED_LIMIT:
+        return seed
+    return int(np.random.SeedSequence(seed).generate_state(1, np.uint64)[0] % SUMO_SEED_LIMIT)
+
+
+def check_seed(seed) -> int:
+    """A seed as a Python int >= 0, or ConfigError."""
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ConfigError(f"seed: expected an integer >= 0, got {seed!r}")
+    return int(seed)
 
 _NETWORK_CACHE: dict = {}
 
@@ -55,9 +80,13 @@ def _network(net_path, main_route, ramp_edge):
 
 def make_config(config: EnvConfig | None = None, **options) -> EnvConfig:
     """An :class:`EnvConfig` from keyword options; ``setting="SC"`` picks a reward preset,
-    ``traffic={...}`` / ``reward={...}`` dicts are accepted."""
+    ``traffic={...}`` / ``reward={...}`` dicts are accepted, and ``observation`` may be a
+    kind name with ``observation_options={...}`` (fields, and ``"preset"`` for VelocityMaps)."""
     base = config or EnvConfig()
     setting = options.pop("setting", None)
+    if "observation_options" in options:
+        options["observation"] = observation_from_options(
+            options.get("observation", base.observation), options.pop("observation_options"))
     if isinstance(options.get("traffic"), dict):
         options["traffic"] = TrafficConfig(**options["traffic"])
     if isinstance(options.get("reward"), dict):
@@ -71,10 +100,11 @@ def make_config(config: EnvConfig | None = None, **options) -> EnvConfig:
         options["reward"] = RewardConfig.preset(setting, **overrides)
     if "net_path" in options and options["net_path"] is not None and "scenario" not in options:
         options["scenario"] = None
-    try:
-        return base.replace(**options)
-    except TypeError as exc:
-        raise ConfigError(f"environment options: {exc}") from None
+    known = set(EnvConfig.__dataclass_fields__)
+    unknown = sorted(set(options) - known)
+    if unknown:
+        raise ConfigError(f"environment options: unknown {unknown}; expected some of {sorted(known)}")
+    return base.replace(**options)
 
 
 def _scratch_root() -> str | None:
@@ -90,9 +120,16 @@ def _scratch_root() -> str | None:
 class MergeParallelEnv(ParallelEnv):
     """All AVs of the platoon learn or act together (PettingZoo parallel API)."""
 
-    metadata = {"name": "symco_merge_v0", "render_modes": [], "is_parallelizable": True}
+    metadata = {"name": "symco_merge_v0", "render_modes": list(RENDER_MODES), "render_fps": 1,
+                "is_parallelizable": True}
 
-    def __init__(self, config: EnvConfig | None = None, **options):
+    def __init__(self, config: EnvConfig | None = None, *, render_mode: str | None = None, **options):
+        if render_mode is not None and render_mode not in RENDER_MODES:
+            raise ConfigError(f"render_mode: expected one of {RENDER_MODES} or None, got {render_mode!r}")
+        if render_mode == "human":  # sumo-gui draws the simulation itself (traci)
+            options.update(backend="traci", gui=True)
+        self.render_mode = render_mode
+        self._renderer = None
         self.config = make_config(config, **options)
         cfg = self.config
         src = resolve(cfg.scenario, cfg.net_path, cfg.main_route, cfg.ramp_edge, cfg.routes_path)
@@ -101,24 +138,17 @@ class MergeParallelEnv(ParallelEnv):
         n_avs = cfg.traffic.n_avs
         self.possible_agents = [f"av_{i}" for i in range(n_avs)] + (["mission"] if cfg.mission == "av" else [])
         self.agents: list[str] = []
-        obs_options = dict(cfg.observation_options)
-        if cfg.observation == "velocity_map" and "config" not in obs_options:
-            obs_options.setdefault("preset", "cpu")
-        try:
-            self.observer = make_observer(cfg.observation, self.network.road, **obs_options)
-        except (TypeError, ValueError) as exc:
-            raise ConfigError(f"observation_options: {exc}") from None
+        self.observer = make_observer(cfg.observation, self.network.road)
         self._obs_space = self.observer.space()
         self._act_space = spaces.Discrete(N_ACTIONS)
         self._backend = None
         self._tmp = Path(tempfile.mkdtemp(prefix="symco-", dir=_scratch_root()))
         self._episode = 0
         self._seed_rng = np.random.default_rng()
-        self.controller = Controller(cfg.speed_levels_mps, frozenset(self.network.accel_lanes),
-                                     hold_s=cfg.policy_period_s)
         self.snapshot: Snapshot | None = None
         self.last_metrics: dict | None = None
-        self.fcd_paths: list[Path] = []
+        self.fcd_paths: list[Path] = []  # finished FCD files, one per ended episode
+        self._fcd_part: Path | None = None  # the FCD file SUMO is writing now
 
     # PettingZoo wants the same space object on every call: all agents share one.
     def observation_space(self, agent):
@@ -139,6 +169,7 @@ class MergeParallelEnv(ParallelEnv):
                 self.network, vtypes=VTYPES_PATH, step_length_s=cfg.step_length_s,
                 backend=cfg.backend, gui=cfg.gui, extra_routes=self.source.routes_path,
                 fcd_period_s=cfg.fcd_period_s, reader=cfg.sumo_reader,
+                speed_levels_mps=cfg.speed_levels_mps, hold_s=cfg.policy_period_s,
             )
         return self._backend
 
@@ -149,8 +180,8 @@ class MergeParallelEnv(ParallelEnv):
         if seed is None:
             seed = int(self._seed_rng.integers(0, 2**31 - 1))
         else:
+            seed = check_seed(seed)
             self._seed_rng = np.random.default_rng(seed + 1)
-        seed = int(seed)
         randomness = cfg.randomness
         if options and "randomness" in options:
             from symco_sumo.config import parse_randomness
@@ -162,19 +193,22 @@ class MergeParallelEnv(ParallelEnv):
         fcd = None
         if cfg.fcd_dir is not None:
             Path(cfg.fcd_dir).mkdir(parents=True, exist_ok=True)
-            fcd = Path(cfg.fcd_dir) / f"episode_{self._episode:05d}.xml"
-            self.fcd_paths.append(fcd)
-        self.backend.reset(seed, routes, fcd)
+            # SUMO writes episode_K.xml.part; it gets its name once the episode has ended
+            # and SUMO has closed it, so a killed run leaves no complete-looking file
+            fcd = Path(cfg.fcd_dir) / f"episode_{self._episode:05d}.xml.part"
+        previous = self._fcd_part
+        self.backend.reset(sumo_seed(seed), routes, fcd)
+        self._finish_fcd(previous)  # the load closed the previous episode's file
+        self._fcd_part = fcd
         self._episode += 1
         self.seed_used = seed
-        self.controller.reset()
         snap = self.backend.snapshot()
         # agents are named after their SUMO vehicle ids; every AV (and an autonomous
         # mission vehicle) is controlled through meta-actions
         self.agents = [a for a in self.possible_agents if a in snap.ids]
         for row, vid in enumerate(snap.ids):
             if snap.role[row] == AV or vid in self.agents:
-                self.controller.take_control(self.backend.conn, vid, float(snap.speed[row]))
+                self.backend.take_control(vid, float(snap.speed[row]))
         self.snapshot = snap
         self.step_count = 0
         self.metrics = EpisodeMetrics(start_time_s=snap.time_s)
@@ -182,7 +216,6 @@ class MergeParallelEnv(ParallelEnv):
         self.last_metrics = None
         rows = [snap.index(a) for a in self.agents]
         masks = visibility(snap, rows, cfg.perception_range_m, cfg.v2v)
-        self._prev_accel = {a: float(snap.accel[r]) for a, r in zip(self.agents, rows, strict=True)}
         obs = self.observer.reset(snap, rows, masks)
         observations = {a: obs[r] for a, r in zip(self.agents, rows, strict=True)}
         infos = {a: {"seed": seed} for a in self.agents}
@@ -192,14 +225,10 @@ class MergeParallelEnv(ParallelEnv):
         if not self.agents:
             raise RuntimeError("step() called with no live agents; call reset() first")
         cfg = self.config
-        conn = self.backend.conn
-        for agent in self.agents:
-            if agent not in actions:
-                raise ValueError(f"actions: missing an action for agent {agent!r}")
-            a = actions[agent]
-            if not (np.isscalar(a) and float(a) == int(a) and 0 <= int(a) < N_ACTIONS):
-                raise ValueError(f"actions[{agent!r}]: expected an integer in 0..{N_ACTIONS - 1}, got {a!r}")
-            self.controller.apply(conn, agent, int(a))
+        missing = [a for a in self.agents if a not in actions]
+        if missing:
+            raise ValueError(f"actions: missing an action for agent {missing[0]!r}")
+        self.backend.apply({a: actions[a] for a in self.agents})
         hit = self.backend.advance(cfg.substeps)
         snap = self.backend.snapshot()
         self.snapshot = snap
@@ -211,9 +240,7 @@ class MergeParallelEnv(ParallelEnv):
         live = [a for a in self.agents if a in snap.ids]
         rows = [snap.index(a) for a in live]
         masks = visibility(snap, rows, cfg.perception_range_m, cfg.v2v)
-        prev = np.array([self._prev_accel[a] for a in live])
-        changed = [self.controller.states[a].last_changed for a in live]
-        terms = compute_rewards(snap, rows, masks, cfg.reward, prev_accel=prev, lane_changed=changed)
+        terms = compute_rewards(snap, rows, masks, cfg.reward)
         obs_rows = self.observer.observe(snap, rows, masks) if rows else {}
 
         observations, rewards, terminations, truncations, infos = {}, {}, {}, {}, {}
@@ -222,9 +249,8 @@ class MergeParallelEnv(ParallelEnv):
             rewards[a] = float(t["total"])
             terminations[a] = crashed
             truncations[a] = truncated and not crashed
-            infos[a] = {"reward_terms": t, "target_speed_mps": self.controller.target_speed(a),
+            infos[a] = {"reward_terms": t, "target_speed_mps": float(snap.target_speed_mps[r]),
                         "merge_distance_m": float(snap.s[r] - self.network.merge_s)}
-            self._prev_accel[a] = float(snap.accel[r])
         # agents whose vehicle left the network (reached the end of the road)
         for a in self.agents:
             if a not in live:
@@ -237,7 +263,7 @@ class MergeParallelEnv(ParallelEnv):
         # the episode also ends when every agent has left the network
         done = crashed or truncated or not live
         if done:
-            self.last_metrics = self.metrics.result(dict(self.backend.distance_m))
+            self.last_metrics = self.metrics.result()
             for a in infos:
                 infos[a]["metrics"] = self.last_metrics
             self.agents = []
@@ -248,13 +274,60 @@ class MergeParallelEnv(ParallelEnv):
     def action_names(self) -> tuple[str, ...]:
         return ACTION_NAMES
 
+    def flush_fcd(self) -> Path | None:
+        """End the SUMO run so that it finishes writing this episode's FCD file, and
+        return that file (None without ``fcd_dir``). The next :meth:`reset` starts SUMO
+        again."""
+        if self._backend is not None:
+            self._backend.close()
+        part, self._fcd_part = self._fcd_part, None
+        return self._finish_fcd(part)
+
+    def _finish_fcd(self, part: Path | None) -> Path | None:
+        """Name a closed FCD file: ``.part`` dropped if its episode ended, else removed."""
+        if part is None or not part.exists():
+            return None
+        if self.agents:  # the episode was cut short: not a result
+            part.unlink()
+            return None
+        final = part.with_suffix("")
+        os.replace(part, final)
+        self.fcd_paths.append(final)
+        return final
+
     def render(self):
-        return None
+        """``rgb_array``: the top view that ``symco render`` draws — the road around the
+        guide AV (the nearest AV behind the mission vehicle) above its VelocityMap — as an
+        ``(H, W, 3)`` uint8 array. ``human``: sumo-gui shows the simulation (nothing is
+        returned). None without a render mode or before :meth:`reset`."""
+        if self.render_mode != "rgb_array" or self.snapshot is None:
+            return None
+        from symco_sumo.observe import VelocityMapConfig, VelocityMapRasterizer
+        from symco_sumo.render import EpisodeRenderer, guide_agent
+
+        snap = self.snapshot
+        if self._renderer is None:
+            obs = self.config.observation
+            vm = obs if obs.kind == "velocity_map" else VelocityMapConfig.cpu()
+            self._renderer = EpisodeRenderer(self.network, VelocityMapRasterizer(vm, self.network.road))
+        agents = [a for a in self.possible_agents if a in snap.ids]
+        if not agents:
+            return self._renderer.animation_frame(snap, "", None, self.step_count, "")
+        agent = guide_agent(snap, agents)
+        row = snap.index(agent)
+        mask = visibility(snap, [row], self.config.perception_range_m, self.config.v2v)[0]
+        frame = self._renderer.raster.render(snap, row, mask)
+        return self._renderer.animation_frame(snap, agent, frame, self.step_count, "")
 
     def close(self):
         """Close SUMO and remove temporary files; safe to call twice."""
         if self._backend is not None:
             self._backend.close()
+        part, self._fcd_part = self._fcd_part, None
+        self._finish_fcd(part)
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
         shutil.rmtree(self._tmp, ignore_errors=True)
         self.agents = []
 
@@ -271,10 +344,12 @@ class MergeGymEnv(gym.Env):
     or a callable ``(snapshot, rows, levels) -> actions``.
     """
 
-    metadata = {"render_modes": []}
+    metadata = {"render_modes": list(RENDER_MODES), "render_fps": 1}
 
-    def __init__(self, agent: str = "av_0", other_policy="idle", config: EnvConfig | None = None, **options):
-        self.parallel = MergeParallelEnv(config, **options)
+    def __init__(self, agent: str = "av_0", other_policy="idle", config: EnvConfig | None = None, *,
+                 render_mode: str | None = None, **options):
+        self.parallel = MergeParallelEnv(config, render_mode=render_mode, **options)
+        self.render_mode = render_mode
         if agent not in self.parallel.possible_agents:
             raise ConfigError(f"agent: expected one of {self.parallel.possible_agents}, got {agent!r}")
         self.agent = agent
@@ -285,6 +360,8 @@ class MergeGymEnv(gym.Env):
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
+        if seed is not None:
+            seed = check_seed(seed)
         if seed is None:
             seed = int(self.np_random.integers(0, 2**31 - 1))
         if hasattr(self.others, "rng"):
@@ -300,7 +377,7 @@ class MergeGymEnv(gym.Env):
         if others:
             snap = env.snapshot
             rows = [snap.index(a) for a in others]
-            levels = [env.controller.states[a].level for a in others]
+            levels = snap.speed_level[rows].tolist()
             for a, act in zip(others, self.others(snap, rows, levels), strict=True):
                 actions[a] = act
         obs, rewards, terms, truncs, infos = env.step(actions)
@@ -312,6 +389,10 @@ class MergeGymEnv(gym.Env):
                 truncated = True
             return obs[self.agent], rewards[self.agent], terminated, truncated, info
         return self._last_obs, 0.0, True, False, {}
+
+    def render(self):
+        """See :meth:`MergeParallelEnv.render`."""
+        return self.parallel.render()
 
     def close(self):
         self.parallel.close()

@@ -15,3 +15,8 @@ class ConfigError(SymcoError, ValueError):
 
 class SimulationError(SymcoError):
     """SUMO could not be started or stepped (e.g. a second libsumo simulation)."""
+
+
+class CheckpointError(SymcoError, ValueError):
+    """A checkpoint or run directory is missing, truncated, corrupt or made for another
+    network / observation."""

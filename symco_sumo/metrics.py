@@ -6,7 +6,8 @@
 - ``merge_failed``: never merged, or crashed within ``merge_crash_window_s`` (3 s) after
   merging.
 - ``time_to_merge_s``: simulated time of the first merged step (NaN if never).
-- ``distance_travelled_m``: mean over all vehicles of SUMO's odometer at episode end.
+- ``distance_travelled_m``: mean over all vehicles of the episode (those that left the
+  network included) of SUMO's odometer at their last snapshot.
 - ``mean_speed_{av,hv,mission}_mps``: time-average over policy steps of the mean speed
   of the vehicles of that role.
 """
@@ -34,10 +35,12 @@ class EpisodeMetrics:
     merge_time_s: float | None = None
     last_time_s: float = 0.0
     _speeds: dict = field(default_factory=lambda: {AV: [], HV: [], MISSION: []})
+    _odometer_m: dict = field(default_factory=dict)  # vehicle id -> last odometer reading
 
     def update(self, snap: Snapshot) -> None:
         """Record one policy step's snapshot."""
         self.last_time_s = snap.time_s
+        self._odometer_m.update(zip(snap.ids, snap.odometer_m.tolist(), strict=True))
         if self.crash_time_s is None and bool(np.any(snap.collided)):
             self.crash_time_s = snap.time_s
         if self.merge_time_s is None and snap.mission_merged:
@@ -49,14 +52,14 @@ class EpisodeMetrics:
             if counts[role]:
                 values.append(float(sums[role] / counts[role]))
 
-    def result(self, distances_m: dict[str, float] | None = None) -> dict:
-        """The metrics row; ``distances_m`` maps every vehicle id to its odometer [m]."""
+    def result(self) -> dict:
+        """The metrics row of the snapshots seen so far."""
         crashed = self.crash_time_s is not None
         merged = self.merge_time_s is not None
         crashed_after_merge = (
             crashed and merged and self.crash_time_s - self.merge_time_s <= self.merge_crash_window_s
         )
-        dist = list((distances_m or {}).values())
+        dist = list(self._odometer_m.values())
 
         def mean(values):
             return float(np.mean(values)) if values else math.nan

@@ -1,4 +1,4 @@
-"""``symco render``: pictures of one episode — VelocityMap channels and an animation.
+"""Pictures of one episode (``symco render``, :mod:`symco_sumo.commands.render`) — VelocityMap channels and an animation.
 
 For one episode with a scripted policy in every AV it writes, into ``--out DIR``:
 
@@ -20,15 +20,12 @@ Example::
 
 from __future__ import annotations
 
-import argparse
-import importlib.util
-import os
 from pathlib import Path
 
 import numpy as np
 
-from symco_sumo.cli import add_scenario_args, env_options, nonneg_int, positive_float, positive_int
-from symco_sumo.errors import SymcoError
+from symco_sumo.errors import ConfigError
+from symco_sumo.files import atomic_write
 from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
 
 CHANNEL_TITLES = ("layout", "AVs", "HVs", "mission", "attention")
@@ -43,53 +40,6 @@ MAP_COLOURS = np.array([
 ])
 DEFAULT_STEPS = (0, 4, 8, 12)
 COMPOSITE_MIN_BRIGHTNESS = 0.5  # of a vehicle pixel in the animation's composite map
-
-
-# ---------------------------------------------------------------------- arguments
-def step_list(text: str) -> tuple[int, ...]:
-    """``"0,5,10"`` -> ``(0, 5, 10)``: sorted, unique, each >= 0."""
-    parts = [p for p in text.replace(",", " ").split() if p]
-    if not parts:
-        raise argparse.ArgumentTypeError("expected policy steps such as 0,4,8")
-    steps = []
-    for p in parts:
-        try:
-            k = int(p)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected integers >= 0, got {p!r}") from None
-        if k < 0:
-            raise argparse.ArgumentTypeError(f"expected integers >= 0, got {k}")
-        steps.append(k)
-    return tuple(sorted(set(steps)))
-
-
-def register(sub) -> None:
-    p = sub.add_parser(
-        "render", help="pictures of one episode: VelocityMap channels and an animation",
-        description="Run one episode with a scripted policy and write every agent's VelocityMap "
-                    "channels at chosen steps (DIR/velocity_map_<agent>_step<k>.png), an animation "
-                    "of the road beside one agent's VelocityMap (DIR/episode.gif) and its middle "
-                    "frame (DIR/preview.png).")
-    add_scenario_args(p)
-    p.add_argument("--policy", choices=("idle", "random", "cooperative"), default="cooperative",
-                   help="scripted policy of every AV; default cooperative")
-    p.add_argument("--seed", type=nonneg_int, default=0, metavar="S", help="episode seed; default 0")
-    p.add_argument("--out", default="runs/render", metavar="DIR", help="output directory; default runs/render")
-    p.add_argument("--steps", type=step_list, default=DEFAULT_STEPS, metavar="K,K,...",
-                   help="policy steps at which to write channel PNGs; default 0,4,8,12")
-    p.add_argument("--agent", default=None, metavar="AGENT",
-                   help="whose VelocityMap the animation shows (e.g. av_2); default the guide AV, "
-                        "the nearest AV behind the mission vehicle at t = 0")
-    p.add_argument("--preset", choices=("cpu", "paper"), default="paper",
-                   help="VelocityMap size: paper (512 x 64 px) or cpu (64 x 16 px); default paper")
-    p.add_argument("--format", choices=("gif", "mp4"), default="gif",
-                   help="animation format; mp4 needs imageio-ffmpeg; default gif")
-    p.add_argument("--fps", type=positive_float, default=3.0, metavar="N",
-                   help="animation frames (policy steps) per second; default 3")
-    p.add_argument("--dpi", type=positive_int, default=100, metavar="N",
-                   help="resolution of every picture; default 100")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.set_defaults(func=cmd_render)
 
 
 # ---------------------------------------------------------------------- helpers
@@ -143,15 +93,8 @@ def _lane_polygon(lane) -> np.ndarray:
 
 
 def _atomic(path: Path, write) -> Path:
-    """``write(tmp_path)`` then rename to ``path``; the temp name keeps the suffix."""
-    tmp = path.with_name(f".{path.stem}.part{path.suffix}")
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return path
+    """``write(binary file)``, replacing ``path`` atomically (:mod:`symco_sumo.files`)."""
+    return atomic_write(path, write, binary=True)
 
 
 class EpisodeRenderer:
@@ -322,12 +265,12 @@ def render_episode(env, policy, out: Path, *, steps=DEFAULT_STEPS, agent: str | 
     from tqdm.auto import tqdm
 
     if agent is not None and agent not in env.possible_agents:
-        raise SymcoError(f"--agent: {agent!r} is not an agent of this environment; "
+        raise ConfigError(f"--agent: {agent!r} is not an agent of this environment; "
                          f"choose from {', '.join(env.possible_agents)}")
     last = env.config.max_policy_steps
     late = [k for k in steps if k > last]
     if late:
-        raise SymcoError(f"--steps: {', '.join(map(str, late))} past the episode's last policy step {last} "
+        raise ConfigError(f"--steps: {', '.join(map(str, late))} past the episode's last policy step {last} "
                          f"(raise --episode-seconds)")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -341,7 +284,7 @@ def render_episode(env, policy, out: Path, *, steps=DEFAULT_STEPS, agent: str | 
     if agent is None:
         agent = guide_agent(snap, list(env.agents))
     elif agent not in env.agents:
-        raise SymcoError(f"--agent: {agent!r} is not in the simulation at t = 0 with seed {seed}")
+        raise ConfigError(f"--agent: {agent!r} is not in the simulation at t = 0 with seed {seed}")
     renderer = EpisodeRenderer(env.network, env.observer.rasterizer, dpi=dpi)
     wanted = set(steps)
     net_name = env.network.net_path.name.split(".")[0]
@@ -364,7 +307,7 @@ def render_episode(env, policy, out: Path, *, steps=DEFAULT_STEPS, agent: str | 
                 break
             agents = list(env.agents)
             rows = [snap.index(a) for a in agents]
-            levels = [env.controller.states[a].level for a in agents]
+            levels = snap.speed_level[rows].tolist()
             actions = dict(zip(agents, policy(snap, rows, levels), strict=True))
             obs, _, _, _, _ = env.step(actions)
             snap = env.snapshot
@@ -379,27 +322,3 @@ def render_episode(env, policy, out: Path, *, steps=DEFAULT_STEPS, agent: str | 
     _atomic(preview_path, lambda p: iio.imwrite(p, frames[len(frames) // 2], extension=".png"))
     return {"agent": agent, "pngs": pngs, "animation": anim_path, "preview": preview_path,
             "steps_run": step, "missing_steps": sorted(k for k in wanted if k > step)}
-
-
-def cmd_render(args) -> int:
-    from symco_sumo.env import MergeParallelEnv
-    from symco_sumo.policies import make_policy
-
-    if args.format == "mp4" and not any(importlib.util.find_spec(m) for m in ("imageio_ffmpeg", "av")):
-        raise SymcoError("--format mp4 needs imageio-ffmpeg (pip install imageio-ffmpeg); or use --format gif")
-    opts = env_options(args)
-    policy = make_policy(args.policy, seed=args.seed)
-    env = MergeParallelEnv(observation="velocity_map", observation_options={"preset": args.preset}, **opts)
-    try:
-        res = render_episode(env, policy, Path(args.out), steps=args.steps, agent=args.agent, seed=args.seed,
-                             fmt=args.format, fps=args.fps, dpi=args.dpi, progress=not args.quiet,
-                             policy_name=args.policy)
-    finally:
-        env.close()
-    print(f"episode of {res['steps_run']} policy steps on {env.network.net_path.name}, policy={args.policy}, "
-          f"seed={args.seed}, animation shows {res['agent']}")
-    if res["missing_steps"]:
-        print(f"note: the episode ended at step {res['steps_run']}; no PNGs for steps "
-              f"{', '.join(map(str, res['missing_steps']))}")
-    print(f"wrote {len(res['pngs'])} channel PNGs, {res['animation']} and {res['preview']}")
-    return 0

@@ -56,9 +56,6 @@ def compute_rewards(
     agent_rows: Sequence[int],
     visible: Sequence[np.ndarray],
     cfg: RewardConfig,
-    *,
-    prev_accel: np.ndarray | None = None,
-    lane_changed: Sequence[bool] | None = None,
 ) -> list[dict[str, float]]:
     """Named reward terms and the weighted total for every agent row.
 
@@ -67,16 +64,17 @@ def compute_rewards(
         agent_rows: rows of the learning AVs (the mission vehicle's row when it is an AV).
         visible: one bool mask per agent (see :func:`visibility`).
         cfg: weights.
-        prev_accel: each agent's acceleration [m/s²] at the previous policy step.
-        lane_changed: whether each agent commanded a lane change this step.
+
+    Everything comes from the snapshot: the acceleration change is ``accel - prev_accel``
+    (the previous policy step's), the lane-change term reads ``lane_changed``.
     """
     n_agents = len(agent_rows)
     if n_agents == 0:
         return []
     n = len(snap)
     rows = np.fromiter(agent_rows, np.intp, n_agents)
-    prev = np.zeros(n_agents) if prev_accel is None else np.asarray(prev_accel, float).reshape(n_agents)
-    changed = np.zeros(n_agents) if lane_changed is None else np.fromiter(lane_changed, float, n_agents)
+    prev = snap.prev_accel[rows]
+    changed = snap.lane_changed[rows]
     u = utility(snap.speed, cfg)
     role = snap.role
     mission_rows = np.flatnonzero(role == MISSION)

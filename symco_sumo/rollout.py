@@ -3,9 +3,7 @@
 from __future__ import annotations
 
 import math
-import os
 from collections.abc import Callable
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -23,7 +21,7 @@ def scripted(policy) -> Policy:
         snap = env.snapshot
         agents = list(env.agents)
         rows = [snap.index(a) for a in agents]
-        levels = [env.controller.states[a].level for a in agents]
+        levels = snap.speed_level[rows].tolist()
         return dict(zip(agents, policy(snap, rows, levels), strict=True))
 
     return act
@@ -47,9 +45,8 @@ def run_episodes(env, policy: Policy, episodes: int, seed: int, *, randomness=No
             obs, rewards, _, _, _ = env.step(policy(env, obs))
             ret += float(np.mean(list(rewards.values()))) if rewards else 0.0
         m = dict(env.last_metrics)
-        if env.config.fcd_dir is not None and env.fcd_paths:
-            env.backend.close()  # SUMO flushes the FCD file when the run ends
-            m["fcd_file"] = str(convert(env.fcd_paths[-1], fcd_format))
+        if env.config.fcd_dir is not None:
+            m["fcd_file"] = str(convert(env.flush_fcd(), fcd_format))
         row = {"episode": k, "seed": seed + k, **m, "mean_return": ret}
         rows.append(row)
         merges += (not m["merge_failed"])
@@ -98,14 +95,18 @@ def summarize(df: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(out, columns=["metric", "value", "ci95_low", "ci95_high", "n"])
 
 
-def write_csv_atomic(df: pd.DataFrame, path: Path) -> Path:
-    """Write ``path`` via a temporary file, so a half-written file never looks complete."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".part")
-    df.to_csv(tmp, index=False)
-    os.replace(tmp, path)
-    return path
+def summary_markdown(summary: pd.DataFrame) -> str:
+    """The :func:`summarize` table as GitHub Markdown (no optional packages needed)."""
+    cols = list(summary.columns)
+
+    def cell(v) -> str:
+        if isinstance(v, float):
+            return "" if math.isnan(v) else f"{v:.2f}"
+        return str(v)
+
+    lines = ["| " + " | ".join(cols) + " |", "|" + "|".join("---" for _ in cols) + "|"]
+    lines += ["| " + " | ".join(cell(v) for v in row) + " |" for row in summary.itertuples(index=False)]
+    return "\n".join(lines) + "\n"
 
 
-__all__ = ["METRIC_COLUMNS", "run_episodes", "scripted", "summarize", "write_csv_atomic"]
+__all__ = ["METRIC_COLUMNS", "run_episodes", "scripted", "summarize", "summary_markdown"]

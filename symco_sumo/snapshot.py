@@ -74,6 +74,11 @@ class Snapshot:
     on_main: np.ndarray  # bool: on a main-road lane downstream of the merge point
     lane_index: np.ndarray  # int16: SUMO lane index (0 = rightmost)
     collided: np.ndarray  # bool: involved in a collision since the previous snapshot
+    odometer_m: np.ndarray  # [m] distance driven since departure (SUMO's odometer)
+    prev_accel: np.ndarray  # [m/s^2] acceleration at the previous snapshot (own value if new)
+    speed_level: np.ndarray  # int8: index into speed_levels_mps of a controlled vehicle, -1 else
+    target_speed_mps: np.ndarray  # [m/s] a controlled vehicle's target speed, NaN else
+    lane_changed: np.ndarray  # bool: its last meta-action requested a lane change
     mission_merged: bool = False  # the mission vehicle drives on a main lane past merge_s
     mission_present: bool = True  # the mission vehicle is in the simulation
     extras: dict = field(default_factory=dict)
@@ -104,7 +109,7 @@ class Snapshot:
 
         Meant for tests and hand-made states: ``Snapshot.from_rows(ids=["a"], s=[10.0],
         role=[AV], ...)``. ``x``/``y`` default to ``s``/``d`` (a straight road), lengths
-        to 5 m and widths to 1.8 m.
+        to 5 m and widths to 1.8 m; no vehicle is controlled (``speed_level`` -1).
         """
         ids = tuple(columns.pop("ids"))
         n = len(ids)
@@ -136,6 +141,11 @@ class Snapshot:
             on_main=col("on_main", True, bool),
             lane_index=col("lane_index", 0, np.int16),
             collided=col("collided", False, bool),
+            odometer_m=col("odometer_m", 0.0),
+            prev_accel=col("prev_accel", 0.0),
+            speed_level=col("speed_level", -1, np.int8),
+            target_speed_mps=col("target_speed_mps", np.nan),
+            lane_changed=col("lane_changed", False, bool),
             mission_merged=bool(columns.pop("mission_merged", False)),
             mission_present=bool(columns.pop("mission_present", True)),
         )

@@ -14,7 +14,7 @@ NETS = {name: ROOT / "networks" / name / f"{name}.net.xml" for name in ("merge_p
 @pytest.fixture
 def make_env():
     """Factory of MergeParallelEnv that closes every env it made."""
-    from symco_sumo.env import MergeParallelEnv
+    from symco_sumo.environment import MergeParallelEnv
 
     made = []
 

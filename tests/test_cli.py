@@ -10,7 +10,7 @@ from tests.conftest import NETS
 
 
 def symco(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "symco_sumo.cli", *map(str, args)], capture_output=True,
+    return subprocess.run([sys.executable, "-m", "symco_sumo.commands", *map(str, args)], capture_output=True,
                           text=True, cwd=cwd, timeout=300)
 
 

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from symco_sumo.errors import SimulationError
+import symco_sumo
+from symco_sumo.errors import ConfigError, SimulationError
 from symco_sumo.sim.control import ACCELERATE, IDLE, LANE_LEFT, LANE_RIGHT
 from symco_sumo.snapshot import AV, MISSION
 
@@ -106,7 +107,8 @@ def test_impossible_lane_change_is_a_no_op(make_env):
     env.step({a: LANE_LEFT for a in env.agents})  # 1-lane road: no lane to the left
     env.step({a: LANE_RIGHT for a in env.agents})  # nor to the right
     assert conn.vehicle.getLaneID("av_3") == "main_in_0"
-    assert env.controller.states["av_3"].lane_changes == 0
+    assert env.backend.controller.states["av_3"].lane_changes == 0
+    assert not env.snapshot.lane_changed.any()  # and the snapshot says so
 
 
 def test_rewards_carry_named_terms(make_env):
@@ -172,4 +174,68 @@ def test_both_sumo_readers_see_the_same_world(make_env):
         assert snap_a.role[i] == snap_b.role[j] and snap_a.on_main[i] == snap_b.on_main[j]
         assert snap_a.accel[i] == pytest.approx(snap_b.accel[j]) and snap_a.d[i] == pytest.approx(snap_b.d[j])
         assert snap_a.lane_index[i] == snap_b.lane_index[j] and snap_a.length[i] == snap_b.length[j]
-    assert a.backend.distance_m == pytest.approx(b.backend.distance_m)
+        assert snap_a.odometer_m[i] == pytest.approx(snap_b.odometer_m[j])
+        assert snap_a.speed_level[i] == snap_b.speed_level[j]
+
+
+def test_render_mode_rgb_array_gives_the_top_view():
+    import gymnasium
+
+    env = gymnasium.make("symco_sumo/Merge-v0", observation="kinematics", render_mode="rgb_array",
+                         disable_env_checker=True)
+    try:
+        env.reset(seed=0)
+        frame = env.render()
+        assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
+        assert frame.shape[0] > 100 and frame.shape[1] > 100 and frame.std() > 0  # a picture
+    finally:
+        env.close()
+    with pytest.raises(ConfigError, match="render_mode"):
+        symco_sumo.parallel_env(render_mode="ascii")
+    with pytest.raises(ConfigError, match="unknown"):  # other unknown keywords stay errors
+        symco_sumo.parallel_env(render_mod="rgb_array")
+
+
+def test_any_64_bit_seed_works_and_repeats(make_env):
+    from symco_sumo.environment import SUMO_SEED_LIMIT, sumo_seed
+
+    big = 2**63 + 12345
+    assert 0 <= sumo_seed(big) < SUMO_SEED_LIMIT and sumo_seed(7) == 7
+    env = make_env()
+    runs = []
+    for _ in range(2):
+        env.reset(seed=big)
+        while env.agents:
+            env.step({a: 1 for a in env.agents})
+        runs.append(env.last_metrics)
+    assert runs[0] == pytest.approx(runs[1], nan_ok=True)
+    with pytest.raises(ConfigError, match="seed"):
+        env.reset(seed=-1)
+
+
+def test_episode_metrics_live_under_their_own_info_key():
+    import gymnasium
+    from gymnasium.wrappers import RecordEpisodeStatistics
+
+    env = RecordEpisodeStatistics(gymnasium.make("symco_sumo/Merge-v0", observation="kinematics",
+                                                 disable_env_checker=True))
+    try:
+        for seed in (0, 1):  # two episode ends through Gymnasium's own wrapper
+            env.reset(seed=seed)
+            done = False
+            while not done:
+                _, _, term, trunc, info = env.step(1)
+                done = term or trunc
+            assert {"r", "l", "t"} <= set(info["episode"]) and "merge_failed" in info["metrics"]
+    finally:
+        env.close()
+
+
+def test_aec_view_passes_pettingzoo_api_test():
+    from pettingzoo.test import api_test
+
+    env = symco_sumo.env(observation="kinematics")
+    try:
+        api_test(env, num_cycles=30)
+    finally:
+        env.close()

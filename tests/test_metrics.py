@@ -8,16 +8,17 @@ from symco_sumo.metrics import EpisodeMetrics
 from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
 
 
-def snap(t, merged=False, crash=False, speeds=(20.0, 30.0, 10.0)):
+def snap(t, merged=False, crash=False, speeds=(20.0, 30.0, 10.0), odometer=(0.0, 0.0, 0.0)):
     return Snapshot.from_rows(time_s=t, ids=["av", "hv", "mission"], role=[AV, HV, MISSION],
-                              speed=list(speeds), collided=[crash, crash, False], mission_merged=merged)
+                              speed=list(speeds), collided=[crash, crash, False], mission_merged=merged,
+                              odometer_m=list(odometer))
 
 
 def test_merge_without_crash():
     m = EpisodeMetrics()
-    for t in range(6):
-        m.update(snap(float(t), merged=t >= 4))
-    r = m.result({"av": 100.0, "hv": 200.0, "mission": 60.0})
+    for t in range(6):  # the odometer read at the last snapshot counts
+        m.update(snap(float(t), merged=t >= 4, odometer=(100.0 * t / 5, 200.0 * t / 5, 60.0 * t / 5)))
+    r = m.result()
     assert r["merged"] and not r["merge_failed"] and not r["crashed"]
     assert r["time_to_merge_s"] == 4.0
     assert r["distance_travelled_m"] == pytest.approx(120.0)
@@ -45,5 +46,12 @@ def test_never_merged():
     m = EpisodeMetrics()
     for t in range(3):
         m.update(snap(float(t)))
-    r = m.result({})
+    r = m.result()
     assert not r["merged"] and r["merge_failed"] and math.isnan(r["time_to_merge_s"])
+
+
+def test_distance_counts_vehicles_that_left():
+    m = EpisodeMetrics()
+    m.update(Snapshot.from_rows(ids=["a", "b"], odometer_m=[10.0, 50.0]))
+    m.update(Snapshot.from_rows(time_s=1.0, ids=["a"], odometer_m=[30.0]))  # b left the road
+    assert m.result()["distance_travelled_m"] == pytest.approx(40.0)

@@ -8,7 +8,7 @@ import pytest
 
 
 def symco(*args):
-    return subprocess.run([sys.executable, "-m", "symco_sumo.cli", *map(str, args)], capture_output=True,
+    return subprocess.run([sys.executable, "-m", "symco_sumo.commands", *map(str, args)], capture_output=True,
                           text=True, timeout=300)
 
 

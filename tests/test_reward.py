@@ -31,8 +31,9 @@ def test_utility_is_the_authors_lmap():
 def test_terms_match_hand_computation():
     cfg = RewardConfig(eta=0.1, psi=1.0, lambda_e=1.0, lambda_c=2.0, lambda_s=3.0, merge_reward=1.0)
     snap = state(merged=True)
+    snap.lane_changed[0] = True  # its last meta-action was a lane change
     vis = [np.ones(4, bool)]
-    (t,) = compute_rewards(snap, [0], vis, cfg, prev_accel=[0.0], lane_changed=[True])
+    (t,) = compute_rewards(snap, [0], vis, cfg)
     assert t["speed"] == pytest.approx(0.5)
     assert t["lane_change"] == pytest.approx(-0.2)
     assert t["accel_change"] == pytest.approx(-0.1 * 1.0 / 8.0)

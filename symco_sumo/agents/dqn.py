@@ -3,8 +3,8 @@
 One network is trained and deployed in every AV (paper Sec. IV): :meth:`DQNAgent.act`
 answers a batch of observations, one row per AV, in a single forward pass, and each AV's
 transition is pushed separately with :meth:`DQNAgent.observe` (as in the authors' code).
-For the paper's semi-sequential schedule, :meth:`DQNAgent.frozen_copy` returns the frozen
-policy ``w-`` that the learner's allies drive with while it trains.
+Exploration is :func:`epsilon_greedy`, the one ε-greedy rule of the project (the rollout
+workers of :mod:`symco_sumo.training` use it too).
 
 Counters. ``steps`` counts observed transitions (every AV's transition counts once); the
 epsilon schedule and ``learning_starts`` are in these units, as in the authors' code
@@ -26,18 +26,18 @@ import copy
 import dataclasses
 import math
 import os
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import IO, Any
 
 import numpy as np
 import torch
 import torch.nn.functional as F
 
 from symco_sumo.agents.networks import NETWORKS, QNetwork, make_network
-from symco_sumo.agents.replay import MergeAwareReplay, UniformReplay
+from symco_sumo.agents.replay import MergeAwareReplay, Transition, UniformReplay
+from symco_sumo.errors import CheckpointError, ConfigError
 
 _FORMAT = 1  # checkpoint layout version
 
@@ -108,7 +108,7 @@ class DQNConfig:
     def __post_init__(self) -> None:
         def need(ok: bool, name: str, rule: str) -> None:
             if not ok:
-                raise ValueError(f"{name} must be {rule}, actual value: {getattr(self, name)!r}")
+                raise ConfigError(f"DQNConfig.{name}: expected {rule}, got {getattr(self, name)!r}")
 
         def is_int(v: Any) -> bool:
             return isinstance(v, (int, np.integer)) and not isinstance(v, bool)
@@ -188,7 +188,7 @@ class DQNConfig:
         known = {f.name for f in dataclasses.fields(cls)}
         unknown = sorted(set(values) - known)
         if unknown:
-            raise ValueError(f"unknown DQNConfig fields {unknown}; known: {sorted(known)}")
+            raise ConfigError(f"DQNConfig: unknown fields {unknown}; expected some of {sorted(known)}")
         return cls(**values)
 
 
@@ -198,12 +198,34 @@ def epsilon_at(config: DQNConfig, steps: int) -> float:
     return config.eps_start + frac * (config.eps_end - config.eps_start)
 
 
+def epsilon_greedy(
+    q_values: np.ndarray,
+    epsilon: float,
+    rng: np.random.Generator,
+    explore: Sequence[bool] | None = None,
+) -> np.ndarray:
+    """ε-greedy actions ``(B,)`` int64 from Q-values ``(B, n_actions)``.
+
+    Row by row, in order: a row that may explore (``explore[i]``, default all) draws
+    ``rng.random()`` and, below ``epsilon``, a uniform action ``rng.integers(0, n)``; every
+    other row takes its argmax. The draws depend only on ``rng``'s state and the rows that
+    explore, so an episode played with one seed is the same in any process.
+    """
+    q_values = np.asarray(q_values)
+    actions = q_values.argmax(axis=1).astype(np.int64)
+    n = q_values.shape[1]
+    for i in range(len(actions)):
+        if (explore is None or explore[i]) and rng.random() < epsilon:
+            actions[i] = int(rng.integers(0, n))
+    return actions
+
+
 def resolve_device(name: str) -> torch.device:
     """``"auto"`` -> CUDA when available, else CPU; ``"cuda"`` without a GPU is an error."""
     if name == "auto":
         return torch.device("cuda" if torch.cuda.is_available() else "cpu")
     if name == "cuda" and not torch.cuda.is_available():
-        raise RuntimeError("device 'cuda' requested but torch.cuda.is_available() is False")
+        raise ConfigError("DQNConfig.device: 'cuda' requested but torch.cuda.is_available() is False")
     return torch.device(name)
 
 
@@ -218,28 +240,6 @@ def _as_obs_tensor(obs: np.ndarray | torch.Tensor, device: torch.device) -> torc
         )
     # uint8 crosses to the GPU 4x smaller; the network scales it.
     return torch.from_numpy(np.ascontiguousarray(obs)).to(device, non_blocking=True)
-
-
-class FrozenPolicy:
-    """A greedy policy with frozen weights (the allies' ``w-`` in semi-sequential training).
-
-    Args:
-        network: Q-network whose weights are copied; later changes to it do not leak in.
-        device: Where to run it.
-    """
-
-    def __init__(self, network: QNetwork, device: torch.device) -> None:
-        self.network = copy.deepcopy(network).to(device).eval().requires_grad_(False)
-        self.device = device
-
-    @torch.no_grad()
-    def q_values(self, obs: np.ndarray | torch.Tensor) -> np.ndarray:
-        """``(B, n_actions)`` float32 Q-values of a batch ``(B, C, T, H, W)``."""
-        return self.network(_as_obs_tensor(obs, self.device)).float().cpu().numpy()
-
-    def act(self, obs: np.ndarray | torch.Tensor) -> np.ndarray:
-        """Greedy actions ``(B,)`` int64."""
-        return self.q_values(obs).argmax(axis=1).astype(np.int64)
 
 
 def _tree_to_torch(x: Any) -> Any:
@@ -361,19 +361,14 @@ class DQNAgent:
             )
         if greedy:
             return self.q_values(obs).argmax(axis=1).astype(np.int64)
-        b = int(obs.shape[0])
-        explore = self._rng.random(b) < self.epsilon
-        random_actions = self._rng.integers(0, self.n_actions, size=b, dtype=np.int64)
-        if explore.all():  # skip the forward pass when nobody exploits
-            return random_actions
-        greedy_actions = self.q_values(obs).argmax(axis=1).astype(np.int64)
-        return np.where(explore, random_actions, greedy_actions)
-
-    def frozen_copy(self) -> FrozenPolicy:
-        """Greedy policy with a snapshot of the current weights (``w-`` for the allies)."""
-        return FrozenPolicy(self.q_network, self.device)
+        return epsilon_greedy(self.q_values(obs), self.epsilon, self._rng)
 
     # --------------------------------------------------------------- learning
+    def observe_transition(self, t: Transition, stream_prefix: str = "") -> None:
+        """Store a :class:`Transition` (its ``stream`` prefixed, e.g. with the episode)."""
+        self.observe(t.obs, t.action, t.reward, t.next_obs, t.done,
+                     merge_distance_m=t.merge_distance_m, stream=f"{stream_prefix}{t.stream}")
+
     def observe(
         self,
         obs: np.ndarray,
@@ -494,13 +489,13 @@ class DQNAgent:
         """Restore :meth:`state_dict` output into this agent.
 
         Raises:
-            ValueError: The state was made for another shape, action count or config
+            CheckpointError: The state was made for another shape, action count or config
                 (the device may differ).
         """
         if state.get("format") != _FORMAT:
-            raise ValueError(f"unsupported checkpoint format {state.get('format')!r}")
+            raise CheckpointError(f"unsupported checkpoint format {state.get('format')!r}")
         if tuple(state["obs_shape"]) != self.obs_shape or state["n_actions"] != self.n_actions:
-            raise ValueError(
+            raise CheckpointError(
                 f"checkpoint is for obs_shape {tuple(state['obs_shape'])} / "
                 f"{state['n_actions']} actions, agent has {self.obs_shape} / {self.n_actions}"
             )
@@ -510,7 +505,7 @@ class DQNAgent:
         mine = {k: v for k, v in self.config.to_dict().items() if k != "device"}
         if saved != mine:
             diff = {k: (saved.get(k), mine.get(k)) for k in mine if saved.get(k) != mine.get(k)}
-            raise ValueError(f"checkpoint config differs (saved, agent): {diff}")
+            raise CheckpointError(f"checkpoint config differs (saved, agent): {diff}")
         self.q_network.load_state_dict(state["q"])
         self.target_network.load_state_dict(state["target"])
         self.optimizer.load_state_dict(state["optimizer"])
@@ -520,23 +515,17 @@ class DQNAgent:
         if state.get("replay") is not None:
             self.replay.load_state_dict(_tree_to_numpy(state["replay"]))
 
-    def save(self, path: str | os.PathLike[str], include_replay: bool = True) -> Path:
-        """Write a checkpoint atomically (temporary file in the same folder, then
-        ``os.replace``), so a crash never leaves a truncated checkpoint behind."""
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-        try:
-            with os.fdopen(fd, "wb") as f:
-                torch.save(self.state_dict(include_replay), f)
-                f.flush()
-                os.fsync(f.fileno())
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
-        return path
+    def save(self, file: str | os.PathLike[str] | IO[bytes], include_replay: bool = True):
+        """``torch.save`` of :meth:`state_dict` into ``file`` (a path or a binary file).
+
+        This writes in place; for a crash-safe file use
+        ``symco_sumo.files.atomic_write(path, agent.save, binary=True)``, as training does.
+        Returns ``file``.
+        """
+        if isinstance(file, (str, os.PathLike)):
+            Path(file).parent.mkdir(parents=True, exist_ok=True)
+        torch.save(self.state_dict(include_replay), file)
+        return Path(file) if isinstance(file, (str, os.PathLike)) else file
 
     @classmethod
     def load(cls, path: str | os.PathLike[str], device: str | None = None) -> DQNAgent:
@@ -546,18 +535,35 @@ class DQNAgent:
             path: Checkpoint file.
             device: Overrides the saved config's device (e.g. "cpu" for a GPU checkpoint).
         """
-        # weights_only: a checkpoint is tensors and plain Python values, never code.
-        state = torch.load(path, map_location="cpu", weights_only=True)
-        config = DQNConfig.from_dict(state["config"])
-        if device is not None:
-            config = config.replace(device=device)
-        agent = cls(
-            config,
-            state["obs_shape"],
-            state["n_actions"],
-            state["seed"],
-            np.dtype(state["obs_dtype"]),
-            bool(state.get("quantize_obs", True))  # absent in the first checkpoints,
-        )
+        state = read_checkpoint(path)
+        try:
+            config = DQNConfig.from_dict(state["config"])
+            if device is not None:
+                config = config.replace(device=device)
+            agent = cls(
+                config,
+                state["obs_shape"],
+                state["n_actions"],
+                state["seed"],
+                np.dtype(state["obs_dtype"]),
+                bool(state.get("quantize_obs", True)),  # absent in the first checkpoints
+            )
+        except (KeyError, TypeError) as exc:
+            raise CheckpointError(f"{path}: not a DQN checkpoint (missing {exc})") from None
         agent.load_state_dict(state)
         return agent
+
+
+def read_checkpoint(path: str | os.PathLike[str]) -> dict[str, Any]:
+    """The state dict saved in ``path``; a missing, truncated or foreign file raises
+    :class:`~symco_sumo.errors.CheckpointError` naming it."""
+    try:
+        # weights_only: a checkpoint is tensors and plain Python values, never code.
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except FileNotFoundError:
+        raise CheckpointError(f"{path}: checkpoint not found") from None
+    except Exception as exc:  # torch raises RuntimeError, EOFError, UnpicklingError, ...
+        raise CheckpointError(f"{path}: not a readable checkpoint ({type(exc).__name__})") from None
+    if not isinstance(state, dict) or state.get("format") != _FORMAT or "q" not in state:
+        raise CheckpointError(f"{path}: not a symco-sumo DQN checkpoint")
+    return state

@@ -40,6 +40,8 @@ from typing import Any, ClassVar
 import torch
 from torch import nn
 
+from symco_sumo.errors import ConfigError
+
 ObsShape = tuple[int, int, int, int]  # (C, T, H, W)
 
 
@@ -66,11 +68,11 @@ def fit_conv(
 def _validate_shape(obs_shape: Sequence[int], n_actions: int) -> ObsShape:
     shape = tuple(int(v) for v in obs_shape)
     if len(shape) != 4 or any(v <= 0 for v in shape):
-        raise ValueError(
+        raise ConfigError(
             f"obs_shape must be 4 positive ints (C, T, H, W), actual value: {tuple(obs_shape)}"
         )
     if int(n_actions) <= 0:
-        raise ValueError(f"n_actions must be > 0, actual value: {n_actions}")
+        raise ConfigError(f"n_actions must be > 0, actual value: {n_actions}")
     return shape  # type: ignore[return-value]
 
 
@@ -229,7 +231,7 @@ class Egorov2016QNet(QNetwork):
         self, obs_shape: Sequence[int], n_actions: int, hidden: int = 256, n_frames: int = 2
     ) -> None:
         if int(n_frames) <= 0:
-            raise ValueError(f"n_frames must be > 0, actual value: {n_frames}")
+            raise ConfigError(f"n_frames must be > 0, actual value: {n_frames}")
         self.n_frames = min(int(n_frames), int(tuple(obs_shape)[1]))
         super().__init__(obs_shape, n_actions, hidden)
 
@@ -266,9 +268,39 @@ class Toghi2021QNet(QNetwork):
         return x[:, :, -1]  # newest frame, (B, C, H, W)
 
 
+class MLPQNet(QNetwork):
+    """A fully connected Q-network for small, non-image observations: the occupancy grid
+    and the kinematics table (given as ``(1, 1, rows, features)``, see
+    :func:`stack_shape`). Everything is flattened: ``Linear(C*T*H*W -> 256)``, ReLU, then
+    the common head FC ``hidden``, FC ``n_actions``.
+    """
+
+    name = "mlp"
+
+    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int = 256) -> None:
+        super().__init__(obs_shape, n_actions, hidden)
+
+    def _build_features(self) -> nn.Module:
+        c, t, h, w = self.obs_shape
+        return nn.Sequential(nn.Flatten(), nn.Linear(c * t * h * w, 256), nn.ReLU())
+
+
 NETWORKS: dict[str, type[QNetwork]] = {
-    cls.name: cls for cls in (Conv3DQNet, Mnih2013QNet, Egorov2016QNet, Toghi2021QNet)
+    cls.name: cls for cls in (Conv3DQNet, Mnih2013QNet, Egorov2016QNet, Toghi2021QNet, MLPQNet)
 }
+#: The paper's four architectures, for image stacks ``(C, T, H, W)`` (VelocityMaps).
+IMAGE_NETWORKS = ("conv3d", "mnih2013", "egorov2016", "toghi2021")
+
+
+def stack_shape(obs_shape: Sequence[int]) -> ObsShape:
+    """The ``(C, T, H, W)`` a network and the replay use for an observation shape: a stack
+    as it is, a 2-D table ``(rows, features)`` as ``(1, 1, rows, features)``."""
+    shape = tuple(int(v) for v in obs_shape)
+    if len(shape) == 4:
+        return shape  # type: ignore[return-value]
+    if len(shape) == 2:
+        return (1, 1, *shape)
+    raise ConfigError(f"obs_shape: expected (C, T, H, W) or (rows, features), got {shape}")
 
 
 def make_network(name: str, obs_shape: Sequence[int], n_actions: int, **kwargs: Any) -> QNetwork:
@@ -286,5 +318,5 @@ def make_network(name: str, obs_shape: Sequence[int], n_actions: int, **kwargs: 
     try:
         cls = NETWORKS[name]
     except KeyError:
-        raise ValueError(f"unknown network {name!r}; choose one of {sorted(NETWORKS)}") from None
+        raise ConfigError(f"unknown network {name!r}; choose one of {sorted(NETWORKS)}") from None
     return cls(obs_shape, n_actions, **kwargs)

@@ -59,12 +59,37 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from symco_sumo.errors import ConfigError
+
 ObsShape = tuple[int, int, int, int]
 
 # Per-transition metadata [B]: two rows of frame indices (int32) + action (int64) +
 # reward (float32) + done (bool) + merge distance (float32) + priority (float64).
 _META_BYTES_PER_T = 2 * 4  # two int32 indices per history frame
 _META_BYTES_FIXED = 8 + 4 + 1 + 4 + 8
+
+
+class Transition(NamedTuple):
+    """One agent's step as a rollout worker returns it and :meth:`DQNAgent.observe_transition`
+    stores it.
+
+    Attributes:
+        stream: the agent's index in the env's ``possible_agents`` (its replay stream).
+        obs: observation before the step, ``(C, T, H, W)``.
+        action: the meta-action taken.
+        reward: the reward received.
+        next_obs: observation after the step.
+        done: the episode terminated (no bootstrap); False on a time-limit truncation.
+        merge_distance_m: the agent's distance past the merge point [m] (merge-aware replay).
+    """
+
+    stream: int
+    obs: np.ndarray
+    action: int
+    reward: float
+    next_obs: np.ndarray
+    done: bool
+    merge_distance_m: float
 
 
 class Batch(NamedTuple):
@@ -162,15 +187,15 @@ class UniformReplay:
         quantize: bool = True,
     ) -> None:
         if int(capacity) <= 0:
-            raise ValueError(f"capacity must be > 0, actual value: {capacity}")
+            raise ConfigError(f"capacity must be > 0, actual value: {capacity}")
         shape = tuple(int(v) for v in obs_shape)
         if len(shape) != 4 or any(v <= 0 for v in shape):
-            raise ValueError(
+            raise ConfigError(
                 f"obs_shape must be 4 positive ints (C, T, H, W), actual value: {tuple(obs_shape)}"
             )
         dtype = np.dtype(obs_dtype)
         if dtype != np.uint8 and dtype.kind != "f":
-            raise ValueError(f"obs_dtype must be uint8 or a float dtype, actual value: {dtype}")
+            raise ConfigError(f"obs_dtype must be uint8 or a float dtype, actual value: {dtype}")
         self.capacity = int(capacity)
         self.obs_shape: ObsShape = shape  # type: ignore[assignment]
         self.obs_dtype = dtype
@@ -501,7 +526,7 @@ class MergeAwareReplay(UniformReplay):
         )
         for name, value, ok, rule in rules:
             if not (ok and math.isfinite(value)):
-                raise ValueError(f"{name} must be {rule}, actual value: {value}")
+                raise ConfigError(f"{name} must be {rule}, actual value: {value}")
         super().__init__(capacity, obs_shape, obs_dtype, seed, quantize)
         self.alpha = float(alpha)
         self.beta = float(beta)

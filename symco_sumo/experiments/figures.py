@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 
 from symco_sumo.experiments.tables import LEVEL_ORDER, load_episodes, results_table
+from symco_sumo.files import atomic_write
 
 
 def _plt():
@@ -35,9 +36,8 @@ def _save(fig, out: Path, name: str) -> list[Path]:
     paths = []
     for ext in ("png", "pdf"):
         p = out / f"{name}.{ext}"
-        tmp = p.with_name(f".{p.stem}.part.{ext}")
-        fig.savefig(tmp, dpi=120, bbox_inches="tight")
-        tmp.replace(p)
+        atomic_write(p, lambda f, ext=ext: fig.savefig(f, dpi=120, bbox_inches="tight", format=ext),
+                     binary=True)
         paths.append(p)
     _plt().close(fig)
     return paths

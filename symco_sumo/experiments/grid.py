@@ -4,7 +4,7 @@ A *trial* is one training run followed by its evaluation at each randomness leve
 in its own directory ``OUT/trials/<name>/``::
 
     trial.json                 the trial's definition (a plain dict)
-    train/                     a :class:`~symco_sumo.agents.trainer.Trainer` run dir
+    train/                     a :class:`~symco_sumo.training.Trainer` run dir
     eval_<level>/episodes.csv  one metrics row per test episode (written complete)
     eval_low/fcd/              SUMO FCD of the first few low-randomness test episodes
     DONE.json                  written last: the trial is complete
@@ -19,26 +19,26 @@ Experiments:
 - ``svo``: λE = λC = 1 and λS = ratio · (λC + λE) for a sweep of ratios (mission hv).
 
 :func:`run_trial` takes and returns plain dicts, so it runs unchanged in this process,
-in a spawned process of a :class:`~concurrent.futures.ProcessPoolExecutor` or as a
-Ray task.
+in a fresh spawned process or as a Ray task of a :class:`~symco_sumo.parallel.WorkerPool`.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import json
 import os
 import shutil
 import time
 from pathlib import Path
 
-from symco_sumo.agents.trainer import TrainConfig
+from symco_sumo.agents.networks import IMAGE_NETWORKS
+from symco_sumo.config import MISSIONS, SETTINGS, RewardConfig
 from symco_sumo.errors import ConfigError, SymcoError
+from symco_sumo.files import read_json, write_csv, write_json
+from symco_sumo.training.config import TrainConfig
 
 EXPERIMENTS = ("settings", "architectures", "svo")
-MISSIONS = ("hv", "av")
-SETTINGS = ("E", "C", "S", "SC")
-NETWORK_NAMES = ("conv3d", "mnih2013", "egorov2016", "toghi2021")
+SETTINGS = tuple(SETTINGS)
+NETWORK_NAMES = IMAGE_NETWORKS
 SVO_RATIOS = (0.0, 0.25, 0.5, 1.0, 2.0, 4.0)
 LEVELS = ("low", "medium", "high")
 FCD_EPISODES = 5  # low-randomness test episodes with FCD, for trajectory figures
@@ -163,19 +163,19 @@ def build_trials(
 def train_config(trial: dict) -> TrainConfig:
     """The TrainConfig of a trial."""
     base = TrainConfig.preset(trial["preset"])
-    changes = dict(
+    overrides = {"lambda_s": float(trial["lambda_s"])} if "lambda_s" in trial else {}
+    env = base.env.replace(mission=trial["mission"],
+                           reward=RewardConfig.preset(trial["setting"], **overrides))
+    return dataclasses.replace(
+        base,
+        env=env,
         episodes=trial["train_episodes"],
-        setting=trial["setting"],
-        mission=trial["mission"],
         seed=trial["seed"],
         workers=1,
         ray=None,
         checkpoint_every=min(base.checkpoint_every, trial["train_episodes"]),
         dqn=base.dqn.replace(network=trial["network"]),
     )
-    if "lambda_s" in trial:
-        changes["lambda_s"] = float(trial["lambda_s"])
-    return dataclasses.replace(base, **changes)
 
 
 # keys whose change makes a finished trial a different trial
@@ -184,7 +184,7 @@ _IDENTITY = ("experiment", "mission", "setting", "network", "seed", "train_episo
 
 
 def _check_same(trial: dict, path: Path) -> None:
-    old = json.loads(path.read_text())
+    old = read_json(path, "trial definition")
     diff = [k for k in _IDENTITY if old.get(k) != trial.get(k)]
     if diff:
         raise SymcoError(
@@ -193,18 +193,12 @@ def _check_same(trial: dict, path: Path) -> None:
         )
 
 
-def _write_json(path: Path, data: dict) -> None:
-    tmp = path.with_name(path.name + ".part")
-    tmp.write_text(json.dumps(data, indent=2, default=str))
-    os.replace(tmp, path)
-
-
 def is_done(trial: dict) -> bool:
     """``DONE.json`` exists and covers every randomness level the trial asks for."""
     done = Path(trial["dir"]) / "DONE.json"
     if not done.exists():
         return False
-    evaluated = json.loads(done.read_text()).get("evaluations", {})
+    evaluated = read_json(done, "trial record").get("evaluations", {})
     return set(trial["levels"]) <= set(evaluated)
 
 
@@ -218,9 +212,9 @@ def run_trial(trial: dict, progress: bool = False) -> dict:
     if (d / "trial.json").exists():
         _check_same(trial, d / "trial.json")
     if is_done(trial):
-        return {**json.loads(done.read_text()), "skipped": True}
+        return {**read_json(done, "trial record"), "skipped": True}
     d.mkdir(parents=True, exist_ok=True)
-    _write_json(d / "trial.json", trial)
+    write_json(d / "trial.json", trial)
     threads = os.environ.get("SYMCO_TRIAL_THREADS")
     if threads:  # set by run_trials for parallel trials (cores / workers), or by the user
         import torch
@@ -233,7 +227,7 @@ def run_trial(trial: dict, progress: bool = False) -> dict:
         return {"name": trial["name"], "interrupted": True}
     evals = {}
     if done.exists():  # asked for more levels than an earlier run evaluated
-        evals = json.loads(done.read_text()).get("evaluations", {})
+        evals = read_json(done, "trial record").get("evaluations", {})
         done.unlink()
     for level in trial["levels"]:
         evals[level] = str(_evaluate(trial, cfg, policy_path, level, d, progress))
@@ -247,16 +241,16 @@ def run_trial(trial: dict, progress: bool = False) -> dict:
         "wall_s": time.time() - t0,
         "finished": time.strftime("%Y-%m-%dT%H:%M:%S"),
     }
-    _write_json(done, record)
+    write_json(done, record)
     return {**record, "skipped": False}
 
 
 def _train(cfg: TrainConfig, run_dir: Path, progress: bool) -> Path | None:
-    from symco_sumo.agents.trainer import Trainer, policy_file
+    from symco_sumo.training import Trainer, policy_file, run_status
 
-    ckpt, state_path = run_dir / "checkpoint.pt", run_dir / "trainer_state.json"
-    if ckpt.exists() and state_path.exists():
-        if json.loads(state_path.read_text())["episode"] >= cfg.episodes:
+    state = run_status(run_dir) if (run_dir / "checkpoint.pt").exists() else None
+    if state is not None:
+        if state["episode"] >= cfg.episodes:
             return policy_file(run_dir)  # training finished earlier
         result = Trainer(cfg, run_dir, resume=True, progress=progress).run()
     else:
@@ -273,10 +267,10 @@ def _evaluate(trial: dict, cfg: TrainConfig, policy_path: Path, level: str, d: P
     """``eval_<level>/episodes.csv``; built in ``eval_<level>.part/`` and renamed."""
     import pandas as pd
 
-    from symco_sumo.agents.trainer import greedy_policy
     from symco_sumo.config import parse_randomness
-    from symco_sumo.env import MergeParallelEnv
+    from symco_sumo.environment import MergeParallelEnv
     from symco_sumo.rollout import run_episodes
+    from symco_sumo.training import greedy_policy
 
     final = d / f"eval_{level}"
     if (final / "episodes.csv").exists():
@@ -285,8 +279,7 @@ def _evaluate(trial: dict, cfg: TrainConfig, policy_path: Path, level: str, d: P
     if part.exists():
         shutil.rmtree(part)
     part.mkdir(parents=True)
-    opts = cfg.env_options()
-    opts["randomness"] = parse_randomness(level)
+    env_cfg = cfg.env.replace(randomness=parse_randomness(level))
     policy, _ = greedy_policy(policy_path)
     n = trial["test_episodes"]
     n_fcd = min(FCD_EPISODES, n) if level == "low" else 0
@@ -296,7 +289,7 @@ def _evaluate(trial: dict, cfg: TrainConfig, policy_path: Path, level: str, d: P
     for count, first, fcd in ((n_fcd, 0, True), (n - n_fcd, n_fcd, False)):
         if count <= 0:
             continue
-        env = MergeParallelEnv(fcd_dir=str(part / "fcd") if fcd else None, **opts)
+        env = MergeParallelEnv(env_cfg, fcd_dir=str(part / "fcd") if fcd else None)
         try:
             df = run_episodes(env, policy, count, TEST_SEED + first, progress=progress, desc=desc)
         finally:
@@ -313,7 +306,7 @@ def _evaluate(trial: dict, cfg: TrainConfig, policy_path: Path, level: str, d: P
     if "ratio" in trial:
         df["ratio"] = trial["ratio"]
     df["randomness"] = level
-    df.to_csv(part / "episodes.csv", index=False)
+    write_csv(part / "episodes.csv", df)
     if final.exists():
         shutil.rmtree(final)
     os.replace(part, final)
@@ -322,8 +315,11 @@ def _evaluate(trial: dict, cfg: TrainConfig, policy_path: Path, level: str, d: P
 
 def run_trials(trials: list[dict], *, workers: int = 1, ray: str | None = None,
                progress: bool = True, trial_progress: bool = False) -> list[dict]:
-    """Run every trial that has no ``DONE.json``; finished ones are reported as skipped."""
+    """Run every trial that has no ``DONE.json``; finished ones are reported as skipped.
+    In this process (``workers=1``, no Ray) an interrupted trial stops the grid."""
     from tqdm.auto import tqdm
+
+    from symco_sumo.parallel import WorkerPool
 
     results = []
     pending = []
@@ -332,63 +328,25 @@ def run_trials(trials: list[dict], *, workers: int = 1, ray: str | None = None,
             _check_same(t, Path(t["dir"]) / "trial.json")
     for t in trials:
         if is_done(t):
-            done = Path(t["dir"]) / "DONE.json"
-            results.append({**json.loads(done.read_text()), "skipped": True})
+            results.append({**read_json(Path(t["dir"]) / "DONE.json", "trial record"), "skipped": True})
         else:
             pending.append(t)
+    if workers > 1 and not ray:
+        # spawned children inherit it: share the cores instead of oversubscribing them
+        os.environ.setdefault("SYMCO_TRIAL_THREADS", str(max(1, (os.cpu_count() or 1) // workers)))
     bar = tqdm(total=len(trials), initial=len(results), desc="trials", unit="trial",
                disable=not progress, dynamic_ncols=True)
+    # libsumo runs one simulation per process: every parallel trial gets a fresh process
+    pool = WorkerPool(workers, ray=ray, fresh_process=True)
     try:
-        if ray:
-            results += _run_ray(pending, ray, bar)
-        elif workers > 1:
-            import multiprocessing as mp
-
-            # spawned children inherit it: share the cores instead of oversubscribing them
-            os.environ.setdefault("SYMCO_TRIAL_THREADS", str(max(1, (os.cpu_count() or 1) // workers)))
-            from concurrent.futures import ProcessPoolExecutor, as_completed
-
-            # libsumo runs one simulation per process: every trial gets a fresh process
-            with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
-                                     max_tasks_per_child=1) as ex:
-                futures = {ex.submit(run_trial, t): t for t in pending}
-                for fut in as_completed(futures):
-                    results.append(fut.result())
-                    bar.set_postfix_str(futures[fut]["name"])
-                    bar.update(1)
-        else:
-            for t in pending:
-                bar.set_postfix_str(t["name"])
-                res = run_trial(t, progress=trial_progress)
-                results.append(res)
-                bar.update(1)
-                if res.get("interrupted"):
-                    break
-    finally:
-        bar.close()
-    return results
-
-
-def _run_ray(pending: list[dict], address: str, bar) -> list[dict]:
-    try:
-        import ray
-    except ImportError:
-        raise SymcoError("--ray needs Ray: pip install 'symco-sumo[ray]'") from None
-    if not ray.is_initialized():
-        kwargs = dict(include_dashboard=False, ignore_reinit_error=True, log_to_driver=False)
-        if address == "local":
-            ray.init(**kwargs)
-        else:
-            ray.init(address=address, **kwargs)
-    # max_calls=1: a fresh worker process per trial (one SUMO simulation per process)
-    remote = ray.remote(num_cpus=1, max_calls=1)(run_trial)
-    refs = {remote.remote(t): t for t in pending}
-    results = []
-    todo = list(refs)
-    while todo:
-        ready, todo = ray.wait(todo, num_returns=1)
-        for r in ready:
-            results.append(ray.get(r))
-            bar.set_postfix_str(refs[r]["name"])
+        jobs = [(t, trial_progress and pool.in_process) for t in pending]
+        for i, res in pool.as_completed(run_trial, jobs):
+            results.append(res)
+            bar.set_postfix_str(pending[i]["name"])
             bar.update(1)
+            if res.get("interrupted") and pool.in_process:
+                break
+    finally:
+        pool.close()
+        bar.close()
     return results

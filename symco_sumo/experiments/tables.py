@@ -85,20 +85,16 @@ def to_markdown(table: pd.DataFrame) -> str:
 
 def write_results(out, *, echo: bool = True) -> pd.DataFrame:
     """Write ``out/results.csv`` and ``out/results.md`` (and print the markdown)."""
-    import os
+    from symco_sumo.files import write_csv, write_text
 
     out = Path(out)
     episodes = load_episodes(out)
     if episodes.empty:
         raise SymcoError(f"{out}: no evaluated trials (trials/*/eval_*/episodes.csv)")
     table = results_table(episodes)
-    tmp = out / "results.csv.part"
-    table.to_csv(tmp, index=False)
-    os.replace(tmp, out / "results.csv")
+    write_csv(out / "results.csv", table)
     md = to_markdown(table)
-    tmp = out / "results.md.part"
-    tmp.write_text(md)
-    os.replace(tmp, out / "results.md")
+    write_text(out / "results.md", md)
     if echo:
         print(md)
     return table

@@ -31,19 +31,25 @@ Example:
 from __future__ import annotations
 
 import abc
+import dataclasses
 from collections.abc import Sequence
-from dataclasses import replace
 from typing import Any, ClassVar
 
 import numpy as np
 from gymnasium import spaces
 
+from symco_sumo.errors import ConfigError
 from symco_sumo.observe.config import (
     KINEMATICS_FEATURES,
+    OBSERVATIONS,
     OCCUPANCY_FEATURES,
     KinematicsConfig,
+    ObservationConfig,
     OccupancyGridConfig,
     VelocityMapConfig,
+    observation_config,
+    observation_from_dict,
+    observation_to_dict,
 )
 from symco_sumo.observe.occupancy import OccupancyGridRasterizer
 from symco_sumo.observe.stack import FrameStack
@@ -62,6 +68,8 @@ __all__ = [
     "FrameStack",
     "KinematicsConfig",
     "KinematicsObserver",
+    "OBSERVATIONS",
+    "ObservationConfig",
     "Observer",
     "OccupancyGridConfig",
     "OccupancyGridObserver",
@@ -70,6 +78,9 @@ __all__ = [
     "VelocityMapObserver",
     "VelocityMapRasterizer",
     "make_observer",
+    "observation_config",
+    "observation_from_dict",
+    "observation_to_dict",
     "velocity_value",
 ]
 
@@ -322,17 +333,18 @@ _OBSERVERS: dict[str, tuple[type[Observer], type]] = {
 
 
 def make_observer(
-    name: str,
+    name: str | ObservationConfig,
     road: RoadGeometry,
     *,
-    config: VelocityMapConfig | OccupancyGridConfig | KinematicsConfig | None = None,
+    config: ObservationConfig | None = None,
     preset: str | None = None,
     **fields: Any,
 ) -> Observer:
-    """Build an observer by name.
+    """Build an observer from its config (or by name).
 
     Args:
-        name: ``"velocity_map"``, ``"occupancy_grid"`` or ``"kinematics"``.
+        name: a config (:data:`ObservationConfig`), or ``"velocity_map"``,
+            ``"occupancy_grid"`` or ``"kinematics"``.
         road: the network geometry.
         config: a ready config of the matching type (fields then override it).
         preset: ``"paper"`` (default) or ``"cpu"``, VelocityMap only.
@@ -342,26 +354,21 @@ def make_observer(
         The observer.
 
     Raises:
-        ValueError: unknown name or preset, or a config of the wrong type.
-        TypeError: an unknown config field.
+        ConfigError: unknown name, preset or field, or a config of the wrong type.
     """
+    if not isinstance(name, str):
+        config, name = name, name.kind
     if name not in _OBSERVERS:
-        raise ValueError(f"unknown observer {name!r}; choose from {sorted(_OBSERVERS)}")
+        raise ConfigError(f"observation: expected one of {sorted(_OBSERVERS)}, got {name!r}")
     cls, config_cls = _OBSERVERS[name]
     if config is not None and not isinstance(config, config_cls):
-        raise ValueError(
+        raise ConfigError(
             f"{name} needs a {config_cls.__name__}, actual value: {type(config).__name__}"
         )
-    if preset is not None:
-        if config_cls is not VelocityMapConfig or preset not in ("paper", "cpu"):
-            raise ValueError(
-                f"unknown preset {preset!r} for {name}; VelocityMap has 'paper', 'cpu'"
-            )
-        if config is not None:
-            raise ValueError("give either config or preset, not both")
-        config = getattr(VelocityMapConfig, preset)()
+    if config is not None and preset is not None:
+        raise ConfigError("give either config or preset, not both")
     if config is None:
-        config = config_cls(**fields)
+        config = observation_config(name, preset, **fields)
     elif fields:
-        config = replace(config, **fields)
+        config = observation_config(name, **(dataclasses.asdict(config) | fields))
     return cls(road, config)

@@ -1,7 +1,8 @@
 """Typed, validated configuration of the observations.
 
 Every config is a frozen dataclass checked on construction; an invalid value raises
-``ValueError`` with the offending value in the message, so a typo in a run config fails
+:class:`~symco_sumo.errors.ConfigError` (a ``ValueError``) with the field and the
+offending value in the message, so a typo in a run config fails
 at start-up instead of producing a silently wrong observation.
 
 Axis convention shared by every raster observation (VelocityMap and occupancy grid):
@@ -15,10 +16,13 @@ sample. Paper size: ``4 x 512 x 64`` per frame, as written in the paper, with th
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import numbers
 from dataclasses import dataclass, replace
-from typing import Literal
+from typing import Any, ClassVar, Literal
+
+from symco_sumo.errors import ConfigError
 
 _PIXEL_TOL = 1e-6  # how far length * resolution may be from an integer pixel count
 
@@ -31,17 +35,17 @@ DEFAULT_BETA = 1.0 / math.log(DEFAULT_ALPHA * DEFAULT_ZERO_SPEED_MPS)
 
 def _check_positive(name: str, value: float) -> None:
     if not (isinstance(value, numbers.Real) and math.isfinite(value) and value > 0):
-        raise ValueError(f"{name} must be a finite number > 0, actual value: {value!r}")
+        raise ConfigError(f"{name} must be a finite number > 0, actual value: {value!r}")
 
 
 def _check_non_negative(name: str, value: float) -> None:
     if not (isinstance(value, numbers.Real) and math.isfinite(value) and value >= 0):
-        raise ValueError(f"{name} must be a finite number >= 0, actual value: {value!r}")
+        raise ConfigError(f"{name} must be a finite number >= 0, actual value: {value!r}")
 
 
 def _check_count(name: str, value: int, minimum: int = 1) -> None:
     if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-        raise ValueError(f"{name} must be an integer >= {minimum}, actual value: {value!r}")
+        raise ConfigError(f"{name} must be an integer >= {minimum}, actual value: {value!r}")
 
 
 def _pixels(name: str, extent_m: float, resolution: float) -> int:
@@ -53,7 +57,7 @@ def _pixels(name: str, extent_m: float, resolution: float) -> int:
     exact = extent_m * resolution
     count = int(round(exact))
     if abs(exact - count) > _PIXEL_TOL * max(1.0, exact) or count < 1:
-        raise ValueError(
+        raise ConfigError(
             f"{name} x resolution must be a whole number of pixels >= 1, actual value: "
             f"{extent_m!r} x {resolution!r} = {exact!r}"
         )
@@ -105,6 +109,8 @@ class VelocityMapConfig:
         history: number of frames stacked (paper: 10).
     """
 
+    kind: ClassVar[str] = "velocity_map"  # the observer that takes this config
+
     length_m: float = 256.0
     width_m: float = 32.0
     resolution_px_per_m: float = 2.0
@@ -126,27 +132,27 @@ class VelocityMapConfig:
         _pixels("length_m", self.length_m, self.resolution_px_per_m)
         _pixels("width_m", self.width_m, self.resolution_px_per_m)
         if not (0.0 <= self.behind_fraction <= 1.0):
-            raise ValueError(
+            raise ConfigError(
                 f"behind_fraction must lie in [0, 1], actual value: {self.behind_fraction!r}"
             )
         if not isinstance(self.attention_channel, bool):
-            raise ValueError(
+            raise ConfigError(
                 f"attention_channel must be a bool, actual value: {self.attention_channel!r}"
             )
         _check_positive("alpha", self.alpha)
         _check_non_negative("beta", self.beta)
         _check_non_negative("v0_mps", self.v0_mps)
         if self.value_map not in ("log", "linear"):
-            raise ValueError(
+            raise ConfigError(
                 f"value_map must be 'log' or 'linear', actual value: {self.value_map!r}"
             )
         _check_positive("linear_range_mps", self.linear_range_mps)
         if not (0.0 < self.vehicle_floor <= 1.0):
-            raise ValueError(
+            raise ConfigError(
                 f"vehicle_floor must lie in (0, 1], actual value: {self.vehicle_floor!r}"
             )
         if self.dtype not in ("float32", "uint8"):
-            raise ValueError(f"dtype must be 'float32' or 'uint8', actual value: {self.dtype!r}")
+            raise ConfigError(f"dtype must be 'float32' or 'uint8', actual value: {self.dtype!r}")
         _check_count("history", self.history)
 
     @property
@@ -248,6 +254,8 @@ class OccupancyGridConfig:
         history: number of grids stacked (1: a single grid, as in highway-env).
     """
 
+    kind: ClassVar[str] = "occupancy_grid"  # the observer that takes this config
+
     cell_length_m: float = 5.0
     cell_width_m: float = 2.0
     ahead_m: float = 70.0
@@ -265,7 +273,7 @@ class OccupancyGridConfig:
         _check_non_negative("behind_m", self.behind_m)
         _check_positive("lateral_m", self.lateral_m)
         if self.ahead_m + self.behind_m <= 0:
-            raise ValueError(
+            raise ConfigError(
                 f"ahead_m + behind_m must be > 0, actual value: {self.ahead_m + self.behind_m!r}"
             )
         _pixels("ahead_m + behind_m", self.ahead_m + self.behind_m, 1.0 / self.cell_length_m)
@@ -328,6 +336,8 @@ class KinematicsConfig:
         ego_speed_scale_mps: the ego's absolute v_s mapped to 1 [m/s].
     """
 
+    kind: ClassVar[str] = "kinematics"  # the observer that takes this config
+
     vehicles_count: int = 15
     include_ego: bool = True
     distance_scale_m: float = 100.0
@@ -339,7 +349,7 @@ class KinematicsConfig:
     def __post_init__(self) -> None:
         _check_count("vehicles_count", self.vehicles_count, minimum=0)
         if self.vehicles_count + int(self.include_ego) < 1:
-            raise ValueError(
+            raise ConfigError(
                 "vehicles_count must be >= 1 when include_ego is False, actual value: "
                 f"{self.vehicles_count!r}"
             )
@@ -353,3 +363,49 @@ class KinematicsConfig:
     def shape(self) -> tuple[int, int]:
         """``(rows, 8)`` with rows = vehicles_count (+1 with the ego)."""
         return (self.vehicles_count + int(self.include_ego), len(KINEMATICS_FEATURES))
+
+
+ObservationConfig = VelocityMapConfig | OccupancyGridConfig | KinematicsConfig
+#: Observation kinds, each with its config class.
+OBSERVATIONS: dict[str, type] = {
+    c.kind: c for c in (VelocityMapConfig, OccupancyGridConfig, KinematicsConfig)
+}
+VELOCITY_MAP_PRESETS = ("cpu", "paper")
+
+
+def observation_config(kind: str, preset: str | None = None, **fields: Any) -> ObservationConfig:
+    """A validated observation config by kind (``velocity_map``, ``occupancy_grid``,
+    ``kinematics``), from a VelocityMap ``preset`` (``cpu`` or ``paper``) and/or fields.
+
+    Example:
+        >>> observation_config("velocity_map", preset="cpu", dtype="uint8").stack_shape
+        (4, 10, 64, 16)
+    """
+    if kind not in OBSERVATIONS:
+        raise ConfigError(f"observation: expected one of {sorted(OBSERVATIONS)}, got {kind!r}")
+    cls = OBSERVATIONS[kind]
+    known = {f.name for f in dataclasses.fields(cls)}
+    unknown = sorted(set(fields) - known)
+    if unknown:
+        raise ConfigError(f"{cls.__name__}: unknown fields {unknown}; expected some of {sorted(known)}")
+    if preset is None:
+        return cls(**fields)
+    if cls is not VelocityMapConfig or preset not in VELOCITY_MAP_PRESETS:
+        raise ConfigError(
+            f"observation preset: expected one of {VELOCITY_MAP_PRESETS} (VelocityMap only), "
+            f"got {preset!r} for {kind}"
+        )
+    return getattr(VelocityMapConfig, preset)(**fields)
+
+
+def observation_to_dict(config: ObservationConfig) -> dict[str, Any]:
+    """``{"kind": ..., **fields}``: the JSON form saved in run directories."""
+    return {"kind": config.kind, **dataclasses.asdict(config)}
+
+
+def observation_from_dict(data: dict[str, Any]) -> ObservationConfig:
+    """Inverse of :func:`observation_to_dict`."""
+    if not isinstance(data, dict) or "kind" not in data:
+        raise ConfigError(f"observation: expected a dict with a 'kind', got {data!r}")
+    fields = dict(data)
+    return observation_config(fields.pop("kind"), **fields)

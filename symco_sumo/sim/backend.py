@@ -36,6 +36,7 @@ from pathlib import Path
 import numpy as np
 
 from symco_sumo.errors import SimulationError
+from symco_sumo.sim.control import N_ACTIONS, Controller
 from symco_sumo.sim.network import NetworkInfo
 from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
 
@@ -61,13 +62,35 @@ def _role(vtype: str) -> int:
     return HV
 
 
+def _require_display() -> None:
+    """sumo-gui on Linux/BSD draws through X11 or Wayland. Without a display it dies at
+    start-up, and TraCI notices only after its connection retries run out; say so at
+    once instead."""
+    import sys
+
+    if not sys.platform.startswith(("linux", "freebsd", "openbsd", "netbsd", "dragonfly")):
+        return  # macOS and Windows have their own window systems
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise SimulationError(
+            "sumo-gui needs a display: DISPLAY is not set "
+            "(run headless without --gui, or under xvfb-run)"
+        )
+
+
 class SumoBackend:
-    """One SUMO simulation that is reloaded for every episode."""
+    """One SUMO simulation that is reloaded for every episode.
+
+    It also sends the learning vehicles' meta-actions (:meth:`take_control`,
+    :meth:`apply`) through its :class:`~symco_sumo.sim.control.Controller`, whose speed
+    levels ``speed_levels_mps`` they move between.
+    """
 
     def __init__(self, info: NetworkInfo, *, vtypes: Path, step_length_s: float = 0.1,
                  backend: str = "libsumo", gui: bool = False, extra_routes: Path | None = None,
-                 fcd_period_s: float = 0.1, reader: str = "auto"):
+                 fcd_period_s: float = 0.1, reader: str = "auto",
+                 speed_levels_mps: tuple[float, ...] = (15.0, 25.0, 35.0), hold_s: float = 1.0):
         self.info = info
+        self.controller = Controller(tuple(speed_levels_mps), frozenset(info.accel_lanes), hold_s=hold_s)
         self.vtypes = Path(vtypes)
         self.step_length_s = step_length_s
         self.backend = backend
@@ -96,7 +119,8 @@ class SumoBackend:
         # a context subscription anchored on the merge junction reaches every vehicle
         self._anchor = None
         self._ctx_range = info.frame.length + 1000.0
-        self.distance_m: dict[str, float] = {}  # last odometer reading of every vehicle
+        self._last_accel: dict[str, float] = {}  # acceleration at the previous snapshot
+        self._last_snapshot: Snapshot | None = None
 
     # ------------------------------------------------------------------ lifecycle
     def _args(self, seed: int, routes: Path, fcd_path: Path | None) -> list[str]:
@@ -144,10 +168,14 @@ class SumoBackend:
             self._anchor = self._conn.edge.getFromJunction(self.info.merge_edge)
         self._collided.clear()
         self.collisions = []
-        self.distance_m = {}
+        self._last_accel = {}
+        self._last_snapshot = None
+        self.controller.reset()
         self.advance(1)  # inserts the t = 0 vehicles
 
     def _start(self, args: list[str]) -> None:
+        if self.gui:
+            _require_display()  # before anything starts: fail fast, not after TraCI's retries
         import sumolib
 
         if self.backend == "libsumo":
@@ -190,6 +218,27 @@ class SumoBackend:
         if self._conn is None:
             raise SimulationError("the simulation is closed; call reset() first")
         return self._conn
+
+    # ------------------------------------------------------------------ control
+    def take_control(self, vid: str, speed_mps: float) -> None:
+        """Hand vehicle ``vid`` to the meta-actions (SUMO's safety checks off for it), at
+        the speed level nearest ``speed_mps``; the current snapshot's control columns
+        (``speed_level``, ``target_speed_mps``) are updated to say so."""
+        self.controller.take_control(self.conn, vid, speed_mps)
+        snap = self._last_snapshot
+        if snap is not None and vid in snap.ids:
+            row = snap.ids.index(vid)
+            level = self.controller.states[vid].level
+            snap.speed_level[row] = level
+            snap.target_speed_mps[row] = self.controller.speed_levels_mps[level]
+
+    def apply(self, actions: dict[str, int]) -> None:
+        """Send one meta-action per controlled vehicle (``0 .. N_ACTIONS-1``)."""
+        conn = self.conn
+        for vid, a in actions.items():
+            if not (np.isscalar(a) and float(a) == int(a) and 0 <= int(a) < N_ACTIONS):
+                raise ValueError(f"actions[{vid!r}]: expected an integer in 0..{N_ACTIONS - 1}, got {a!r}")
+            self.controller.apply(conn, vid, int(a))
 
     # ------------------------------------------------------------------ stepping
     def advance(self, substeps: int) -> set[str]:
@@ -289,12 +338,27 @@ class SumoBackend:
         return info
 
     def snapshot(self) -> Snapshot:
-        """Read every vehicle once and map it into the Frenet frame."""
+        """Read every vehicle once and map it into the Frenet frame.
+
+        Called again at the same simulation time, it returns the same snapshot (so
+        ``prev_accel`` always refers to the previous policy step)."""
+        now = self.time_s()
+        last = self._last_snapshot
+        if last is not None and last.time_s == now:
+            return last
         ids, pos, angle, speed, accel, lanes, lane_index, odometer = self._columns()
         n = len(ids)
         main_lanes = self.info.main_lanes_downstream
         on_main = np.fromiter((lane in main_lanes for lane in lanes), bool, n)
-        self.distance_m.update(zip(ids, odometer, strict=True))
+        last_accel = self._last_accel
+        prev_accel = np.fromiter((last_accel.get(vid, a) for vid, a in zip(ids, accel.tolist(), strict=True)),
+                                 float, n)
+        self._last_accel = dict(zip(ids, accel.tolist(), strict=True))
+        states = self.controller.states
+        levels_mps = self.controller.speed_levels_mps
+        speed_level = np.fromiter((states[v].level if v in states else -1 for v in ids), np.int8, n)
+        target = np.array([levels_mps[k] if k >= 0 else math.nan for k in speed_level.tolist()], float).reshape(n)
+        changed = np.fromiter((v in states and states[v].last_changed for v in ids), bool, n)
         if ids != self._static_ids:  # vehicles came or went: rebuild the static columns
             vtype = self._vtype
             for vid in ids:
@@ -321,12 +385,16 @@ class SumoBackend:
                     else np.zeros(n, bool))
         mission_present = self._mission_row is not None
         merged = bool(mission_present and on_main[self._mission_row])
-        return Snapshot(
-            time_s=self.time_s(), ids=ids, role=role, x=cx, y=cy, s=s, d=d, speed=speed,
+        snap = Snapshot(
+            time_s=now, ids=ids, role=role, x=cx, y=cy, s=s, d=d, speed=speed,
             v_s=speed * np.cos(rel), v_d=speed * np.sin(rel), heading=rel, accel=accel,
             length=length.copy(), width=width.copy(), on_main=on_main, lane_index=lane_index,
-            collided=collided, mission_merged=merged, mission_present=mission_present,
+            collided=collided, odometer_m=np.array(odometer, float).reshape(n), prev_accel=prev_accel,
+            speed_level=speed_level, target_speed_mps=target, lane_changed=changed,
+            mission_merged=merged, mission_present=mission_present,
         )
+        self._last_snapshot = snap
+        return snap
 
     def __del__(self):  # pragma: no cover - best effort at interpreter exit
         try:

@@ -41,7 +41,12 @@ class AVState:
 
 @dataclass
 class Controller:
-    """Applies meta-actions of the learning vehicles through a SUMO connection."""
+    """Applies meta-actions of the learning vehicles through a SUMO connection.
+
+    The backend (:class:`symco_sumo.sim.backend.SumoBackend`) owns one and passes it its
+    connection; each controlled vehicle's speed level and last lane change reach the
+    consumers through the :class:`~symco_sumo.snapshot.Snapshot`.
+    """
 
     speed_levels_mps: tuple[float, ...]
     dead_end_lanes: frozenset[str]

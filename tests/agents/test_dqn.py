@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import torch
 
-from symco_sumo.agents.dqn import DQNAgent, DQNConfig, FrozenPolicy, epsilon_at
+from symco_sumo.agents.dqn import DQNAgent, DQNConfig, epsilon_at
 
 # Toy MDP with image-like observations of shape (C, T, H, W) = (1, 2, 4, 4): two states
 # that alternate whatever the agent does; action == state earns 1, anything else 0.
@@ -89,22 +89,22 @@ def test_paper_preset_values() -> None:
 @pytest.mark.parametrize(
     ("changes", "message"),
     [
-        ({"lr": 0.0}, "lr must be > 0, actual value: 0.0"),
-        ({"gamma": 1.0}, r"gamma must be in \[0, 1\), actual value: 1.0"),
-        ({"batch_size": 0}, "batch_size must be an int > 0, actual value: 0"),
-        ({"batch_size": 2.5}, "batch_size must be an int > 0, actual value: 2.5"),
-        ({"target_period": -1}, "target_period must be an int > 0, actual value: -1"),
-        ({"eps_start": 1.5}, r"eps_start must be in \[0, 1\], actual value: 1.5"),
-        ({"loss": "l1"}, r"loss must be one of \('mse', 'huber'\), actual value: 'l1'"),
-        ({"replay": "per"}, "replay must be one of .*actual value: 'per'"),
-        ({"network": "resnet"}, "network must be one of .*actual value: 'resnet'"),
-        ({"grad_clip_mode": "max"}, "grad_clip_mode must be one of .*actual value: 'max'"),
-        ({"device": "tpu"}, "device must be one of .*actual value: 'tpu'"),
-        ({"merge_beta": 2.0}, r"merge_beta must be in \[0, 1\], actual value: 2.0"),
-        ({"merge_scale_m": 0.0}, "merge_scale_m must be > 0, actual value: 0.0"),
-        ({"lr": float("nan")}, "lr must be > 0, actual value: nan"),
-        ({"learning_starts": 20_000}, "learning_starts must be <= replay_capacity"),
-        ({"double_dqn": 1}, "double_dqn must be a bool, actual value: 1"),
+        ({"lr": 0.0}, "DQNConfig.lr: expected > 0, got 0.0"),
+        ({"gamma": 1.0}, r"DQNConfig.gamma: expected in \[0, 1\), got 1.0"),
+        ({"batch_size": 0}, "DQNConfig.batch_size: expected an int > 0, got 0"),
+        ({"batch_size": 2.5}, "DQNConfig.batch_size: expected an int > 0, got 2.5"),
+        ({"target_period": -1}, "DQNConfig.target_period: expected an int > 0, got -1"),
+        ({"eps_start": 1.5}, r"DQNConfig.eps_start: expected in \[0, 1\], got 1.5"),
+        ({"loss": "l1"}, r"DQNConfig.loss: expected one of \('mse', 'huber'\), got 'l1'"),
+        ({"replay": "per"}, "DQNConfig.replay: expected one of .*got 'per'"),
+        ({"network": "resnet"}, "DQNConfig.network: expected one of .*got 'resnet'"),
+        ({"grad_clip_mode": "max"}, "DQNConfig.grad_clip_mode: expected one of .*got 'max'"),
+        ({"device": "tpu"}, "DQNConfig.device: expected one of .*got 'tpu'"),
+        ({"merge_beta": 2.0}, r"DQNConfig.merge_beta: expected in \[0, 1\], got 2.0"),
+        ({"merge_scale_m": 0.0}, "DQNConfig.merge_scale_m: expected > 0, got 0.0"),
+        ({"lr": float("nan")}, "DQNConfig.lr: expected > 0, got nan"),
+        ({"learning_starts": 20_000}, "learning_starts: expected <= replay_capacity"),
+        ({"double_dqn": 1}, "DQNConfig.double_dqn: expected a bool, got 1"),
     ],
 )
 def test_bad_config_rejected(changes: dict, message: str) -> None:
@@ -115,7 +115,7 @@ def test_bad_config_rejected(changes: dict, message: str) -> None:
 def test_config_dict_round_trip() -> None:
     cfg = DQNConfig.cpu().replace(loss="huber", double_dqn=True)
     assert DQNConfig.from_dict(cfg.to_dict()) == cfg
-    with pytest.raises(ValueError, match=r"unknown DQNConfig fields \['learning_rate'\]"):
+    with pytest.raises(ValueError, match=r"DQNConfig: unknown fields \['learning_rate'\]"):
         DQNConfig.from_dict({"learning_rate": 1e-3})
     with pytest.raises(dataclasses.FrozenInstanceError):
         cfg.lr = 1.0  # type: ignore[misc]
@@ -232,22 +232,6 @@ def test_target_network_period() -> None:
     assert changed_at == [5, 10]
 
 
-def test_frozen_copy_is_frozen() -> None:
-    agent = DQNAgent(toy_config(learning_starts=32), SHAPE, N_ACTIONS, seed=2)
-    run_toy(agent, 40)
-    obs = np.stack([render(0), render(1)])
-    frozen = agent.frozen_copy()
-    assert isinstance(frozen, FrozenPolicy)
-    q_before = frozen.q_values(obs)
-    np.testing.assert_array_equal(q_before, agent.q_values(obs))
-    np.testing.assert_array_equal(frozen.act(obs), agent.act(obs, greedy=True))
-    run_toy(agent, 40)
-    np.testing.assert_array_equal(frozen.q_values(obs), q_before)
-    assert not np.array_equal(agent.q_values(obs), q_before)
-    assert not any(p.requires_grad for p in frozen.network.parameters())
-
-
-# ---------------------------------------------------------------------- checkpoints
 def _assert_same_agent(a: DQNAgent, b: DQNAgent) -> None:
     for net_a, net_b in ((a.q_network, b.q_network), (a.target_network, b.target_network)):
         for (na, pa), (nb, pb) in zip(

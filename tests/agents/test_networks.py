@@ -6,11 +6,13 @@ import pytest
 import torch
 
 from symco_sumo.agents.networks import (
+    IMAGE_NETWORKS,
     NETWORKS,
     Conv3DQNet,
     QNetwork,
     fit_conv,
     make_network,
+    stack_shape,
 )
 
 PAPER = (4, 10, 64, 512)
@@ -29,7 +31,7 @@ def test_output_shape_small(name: str, shape: tuple[int, int, int, int]) -> None
     assert torch.isfinite(q).all()
 
 
-@pytest.mark.parametrize("name", sorted(NETWORKS))
+@pytest.mark.parametrize("name", IMAGE_NETWORKS)  # mlp is for small grids and tables
 def test_output_shape_paper(name: str) -> None:
     net = make_network(name, PAPER, n_actions=5)
     with torch.no_grad():
@@ -110,3 +112,14 @@ def test_bad_arguments() -> None:
     net = make_network("conv3d", CPU, 5)
     with pytest.raises(ValueError, match="actual shape"):
         net(torch.zeros(1, 4, 9, 16, 64))
+
+
+def test_mlp_on_tables_and_grids() -> None:
+    # kinematics (rows, features) is given to the networks as (1, 1, rows, features)
+    assert stack_shape((8, 9)) == (1, 1, 8, 9)
+    assert stack_shape((7, 1, 20, 8)) == (7, 1, 20, 8)
+    with pytest.raises(ValueError, match="obs_shape"):
+        stack_shape((3, 4, 5))
+    net = make_network("mlp", stack_shape((8, 9)), n_actions=5)
+    q = net(torch.rand(4, 1, 1, 8, 9) * 2 - 1)
+    assert q.shape == (4, 5) and torch.isfinite(q).all()

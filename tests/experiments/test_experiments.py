@@ -17,7 +17,7 @@ TINY = ("--budget", "tiny", "--seeds", "1", "--randomness-levels", "low", "--qui
 
 def symco(*args):
     env = dict(os.environ, SYMCO_TRIAL_THREADS="1")
-    return subprocess.run([sys.executable, "-m", "symco_sumo.cli", *map(str, args)],
+    return subprocess.run([sys.executable, "-m", "symco_sumo.commands", *map(str, args)],
                           capture_output=True, text=True, timeout=300, env=env)
 
 
@@ -74,7 +74,7 @@ def test_svo_sweep(tmp_path):
     assert list(table["ratio"]) == [0.0, 4.0]
     assert {"svo.png", "svo.pdf", "guide_speed.png"} <= figures(tmp_path)
     cfg = json.loads((tmp_path / "trials" / "svo4-s0" / "train" / "config.json").read_text())
-    assert cfg["config"]["lambda_s"] == 8.0  # λS = 4 · (λC + λE)
+    assert cfg["config"]["env"]["reward"]["lambda_s"] == 8.0  # λS = 4 · (λC + λE)
 
 
 def test_rerun_recomputes_only_what_is_missing(settings_run, tmp_path):
@@ -144,9 +144,9 @@ def test_grid_definitions(tmp_path):
     svo = build_trials("svo", tmp_path, budget="paper")
     assert [t["ratio"] for t in svo] == [0, 0.25, 0.5, 1, 2, 4]
     assert svo[0]["train_episodes"] == 15_000 and svo[0]["test_episodes"] == 3_000
-    reward = train_config(svo[2]).env_options()["reward"]
+    reward = train_config(svo[2]).env.reward
     assert (reward.lambda_e, reward.lambda_c, reward.lambda_s) == (1.0, 1.0, 1.0)
-    reward = train_config(svo[4]).env_options()["reward"]  # ratio 2: λS = 2 · (λC + λE)
+    reward = train_config(svo[4]).env.reward  # ratio 2: λS = 2 · (λC + λE)
     assert (reward.lambda_e, reward.lambda_c, reward.lambda_s) == (1.0, 1.0, 4.0)
     assert train_config(arch[1]).dqn.network == "mnih2013"
 

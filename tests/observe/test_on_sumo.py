@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from symco_sumo.env import MergeParallelEnv
+from symco_sumo.environment import MergeParallelEnv
 from symco_sumo.observe.velocity_map import AV_CHANNEL, HV_CHANNEL, MISSION_CHANNEL
 from symco_sumo.reward import visibility
 from symco_sumo.snapshot import AV, HV, MISSION

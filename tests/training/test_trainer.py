@@ -7,12 +7,12 @@ import sys
 import pandas as pd
 import pytest
 
-from symco_sumo.agents.trainer import TrainConfig
-from symco_sumo.errors import ConfigError
+from symco_sumo.errors import CheckpointError, ConfigError
+from symco_sumo.training import TrainConfig
 
 
 def symco(*args):
-    return subprocess.run([sys.executable, "-m", "symco_sumo.cli", *map(str, args)], capture_output=True,
+    return subprocess.run([sys.executable, "-m", "symco_sumo.commands", *map(str, args)], capture_output=True,
                           text=True, timeout=600)
 
 
@@ -21,21 +21,23 @@ def test_train_evaluate_and_resume(tmp_path):
     r = symco("train", "--preset", "cpu", "--episodes", 3, "--phase-episodes", 2, "--checkpoint-every", 2,
               "--collision-reward", -20, "--reward-scale", 0.1, "--out", run, "--quiet")
     assert r.returncode == 0, r.stderr
-    for f in ("config.json", "train_log.csv", "checkpoint.pt", "policy.pt", "frozen.pt", "disseminated.pt",
+    for f in ("config.json", "train_log.csv", "checkpoint.pt", "policy.pt", "disseminated.pt",
               "trainer_state.json"):
         assert (run / f).exists(), f
     import torch
 
-    from symco_sumo.agents.trainer import policy_file
+    from symco_sumo.training import policy_file
 
     assert policy_file(run).name == "disseminated.pt"  # semi-sequential deploys w-
     assert policy_file(run, "latest").name == "policy.pt"
-    frozen = torch.load(run / "frozen.pt", weights_only=True)
+    frozen = torch.load(run / "checkpoint.pt", weights_only=True)["trainer"]["frozen"]  # w- in the checkpoint
     deployed = torch.load(run / "disseminated.pt", weights_only=True)["q"]
     assert all(torch.equal(frozen[k], deployed[k]) for k in frozen)
     manifest = json.loads((run / "config.json").read_text())
-    assert manifest["config"]["setting"] == "SC" and "torch" in manifest["versions"]
-    assert manifest["config"]["collision_reward"] == -20 and manifest["config"]["dqn"]["reward_scale"] == 0.1
+    reward = manifest["config"]["env"]["reward"]
+    assert (reward["lambda_e"], reward["lambda_c"], reward["lambda_s"]) == (1, 1, 1) and "torch" in manifest["versions"]
+    assert reward["w_collision"] == -20 and manifest["config"]["dqn"]["reward_scale"] == 0.1
+    assert json.loads((run / "trainer_state.json").read_text())["status"] == "complete"
     assert len(pd.read_csv(run / "train_log.csv")) == 3
     # a second train into the same directory without --resume is refused
     r = symco("train", "--episodes", 3, "--out", run, "--quiet")
@@ -83,7 +85,7 @@ def test_resumed_run_equals_uninterrupted_run(tmp_path):
     import torch
 
     from symco_sumo.agents.dqn import DQNConfig
-    from symco_sumo.agents.trainer import Trainer
+    from symco_sumo.training import Trainer
 
     cfg = TrainConfig.preset("cpu", episodes=4, phase_episodes=2, checkpoint_every=2,
                              dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
@@ -101,7 +103,7 @@ def test_resumed_run_equals_uninterrupted_run(tmp_path):
 def test_parallel_rollouts_feed_one_learner(tmp_path, pool):
     """Two rollout workers (spawned processes, or Ray actors in local mode) through the
     same code path as one; the run is the same whichever worker plays an episode."""
-    from symco_sumo.agents.trainer import Trainer
+    from symco_sumo.training import Trainer
 
     if pool == "ray":
         pytest.importorskip("ray")
@@ -120,13 +122,16 @@ def test_parallel_rollouts_feed_one_learner(tmp_path, pool):
 
 
 def test_reward_overrides_reach_the_env():
-    cfg = TrainConfig.preset("cpu", setting="C", lambda_s=0.5, merge_reward=10.0, collision_reward=-50.0)
-    reward = cfg.env_options()["reward"]
+    # the flat layout of run directories written before the config tree still loads
+    cfg = TrainConfig.from_dict({"setting": "C", "lambda_s": 0.5, "merge_reward": 10.0, "collision_reward": -50.0})
+    reward = cfg.env.reward
     assert (reward.lambda_e, reward.lambda_c, reward.lambda_s, reward.merge_reward) == (1.0, 1.0, 0.5, 10.0)
     assert reward.w_collision == -50.0
-    assert TrainConfig.preset("cpu").env_options()["reward"].w_collision == -5.0
+    assert TrainConfig.preset("cpu").env.reward.w_collision == -5.0
+    assert TrainConfig.from_dict({}) == TrainConfig()  # the old defaults are today's cpu preset
     with pytest.raises(ConfigError, match="merge_reward"):
-        TrainConfig(merge_reward="big")
+        TrainConfig.from_dict({"merge_reward": "big"})
+    assert TrainConfig.from_dict(cfg.to_dict()) == cfg
 
 
 def test_validation_keeps_the_best_network(tmp_path):
@@ -135,7 +140,7 @@ def test_validation_keeps_the_best_network(tmp_path):
     import torch
 
     from symco_sumo.agents.dqn import DQNConfig
-    from symco_sumo.agents.trainer import Trainer, policy_file, validation_score
+    from symco_sumo.training import Trainer, policy_file, validation_score
 
     cfg = TrainConfig.preset("cpu", episodes=4, phase_episodes=1, checkpoint_every=2, validate_every=1,
                              validate_episodes=2,
@@ -165,16 +170,16 @@ def test_validation_keeps_the_best_network(tmp_path):
 
 
 def test_weights_choice_must_exist(tmp_path):
-    from symco_sumo.agents.trainer import policy_file
+    from symco_sumo.training import policy_file
 
     (tmp_path / "policy.pt").write_bytes(b"")
     assert policy_file(tmp_path).name == "policy.pt"
-    with pytest.raises(ConfigError, match="best.pt"):
+    with pytest.raises(CheckpointError, match="best.pt"):
         policy_file(tmp_path, "best")
 
 
 def test_time_limit_stops_with_a_checkpoint_and_resumes(tmp_path):
-    from symco_sumo.agents.trainer import Trainer
+    from symco_sumo.training import Trainer
 
     cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=1, validate_every=0)
     result = Trainer(cfg, tmp_path / "run", progress=False, time_limit_s=0.0).run()
@@ -183,3 +188,65 @@ def test_time_limit_stops_with_a_checkpoint_and_resumes(tmp_path):
     result = Trainer(cfg, tmp_path / "run", resume=True, progress=False).run()
     assert result["episodes"] == 2 and not result["interrupted"]
     assert list(pd.read_csv(tmp_path / "run" / "train_log.csv")["episode"]) == [0, 1]
+
+
+@pytest.mark.parametrize("observation", ["velocity_map", "occupancy_grid", "kinematics"])
+def test_each_observation_kind_trains(tmp_path, observation):
+    """`symco train --observation KIND` trains 3 episodes; the network fits the observation
+    (conv3d for VelocityMaps, mlp for the grid and the table) and gradient steps happen."""
+    import torch
+
+    from symco_sumo.agents.dqn import DQNConfig
+
+    run = tmp_path / observation
+    small = TrainConfig(dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8), validate_every=0)
+    (tmp_path / "small.json").write_text(json.dumps(small.to_dict()))
+    r = symco("train", "--config", tmp_path / "small.json", "--observation", observation, "--episodes", 3,
+              "--out", run, "--quiet")
+    assert r.returncode == 0, r.stderr
+    cfg = TrainConfig.from_dict(json.loads((run / "config.json").read_text())["config"])
+    assert cfg.env.observation.kind == observation
+    assert cfg.dqn.network == ("conv3d" if observation == "velocity_map" else "mlp")
+    state = torch.load(run / "checkpoint.pt", weights_only=True)
+    assert state["steps"] > cfg.dqn.learning_starts and state["grad_steps"] > 0
+    assert len(pd.read_csv(run / "train_log.csv")) == 3
+    out = tmp_path / "eval"
+    r = symco("evaluate", "--checkpoint", run, "--episodes", 1, "--out", out, "--quiet")
+    assert r.returncode == 0, r.stderr
+
+
+def test_a_network_that_does_not_fit_the_observation_is_refused():
+    from symco_sumo.agents.dqn import DQNConfig
+    from symco_sumo.config import EnvConfig
+
+    with pytest.raises(ConfigError, match="does not fit the kinematics"):
+        TrainConfig(env=EnvConfig(observation="kinematics"), dqn=DQNConfig.cpu())
+
+
+def test_a_run_directory_of_the_first_layout_still_loads(tmp_path):
+    """config.json with flat fields, checkpoint.pt without the trainer state, frozen.pt and
+    trainer_state.json: `evaluate` deploys it and `--resume` continues it."""
+    import torch
+
+    from symco_sumo.training import Trainer
+
+    run = tmp_path / "old"
+    cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=2, validate_every=0)
+    Trainer(cfg, run, progress=False).run()
+    state = torch.load(run / "checkpoint.pt", weights_only=True)
+    trainer = state.pop("trainer")
+    torch.save(state, run / "checkpoint.pt")
+    torch.save(trainer["frozen"], run / "frozen.pt")
+    (run / "trainer_state.json").write_text(json.dumps({"episode": 2}))
+    flat = {"episodes": 2, "schedule": "semi-sequential", "phase_episodes": 20, "setting": "SC",
+            "lambda_e": None, "lambda_c": None, "lambda_s": None, "merge_reward": None,
+            "collision_reward": None, "mission": "hv", "scenario": "merge_paper", "net_path": None,
+            "randomness": 1.0, "observation_preset": "cpu", "history": 10, "seed": 0, "workers": 1,
+            "ray": None, "checkpoint_every": 2, "updates_per_step": 1, "validate_every": 0,
+            "validate_episodes": 30, "dqn": cfg.dqn.to_dict()}
+    (run / "config.json").write_text(json.dumps({"config": flat, "seed": 0}))
+    r = symco("evaluate", "--checkpoint", run, "--episodes", 1, "--out", tmp_path / "eval", "--quiet")
+    assert r.returncode == 0, r.stderr
+    r = symco("train", "--episodes", 3, "--out", run, "--resume", "--quiet")
+    assert r.returncode == 0, r.stderr
+    assert list(pd.read_csv(run / "train_log.csv")["episode"]) == [0, 1, 2]

@@ -1,0 +1,60 @@
+"""The ``symco`` command: one module per subcommand, each a thin shell over the package.
+
+Errors a user can fix (a bad value, a missing or unreadable file, a path that cannot be
+written) print one line naming the file or field and exit with status 2, without a
+traceback. SIGTERM is handled like Ctrl-C (SIGINT): training stops with a checkpoint;
+other commands discard their partial results and remove their scratch files.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import signal
+import sys
+
+from symco_sumo.errors import SymcoError
+
+EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from symco_sumo.commands import evaluate, experiment, render, scenarios, simulate, train
+
+    parser = argparse.ArgumentParser(
+        prog="symco",
+        description="SymCoDrive on SUMO: altruistic AVs merging a mission vehicle into mixed traffic.",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+    for module in (scenarios, simulate, render, train, evaluate, experiment):
+        module.register(sub)
+    return parser
+
+
+def _sigterm_as_interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    old = signal.signal(signal.SIGTERM, _sigterm_as_interrupt)
+    try:
+        return int(args.func(args) or 0)
+    except SymcoError as exc:
+        print(f"symco {args.command}: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print(f"symco {args.command}: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except BrokenPipeError:  # e.g. `symco simulate | head`: the reader left, not an error of ours
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
+    except OSError as exc:  # a path that cannot be read or written: the user's to fix
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"symco {args.command}: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return EXIT_USAGE
+    finally:
+        signal.signal(signal.SIGTERM, old)

@@ -1,0 +1,197 @@
+"""What every command shares: argument types, the scenario and reward options, and the
+translation of those options into :class:`~symco_sumo.config.EnvConfig` fields."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+from pathlib import Path
+
+from symco_sumo.config import MISSIONS, SETTINGS
+from symco_sumo.errors import ConfigError
+
+BACKENDS = ("libsumo", "traci")
+FCD_FORMATS = ("xml", "csv", "parquet")
+DEVICES = ("auto", "cpu", "cuda")
+
+
+# ---------------------------------------------------------------------- arg types
+def _int_at_least(minimum: int, rule: str):
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {rule}, got {text!r}") from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"expected {rule}, got {value}")
+        return value
+
+    return parse
+
+
+positive_int = _int_at_least(1, "a positive integer")
+nonneg_int = _int_at_least(0, "an integer >= 0")
+
+
+def finite_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+    return value
+
+
+def positive_float(text: str) -> float:
+    value = finite_float(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"expected a positive number, got {value}")
+    return value
+
+
+def edge_list(text: str) -> tuple[str, ...]:
+    edges = tuple(e for e in text.replace(",", " ").split() if e)
+    if not edges:
+        raise argparse.ArgumentTypeError("expected one or more edge ids")
+    return edges
+
+
+# ---------------------------------------------------------------------- shared options
+def add_scenario_args(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("scenario")
+    x = g.add_mutually_exclusive_group()
+    x.add_argument("--scenario", default=None, metavar="NAME",
+                   help="a shipped scenario (see `symco scenarios`); default merge_paper")
+    x.add_argument("--net", default=None, metavar="PATH",
+                   help="any SUMO .net.xml with an on-ramp (or a scenario .toml)")
+    g.add_argument("--routes", default=None, metavar="FILE",
+                   help="extra background demand (.rou.xml) loaded beside the episode's vehicles")
+    g.add_argument("--main-route", type=edge_list, default=None, metavar="EDGES",
+                   help="override the detected main road: edge ids, comma- or space-separated")
+    g.add_argument("--ramp-edge", default=None, metavar="EDGE", help="override the detected on-ramp edge")
+    g.add_argument("--mission", choices=MISSIONS, default="hv",
+                   help="mission vehicle human-driven (hv) or autonomous (av); default hv")
+    g.add_argument("--randomness", default="low", metavar="LEVEL",
+                   help="spawn spread: low (1x), medium (2x), high (4x) or a positive number; default low")
+    g.add_argument("--episode-seconds", type=positive_float, default=18.0, metavar="S",
+                   help="episode length in simulated seconds; default 18")
+    g.add_argument("--platoon", default=None, metavar="PATTERN",
+                   help="platoon front to back, A = AV, H = HV (default HHAHAHAHAHHHHHHHHHHHHHHH)")
+    g.add_argument("--mission-slot", type=nonneg_int, default=None, metavar="I",
+                   help="platoon slot (0 = head) the mission vehicle meets at the merge point (default 6)")
+    g.add_argument("--spacing-m", type=positive_float, default=None, metavar="M",
+                   help="platoon centre-to-centre spacing in metres (default 21.5)")
+    g.add_argument("--platoon-speed", type=positive_float, default=None, metavar="MPS",
+                   help="initial platoon speed in m/s (default 25)")
+    g.add_argument("--perception-range-m", type=positive_float, default=100.0, metavar="M",
+                   help="V2V perception range of each AV in metres (default 100)")
+    g.add_argument("--no-v2v", action="store_true", help="each AV sees only its own perception range")
+    g.add_argument("--backend", choices=BACKENDS, default="libsumo",
+                   help="libsumo (in-process, fast; default) or traci (socket; needed for --gui)")
+    g.add_argument("--gui", action="store_true", help="run sumo-gui (needs --backend traci and a display)")
+
+
+def add_reward_args(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("reward (paper Eq. 1-2)")
+    g.add_argument("--setting", type=str.upper, choices=tuple(SETTINGS), default="SC",
+                   help="reward preset: egoistic, cooperative, sympathetic, sympathetic-cooperative; default SC")
+    g.add_argument("--lambda-e", type=finite_float, default=None, metavar="X", help="override lambda_E")
+    g.add_argument("--lambda-c", type=finite_float, default=None, metavar="X", help="override lambda_C")
+    g.add_argument("--lambda-s", type=finite_float, default=None, metavar="X", help="override lambda_S")
+    g.add_argument("--eta", type=positive_float, default=None, metavar="X", help="override eta (sympathy distance scale)")
+    g.add_argument("--psi", type=finite_float, default=None, metavar="X", help="override psi (sympathy distance exponent)")
+
+
+def env_options(args) -> dict:
+    """EnvConfig fields from the scenario (and reward) options of a command."""
+    from symco_sumo.config import RewardConfig, TrafficConfig, parse_randomness
+
+    if args.gui and args.backend != "traci":
+        raise ConfigError("--gui needs --backend traci")
+    overrides = {k: getattr(args, a) for k, a in (("lambda_e", "lambda_e"), ("lambda_c", "lambda_c"),
+                                                   ("lambda_s", "lambda_s"), ("eta", "eta"), ("psi", "psi"))
+                 if getattr(args, a, None) is not None}
+    traffic = {k: v for k, v in (("platoon", args.platoon), ("mission_slot", args.mission_slot),
+                                 ("spacing_m", args.spacing_m), ("platoon_speed_mps", args.platoon_speed))
+               if v is not None}
+    opts = dict(
+        traffic=TrafficConfig(**traffic),
+        perception_range_m=args.perception_range_m,
+        v2v=not args.no_v2v,
+        scenario=None if args.net else (args.scenario or "merge_paper"),
+        net_path=args.net,
+        routes_path=args.routes,
+        main_route=args.main_route,
+        ramp_edge=args.ramp_edge,
+        mission=args.mission,
+        randomness=parse_randomness(args.randomness),
+        episode_s=args.episode_seconds,
+        backend=args.backend,
+        gui=args.gui,
+    )
+    if getattr(args, "setting", None) is not None:
+        opts["reward"] = RewardConfig.preset(args.setting, **overrides)
+    return opts
+
+
+
+
+def add_fcd_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--fcd-output", default=None, metavar="DIR",
+                   help="write SUMO's FCD trajectories, one file per episode (DIR/episode_00000.xml, ...)")
+    p.add_argument("--fcd-format", choices=FCD_FORMATS, default=None,
+                   help="keep SUMO's XML or convert each FCD file to csv/parquet after its episode "
+                        "(needs --fcd-output); default xml")
+
+
+def fcd_options(args) -> tuple[str | None, str]:
+    """``(fcd dir, format)``; a format without a directory is an error, not ignored."""
+    if args.fcd_format is not None and args.fcd_output is None:
+        raise ConfigError("--fcd-format needs --fcd-output DIR (where the FCD files go)")
+    if args.fcd_output is not None and Path(args.fcd_output).exists() and not Path(args.fcd_output).is_dir():
+        raise ConfigError(f"{args.fcd_output}: --fcd-output is a file, not a directory")
+    if args.fcd_output is not None:
+        clear_fcd_dir(args.fcd_output)
+    return args.fcd_output, args.fcd_format or "xml"
+
+
+def clear_fcd_dir(path) -> None:
+    """Remove an earlier run's episode files (``episode_*.xml|csv|parquet`` and unfinished
+    ``*.part``) so that a rerun with fewer episodes leaves only its own."""
+    path = Path(path)
+    if not path.is_dir():
+        return
+    for f in path.iterdir():
+        if f.name.startswith("episode_") and f.suffix in (".xml", ".csv", ".parquet", ".part"):
+            f.unlink()
+
+
+def add_quiet(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def prepare_out(out, files: list[str]) -> Path:
+    """Make the output directory ``out`` and remove the results of an earlier run in it
+    (a stale result must not survive a failed run). A path that is a file, lies under a
+    file or cannot be created is an error naming it."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise ConfigError(f"{out}: --out is a file, not a directory")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise ConfigError(f"{out}: cannot create the output directory ({exc.strerror})") from None
+    if not os.access(out, os.W_OK):
+        raise ConfigError(f"{out}: the output directory is not writable")
+    for f in files:
+        p = out / f
+        if p.exists():
+            p.unlink()
+    return out
+
+
+def print_summary(summary, header: str) -> None:
+    print(header)
+    print(summary.to_string(index=False, float_format=lambda v: f"{v:.2f}"))

@@ -1,0 +1,93 @@
+"""``symco render``: pictures of one episode — VelocityMap channels and an animation
+(the drawing is :mod:`symco_sumo.render`)."""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+from pathlib import Path
+
+from symco_sumo.commands.common import (
+    add_quiet,
+    add_scenario_args,
+    env_options,
+    nonneg_int,
+    positive_float,
+    positive_int,
+)
+from symco_sumo.errors import SymcoError
+from symco_sumo.observe.config import VELOCITY_MAP_PRESETS, observation_config
+from symco_sumo.policies import POLICIES
+from symco_sumo.render import DEFAULT_STEPS
+
+
+def step_list(text: str) -> tuple[int, ...]:
+    """``"0,5,10"`` -> ``(0, 5, 10)``: sorted, unique, each >= 0."""
+    parts = [p for p in text.replace(",", " ").split() if p]
+    if not parts:
+        raise argparse.ArgumentTypeError("expected policy steps such as 0,4,8")
+    steps = []
+    for p in parts:
+        try:
+            k = int(p)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected integers >= 0, got {p!r}") from None
+        if k < 0:
+            raise argparse.ArgumentTypeError(f"expected integers >= 0, got {k}")
+        steps.append(k)
+    return tuple(sorted(set(steps)))
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "render", help="pictures of one episode: VelocityMap channels and an animation",
+        description="Run one episode with a scripted policy and write every agent's VelocityMap "
+                    "channels at chosen steps (DIR/velocity_map_<agent>_step<k>.png), an animation "
+                    "of the road beside one agent's VelocityMap (DIR/episode.gif) and its middle "
+                    "frame (DIR/preview.png).")
+    add_scenario_args(p)
+    p.add_argument("--policy", choices=POLICIES, default="cooperative",
+                   help="scripted policy of every AV; default cooperative")
+    p.add_argument("--seed", type=nonneg_int, default=0, metavar="S", help="episode seed; default 0")
+    p.add_argument("--out", default="runs/render", metavar="DIR", help="output directory; default runs/render")
+    p.add_argument("--steps", type=step_list, default=DEFAULT_STEPS, metavar="K,K,...",
+                   help="policy steps at which to write channel PNGs; default 0,4,8,12")
+    p.add_argument("--agent", default=None, metavar="AGENT",
+                   help="whose VelocityMap the animation shows (e.g. av_2); default the guide AV, "
+                        "the nearest AV behind the mission vehicle at t = 0")
+    p.add_argument("--preset", choices=VELOCITY_MAP_PRESETS, default="paper",
+                   help="VelocityMap size: paper (512 x 64 px) or cpu (64 x 16 px); default paper")
+    p.add_argument("--format", choices=("gif", "mp4"), default="gif",
+                   help="animation format; mp4 needs imageio-ffmpeg; default gif")
+    p.add_argument("--fps", type=positive_float, default=3.0, metavar="N",
+                   help="animation frames (policy steps) per second; default 3")
+    p.add_argument("--dpi", type=positive_int, default=100, metavar="N",
+                   help="resolution of every picture; default 100")
+    add_quiet(p)
+    p.set_defaults(func=run)
+
+
+
+def run(args) -> int:
+    from symco_sumo.environment import MergeParallelEnv
+    from symco_sumo.policies import make_policy
+    from symco_sumo.render import render_episode
+
+    if args.format == "mp4" and not any(importlib.util.find_spec(m) for m in ("imageio_ffmpeg", "av")):
+        raise SymcoError("--format mp4 needs imageio-ffmpeg (pip install imageio-ffmpeg); or use --format gif")
+    opts = env_options(args)
+    policy = make_policy(args.policy, seed=args.seed)
+    env = MergeParallelEnv(observation=observation_config("velocity_map", preset=args.preset), **opts)
+    try:
+        res = render_episode(env, policy, Path(args.out), steps=args.steps, agent=args.agent, seed=args.seed,
+                             fmt=args.format, fps=args.fps, dpi=args.dpi, progress=not args.quiet,
+                             policy_name=args.policy)
+    finally:
+        env.close()
+    print(f"episode of {res['steps_run']} policy steps on {env.network.net_path.name}, policy={args.policy}, "
+          f"seed={args.seed}, animation shows {res['agent']}")
+    if res["missing_steps"]:
+        print(f"note: the episode ended at step {res['steps_run']}; no PNGs for steps "
+              f"{', '.join(map(str, res['missing_steps']))}")
+    print(f"wrote {len(res['pngs'])} channel PNGs, {res['animation']} and {res['preview']}")
+    return 0

@@ -1,0 +1,159 @@
+"""``symco train``: train the AVs' shared DQN (headless, resumable)."""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+from pathlib import Path
+
+from symco_sumo.agents.networks import NETWORKS
+from symco_sumo.commands.common import (
+    DEVICES,
+    add_quiet,
+    nonneg_int,
+    positive_float,
+    positive_int,
+)
+from symco_sumo.config import MISSIONS, SETTINGS, RewardConfig
+from symco_sumo.errors import ConfigError
+from symco_sumo.observe.config import OBSERVATIONS
+from symco_sumo.training.config import PRESETS, SCHEDULES
+
+
+SMOKE_EPISODES = 500  # below this a run cannot have learned to merge (docs/learning.md)
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "train",
+        help="train the shared DQN of the AVs (headless, resumable)",
+        description="Train one Q-network deployed in every AV, with the paper's semi-sequential "
+        "schedule (or simultaneous) and merge-aware replay. Writes config.json, "
+        "train_log.csv, TensorBoard logs (tb/) and atomic checkpoints to --out; "
+        "trainer_state.json says whether the run is complete.",
+    )
+    src = p.add_mutually_exclusive_group()
+    src.add_argument("--preset", choices=PRESETS, default="cpu",
+                     help="cpu: small VelocityMaps, learns on 2 cores within an hour (default); "
+                          "paper: REFERENCE values")
+    src.add_argument("--config", default=None, metavar="FILE",
+                     help="a TrainConfig as JSON/TOML (or a run's config.json)")
+    p.add_argument("--observation", choices=tuple(OBSERVATIONS), default=None,
+                   help="what each AV observes: velocity_map (the paper's; default), occupancy_grid "
+                        "or kinematics (these two train the mlp network)")
+    p.add_argument("--setting", type=str.upper, choices=tuple(SETTINGS), default=None,
+                   help="reward setting (default SC)")
+    p.add_argument("--mission", choices=MISSIONS, default=None, help="mission vehicle (default hv)")
+    p.add_argument("--network", choices=sorted(NETWORKS), default=None,
+                   help="Q-network (default conv3d for VelocityMaps, mlp otherwise)")
+    x = p.add_mutually_exclusive_group()
+    x.add_argument("--scenario", default=None, metavar="NAME", help="shipped scenario (default merge_paper)")
+    x.add_argument("--net", default=None, metavar="PATH", help="any .net.xml with an on-ramp")
+    p.add_argument("--episodes", type=positive_int, default=None, metavar="N",
+                   help="training episodes (preset's default)")
+    p.add_argument("--schedule", choices=SCHEDULES, default=None,
+                   help="multi-agent schedule (default semi-sequential)")
+    p.add_argument("--phase-episodes", dest="phase_episodes", type=positive_int, default=None, metavar="K",
+                   help="semi-sequential: episodes per learning agent before w+ is disseminated")
+    p.add_argument("--workers", type=positive_int, default=None, metavar="N",
+                   help="rollout processes (default 1)")
+    p.add_argument("--ray", default=None, metavar="auto|ADDRESS|local",
+                   help="run rollout workers as Ray tasks on a cluster (pip install 'symco-sumo[ray]')")
+    p.add_argument("--seed", type=nonneg_int, default=None, metavar="S", help="run seed (default 0)")
+    p.add_argument("--checkpoint-every", dest="checkpoint_every", type=positive_int, default=None, metavar="N",
+                   help="episodes between checkpoints")
+    p.add_argument("--collision-reward", dest="collision_reward", type=float, default=None, metavar="R",
+                   help="collision weight w_collision of the egoistic reward (default -5, the authors')")
+    p.add_argument("--reward-scale", dest="reward_scale", type=positive_float, default=None, metavar="K",
+                   help="multiply rewards by K in the TD target only (default 1 = the paper)")
+    p.add_argument("--validate-every", dest="validate_every", type=nonneg_int, default=None, metavar="N",
+                   help="every N episodes run the current network greedily in every AV on the validation "
+                        "seeds and keep the best so far as best.pt (0 = never; default: the preset's)")
+    p.add_argument("--validate-episodes", dest="validate_episodes", type=positive_int, default=None,
+                   metavar="M", help="validation episodes per check (default 30; seeds 500000.., apart "
+                                     "from training and test seeds)")
+    p.add_argument("--device", choices=DEVICES, default=None, help="torch device (default auto)")
+    p.add_argument("--out", required=True, metavar="DIR", help="run directory, e.g. runs/sc_hv")
+    p.add_argument("--resume", action="store_true", help="continue the run in --out from its last checkpoint")
+    p.add_argument("--time-limit", dest="time_limit", type=positive_float, default=None, metavar="MIN",
+                   help="stop after MIN minutes of wall time, with a checkpoint (resume with --resume)")
+    add_quiet(p)
+    p.set_defaults(func=run)
+
+
+def load_config_file(path: str) -> dict:
+    """A JSON or TOML file as a dict; a missing, binary or malformed file is a ConfigError."""
+    from symco_sumo.files import read_json
+
+    p = Path(path)
+    if p.suffix != ".toml":
+        return read_json(p, "config file")
+    try:
+        return tomllib.loads(p.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ConfigError(f"{p}: config file not found") from None
+    except (UnicodeDecodeError, tomllib.TOMLDecodeError, IsADirectoryError) as exc:
+        raise ConfigError(f"{p}: not a valid TOML config ({type(exc).__name__})") from None
+
+
+def config_from_args(args):
+    """The TrainConfig of a ``symco train`` command line."""
+    from symco_sumo.training.config import TrainConfig, default_network
+
+    if args.config:
+        data = load_config_file(args.config)
+        if not isinstance(data, dict):
+            raise ConfigError(f"{args.config}: expected a JSON object")
+        cfg = TrainConfig.from_dict(data.get("config", data))  # a run's config.json too
+    else:
+        cfg = TrainConfig.preset(args.preset)
+    changes = {name: getattr(args, name) for name in
+               ("episodes", "schedule", "phase_episodes", "workers", "ray", "seed", "checkpoint_every",
+                "validate_every", "validate_episodes") if getattr(args, name, None) is not None}
+    env, dqn = cfg.env, cfg.dqn
+    if args.net:
+        env = env.replace(net_path=args.net, scenario=None)
+    elif args.scenario:
+        env = env.replace(scenario=args.scenario, net_path=None)
+    if args.mission:
+        env = env.replace(mission=args.mission)
+    if args.setting:
+        keep = {k: v for k, v in dataclasses.asdict(env.reward).items() if not k.startswith("lambda_")}
+        env = env.replace(reward=RewardConfig.preset(args.setting, **keep))
+    if args.collision_reward is not None:
+        env = env.replace(reward=dataclasses.replace(env.reward, w_collision=args.collision_reward))
+    if args.observation and args.observation != env.observation.kind:
+        from symco_sumo.config import default_observation
+
+        env = env.replace(observation=default_observation(args.observation))
+        if args.network is None:
+            dqn = dqn.replace(network=default_network(args.observation))
+    if args.network:
+        dqn = dqn.replace(network=args.network)
+    if args.device:
+        dqn = dqn.replace(device=args.device)
+    if args.reward_scale is not None:
+        dqn = dqn.replace(reward_scale=args.reward_scale)
+    return dataclasses.replace(cfg, env=env, dqn=dqn, **changes)
+
+
+def run(args) -> int:
+    from symco_sumo.files import read_json
+    from symco_sumo.training import TrainConfig, Trainer
+
+    cfg = config_from_args(args)
+    out = Path(args.out)
+    if args.resume and (out / "config.json").exists() and not args.config:
+        saved = TrainConfig.from_dict(read_json(out / "config.json", "run config").get("config", {}))
+        cfg = dataclasses.replace(saved, episodes=args.episodes or saved.episodes)
+    limit = None if args.time_limit is None else 60.0 * args.time_limit
+    result = Trainer(cfg, out, resume=args.resume, progress=not args.quiet, time_limit_s=limit).run()
+    state = "interrupted; resume with --resume" if result["interrupted"] else "done"
+    print(f"trained {result['episodes']} episodes ({state}): {cfg.dqn.network} on "
+          f"{cfg.env.observation.kind}, setting λ=({cfg.env.reward.lambda_e:g}, {cfg.env.reward.lambda_c:g}, "
+          f"{cfg.env.reward.lambda_s:g}), mission {cfg.env.mission}; checkpoint {result['checkpoint']}")
+    if cfg.episodes < SMOKE_EPISODES:
+        print(f"note: {cfg.episodes} episodes is a smoke run — learning to merge starts after ≈ 600–1,100 "
+              "episodes here; the README's real run is `symco train --preset cpu --episodes 20000 "
+              "--time-limit 58 --out runs/NAME` (≈ 1 h on one core)")
+    return 0

@@ -1,0 +1,115 @@
+"""One way to run jobs in parallel: in this process, in spawned processes, or on Ray.
+
+libsumo runs one simulation per process, so every parallel job that touches SUMO runs in
+a process of its own. :class:`WorkerPool` is used by training (rollout episodes, in
+long-lived workers that keep their env between episodes) and by the experiments (whole
+trials, ``fresh_process=True``: a new process per trial).
+
+- ``workers == 1`` and no Ray: jobs run here, one after another (no pickling).
+- ``workers > 1``: a :class:`~concurrent.futures.ProcessPoolExecutor` with the ``spawn``
+  start method (a forked libsumo is unsafe).
+- ``ray``: Ray tasks on ``"local"`` (start Ray here), ``"auto"`` (a running cluster) or an
+  address; :func:`start_ray` is the only place Ray is started.
+
+A job is ``fn(*args)`` with a picklable top-level ``fn``; results come back in job order
+from :meth:`WorkerPool.map`, or as they finish from :meth:`WorkerPool.as_completed`.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from typing import Any
+
+from symco_sumo.errors import ConfigError
+
+
+def start_ray(address: str):
+    """Connect to (``"auto"``, an address) or start (``"local"``) Ray, once per process;
+    returns the ``ray`` module."""
+    try:
+        import ray
+    except ImportError:
+        raise ConfigError("--ray needs Ray: pip install 'symco-sumo[ray]'") from None
+    if not ray.is_initialized():
+        ray.init(
+            address=None if address == "local" else address,
+            include_dashboard=False,
+            ignore_reinit_error=True,
+            log_to_driver=False,
+        )
+    return ray
+
+
+class WorkerPool:
+    """Runs jobs here, in ``workers`` spawned processes, or as Ray tasks.
+
+    Args:
+        workers: parallel jobs (1: in this process).
+        ray: a Ray address (see :func:`start_ray`) or None.
+        fresh_process: give every job a new process (a trial owns its process).
+    """
+
+    def __init__(self, workers: int = 1, *, ray: str | None = None, fresh_process: bool = False):
+        if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+            raise ConfigError(f"workers: expected an integer >= 1, got {workers!r}")
+        self.workers = workers
+        self.fresh_process = fresh_process
+        self._ray = start_ray(ray) if ray else None
+        self._remotes: dict = {}
+        self._executor: ProcessPoolExecutor | None = None
+        if self._ray is None and workers > 1:
+            self._executor = ProcessPoolExecutor(
+                max_workers=workers,
+                mp_context=mp.get_context("spawn"),
+                max_tasks_per_child=1 if fresh_process else None,
+            )
+
+    @property
+    def in_process(self) -> bool:
+        """Jobs run in this process."""
+        return self._ray is None and self._executor is None
+
+    def as_completed(self, fn: Callable, jobs: Sequence[tuple]) -> Iterator[tuple[int, Any]]:
+        """``(job index, result)`` as each job finishes (in order when in process, lazily:
+        stopping the iteration stops the work)."""
+        if self.in_process:
+            for i, args in enumerate(jobs):
+                yield i, fn(*args)
+            return
+        if self._ray is not None:
+            ray = self._ray
+            remote = self._remotes.get(fn)
+            if remote is None:
+                remote = ray.remote(num_cpus=1, max_calls=1 if self.fresh_process else 0)(fn)
+                self._remotes[fn] = remote
+            refs = {remote.remote(*args): i for i, args in enumerate(jobs)}
+            todo = list(refs)
+            while todo:
+                ready, todo = ray.wait(todo, num_returns=1)
+                for r in ready:
+                    yield refs[r], ray.get(r)
+            return
+        futures = {self._executor.submit(fn, *args): i for i, args in enumerate(jobs)}
+        for fut in as_completed(futures):
+            yield futures[fut], fut.result()
+
+    def map(self, fn: Callable, jobs: Sequence[tuple]) -> list:
+        """Results of ``fn(*args)`` for every job, in job order."""
+        out: list = [None] * len(jobs)
+        for i, result in self.as_completed(fn, jobs):
+            out[i] = result
+        return out
+
+    def close(self) -> None:
+        """Stop the worker processes (Ray's stay with the cluster); safe to call twice."""
+        if self._executor is not None:
+            self._executor.shutdown(wait=True, cancel_futures=True)
+            self._executor = None
+
+    def __enter__(self) -> WorkerPool:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()

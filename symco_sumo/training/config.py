@@ -1,0 +1,164 @@
+"""The configuration of a training run: one tree, saved as the run's ``config.json``.
+
+:class:`TrainConfig` nests the :class:`~symco_sumo.config.EnvConfig` it trains on (the
+scenario, traffic, reward and the typed observation) and the
+:class:`~symco_sumo.agents.dqn.DQNConfig` of the learner; its own fields are the schedule,
+the budget, seeds, workers and model selection.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+from symco_sumo.agents.dqn import DQNConfig
+from symco_sumo.agents.networks import IMAGE_NETWORKS
+from symco_sumo.config import EnvConfig, RewardConfig
+from symco_sumo.errors import ConfigError
+from symco_sumo.observe.config import VelocityMapConfig, observation_config
+
+SCHEDULES = ("semi-sequential", "simultaneous")
+PRESETS = ("cpu", "paper")
+# Episode seeds. Training episode e of a run with seed s: TRAIN_SEED + s * 1_000_003 + e;
+# validation episode i: VALIDATION_SEED + i; `symco evaluate` starts at 10,000 by default.
+# The three sets are disjoint for any run shorter than 500,000 episodes.
+TRAIN_SEED = 1_000_000
+VALIDATION_SEED = 500_000
+
+
+def train_seed(run_seed: int, episode: int) -> int:
+    """The episode seed of training episode ``episode`` of a run with seed ``run_seed``."""
+    return TRAIN_SEED + run_seed * 1_000_003 + episode
+
+
+def default_network(observation_kind: str) -> str:
+    """The Q-network that fits an observation kind: the paper's Conv3D for VelocityMaps,
+    the MLP for the occupancy grid and the kinematics table."""
+    return "conv3d" if observation_kind == "velocity_map" else "mlp"
+
+
+def _cpu_env() -> EnvConfig:
+    # the replay stores VelocityMaps as uint8 anyway; uint8 observations cross processes 4x lighter
+    return EnvConfig(observation=VelocityMapConfig.cpu(dtype="uint8"))
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """A training run; saved as ``config.json`` in the run directory."""
+
+    env: EnvConfig = field(default_factory=_cpu_env)
+    dqn: DQNConfig = field(default_factory=DQNConfig.cpu)
+    episodes: int = 600
+    schedule: str = "semi-sequential"
+    phase_episodes: int = 20  # k: episodes per learning agent before w+ is disseminated
+    seed: int = 0
+    workers: int = 1  # rollout processes (or Ray actors with `ray`)
+    ray: str | None = None  # "auto", "local" or a cluster address
+    checkpoint_every: int = 50  # [episodes]
+    updates_per_step: int = 1  # gradient steps per stored transition
+    # model selection: every `validate_every` episodes (0 = never) the current network runs
+    # greedily in every AV on `validate_episodes` validation seeds (VALIDATION_SEED + i, apart
+    # from training and test seeds); the best one so far is kept as best.pt
+    validate_every: int = 100
+    validate_episodes: int = 30
+
+    def __post_init__(self):
+        def need(ok, name, rule):
+            if not ok:
+                raise ConfigError(f"TrainConfig.{name}: expected {rule}, got {getattr(self, name)!r}")
+
+        def is_int(v):
+            return isinstance(v, int) and not isinstance(v, bool)
+
+        for name in ("episodes", "phase_episodes", "checkpoint_every", "workers", "validate_episodes"):
+            need(is_int(getattr(self, name)) and getattr(self, name) >= 1, name, "an integer >= 1")
+        for name in ("updates_per_step", "validate_every"):
+            need(is_int(getattr(self, name)) and getattr(self, name) >= 0, name, "an integer >= 0")
+        need(self.schedule in SCHEDULES, "schedule", f"one of {SCHEDULES}")
+        need(is_int(self.seed) and self.seed >= 0, "seed", "an integer >= 0")
+        need(isinstance(self.env, EnvConfig), "env", "an EnvConfig")
+        need(isinstance(self.dqn, DQNConfig), "dqn", "a DQNConfig")
+        kind = self.env.observation.kind
+        image = self.dqn.network in IMAGE_NETWORKS
+        if image != (kind == "velocity_map"):
+            raise ConfigError(
+                f"TrainConfig.dqn.network: {self.dqn.network!r} does not fit the {kind} observation; "
+                f"expected {'one of ' + ', '.join(IMAGE_NETWORKS) if kind == 'velocity_map' else 'mlp'}"
+            )
+
+    @classmethod
+    def preset(cls, name: str, **overrides) -> TrainConfig:
+        """``cpu``: learns on 2 cores within an hour; ``paper``: REFERENCE values."""
+        if name == "cpu":
+            base = cls()
+        elif name == "paper":
+            base = cls(
+                env=EnvConfig(observation=VelocityMapConfig.paper(dtype="uint8")),
+                episodes=15_000,
+                dqn=DQNConfig.paper(),
+                phase_episodes=100,
+                checkpoint_every=250,
+                validate_every=500,
+                validate_episodes=50,
+            )
+        else:
+            raise ConfigError(f"preset: expected one of {PRESETS}, got {name!r}")
+        return dataclasses.replace(base, **overrides)
+
+    def replace(self, **changes) -> TrainConfig:
+        return dataclasses.replace(self, **changes)
+
+    def to_dict(self) -> dict:
+        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        d["env"] = self.env.to_dict()
+        d["dqn"] = self.dqn.to_dict()
+        return d
+
+    @classmethod
+    def from_dict(cls, data: dict) -> TrainConfig:
+        """Inverse of :meth:`to_dict`; also reads the flat layout of run directories
+        written before the config tree (``setting``, ``mission``, ``observation_preset``, …
+        at the top level)."""
+        if not isinstance(data, dict):
+            raise ConfigError(f"train config: expected a JSON object, got {type(data).__name__}")
+        data = dict(data)
+        if "env" not in data:
+            data = _from_flat(data)
+        known = {f.name for f in dataclasses.fields(cls)}
+        unknown = set(data) - known
+        if unknown:
+            raise ConfigError(f"train config: unknown fields {sorted(unknown)}; expected some of {sorted(known)}")
+        if isinstance(data.get("env"), dict):
+            data["env"] = EnvConfig.from_dict(data["env"])
+        if isinstance(data.get("dqn"), dict):
+            data["dqn"] = DQNConfig.from_dict(data["dqn"])
+        return cls(**data)
+
+
+# the flat fields of the first layout, and how they became the env config
+_FLAT_ENV = ("setting", "lambda_e", "lambda_c", "lambda_s", "merge_reward", "collision_reward",
+             "mission", "scenario", "net_path", "randomness", "observation_preset", "history")
+
+
+def _from_flat(data: dict[str, Any]) -> dict[str, Any]:
+    flat = {k: data.pop(k) for k in _FLAT_ENV if k in data}
+    overrides = {k: flat[k] for k in ("lambda_e", "lambda_c", "lambda_s", "merge_reward")
+                 if flat.get(k) is not None}
+    if flat.get("collision_reward") is not None:
+        overrides["w_collision"] = flat["collision_reward"]
+    for k, v in overrides.items():
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise ConfigError(f"train config: {k}: expected a finite number, got {v!r}")
+    net_path = flat.get("net_path")
+    data["env"] = EnvConfig(
+        scenario=None if net_path else flat.get("scenario", "merge_paper"),
+        net_path=net_path,
+        mission=flat.get("mission", "hv"),
+        randomness=flat.get("randomness", 1.0),
+        reward=RewardConfig.preset(flat.get("setting", "SC"), **overrides),
+        observation=observation_config("velocity_map", preset=flat.get("observation_preset", "cpu"),
+                                       dtype="uint8", history=flat.get("history", 10)),
+    )
+    return data
