@@ -19,7 +19,6 @@ from symco_sumo.errors import ConfigError
 from symco_sumo.observe.config import OBSERVATIONS
 from symco_sumo.training.config import PRESETS, SCHEDULES
 
-
 SMOKE_EPISODES = 500  # below this a run cannot have learned to merge (docs/learning.md)
 
 
