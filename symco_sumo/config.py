@@ -74,8 +74,12 @@ class TrafficConfig:
     randomness level, and each draw is clipped at ``clip_sigmas`` of its spread.
     """
 
-    platoon: str = "HHAHAHAHAHHHHHHHHHHHHHHH"  # 4 AVs inside 20 HVs; see docs/scenario.md
-    mission_slot: int = 6  # the HV between the 3rd and 4th AV: the 4th is the guide AV
+    # 4 AVs inside 20 HVs (slots 1, 5, 7, 9). The mission meets hv_3 (slot 4, just ahead of
+    # av_1) at the merge point, so that no single AV can let it in: braking alone, the AV
+    # behind it (av_1) leaves the stream ahead too slow, any other opens its gap too far
+    # from the mission or too late. docs/scenario.md has the probes that show it.
+    platoon: str = "HAHHHAHAHAHHHHHHHHHHHHHH"
+    mission_slot: int = 4  # the HV just ahead of av_1, the guide AV
     head_position_m: float = 215.0  # [m] platoon head's centre, along the main road, at t=0
     # [m] centre-to-centre: the HVs' IDM equilibrium gap at 25 m/s (tau 0.4 s, v0 30 m/s)
     spacing_m: float = 21.5
@@ -83,7 +87,7 @@ class TrafficConfig:
     platoon_speed_mps: float = 25.0
     speed_std_mps: float = 2.0 / 3.0  # REFERENCE §2: ±2 m/s at 3σ
     mission_speed_mps: float = 25.0
-    mission_offset_m: float = 0.0  # [m] extra head start of the mission vehicle (+ = ahead)
+    mission_offset_m: float = 5.0  # [m] extra head start of the mission vehicle (+ = ahead)
     mission_position_std_m: float = 5.0 / 3.0  # REFERENCE §2: N(0, 5/3) clipped ±5 m
     clip_sigmas: float = 3.0
 

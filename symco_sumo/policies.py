@@ -1,7 +1,10 @@
-"""Scripted policies over the snapshot: ``idle``, ``random`` and ``cooperative``.
+"""Scripted policies over the snapshot: ``idle``, ``random``, ``cooperative``, and the
+scenario probes ``careful`` and ``yield_K``.
 
-They are baselines and data collectors; a policy maps ``(snapshot, agent rows)`` to one
-meta-action per agent (see :mod:`symco_sumo.sim.control` for the action numbering).
+They are baselines, data collectors and the probes of the scenario report
+(:mod:`symco_sumo.scenario_report`); a policy maps ``(snapshot, agent rows, speed
+levels)`` to one meta-action per agent (see :mod:`symco_sumo.sim.control` for the action
+numbering). The rows follow ``env.agents`` (``av_0`` … front to back).
 """
 
 from __future__ import annotations
@@ -11,7 +14,7 @@ import numpy as np
 from symco_sumo.sim.control import ACCELERATE, DECELERATE, IDLE, LANE_LEFT, N_ACTIONS
 from symco_sumo.snapshot import MISSION, Snapshot
 
-POLICIES = ("idle", "random", "cooperative")
+POLICIES = ("idle", "random", "cooperative", "careful")  # plus yield_K (K = an AV's index)
 
 
 def leader_gap(snap: Snapshot, row: int, lane_halfwidth_m: float = 1.8) -> tuple[float, float]:
@@ -42,6 +45,17 @@ def lane_gaps(snap: Snapshot, row: int, offset_m: float) -> tuple[float, float, 
         j = np.flatnonzero(behind)[np.argmax(snap.s[behind])]
         gap_b, v_b = snap.s[row] - snap.s[j] - 0.5 * (snap.length[j] + snap.length[row]), snap.v_s[j]
     return float(gap_a), float(gap_b), float(v_a), float(v_b)
+
+
+def mission_merge_action(snap: Snapshot, row: int, safe: bool) -> int:
+    """An autonomous mission vehicle on the ramp: change left as soon as the gaps in the
+    main lane are safe (0.5 s headway plus a closing-speed term each way), else hold
+    (or brake when its own gap ahead is not ``safe``)."""
+    gap_a, gap_b, v_a, v_b = lane_gaps(snap, row, 4.0)
+    v = snap.v_s[row]
+    ok_ahead = gap_a > 0.5 * v + 2.0 + 2.0 * max(0.0, v - v_a)
+    ok_behind = gap_b > 0.5 * min(v_b, 40.0) + 2.0 + 2.0 * max(0.0, v_b - v)
+    return LANE_LEFT if ok_ahead and ok_behind else (IDLE if safe else DECELERATE)
 
 
 class IdlePolicy:
@@ -78,7 +92,9 @@ class CooperativePolicy:
 
     name = "cooperative"
 
-    def __init__(self, headway_s: float = 1.0, middle_level: int = 1):
+    # headway 0.5 s: the platoon drives 0.66 s apart; with 1 s the AVs ahead would brake at
+    # t = 0 instead of opening the gap (measured: 8 % merged on merge_paper, docs/scenario.md)
+    def __init__(self, headway_s: float = 0.5, middle_level: int = 1):
         self.headway_s = headway_s
         self.middle_level = middle_level
 
@@ -94,11 +110,7 @@ class CooperativePolicy:
             closing = max(0.0, snap.v_s[r] - v_lead) if np.isfinite(v_lead) else 0.0
             safe = gap > self.headway_s * snap.speed[r] + 2.0 * closing + 2.0
             if snap.role[r] == MISSION and not snap.on_main[r]:
-                gap_a, gap_b, v_a, v_b = lane_gaps(snap, r, 4.0)
-                v = snap.v_s[r]
-                ok_ahead = gap_a > 0.5 * v + 2.0 + 2.0 * max(0.0, v - v_a)
-                ok_behind = gap_b > 0.5 * min(v_b, 40.0) + 2.0 + 2.0 * max(0.0, v_b - v)
-                a = LANE_LEFT if ok_ahead and ok_behind else (IDLE if safe else DECELERATE)
+                a = mission_merge_action(snap, r, safe)
             elif s_m is None or snap.mission_merged:
                 a = ACCELERATE if level < self.middle_level and safe else (DECELERATE if level > self.middle_level or not safe else IDLE)
             elif r == guide:
@@ -113,8 +125,56 @@ class CooperativePolicy:
         return actions
 
 
+class CarefulPolicy:
+    """A careful driver that does not cooperate: brake (DECELERATE) when the gap to the
+    vehicle ahead falls below ``headway_s`` · speed + 2 · closing speed + 2 m, else move
+    towards the middle speed level (25 m/s) and hold it. The scenario probes' "other AVs".
+    An autonomous mission vehicle merges as in the cooperative formation
+    (:func:`mission_merge_action`)."""
+
+    name = "careful"
+
+    def __init__(self, headway_s: float = 1.0, middle_level: int = 1):
+        self.headway_s = headway_s
+        self.middle_level = middle_level
+
+    def action(self, snap: Snapshot, row: int, level: int) -> int:
+        gap, v_lead = leader_gap(snap, row)
+        closing = max(0.0, snap.v_s[row] - v_lead) if np.isfinite(v_lead) else 0.0
+        safe = gap >= self.headway_s * snap.speed[row] + 2.0 * closing + 2.0
+        if snap.role[row] == MISSION and not snap.on_main[row]:  # an autonomous mission vehicle
+            return mission_merge_action(snap, row, safe)
+        if not safe:
+            return DECELERATE
+        if level < self.middle_level:
+            return ACCELERATE
+        return DECELERATE if level > self.middle_level else IDLE
+
+    def __call__(self, snap: Snapshot, rows: list[int], levels: list[int] | None = None) -> list[int]:
+        levels = levels if levels is not None else [self.middle_level] * len(rows)
+        return [int(self.action(snap, r, lv)) for r, lv in zip(rows, levels, strict=True)]
+
+
+class SingleYieldPolicy(CarefulPolicy):
+    """One AV (the ``k``-th agent, ``av_k``) only decelerates until the mission vehicle has
+    merged; every other AV is a :class:`CarefulPolicy` driver. The premise probe: one
+    yielding AV should not be enough for the mission vehicle to merge."""
+
+    def __init__(self, k: int, headway_s: float = 1.0, middle_level: int = 1):
+        super().__init__(headway_s, middle_level)
+        self.k = int(k)
+        self.name = f"yield_{self.k}"
+
+    def __call__(self, snap: Snapshot, rows: list[int], levels: list[int] | None = None) -> list[int]:
+        actions = super().__call__(snap, rows, levels)
+        if not snap.mission_merged and self.k < len(rows):
+            actions[self.k] = int(DECELERATE)
+        return actions
+
+
 def make_policy(name: str, seed: int | None = None):
-    """A scripted policy by name (``idle``, ``random``, ``cooperative``)."""
+    """A scripted policy by name (``idle``, ``random``, ``cooperative``, ``careful`` or
+    ``yield_K``)."""
     from symco_sumo.errors import ConfigError
 
     if name == "idle":
@@ -123,4 +183,8 @@ def make_policy(name: str, seed: int | None = None):
         return RandomPolicy(seed)
     if name == "cooperative":
         return CooperativePolicy()
-    raise ConfigError(f"policy: expected one of {', '.join(POLICIES)}, got {name!r}")
+    if name == "careful":
+        return CarefulPolicy()
+    if name.startswith("yield_") and name[6:].isdigit():
+        return SingleYieldPolicy(int(name[6:]))
+    raise ConfigError(f"policy: expected one of {', '.join(POLICIES)} or yield_K, got {name!r}")

@@ -17,7 +17,7 @@ def test_render_writes_channel_pngs_animation_and_preview(tmp_path):
     r = symco("render", "--seed", 0, "--out", out, "--steps", "0,2", "--preset", "cpu",
               "--episode-seconds", 6, "--dpi", 50, "--quiet")
     assert r.returncode == 0, r.stderr
-    assert "animation shows av_2" in r.stdout  # the guide AV: nearest behind the mission vehicle
+    assert "animation shows av_1" in r.stdout  # the guide AV: nearest behind the mission vehicle
     for agent in ("av_0", "av_1", "av_2", "av_3"):
         for step in (0, 2):
             png = out / f"velocity_map_{agent}_step{step}.png"

@@ -20,7 +20,15 @@ EXIT_INTERRUPTED = 130
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from symco_sumo.commands import evaluate, experiment, render, scenarios, simulate, train
+    from symco_sumo.commands import (
+        evaluate,
+        experiment,
+        inspect,
+        render,
+        scenarios,
+        simulate,
+        train,
+    )
 
     parser = argparse.ArgumentParser(
         prog="symco",
@@ -28,7 +36,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
-    for module in (scenarios, simulate, render, train, evaluate, experiment):
+    for module in (scenarios, inspect, simulate, render, train, evaluate, experiment):
         module.register(sub)
     return parser
 

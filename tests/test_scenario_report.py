@@ -1,0 +1,48 @@
+"""The scenario report and the paper's premise on the default scenario: one yielding AV is
+not enough for the human-driven mission vehicle to merge, the formation is."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from symco_sumo.config import EnvConfig
+from symco_sumo.scenario_report import PREMISE, competitiveness, premise_verdict
+
+
+@pytest.fixture(scope="module")
+def merge_paper_table():
+    return competitiveness(EnvConfig(observation="kinematics"), episodes=30, progress=False).set_index("probe")
+
+
+def test_idle_avs_do_not_let_the_mission_in(merge_paper_table):
+    assert merge_paper_table.loc["idle", "merge_failed_pct"] >= PREMISE["idle_merge_failed_min"]
+
+
+@pytest.mark.parametrize("k", range(4))
+def test_one_yielding_av_is_not_enough(merge_paper_table, k):
+    row = merge_paper_table.loc[f"yield_{k}"]
+    assert row["merge_failed_pct"] >= PREMISE["single_yield_merge_failed_min"], row.to_dict()
+
+
+def test_the_cooperative_formation_merges_safely(merge_paper_table):
+    row = merge_paper_table.loc["cooperative"]
+    assert row["merge_failed_pct"] <= PREMISE["cooperative_merge_failed_max"]
+    assert row["crashed_pct"] <= PREMISE["cooperative_crashed_max"]
+    assert premise_verdict(merge_paper_table.reset_index())["premise_met"]
+
+
+def test_inspect_command_writes_json_and_markdown(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "symco_sumo.commands", "inspect", "--scenario", "merge_2lane",
+                        "--episodes", "3", "--out", str(tmp_path), "--quiet"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    report = json.loads((tmp_path / "report.json").read_text())
+    assert [p["probe"] for p in report["probes"]] == ["idle", "yield_0", "yield_1", "yield_2", "yield_3",
+                                                      "cooperative"]
+    assert report["geometry"]["main_lanes"] == 2 and report["geometry"]["acceleration_lane_m"] > 0
+    md = (tmp_path / "report.md").read_text()
+    assert "| yield_3 |" in md and "merge point" in md and "Premise" in r.stdout
