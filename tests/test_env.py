@@ -239,3 +239,12 @@ def test_aec_view_passes_pettingzoo_api_test():
         api_test(env, num_cycles=30)
     finally:
         env.close()
+
+
+def test_render_mode_human_means_sumo_gui():
+    env = symco_sumo.parallel_env(observation="kinematics", render_mode="human")
+    try:  # sumo-gui runs over TraCI; starting it needs a display, which reset() checks
+        assert env.render_mode == "human" and env.config.gui and env.config.backend == "traci"
+        assert env.render() is None
+    finally:
+        env.close()

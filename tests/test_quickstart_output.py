@@ -1,0 +1,28 @@
+"""What the quick start prints and writes explains itself: randomness by name, what the
+table means, Markdown without optional packages, and a smoke-run note after a short run."""
+
+import subprocess
+import sys
+
+
+def symco(*args):
+    return subprocess.run([sys.executable, "-m", "symco_sumo.commands", *map(str, args)], capture_output=True,
+                          text=True, timeout=600)
+
+
+def test_evaluate_prints_randomness_by_name_and_writes_a_markdown_table(tmp_path):
+    r = symco("evaluate", "--policy", "idle", "--episodes", 2, "--randomness", "medium", "--out", tmp_path,
+              "--quiet")
+    assert r.returncode == 0, r.stderr
+    assert "randomness=medium" in r.stdout and "merge failed %" in r.stdout
+    assert "crashed %: episodes with any collision" in r.stdout  # what the numbers mean
+    md = (tmp_path / "summary.md").read_text().splitlines()
+    assert md[0].startswith("| metric | value | ci95_low | ci95_high | n |") and md[1].startswith("|---")
+    assert any(line.startswith("| merge failed % | 100.00 |") for line in md)
+
+
+def test_a_short_training_run_says_it_is_a_smoke_run(tmp_path):
+    r = symco("train", "--episodes", 2, "--validate-every", 0, "--out", tmp_path / "run", "--quiet")
+    assert r.returncode == 0, r.stderr
+    assert "smoke run" in r.stdout and "--episodes 20000" in r.stdout
+    assert "conv3d on velocity_map" in r.stdout
