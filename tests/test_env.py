@@ -248,3 +248,19 @@ def test_render_mode_human_means_sumo_gui():
         assert env.render() is None
     finally:
         env.close()
+
+
+def test_snapshot_carries_speed_levels_lane_changes_and_odometer(make_env):
+    env = make_env()
+    env.reset(seed=0)
+    snap = env.snapshot
+    rows = [snap.index(a) for a in env.agents]
+    assert (snap.speed_level[rows] == 1).all() and (snap.target_speed_mps[rows] == 25.0).all()
+    hv = int(np.flatnonzero(snap.role == 0)[0])
+    assert snap.speed_level[hv] == -1 and np.isnan(snap.target_speed_mps[hv])  # not controlled
+    env.step({a: ACCELERATE for a in env.agents})
+    snap2 = env.snapshot
+    rows2 = [snap2.index(a) for a in env.agents]
+    assert (snap2.speed_level[rows2] == 2).all() and (snap2.target_speed_mps[rows2] == 35.0).all()
+    assert not snap2.lane_changed.any() and (snap2.odometer_m[rows2] > snap.odometer_m[rows]).all()
+    np.testing.assert_array_equal(snap2.prev_accel[rows2], snap.accel[rows])  # Δa for the reward
