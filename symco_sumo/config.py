@@ -162,6 +162,8 @@ class RewardConfig:
             _check("RewardConfig", f.name, getattr(self, f.name))
         for f in ("eta", "min_distance_m", "accel_range_mps2"):
             _check("RewardConfig", f, getattr(self, f), positive=True)
+        # psi < 0 would make a far human count more than a near one (paper Eq. 2: 1/d^psi)
+        _check("RewardConfig", "psi", self.psi, nonneg=True)
         if self.speed_high_mps <= self.speed_low_mps:
             raise ConfigError(
                 f"RewardConfig.speed_high_mps: expected > speed_low_mps ({self.speed_low_mps}), got {self.speed_high_mps}"

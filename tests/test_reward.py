@@ -90,3 +90,10 @@ def test_visibility_v2v_union_and_local():
     np.testing.assert_array_equal(local[0], [True, False, True, False])
     shared = visibility(snap, [0, 1], range_m=100, v2v=True)
     np.testing.assert_array_equal(shared[0], [True, True, True, True])
+
+
+def test_negative_psi_is_refused():
+    # 1/d^psi with psi < 0 would weigh far humans more than near ones: meaningless episodes
+    with pytest.raises(ConfigError, match="psi: expected >= 0"):
+        RewardConfig(psi=-1.0)
+    assert RewardConfig(psi=0.0).psi == 0.0
