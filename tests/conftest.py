@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-NETS = {name: ROOT / "networks" / name / f"{name}.net.xml" for name in ("merge_paper", "merge_2lane")}
+NETS = {name: ROOT / "networks" / name / f"{name}.net.xml" for name in ("merge_paper", "merge_2lane", "merge_curve")}
 
 
 @pytest.fixture

@@ -59,7 +59,7 @@ def test_same_seed_same_episode(make_env):
     assert not np.array_equal(a[0], c[0])
 
 
-@pytest.mark.parametrize("scenario", ["merge_paper", "merge_2lane"])
+@pytest.mark.parametrize("scenario", ["merge_paper", "merge_2lane", "merge_curve"])
 def test_idle_fails_and_cooperative_merges(make_env, scenario):
     from symco_sumo.policies import CooperativePolicy
     from symco_sumo.rollout import run_episodes, scripted

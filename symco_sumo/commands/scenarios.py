@@ -22,6 +22,7 @@ def run(args) -> int:
         s = info.summary()
         rows.append({"scenario": name, "length_m": s["length_m"], "main_lanes": s["main_lanes"],
                      "merge_point_m": s["merge_point_m"], "merge_lane_m": s["merge_lane_m"],
-                     "ramp": s["ramp"], "description": src.description})
+                     "ramp": s["ramp"], "on_ramps": s["on_ramps"],
+                     "description": src.description})
     print(pd.DataFrame(rows).to_string(index=False))
     return 0

@@ -90,7 +90,7 @@ class SumoBackend:
                  fcd_period_s: float = 0.1, reader: str = "auto",
                  speed_levels_mps: tuple[float, ...] = (15.0, 25.0, 35.0), hold_s: float = 1.0):
         self.info = info
-        self.controller = Controller(tuple(speed_levels_mps), frozenset(info.accel_lanes), hold_s=hold_s)
+        self.controller = Controller(tuple(speed_levels_mps), frozenset(info.dead_end_lanes), hold_s=hold_s)
         self.vtypes = Path(vtypes)
         self.step_length_s = step_length_s
         self.backend = backend

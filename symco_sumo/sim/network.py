@@ -1,28 +1,42 @@
-"""Read a merge network with sumolib: main road, on-ramp, merge point, Frenet frame.
+"""Read a merge network with sumolib: main road, on-ramps, merge point, Frenet frame.
 
 Any ``.net.xml`` with an on-ramp joining a main road is a scenario. The analysis finds,
 without code changes:
 
-- the *merge edge*: the first edge entered from two (or more) upstream edges; the
-  upstream edge with the most lanes (ties: the straightest continuation) is the main
-  road, the others are ramps;
-- the main route: the main edge's chain upstream and the widest successor chain
-  downstream of the merge edge;
-- the acceleration lane(s): lanes of the merge edge reached from the ramp that do not
-  continue downstream; where the ramp lane continues (a lane gain), the merge is a
-  zipper and ``merge_end_s == merge_s``;
-- the Frenet reference line: the rightmost through lane of the main route, lane shapes
-  concatenated (sumolib geometry).
+- the *main road*: at an edge entered from two (or more) upstream edges, the incoming
+  edge that is the main road is, in this order: the one whose lanes do not run out
+  (an acceleration lane ends while the road goes on: :func:`_lane_runs_out`), the
+  higher ``priority``, the higher speed limit, the more lanes, the straighter
+  continuation. Its chain upstream and the widest successor chain downstream are the
+  main route; where several such routes exist (separate roads), the one with the most
+  on-ramps, then the longest, is taken;
+- the *on-ramps* (:class:`OnRamp`, ``NetworkInfo.on_ramps``): every other edge that
+  enters a main-route edge, ordered along the road. The **default** is the first one
+  downstream of the road's start (ties at one merge edge: the ramp ranked first by the
+  rule above); ``ramp_edge`` picks another (an edge further up a ramp's chain works too);
+- the acceleration lane(s) of each ramp: lanes of its merge edge reached from the ramp
+  and not from the main road, followed downstream along the route (an acceleration lane
+  may span several edges) until they end or join a main lane. Where a ramp lane instead
+  continues to the end of the route (a lane gain), the merge is a zipper and
+  ``merge_end_s == merge_s``;
+- the Frenet reference line: the rightmost through lane of the main route (no
+  acceleration lane, continuing on the route), lane shapes concatenated (sumolib
+  geometry).
 
 ``main_route`` (edge ids) and ``ramp_edge`` override the automatic choice; they may come
-from a ``scenario.toml`` beside the network (see :func:`load_scenario_file`).
+from a ``scenario.toml`` beside the network (see :func:`load_scenario_file`). Overrides
+that contradict the network are refused with one line naming the edge and what was
+expected: a ``ramp_edge`` that is a main-road edge or does not lead onto the main road,
+a ``main_route`` whose edges do not follow each other, and any merge lane shorter than
+one car plus its gap (:data:`MIN_MERGE_LANE_M`; refused, not warned: the mission vehicle
+could not enter it).
 """
 
 from __future__ import annotations
 
 import math
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -31,6 +45,11 @@ from symco_sumo.errors import ScenarioError
 from symco_sumo.snapshot import LaneStrip, RoadGeometry
 
 _PASSENGER = "passenger"
+#: [m] shortest usable acceleration lane: one car (5 m, routes/vtypes.add.xml) plus its
+#: minGap (2 m). A shorter one is refused: the mission vehicle could not even enter it.
+MIN_MERGE_LANE_M = 7.0
+#: [m] how far :func:`_lane_runs_out` follows a lane before it counts as continuing.
+_RUN_OUT_LOOKAHEAD_M = 1000.0
 
 
 @dataclass(frozen=True)
@@ -86,6 +105,20 @@ class FrenetFrame:
 
 
 @dataclass(frozen=True)
+class OnRamp:
+    """One on-ramp of the main road, as :func:`analyze_network` found it."""
+
+    edge: str  # the ramp edge that enters the main road
+    merge_edge: str  # the main-road edge it enters
+    lanes: int  # passenger lanes of ``edge``
+    speed_limit_mps: float  # [m/s] highest lane speed limit of ``edge``
+    accel_lane_m: float  # [m] acceleration-lane length along s (0: lane gain / zipper)
+    merge_s: float  # [m] merge point (start of ``merge_edge``) along the reference line
+    accel_lanes: tuple[str, ...]  # lane ids of its acceleration lane (empty for a zipper)
+    default: bool  # the one used without ramp_edge: the first downstream of the road's start
+
+
+@dataclass(frozen=True)
 class NetworkInfo:
     """What a merge scenario needs to know about its network."""
 
@@ -101,6 +134,22 @@ class NetworkInfo:
     main_lane_count: int
     main_start_offsets_m: dict  # main-route edge id -> distance of its start along the route
     through_lane_index: dict  # main-route edge id -> index of its rightmost through lane
+    on_ramps: tuple[OnRamp, ...] = ()  # every on-ramp of the main road, upstream first
+    # edge id -> speed limit of each lane [m/s] (main route and ramp chain)
+    lane_speeds_mps: dict = field(default_factory=dict)
+    # ramp-chain edge id -> lane the mission vehicle departs on (the one nearest the main road)
+    ramp_lane_index: dict = field(default_factory=dict)
+    # acceleration lanes of every on-ramp: neither main-road lanes nor platoon lanes
+    dead_end_lanes: frozenset[str] = frozenset()
+
+    @property
+    def ramp_edge(self) -> str:
+        """The on-ramp in use: the ramp edge that enters the merge edge."""
+        return self.ramp_route[-1]
+
+    def lane_speed(self, edge: str, lane: int) -> float:
+        """Speed limit [m/s] of lane ``lane`` of ``edge`` (main route or ramp chain)."""
+        return self.lane_speeds_mps[edge][lane]
 
     @property
     def merge_s(self) -> float:
@@ -122,6 +171,7 @@ class NetworkInfo:
             "length_m": round(self.frame.length, 1),
             "merge_point_m": round(self.merge_s, 1),
             "merge_lane_m": round(self.merge_end_s - self.merge_s, 1),
+            "on_ramps": " ".join(r.edge for r in self.on_ramps),
         }
 
 
@@ -142,6 +192,10 @@ def _allows_cars(edge) -> bool:
     return any(lane.allows(_PASSENGER) for lane in edge.getLanes())
 
 
+def _car_lanes(edge) -> list:
+    return [lane for lane in edge.getLanes() if lane.allows(_PASSENGER)]
+
+
 def _heading(shape, at_end: bool) -> float:
     (x0, y0), (x1, y1) = (shape[-2], shape[-1]) if at_end else (shape[0], shape[1])
     return math.atan2(y1 - y0, x1 - x0)
@@ -151,35 +205,175 @@ def _turn(a: float, b: float) -> float:
     return abs((b - a + math.pi) % (2 * math.pi) - math.pi)
 
 
-def _rank_main(edge, into):
-    """Sort key: the main road is the widest, then the straightest, incoming edge."""
-    return (-edge.getLaneNumber(), _turn(_heading(edge.getShape(), True), _heading(into.getShape(), False)))
+def _turn_into(edge, into) -> float:
+    return _turn(_heading(edge.getShape(), True), _heading(into.getShape(), False))
+
+
+def _edge_speed(edge) -> float:
+    return max((lane.getSpeed() for lane in _car_lanes(edge)), default=0.0)
+
+
+def _is_turnaround(a, b) -> bool:
+    """``a`` -> ``b`` is a U-turn onto the opposite direction of the same road."""
+    return a.getFromNode().getID() == b.getToNode().getID() and a.getToNode().getID() == b.getFromNode().getID()
 
 
 def _normal_incoming(edge):
-    return [e for e in edge.getIncoming() if e.getFunction() != "internal" and _allows_cars(e)]
+    return [e for e in edge.getIncoming() if e.getFunction() != "internal" and _allows_cars(e)
+            and not _is_turnaround(e, edge)]
 
 
 def _normal_outgoing(edge):
-    return [e for e in edge.getOutgoing() if e.getFunction() != "internal" and _allows_cars(e)]
+    return [e for e in edge.getOutgoing() if e.getFunction() != "internal" and _allows_cars(e)
+            and not _is_turnaround(edge, e)]
+
+
+def _reached_lanes(src, dst) -> list:
+    """Lanes of ``dst`` that a connection from a lane of ``src`` leads to (passenger only)."""
+    out = []
+    for lane in src.getLanes():
+        for c in lane.getOutgoing():
+            to = c.getToLane()
+            if c.getTo() is dst and to.allows(_PASSENGER) and to not in out:
+                out.append(to)
+    return out
+
+
+def _lane_runs_out(lane, travelled_m: float = 0.0, seen: frozenset = frozenset()) -> bool:
+    """True if every way on from ``lane`` ends in a lane that stops while its road goes on
+    (an acceleration lane), within :data:`_RUN_OUT_LOOKAHEAD_M`. A lane that reaches the
+    end of the network, or goes on further than that, does not run out."""
+    outs = [c.getToLane() for c in lane.getOutgoing()
+            if c.getToLane().allows(_PASSENGER) and c.getTo().getFunction() != "internal"]
+    if not outs:
+        return bool(_normal_outgoing(lane.getEdge()))  # the road goes on, this lane does not
+    travelled_m += lane.getLength()
+    if travelled_m >= _RUN_OUT_LOOKAHEAD_M:
+        return False
+    seen = seen | {lane.getID()}
+    return all(t.getID() not in seen and _lane_runs_out(t, travelled_m, seen) for t in outs)
+
+
+def _main_key(edge, into):
+    """Sort key of the edges entering ``into``: the main road first (module docstring)."""
+    reached = _reached_lanes(edge, into)
+    runs_out = bool(reached) and all(_lane_runs_out(lane) for lane in reached)
+    return (runs_out, -edge.getPriority(), -_edge_speed(edge), -len(_car_lanes(edge)), _turn_into(edge, into))
+
+
+def _next_key(cur, nxt):
+    """Sort key of the edges leaving ``cur``: the main road goes on along the first."""
+    return (-nxt.getPriority(), -nxt.getLaneNumber(), _turn_into(cur, nxt))
 
 
 def _upstream_chain(edge, seen: set) -> list[str]:
-    """``edge`` and its widest, straightest predecessors back to a source, upstream first.
-    ``seen`` (edge ids to avoid; updated) stops cycles and keeps chains apart."""
+    """``edge`` and its main-road predecessors (:func:`_main_key`) back to a source,
+    upstream first. ``seen`` (edge ids to avoid; updated) stops cycles and keeps chains apart."""
     chain = [edge.getID()]
     cur = edge
     while True:
         prev = [e for e in _normal_incoming(cur) if e.getID() not in seen]
         if not prev:
             return chain
-        cur = sorted(prev, key=lambda e: _rank_main(e, cur))[0]
+        cur = min(prev, key=lambda e, into=cur: _main_key(e, into))
         chain.insert(0, cur.getID())
         seen.add(cur.getID())
 
 
+def _route_through(merge, main_in) -> list[str]:
+    """The main route through ``merge`` entered from ``main_in``: its chain upstream and
+    the widest, straightest successor chain downstream."""
+    seen = {main_in.getID(), merge.getID()}
+    route = _upstream_chain(main_in, seen) + [merge.getID()]
+    cur = merge
+    while True:
+        nxt = [e for e in _normal_outgoing(cur) if e.getID() not in seen]
+        if not nxt:
+            return route
+        cur = min(nxt, key=lambda e, c=cur: _next_key(c, e))
+        route.append(cur.getID())
+        seen.add(cur.getID())
+
+
+def _ramps_along(route: list[str], edges: dict) -> list[tuple[int, object]]:
+    """(index of the merge edge in ``route``, ramp edge) of every edge entering the route
+    from off it, upstream first; ramps into one merge edge in :func:`_main_key` order."""
+    on_route = set(route)
+    found = []
+    for i in range(1, len(route)):
+        merge = edges[route[i]]
+        ramps = [e for e in _normal_incoming(merge) if e.getID() not in on_route]
+        found += [(i, e) for e in sorted(ramps, key=lambda e, m=merge: _main_key(e, m))]
+    return found
+
+
+def _ramp_onto(ramp, on_route: set, max_edges: int = 100):
+    """(edges from ``ramp`` to the one entering the route, the route edge it enters),
+    walking downstream along a single chain; None if it does not reach the route so."""
+    path = [ramp]
+    for _ in range(max_edges):
+        outs = _normal_outgoing(path[-1])
+        onto = [e for e in outs if e.getID() in on_route]
+        if onto:
+            return path, onto[0]
+        if len(outs) != 1 or outs[0] in path:
+            return None
+        path.append(outs[0])
+    return None
+
+
+def _first_merge_downstream(ramp, max_edges: int = 100):
+    """(edges from ``ramp`` to the one entering the merge, the merge edge): the first edge
+    downstream of ``ramp`` (a single chain) that another road enters too; or None."""
+    path = [ramp]
+    for _ in range(max_edges):
+        outs = _normal_outgoing(path[-1])
+        for o in outs:
+            if len(_normal_incoming(o)) >= 2:
+                return path, o
+        if len(outs) != 1 or outs[0] in path:
+            return None
+        path.append(outs[0])
+    return None
+
+
+def _accel_lanes(route_edges: list, i: int, ramp) -> list:
+    """The acceleration lane(s) of ``ramp`` entering ``route_edges[i]``: lanes reached from
+    the ramp and not from the main road, followed along the route while they go on as a
+    lane of their own. A lane that reaches the route's end is a lane gain, not one."""
+    merge = route_edges[i]
+    main_targets = _reached_lanes(route_edges[i - 1], merge)
+    lanes = []
+    for start in _reached_lanes(ramp, merge):
+        if start in main_targets:
+            continue
+        chain, lane, k = [start], start, i
+        while True:
+            if k + 1 >= len(route_edges):  # still a lane of its own at the route's end
+                chain = []
+                break
+            nxt = route_edges[k + 1]
+            cont = [c.getToLane() for c in lane.getOutgoing() if c.getTo() is nxt]
+            if not cont:
+                break  # the lane ends here (a dead end)
+            others = _reached_lanes_from(route_edges[k], nxt, exclude=chain)
+            if cont[0] in others:
+                break  # it joins a main lane at the end of this edge
+            chain.append(cont[0])
+            lane, k = cont[0], k + 1
+        lanes += [ln for ln in chain if ln not in lanes]
+    return lanes
+
+
+def _reached_lanes_from(src, dst, exclude) -> list:
+    """Like :func:`_reached_lanes`, from the lanes of ``src`` not in ``exclude``."""
+    return [c.getToLane() for lane in src.getLanes() if lane not in exclude
+            for c in lane.getOutgoing() if c.getTo() is dst]
+
+
 def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> NetworkInfo:
-    """Find the merge structure of ``net_path``; raises :class:`ScenarioError` if none."""
+    """Find the merge structure of ``net_path``; raises :class:`ScenarioError` if none, or
+    if ``main_route`` / ``ramp_edge`` contradict the network."""
     net_path = Path(net_path)
     net = _read_net(net_path)
     edges = {e.getID(): e for e in net.getEdges(withInternal=False)}
@@ -191,93 +385,106 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
             raise ScenarioError(f"{net_path}: {what} edge {eid!r} does not exist in the network")
         return edges[eid]
 
-    # 1. the merge edge and its ramp
+    # 1. the main route: given, or detected (module docstring)
     if main_route:
-        main_route = [str(e) for e in main_route]
-        for eid in main_route:
+        route = [str(e) for e in main_route]
+        for eid in route:
             edge(eid, "main-route")
-        for a, b in zip(main_route, main_route[1:], strict=False):
+        for a, b in zip(route, route[1:], strict=False):
             if edges[b] not in edges[a].getOutgoing():
-                raise ScenarioError(f"{net_path}: main-route edges {a!r} -> {b!r} are not connected")
-    if ramp_edge:
-        ramp = edge(ramp_edge, "ramp")
-        outs = _normal_outgoing(ramp)
-        if main_route:
-            outs = [e for e in outs if e.getID() in main_route]
-        if not outs:
-            raise ScenarioError(f"{net_path}: ramp edge {ramp_edge!r} does not lead onto the main road")
-        merge = outs[0]
+                nxt = ", ".join(e.getID() for e in _normal_outgoing(edges[a])) or "nothing"
+                raise ScenarioError(f"{net_path}: main-route edges {a!r} -> {b!r} are not connected "
+                                    f"(expected an edge that {a!r} leads to: {nxt})")
+        if len(set(route)) != len(route):
+            raise ScenarioError(f"{net_path}: main route {' '.join(route)} visits an edge twice")
     else:
-        candidates = [e for e in edges.values() if len(_normal_incoming(e)) >= 2 and _allows_cars(e)]
-        if main_route:
-            candidates = [e for e in candidates if e.getID() in main_route[1:]]
+        candidates = sorted((e for e in edges.values() if _allows_cars(e) and len(_normal_incoming(e)) >= 2),
+                            key=lambda e: e.getID())
         if not candidates:
             raise ScenarioError(
                 f"{net_path}: no on-ramp found (no edge is entered from two roads); "
                 "pass --ramp-edge / --main-route or a scenario.toml"
             )
-        # Prefer the most upstream merge along the route if several exist.
-        if main_route:
-            candidates.sort(key=lambda e: main_route.index(e.getID()))
-        else:
-            candidates.sort(key=lambda e: e.getID())
-        merge = candidates[0]
-        incoming = sorted(_normal_incoming(merge), key=lambda e: _rank_main(e, merge))
-        if main_route:
-            i = main_route.index(merge.getID())
-            ramps = [e for e in incoming if e.getID() != main_route[i - 1]]
-        else:
-            ramps = incoming[1:]
-        ramp = ramps[0]
+        routes, covered = [], set()
+        for m in candidates:
+            if m.getID() in covered:
+                continue
+            r = _route_through(m, min(_normal_incoming(m), key=lambda e, into=m: _main_key(e, into)))
+            covered |= set(r)
+            routes.append(r)
+        # separate roads: the one with the most on-ramps, then the longest
+        route = max(routes, key=lambda r: (len(_ramps_along(r, edges)), sum(edges[e].getLength() for e in r)))
 
-    # 2. the main route
-    if main_route:
-        if merge.getID() not in main_route:
-            raise ScenarioError(f"{net_path}: merge edge {merge.getID()!r} is not on the main route")
-        route = list(main_route)
-    else:
-        main_in = [e for e in sorted(_normal_incoming(merge), key=lambda e: _rank_main(e, merge)) if e is not ramp][0]
-        seen = {main_in.getID(), merge.getID()}
-        route = _upstream_chain(main_in, seen) + [merge.getID()]
-        cur = merge
-        while True:
-            nxt = [e for e in _normal_outgoing(cur) if e.getID() not in seen]
-            if not nxt:
-                break
-            cur = sorted(nxt, key=lambda e: (-e.getLaneNumber(), _turn(_heading(cur.getShape(), True), _heading(e.getShape(), False))))[0]
-            route.append(cur.getID())
-            seen.add(cur.getID())
+    # 2. the on-ramp in use: ramp_edge, else the first one downstream of the road's start
+    def route_text() -> str:
+        return " ".join(route)
+
+    if ramp_edge:
+        ramp = edge(ramp_edge, "ramp")
+        if ramp_edge in route:
+            found = ", ".join(e.getID() for _, e in _ramps_along(route, edges)) or "none found"
+            raise ScenarioError(f"{net_path}: ramp edge {ramp_edge!r} is an edge of the main road ({route_text()}); "
+                                f"expected an on-ramp ({found}), or pass main_route to choose another main road")
+        onto = _ramp_onto(ramp, set(route))
+        if onto is None and not main_route:
+            # a ramp onto another road than the detected one: that road is the main road
+            onto = _first_merge_downstream(ramp)
+            if onto is not None:
+                path, m = onto
+                others = [e for e in _normal_incoming(m) if e is not path[-1]]
+                route = _route_through(m, min(others, key=lambda e, mm=m: _main_key(e, mm)))
+        if onto is None:
+            raise ScenarioError(f"{net_path}: ramp edge {ramp_edge!r} does not lead onto the main road "
+                                f"({route_text()}); expected an edge that enters one of its edges")
+        ramp_path, merge = onto
+        ramp = ramp_path[-1]
+    ramps = _ramps_along(route, edges)
+    if not ramps:
+        raise ScenarioError(f"{net_path}: no on-ramp joins the main route ({route_text()}); "
+                            "expected an edge that enters one of its edges from off the route")
+    if not ramp_edge:
+        merge_idx, ramp = ramps[0]
+        merge = edges[route[merge_idx]]
+        ramp_path = [ramp]
     merge_idx = route.index(merge.getID())
     if merge_idx == 0:
-        raise ScenarioError(f"{net_path}: the main route starts at the merge edge; no road upstream of the merge")
+        raise ScenarioError(f"{net_path}: the main route starts at the merge edge {merge.getID()!r}; "
+                            "no road upstream of the merge")
 
     # 3. the ramp chain upstream (for the mission vehicle's route)
-    ramp_chain = _upstream_chain(ramp, set(route) | {ramp.getID()})
+    seen = set(route) | {e.getID() for e in ramp_path}
+    ramp_chain = _upstream_chain(ramp_path[0], seen) + [e.getID() for e in ramp_path[1:]]
 
-    # 4. which lanes of the merge edge are the acceleration lane / main lanes
-    nxt_edge = edges[route[merge_idx + 1]] if merge_idx + 1 < len(route) else None
-    ramp_targets = {c.getToLane().getID() for lane in ramp.getLanes() for c in lane.getOutgoing()
-                    if c.getTo() is merge}
-    main_targets = {c.getToLane().getID() for lane in edges[route[merge_idx - 1]].getLanes()
-                    for c in lane.getOutgoing() if c.getTo() is merge}
-
-    def continues(lane) -> bool:
-        return nxt_edge is None or any(c.getTo() is nxt_edge for c in lane.getOutgoing())
-
-    accel = tuple(sorted(lid for lid in ramp_targets - main_targets
-                         if not continues(net.getLane(lid))))
+    # 4. acceleration lanes of every on-ramp; the one in use decides the merge lane
+    route_edges = [edges[e] for e in route]
+    accel_of = {(i, r.getID()): tuple(sorted(ln.getID() for ln in _accel_lanes(route_edges, i, r)))
+                for i, r in ramps}
+    accel = accel_of[(merge_idx, ramp.getID())]
+    dead_ends = frozenset(lid for lanes in accel_of.values() for lid in lanes)
+    main_targets = {ln.getID() for ln in _reached_lanes(route_edges[merge_idx - 1], merge)}
 
     # 5. the reference line: rightmost through lane of each main-route edge
     pts: list[tuple[float, float]] = []
     offsets: dict[str, float] = {}
     edge_len = {}
     through = []
-    for eid in route:
+    for k, eid in enumerate(route):
         e = edges[eid]
         edge_len[eid] = e.getLength()
-        lanes = [ln for ln in e.getLanes() if ln.getID() not in accel and ln.allows(_PASSENGER)]
+        lanes = [ln for ln in e.getLanes() if ln.getID() not in dead_ends and ln.allows(_PASSENGER)]
+        if not lanes:
+            raise ScenarioError(f"{net_path}: main-route edge {eid!r} has no lane for cars that is not an "
+                                "acceleration lane")
         if eid == merge.getID():
             lanes = [ln for ln in lanes if ln.getID() in main_targets] or lanes
+        if k + 1 < len(route):  # a lane that goes on along the route (not an exit lane)
+            lanes = [ln for ln in lanes if any(c.getTo() is route_edges[k + 1] for c in ln.getOutgoing())]
+            if not lanes:
+                came = f" entered from {route[k - 1]!r}" if eid == merge.getID() else ""
+                raise ScenarioError(
+                    f"{net_path}: no lane of main-route edge {eid!r}{came} goes on to {route[k + 1]!r}; "
+                    f"expected the main road's lanes to continue (is {route[merge_idx - 1]!r} an on-ramp? "
+                    "check main_route)")
         lane = lanes[0]
         through.append(lane)
         for p in lane.getShape():
@@ -302,7 +509,7 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
             lane_edge[lid] = e.getID()
             is_main = False
             if e.getFunction() != "internal":  # internal lanes are classified below
-                is_main = e.getID() in main_edges and lid not in accel
+                is_main = e.getID() in main_edges and lid not in dead_ends
                 if is_main and e.getID() in downstream:
                     main_down.add(lid)
             sx, sy = _resample(lane.getShape(), step_m=1.0)
@@ -318,16 +525,37 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
     strips = [LaneStrip(st.lane_id, st.s, st.d, st.width_m, st.is_main or st.lane_id in main_down)
               for st in strips]
 
+    def merge_end(lane_ids, start_s: float) -> float:
+        if not lane_ids:
+            return start_s
+        return max(float(frame.project(*net.getLane(lid).getShape()[-1])[0][0]) for lid in lane_ids)
+
     merge_s = offsets[merge.getID()]
-    if accel:
-        ends = []
-        for lid in accel:
-            ln = net.getLane(lid)
-            s_end, _, _ = frame.project(*ln.getShape()[-1])
-            ends.append(float(s_end[0]))
-        merge_end_s = max(ends)
-    else:
-        merge_end_s = merge_s
+    merge_end_s = merge_end(accel, merge_s)
+    if 0.0 < merge_end_s - merge_s < MIN_MERGE_LANE_M:
+        raise ScenarioError(
+            f"{net_path}: the acceleration lane of ramp {ramp.getID()!r} ({', '.join(accel)}) is "
+            f"{merge_end_s - merge_s:.1f} m long; expected at least {MIN_MERGE_LANE_M:.0f} m (one car, 5 m, "
+            "plus its 2 m minGap) so that the mission vehicle can enter it")
+    on_ramps = []
+    for i, r in ramps:
+        lanes = accel_of[(i, r.getID())]
+        m_s = offsets[route[i]]
+        on_ramps.append(OnRamp(
+            edge=r.getID(), merge_edge=route[i], lanes=len(_car_lanes(r)), speed_limit_mps=_edge_speed(r),
+            accel_lane_m=round(merge_end(lanes, m_s) - m_s, 3), merge_s=round(m_s, 3), accel_lanes=lanes,
+            default=(i, r) == ramps[0]))
+
+    # the mission drives on the ramp lane nearest the main road: the left one where the
+    # ramp joins on the right of the main lanes (lower lane indices), else the right one
+    ramp_idx = [ln.getIndex() for ln in _reached_lanes(ramp, merge)]
+    joins_right = not main_targets or not ramp_idx or max(ramp_idx) < min(
+        net.getLane(lid).getIndex() for lid in main_targets)
+    ramp_lane_index = {}
+    for eid in ramp_chain:
+        idx = [ln.getIndex() for ln in _car_lanes(edges[eid])]
+        ramp_lane_index[eid] = max(idx) if joins_right else min(idx)
+
     s_all = np.concatenate([st.s for st in strips])
     road = RoadGeometry(
         lanes=tuple(strips),
@@ -350,6 +578,10 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
         main_lane_count=len([ln for ln in edges[route[merge_idx - 1]].getLanes() if ln.allows(_PASSENGER)]),
         main_start_offsets_m=offsets,
         through_lane_index={eid: lane.getIndex() for eid, lane in zip(route, through, strict=True)},
+        on_ramps=tuple(on_ramps),
+        lane_speeds_mps={eid: tuple(ln.getSpeed() for ln in edges[eid].getLanes()) for eid in (*route, *ramp_chain)},
+        ramp_lane_index=ramp_lane_index,
+        dead_end_lanes=dead_ends,
     )
     object.__setattr__(info, "_edge_len", edge_len | {e: edges[e].getLength() for e in ramp_chain})
     return info

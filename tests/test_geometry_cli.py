@@ -1,0 +1,60 @@
+"""Networks that are not ours, through the `symco` command: they run, or they are
+refused with one line (exit status 2, no traceback)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+
+from tests.sim.netbuild import merge_net
+
+
+def symco(*args):
+    return subprocess.run([sys.executable, "-m", "symco_sumo.commands", *map(str, args)], capture_output=True,
+                          text=True, timeout=300)
+
+
+@pytest.fixture(scope="module")
+def nets(tmp_path_factory):
+    root = tmp_path_factory.mktemp("cli_nets")
+    return {"slow_ramp": merge_net(root, "slow_ramp", ramp_speed_mps=22.22),
+            "ramp2": merge_net(root, "ramp2", ramp_lanes=2, accel_lanes=2),
+            "stub": merge_net(root, "stub", ramp_len_m=40.0)}
+
+
+def test_scenarios_lists_the_third_network():
+    r = symco("scenarios")
+    assert r.returncode == 0, r.stderr
+    row = next(line for line in r.stdout.splitlines() if line.startswith("merge_curve"))
+    assert "ramp:exit-9" in row and " 2 " in row and "201.3" in row
+
+
+def test_slow_and_two_lane_ramps_simulate(tmp_path, nets):
+    """The 80 km/h ramp used to stop SUMO at t = 0; the two-lane ramp used to crash every
+    idle episode at ~8 s."""
+    for name in ("slow_ramp", "ramp2"):
+        out = tmp_path / name
+        r = symco("simulate", "--net", nets[name], "--policy", "idle", "--episodes", 2, "--out", out, "--quiet")
+        assert r.returncode == 0, r.stderr
+        df = pd.read_csv(out / "episodes.csv")
+        assert len(df) == 2 and not df["crashed"].any()
+
+
+def _refused(r, *needles):
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1, r.stderr
+    for needle in needles:
+        assert needle in r.stderr, r.stderr
+
+
+def test_contradictions_and_short_ramps_are_one_line(tmp_path, nets):
+    out = tmp_path / "out"
+    _refused(symco("simulate", "--net", nets["ramp2"], "--ramp-edge", "main_in", "--out", out),
+             "ramp edge 'main_in' is an edge of the main road", "expected an on-ramp (r1)")
+    _refused(symco("simulate", "--net", nets["stub"], "--episodes", 1, "--out", out, "--quiet"),
+             "the ramp (r1) is", "m of ramp missing")
+    assert not (out / "episodes.csv").exists()
