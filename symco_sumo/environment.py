@@ -29,6 +29,7 @@ Example:
 
 from __future__ import annotations
 
+import math
 import os
 import shutil
 import tempfile
@@ -107,6 +108,31 @@ def make_config(config: EnvConfig | None = None, **options) -> EnvConfig:
     return base.replace(**options)
 
 
+def _check_speeds(cfg: EnvConfig, info) -> None:
+    """A platoon or mission speed no vehicle can drive makes meaningless episodes: refuse
+    it. A platoon speed above every speed limit of the main road is said plainly (its
+    departures are capped at the limit, :mod:`symco_sumo.sim.traffic`)."""
+    import warnings
+
+    from symco_sumo.sim.traffic import vtype_max_speeds
+
+    vmax = vtype_max_speeds()
+    t = cfg.traffic
+    car = max(vmax.get("HV", math.inf), vmax.get("AV", math.inf))
+    if t.platoon_speed_mps > car:
+        raise ConfigError(f"TrafficConfig.platoon_speed_mps: expected <= {car:g} m/s (the fastest vehicle's "
+                          f"maxSpeed), got {t.platoon_speed_mps:g}")
+    mission = vmax.get(f"mission_{cfg.mission.upper()}", math.inf)
+    if t.mission_speed_mps > mission:
+        raise ConfigError(f"TrafficConfig.mission_speed_mps: expected <= {mission:g} m/s (the mission vehicle's "
+                          f"maxSpeed), got {t.mission_speed_mps:g}")
+    speeds = info.lane_speeds_mps
+    main = max((v for e in info.main_route for v in speeds.get(e, ())), default=math.inf)
+    if t.platoon_speed_mps > main:
+        warnings.warn(f"platoon speed {t.platoon_speed_mps:g} m/s is above every speed limit of the main road "
+                      f"({main:g} m/s): departures are capped at the limit", UserWarning, stacklevel=3)
+
+
 def _scratch_root() -> str | None:
     """Where an env writes its per-episode route file: RAM (/dev/shm) on Linux unless
     TMPDIR says otherwise — a file write there costs ~0.01 ms against ~0.2 ms on a
@@ -135,6 +161,7 @@ class MergeParallelEnv(ParallelEnv):
         src = resolve(cfg.scenario, cfg.net_path, cfg.main_route, cfg.ramp_edge, cfg.routes_path)
         self.source = src
         self.network = _network(src.net_path, src.main_route, src.ramp_edge)
+        _check_speeds(cfg, self.network)
         n_avs = cfg.traffic.n_avs
         self.possible_agents = [f"av_{i}" for i in range(n_avs)] + (["mission"] if cfg.mission == "av" else [])
         self.agents: list[str] = []

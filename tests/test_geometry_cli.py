@@ -58,3 +58,11 @@ def test_contradictions_and_short_ramps_are_one_line(tmp_path, nets):
     _refused(symco("simulate", "--net", nets["stub"], "--episodes", 1, "--out", out, "--quiet"),
              "the ramp (r1) is", "m of ramp missing")
     assert not (out / "episodes.csv").exists()
+
+
+def test_a_platoon_speed_no_vehicle_can_drive_is_refused(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "symco_sumo.commands", "simulate", "--platoon-speed", "60",
+                        "--episodes", "1", "--out", str(tmp_path), "--quiet"], capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 2 and "platoon_speed_mps: expected <= 35" in r.stderr
+    assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1

@@ -12,6 +12,7 @@ import argparse
 import os
 import signal
 import sys
+import warnings
 
 from symco_sumo.errors import SymcoError
 
@@ -48,6 +49,11 @@ def _sigterm_as_interrupt(signum, frame):
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+
+    def one_line_warning(message, category, filename, lineno, file=None, line=None):
+        print(f"symco {args.command}: warning: {message}", file=sys.stderr)
+
+    warnings.showwarning = one_line_warning
     old = signal.signal(signal.SIGTERM, _sigterm_as_interrupt)
     try:
         return int(args.func(args) or 0)
