@@ -66,3 +66,18 @@ def test_a_platoon_speed_no_vehicle_can_drive_is_refused(tmp_path):
                        timeout=120)
     assert r.returncode == 2 and "platoon_speed_mps: expected <= 35" in r.stderr
     assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_a_policy_trained_on_one_network_is_evaluated_on_another(tmp_path):
+    run = tmp_path / "run"
+    r = subprocess.run([sys.executable, "-m", "symco_sumo.commands", "train", "--episodes", "1",
+                        "--validate-every", "0", "--out", str(run), "--quiet"], capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr
+    for where in (["--scenario", "merge_curve"], ["--net", "networks/merge_2lane/merge_2lane.net.xml"]):
+        out = tmp_path / where[1].replace("/", "_")
+        r = subprocess.run([sys.executable, "-m", "symco_sumo.commands", "evaluate", "--checkpoint", str(run),
+                            *where, "--episodes", "2", "--out", str(out), "--quiet"], capture_output=True,
+                           text=True, timeout=300)
+        assert r.returncode == 0, r.stderr
+        assert len(pd.read_csv(out / "episodes.csv")) == 2
