@@ -176,6 +176,7 @@ class MergeParallelEnv(ParallelEnv):
         self.last_metrics: dict | None = None
         self.fcd_paths: list[Path] = []  # finished FCD files, one per ended episode
         self._fcd_part: Path | None = None  # the FCD file SUMO is writing now
+        self._episode_ended = False  # the current episode reached its end
 
     # PettingZoo wants the same space object on every call: all agents share one.
     def observation_space(self, agent):
@@ -223,10 +224,12 @@ class MergeParallelEnv(ParallelEnv):
             # SUMO writes episode_K.xml.part; it gets its name once the episode has ended
             # and SUMO has closed it, so a killed run leaves no complete-looking file
             fcd = Path(cfg.fcd_dir) / f"episode_{self._episode:05d}.xml.part"
-        previous = self._fcd_part
+        # the new file is known before SUMO starts writing it, and not finished until the
+        # episode ends
+        previous, previous_done = self._fcd_part, self._episode_ended
+        self._fcd_part, self._episode_ended = fcd, False
         self.backend.reset(sumo_seed(seed), routes, fcd)
-        self._finish_fcd(previous)  # the load closed the previous episode's file
-        self._fcd_part = fcd
+        self._finish_fcd(previous, previous_done)  # the load closed the previous episode's file
         self._episode += 1
         self.seed_used = seed
         snap = self.backend.snapshot()
@@ -290,6 +293,7 @@ class MergeParallelEnv(ParallelEnv):
         # the episode also ends when every agent has left the network
         done = crashed or truncated or not live
         if done:
+            self._episode_ended = True
             self.last_metrics = self.metrics.result()
             for a in infos:
                 infos[a]["metrics"] = self.last_metrics
@@ -308,13 +312,13 @@ class MergeParallelEnv(ParallelEnv):
         if self._backend is not None:
             self._backend.close()
         part, self._fcd_part = self._fcd_part, None
-        return self._finish_fcd(part)
+        return self._finish_fcd(part, self._episode_ended)
 
-    def _finish_fcd(self, part: Path | None) -> Path | None:
+    def _finish_fcd(self, part: Path | None, ended: bool) -> Path | None:
         """Name a closed FCD file: ``.part`` dropped if its episode ended, else removed."""
         if part is None or not part.exists():
             return None
-        if self.agents:  # the episode was cut short: not a result
+        if not ended:  # the episode was cut short: not a result
             part.unlink()
             return None
         final = part.with_suffix("")
@@ -351,7 +355,7 @@ class MergeParallelEnv(ParallelEnv):
         if self._backend is not None:
             self._backend.close()
         part, self._fcd_part = self._fcd_part, None
-        self._finish_fcd(part)
+        self._finish_fcd(part, self._episode_ended)
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None

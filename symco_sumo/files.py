@@ -106,13 +106,48 @@ def write_torch(path: str | os.PathLike[str], obj: Any) -> Path:
 
 
 def append_csv_row(path: str | os.PathLike[str], row: dict) -> None:
-    """Append one row to a CSV log (header with the first row). A crash may cut the
-    last line short; :func:`read_csv_log` drops such a line."""
+    """Append one row to a CSV log (with the header when the file is new or empty).
+
+    The line (and the header) goes out in one ``write`` with ``O_APPEND``, so a crash or
+    ``kill -9`` leaves it whole or absent; only a power loss may cut the last line short,
+    and :func:`read_csv_log` drops such a line. The file is not fsync'd per row: a log is
+    rewritten whole (:func:`write_csv`) whenever a run resumes.
+    """
+    import pandas as pd
+
+    fd = os.open(path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, _MODE)
+    try:
+        header = os.fstat(fd).st_size == 0
+        os.write(fd, pd.DataFrame([row]).to_csv(header=header, index=False).encode("utf-8"))
+    finally:
+        os.close(fd)
+
+
+def read_csv_log(path: str | os.PathLike[str], what: str = "CSV log"):
+    """A CSV log as a DataFrame, without a last line cut short (one not ended by a
+    newline). An empty file is an empty DataFrame; a missing, binary or malformed file
+    raises :class:`ConfigError` naming it."""
+    import io
+
     import pandas as pd
 
     path = Path(path)
-    pd.DataFrame([row]).to_csv(path, mode="a", header=not path.exists() or path.stat().st_size == 0,
-                               index=False)
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise ConfigError(f"{path}: {what} not found") from None
+    except (IsADirectoryError, PermissionError) as exc:
+        raise ConfigError(f"{path}: not a readable {what} ({type(exc).__name__})") from None
+    if not data.endswith(b"\n"):
+        data = data[: data.rfind(b"\n") + 1]
+    if not data.strip():
+        return pd.DataFrame()
+    try:
+        # floats must read back exactly (a resume rewrites the log): pandas 3 does by default
+        exact = {} if int(pd.__version__.split(".")[0]) >= 3 else {"float_precision": "round_trip"}
+        return pd.read_csv(io.BytesIO(data), encoding="utf-8", **exact)
+    except (pd.errors.ParserError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"{path}: not a readable {what} ({type(exc).__name__})") from None
 
 
 def read_json(path: str | os.PathLike[str], what: str = "JSON file") -> Any:

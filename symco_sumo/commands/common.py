@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
+import tempfile
 from pathlib import Path
 
 from symco_sumo.config import MISSIONS, SETTINGS
@@ -136,8 +136,6 @@ def env_options(args) -> dict:
     return opts
 
 
-
-
 def add_fcd_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--fcd-output", default=None, metavar="DIR",
                    help="write SUMO's FCD trajectories, one file per episode (DIR/episode_00000.xml, ...)")
@@ -150,11 +148,28 @@ def fcd_options(args) -> tuple[str | None, str]:
     """``(fcd dir, format)``; a format without a directory is an error, not ignored."""
     if args.fcd_format is not None and args.fcd_output is None:
         raise ConfigError("--fcd-format needs --fcd-output DIR (where the FCD files go)")
-    if args.fcd_output is not None and Path(args.fcd_output).exists() and not Path(args.fcd_output).is_dir():
-        raise ConfigError(f"{args.fcd_output}: --fcd-output is a file, not a directory")
     if args.fcd_output is not None:
+        make_dir(args.fcd_output, "--fcd-output")
         clear_fcd_dir(args.fcd_output)
     return args.fcd_output, args.fcd_format or "xml"
+
+
+def make_dir(path, option: str = "--out") -> Path:
+    """Create the directory ``path`` of ``option``; a path that is a file, lies under a
+    file, cannot be created or is not writable is a ConfigError naming it."""
+    path = Path(path)
+    if path.exists() and not path.is_dir():
+        raise ConfigError(f"{path}: {option} is a file, not a directory")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot create the {option} directory ({exc.strerror})") from None
+    try:  # root passes os.access everywhere, /proc included: try a real file
+        with tempfile.TemporaryFile(dir=path):
+            pass
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot write in the {option} directory ({exc.strerror})") from None
+    return path
 
 
 def clear_fcd_dir(path) -> None:
@@ -168,6 +183,14 @@ def clear_fcd_dir(path) -> None:
             f.unlink()
 
 
+def remove_partial_fcd(path) -> None:
+    """Remove unfinished ``*.part`` FCD files: after an env is closed, any left is an
+    episode cut short (e.g. SIGTERM while SUMO was starting), never a result."""
+    if path is not None and Path(path).is_dir():
+        for f in Path(path).glob("episode_*.part"):
+            f.unlink(missing_ok=True)
+
+
 def add_quiet(p: argparse.ArgumentParser) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress bar")
 
@@ -176,15 +199,7 @@ def prepare_out(out, files: list[str]) -> Path:
     """Make the output directory ``out`` and remove the results of an earlier run in it
     (a stale result must not survive a failed run). A path that is a file, lies under a
     file or cannot be created is an error naming it."""
-    out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise ConfigError(f"{out}: --out is a file, not a directory")
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise ConfigError(f"{out}: cannot create the output directory ({exc.strerror})") from None
-    if not os.access(out, os.W_OK):
-        raise ConfigError(f"{out}: the output directory is not writable")
+    out = make_dir(out, "--out")
     for f in files:
         p = out / f
         if p.exists():

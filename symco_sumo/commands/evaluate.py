@@ -16,6 +16,7 @@ from symco_sumo.commands.common import (
     positive_int,
     prepare_out,
     print_summary,
+    remove_partial_fcd,
 )
 from symco_sumo.errors import SymcoError
 from symco_sumo.policies import POLICIES
@@ -111,6 +112,7 @@ def run(args) -> int:
                           desc="evaluate", fcd_format=fcd_format)
     finally:
         env.close()
+        remove_partial_fcd(fcd_dir)
     summary = summarize(df)
     write_csv(out / "summary.csv", summary)
     write_text(out / "summary.md", summary_markdown(summary))

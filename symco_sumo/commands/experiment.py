@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from symco_sumo.commands.common import add_quiet, positive_int
+from symco_sumo.commands.common import add_quiet, make_dir, positive_int
 from symco_sumo.errors import SymcoError
 from symco_sumo.experiments.grid import BUDGETS, MISSIONS, NETWORK_NAMES, SETTINGS
 
@@ -49,19 +49,30 @@ def run_experiment(args) -> int:
     )
     if not trials:
         raise SymcoError("no trials: the filters select nothing")
-    Path(args.out).mkdir(parents=True, exist_ok=True)
+    make_dir(args.out, "--out")
     results = run_trials(trials, workers=args.workers, ray=args.ray, progress=not args.quiet,
                          trial_progress=args.verbose)
     skipped = sum(bool(r.get("skipped")) for r in results)
     interrupted = [r["name"] for r in results if r.get("interrupted")]
     print(f"{len(trials)} trials: {len(results) - skipped - len(interrupted)} run, "
           f"{skipped} already done" + (f", interrupted: {', '.join(interrupted)}" if interrupted else ""))
-    write_results(args.out)
+    try:
+        write_results(args.out)
+    except SymcoError:
+        if not interrupted:
+            raise
+        print("no trial has been evaluated yet: no results written; rerun the command to continue")
+        return 130
     for p in make_figures(args.out):
         if p.suffix == ".png":
             print(f"wrote {p}")
     print(f"wrote {Path(args.out) / 'results.csv'} and results.md")
     return 130 if interrupted else 0
+
+
+def unfinished_trials(out: Path) -> list[str]:
+    """Names of the trials under ``out/trials/`` that have no ``DONE.json``."""
+    return sorted(d.name for d in (out / "trials").iterdir() if d.is_dir() and not (d / "DONE.json").exists())
 
 
 def run_plot(args) -> int:
@@ -71,6 +82,10 @@ def run_plot(args) -> int:
     out = Path(args.dir)
     if not (out / "trials").is_dir():
         raise SymcoError(f"{out}: not an experiment directory (no trials/)")
+    unfinished = unfinished_trials(out)
+    if unfinished:
+        print(f"note: {len(unfinished)} unfinished trial(s) (no DONE.json; their results are partial "
+              f"or missing): {', '.join(unfinished)}")
     write_results(out, echo=not args.quiet)
     paths = make_figures(out)
     for p in paths:

@@ -11,6 +11,7 @@ from symco_sumo.commands.common import (
     add_quiet,
     add_scenario_args,
     env_options,
+    make_dir,
     nonneg_int,
     positive_float,
     positive_int,
@@ -67,6 +68,10 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
+def render_outputs(out: Path, fmt: str) -> list[Path]:
+    """The files a render writes in ``out``."""
+    return [out / f"episode.{fmt}", out / "preview.png", *out.glob("velocity_map_*_step*.png")]
+
 
 def run(args) -> int:
     from symco_sumo.environment import MergeParallelEnv
@@ -79,9 +84,17 @@ def run(args) -> int:
     policy = make_policy(args.policy, seed=args.seed)
     env = MergeParallelEnv(observation=observation_config("velocity_map", preset=args.preset), **opts)
     try:
-        res = render_episode(env, policy, Path(args.out), steps=args.steps, agent=args.agent, seed=args.seed,
+        out = make_dir(args.out, "--out")
+        res = render_episode(env, policy, out, steps=args.steps, agent=args.agent, seed=args.seed,
                              fmt=args.format, fps=args.fps, dpi=args.dpi, progress=not args.quiet,
                              policy_name=args.policy)
+    except BaseException:
+        # an interrupted or failed episode's pictures are not a result (an earlier run's
+        # were removed when this one started)
+        if Path(args.out).is_dir():
+            for f in render_outputs(Path(args.out), args.format):
+                f.unlink(missing_ok=True)
+        raise
     finally:
         env.close()
     print(f"episode of {res['steps_run']} policy steps on {env.network.net_path.name}, policy={args.policy}, "

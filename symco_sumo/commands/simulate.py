@@ -13,6 +13,7 @@ from symco_sumo.commands.common import (
     positive_int,
     prepare_out,
     print_summary,
+    remove_partial_fcd,
 )
 from symco_sumo.policies import POLICIES
 
@@ -52,6 +53,7 @@ def run(args) -> int:
                           desc=f"simulate {args.policy}", fcd_format=fcd_format)
     finally:
         env.close()
+        remove_partial_fcd(fcd_dir)
     summary = summarize(df)
     write_csv(out / "summary.csv", summary)
     write_json(out / "config.json", {"command": "simulate", "policy": args.policy, "seed": args.seed,

@@ -7,6 +7,7 @@ import tomllib
 from pathlib import Path
 
 from symco_sumo.agents.networks import NETWORKS
+from symco_sumo.commands import EXIT_INTERRUPTED
 from symco_sumo.commands.common import (
     DEVICES,
     add_quiet,
@@ -103,7 +104,10 @@ def config_from_args(args):
         data = load_config_file(args.config)
         if not isinstance(data, dict):
             raise ConfigError(f"{args.config}: expected a JSON object")
-        cfg = TrainConfig.from_dict(data.get("config", data))  # a run's config.json too
+        try:
+            cfg = TrainConfig.from_dict(data.get("config", data))  # a run's config.json too
+        except ConfigError as exc:
+            raise ConfigError(f"{args.config}: {exc}") from None
     else:
         cfg = TrainConfig.preset(args.preset)
     changes = {name: getattr(args, name) for name in
@@ -143,8 +147,15 @@ def run(args) -> int:
     cfg = config_from_args(args)
     out = Path(args.out)
     if args.resume and (out / "config.json").exists() and not args.config:
-        saved = TrainConfig.from_dict(read_json(out / "config.json", "run config").get("config", {}))
-        cfg = dataclasses.replace(saved, episodes=args.episodes or saved.episodes)
+        data = read_json(out / "config.json", "run config")
+        if not isinstance(data, dict) or not isinstance(data.get("config", {}), dict):
+            raise ConfigError(f"{out / 'config.json'}: not a run config (expected a JSON object)")
+        try:
+            saved = TrainConfig.from_dict(data.get("config", {}))
+        except ConfigError as exc:
+            raise ConfigError(f"{out / 'config.json'}: {exc}") from None
+        dqn = saved.dqn.replace(device=args.device) if args.device else saved.dqn
+        cfg = dataclasses.replace(saved, episodes=args.episodes or saved.episodes, dqn=dqn)
     limit = None if args.time_limit is None else 60.0 * args.time_limit
     result = Trainer(cfg, out, resume=args.resume, progress=not args.quiet, time_limit_s=limit).run()
     state = "interrupted; resume with --resume" if result["interrupted"] else "done"
@@ -155,4 +166,4 @@ def run(args) -> int:
         print(f"note: {cfg.episodes} episodes is a smoke run — learning to merge starts after ≈ 600–1,100 "
               "episodes here; the README's real run is `symco train --preset cpu --episodes 20000 "
               "--time-limit 58 --out runs/NAME` (≈ 1 h on one core)")
-    return 0
+    return EXIT_INTERRUPTED if result["signalled"] else 0  # a time limit is a planned stop

@@ -24,9 +24,12 @@ in a fresh spawned process or as a Ray task of a :class:`~symco_sumo.parallel.Wo
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
+import multiprocessing as mp
 import os
 import shutil
+import signal
 import time
 from pathlib import Path
 
@@ -207,6 +210,8 @@ def run_trial(trial: dict, progress: bool = False) -> dict:
 
     Only one SUMO simulation is alive at a time in this process.
     """
+    if mp.parent_process() is not None:  # a spawned trial: SIGTERM as Ctrl-C, as in the CLI
+        signal.signal(signal.SIGTERM, signal.default_int_handler)
     d = Path(trial["dir"])
     done = d / "DONE.json"
     if (d / "trial.json").exists():
@@ -346,6 +351,13 @@ def run_trials(trials: list[dict], *, workers: int = 1, ray: str | None = None,
             bar.update(1)
             if res.get("interrupted") and pool.in_process:
                 break
+    except KeyboardInterrupt:
+        # SIGTERM reached only this process (a Ctrl-C reaches the whole process group):
+        # pass it on as SIGINT, so every trial checkpoints and stops before the pool closes
+        for child in mp.active_children():
+            with contextlib.suppress(OSError):
+                os.kill(child.pid, signal.SIGINT)
+        raise
     finally:
         pool.close()
         bar.close()

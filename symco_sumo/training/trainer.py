@@ -34,6 +34,7 @@ import contextlib
 import math
 import shutil
 import signal
+import tempfile
 import time
 from pathlib import Path
 
@@ -45,6 +46,7 @@ from symco_sumo.errors import CheckpointError, ConfigError
 from symco_sumo.files import (
     append_csv_row,
     atomic_write,
+    read_csv_log,
     read_json,
     write_csv,
     write_json,
@@ -68,6 +70,8 @@ def run_status(run_dir) -> dict | None:
     state = read_json(path, "trainer state")
     if not isinstance(state, dict) or not isinstance(state.get("episode"), int):
         raise CheckpointError(f"{path}: not a trainer state (expected an 'episode' count)")
+    if state.get("status", "complete") not in STATUSES:
+        raise CheckpointError(f"{path}: status {state.get('status')!r}; expected one of {STATUSES}")
     return state
 
 
@@ -110,12 +114,14 @@ class Trainer:
         if resume:
             if not self.ckpt_path.exists():
                 raise ConfigError(f"{self.run_dir}: nothing to resume (no checkpoint.pt)")
+            run_status(self.run_dir)  # a state file that is there must be readable
         elif self.ckpt_path.exists():
             raise ConfigError(
                 f"{self.run_dir}: a run exists here; pass --resume to continue it or choose another --out"
             )
         self.resume = resume
         self._stop = False
+        self._signalled = False
         # what the env says about itself: agents, shapes and the action count
         self.agents, space, self.n_actions = env_spaces(config.env)
         self.obs_shape = tuple(space.shape)
@@ -126,8 +132,9 @@ class Trainer:
     # ------------------------------------------------------------------ the loop
     def run(self) -> dict:
         """Train until ``episodes`` (or a stop: SIGINT, SIGTERM, the time limit), with a
-        checkpoint at the end; returns ``{"episodes", "interrupted", "checkpoint"}``."""
-        created = self._prepare_directory()
+        checkpoint at the end; returns ``{"episodes", "interrupted", "signalled",
+        "checkpoint"}`` (``signalled``: a signal, not the time limit, stopped it)."""
+        fresh, made = self._prepare_directory()
         try:
             agent, episode, frozen, best = self._restore()
             env_steps = self._env_steps
@@ -154,28 +161,31 @@ class Trainer:
                 status = "complete" if episode >= self.config.episodes else "interrupted"
                 self._checkpoint(agent, episode, frozen, best, env_steps, status)
         except BaseException:
-            if created and not self.ckpt_path.exists():
+            if fresh and not self.ckpt_path.exists():
                 self._remove_run_files()  # a start that failed leaves nothing behind
-                with contextlib.suppress(OSError):
-                    self.run_dir.rmdir()
+                if made:
+                    with contextlib.suppress(OSError):
+                        self.run_dir.rmdir()
             raise
         return {"episodes": episode, "interrupted": episode < self.config.episodes,
+                "signalled": self._signalled and episode < self.config.episodes,
                 "checkpoint": str(self.ckpt_path)}
 
     # ------------------------------------------------------------------ steps
-    def _prepare_directory(self) -> bool:
-        """Create the run directory (True if this call made it or starts it afresh); a
-        fresh start clears what an earlier start that never checkpointed left behind."""
-        created = not self.run_dir.exists()
+    def _prepare_directory(self) -> tuple[bool, bool]:
+        """Create the run directory; a fresh start clears what an earlier start that never
+        checkpointed left behind. Returns (a fresh start, this call made the directory)."""
+        made = not self.run_dir.exists()
         try:
             self.run_dir.mkdir(parents=True, exist_ok=True)
+            with tempfile.TemporaryFile(dir=self.run_dir):  # writable? (root passes os.access in /proc)
+                pass
         except OSError as exc:
-            raise ConfigError(f"{self.run_dir}: cannot create the run directory ({exc.strerror})") from None
+            raise ConfigError(f"{self.run_dir}: cannot write the run directory ({exc.strerror})") from None
         if not self.resume:
             self._remove_run_files()
             self._write_manifest()
-            return True
-        return created
+        return not self.resume, made
 
     def _remove_run_files(self) -> None:
         for name in RUN_FILES:
@@ -192,14 +202,18 @@ class Trainer:
                              obs_dtype=self.obs_dtype,
                              quantize_obs=cfg.env.observation.kind == "velocity_map")
             return agent, 0, _weights(agent), None
-        agent = DQNAgent.load(self.ckpt_path)
+        from symco_sumo.agents.dqn import read_checkpoint
+
+        state = read_checkpoint(self.ckpt_path)
+        agent = DQNAgent.load(self.ckpt_path, device=cfg.dqn.device)
         if agent.obs_shape != _net_shape(self.obs_shape) or agent.n_actions != self.n_actions:
             raise CheckpointError(
                 f"{self.ckpt_path}: made for observations {agent.obs_shape} / {agent.n_actions} "
                 f"actions, but this run's env gives {_net_shape(self.obs_shape)} / {self.n_actions}")
+        _check_same_learner(self.ckpt_path, agent.config, cfg.dqn)
         import torch
 
-        trainer = torch.load(self.ckpt_path, map_location="cpu", weights_only=True).get("trainer")
+        trainer = state.get("trainer")
         if trainer is not None:
             episode, frozen, best = trainer["episode"], trainer["frozen"], trainer.get("best")
             self._env_steps = int(trainer.get("env_steps", 0))
@@ -217,9 +231,14 @@ class Trainer:
                            (self.vlog_path, lambda df: df["episode"] <= episode)):
             if path.exists():
                 try:
-                    df = pd.read_csv(path)
-                except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError):
-                    raise CheckpointError(f"{path}: not a readable CSV log") from None
+                    df = read_csv_log(path)
+                except ConfigError as exc:
+                    raise CheckpointError(str(exc)) from None
+                if df.empty:
+                    path.unlink()  # no row made it: the next one writes the header again
+                    continue
+                if "episode" not in df:
+                    raise CheckpointError(f"{path}: not a training log (no 'episode' column)")
                 write_csv(path, df[keep(df)])
         return agent, episode, frozen, best
 
@@ -294,7 +313,11 @@ class Trainer:
             "distance_travelled_m": -score[1],
             "episodes": cfg.validate_episodes,
         }
-        append_csv_row(self.vlog_path, {k: v for k, v in record.items() if k != "score"})
+        # rare and short: rewritten whole (atomically) at every check
+        row = pd.DataFrame([{k: v for k, v in record.items() if k != "score"}])
+        if self.vlog_path.exists():
+            row = pd.concat([read_csv_log(self.vlog_path, "validation log"), row], ignore_index=True)
+        write_csv(self.vlog_path, row)
         if best is None or tuple(score) < tuple(best["score"]):
             state = agent.state_dict(include_replay=False) | {"selection": record}
             write_torch(self.run_dir / "best.pt", state)
@@ -324,7 +347,7 @@ class Trainer:
     def _signals(self):
         """SIGINT and SIGTERM stop the loop after the current episode, with a checkpoint."""
         def stop(signum, frame):
-            self._stop = True
+            self._stop = self._signalled = True
 
         old = {s: signal.signal(s, stop) for s in (signal.SIGINT, signal.SIGTERM)}
         try:
@@ -389,6 +412,19 @@ class Trainer:
             "device": str(torch.device("cuda" if torch.cuda.is_available() else "cpu")),
         }
         write_json(self.run_dir / "config.json", manifest)
+
+
+def _check_same_learner(path: Path, saved, wanted) -> None:
+    """A checkpoint continues only the learner it was made by: same network, same DQN
+    settings (the device may differ)."""
+    if saved.network != wanted.network:
+        raise CheckpointError(f"{path}: a {saved.network} checkpoint, but this run trains "
+                              f"{wanted.network}; resume it from its own run directory")
+    a, b = saved.to_dict(), wanted.to_dict()
+    diff = sorted(k for k in a.keys() | b.keys() if k != "device" and a.get(k) != b.get(k))
+    if diff:
+        raise CheckpointError(f"{path}: made with other DQN settings: "
+                              + ", ".join(f"{k}={a.get(k)!r} (this run: {b.get(k)!r})" for k in diff))
 
 
 def _net_shape(obs_shape) -> tuple[int, int, int, int]:
