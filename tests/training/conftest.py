@@ -1,21 +1,3 @@
-"""Agent tests run torch single-threaded.
+"""Training tests run torch single-threaded, as the agent tests do (see tests/agents/conftest.py)."""
 
-Their networks are tiny: a second intra-op thread only adds synchronisation, and when
-another process shares the cores (a training run beside the tests) OpenMP's spinning
-threads slow these tests down by an order of magnitude.
-"""
-
-from __future__ import annotations
-
-from collections.abc import Iterator
-
-import pytest
-import torch
-
-
-@pytest.fixture(autouse=True)
-def _single_thread() -> Iterator[None]:
-    before = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(before)
+from tests.agents.conftest import _single_thread  # noqa: F401  (an autouse fixture)
