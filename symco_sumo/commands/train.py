@@ -163,7 +163,8 @@ def run(args) -> int:
           f"{cfg.env.observation.kind}, setting λ=({cfg.env.reward.lambda_e:g}, {cfg.env.reward.lambda_c:g}, "
           f"{cfg.env.reward.lambda_s:g}), mission {cfg.env.mission}; checkpoint {result['checkpoint']}")
     if cfg.episodes < SMOKE_EPISODES:
-        print(f"note: {cfg.episodes} episodes is a smoke run — learning to merge starts after ≈ 600–1,100 "
-              "episodes here; the README's real run is `symco train --preset cpu --episodes 20000 "
-              "--time-limit 58 --out runs/NAME` (≈ 1 h on one core)")
+        print(f"note: {cfg.episodes} episodes is a smoke run — an untrained policy that crashes or fails to "
+              "merge; learning to merge took ≈ 600–1,100 episodes on scenario v1 (docs/learning.md). "
+              "A real run: `symco train --preset cpu --episodes 20000 --time-limit 58 --out runs/NAME` "
+              "(≈ 1 h on one core)")
     return EXIT_INTERRUPTED if result["signalled"] else 0  # a time limit is a planned stop
