@@ -81,3 +81,21 @@ def test_a_policy_trained_on_one_network_is_evaluated_on_another(tmp_path):
                            text=True, timeout=300)
         assert r.returncode == 0, r.stderr
         assert len(pd.read_csv(out / "episodes.csv")) == 2
+
+
+def test_a_shipped_model_file_carries_its_training_config(tmp_path):
+    """models/NAME.pt needs no run directory: evaluate reads the observation it was
+    trained on from the file itself (here kinematics + mlp, not the default VelocityMap)."""
+    import torch
+
+    from symco_sumo.agents.dqn import DQNAgent, DQNConfig
+    from symco_sumo.config import EnvConfig
+    from symco_sumo.training import TrainConfig
+
+    cfg = TrainConfig(env=EnvConfig(observation="kinematics"), dqn=DQNConfig.cpu().replace(network="mlp"))
+    agent = DQNAgent(cfg.dqn, (1, 1, 16, 8), 5, seed=0, obs_dtype="float32", quantize_obs=False)
+    torch.save(agent.deployable_state() | {"train_config": cfg.to_dict()}, tmp_path / "model.pt")
+    r = subprocess.run([sys.executable, "-m", "symco_sumo.commands", "evaluate", "--checkpoint",
+                        str(tmp_path / "model.pt"), "--episodes", "1", "--out", str(tmp_path / "e"), "--quiet"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr

@@ -506,6 +506,13 @@ class DQNAgent:
         if saved != mine:
             diff = {k: (saved.get(k), mine.get(k)) for k in mine if saved.get(k) != mine.get(k)}
             raise CheckpointError(f"checkpoint config differs (saved, agent): {diff}")
+        if state.get("deployed"):  # weights only (deployable_state): q serves as the target too
+            q = {k: v.float() for k, v in state["q"].items()}
+            self.q_network.load_state_dict(q)
+            self.target_network.load_state_dict(q)
+            self.steps = int(state.get("steps", 0))
+            self.grad_steps = int(state.get("grad_steps", 0))
+            return
         self.q_network.load_state_dict(state["q"])
         self.target_network.load_state_dict(state["target"])
         self.optimizer.load_state_dict(state["optimizer"])
@@ -514,6 +521,16 @@ class DQNAgent:
         self._rng.bit_generator.state = state["rng"]
         if state.get("replay") is not None:
             self.replay.load_state_dict(_tree_to_numpy(state["replay"]))
+
+    def deployable_state(self, half: bool = True) -> dict[str, Any]:
+        """The online network only (no target, optimizer, RNG or replay), in half precision
+        by default: what a shipped model holds (``models/*.pt``). :meth:`load` reads it
+        back as an agent that acts greedily; it cannot resume training."""
+        state = self.state_dict(include_replay=False)
+        q = {k: (v.half() if half and v.is_floating_point() else v).cpu() for k, v in state["q"].items()}
+        keep = ("format", "config", "obs_shape", "n_actions", "seed", "obs_dtype", "quantize_obs",
+                "steps", "grad_steps")
+        return {k: state[k] for k in keep} | {"q": q, "deployed": True}
 
     def save(self, file: str | os.PathLike[str] | IO[bytes], include_replay: bool = True):
         """``torch.save`` of :meth:`state_dict` into ``file`` (a path or a binary file).

@@ -61,13 +61,18 @@ def register(sub) -> None:
 
 
 def checkpoint_env(ckpt: Path) -> dict:
-    """The observation and reward a checkpoint was trained with (its run's config.json,
-    else the default training config)."""
+    """The observation and reward a checkpoint was trained with: the training config a
+    shipped model carries (``models/*.pt``), else its run's config.json, else the default
+    training config."""
+    from symco_sumo.agents.dqn import read_checkpoint
     from symco_sumo.files import read_json
     from symco_sumo.training import TrainConfig
 
+    embedded = read_checkpoint(ckpt).get("train_config")
     run_cfg = ckpt.parent / "config.json"
-    if run_cfg.exists():
+    if embedded is not None:
+        train = TrainConfig.from_dict(embedded)
+    elif run_cfg.exists():
         data = read_json(run_cfg, "run config")
         train = TrainConfig.from_dict(data.get("config", {}) if isinstance(data, dict) else data)
     else:

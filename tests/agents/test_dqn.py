@@ -340,3 +340,18 @@ def test_checkpoint_from_before_a_new_config_field_loads(tmp_path: Path) -> None
     loaded = DQNAgent.load(path)
     assert loaded.config.reward_scale == 1.0
     assert all(torch.equal(v, loaded.q_network.state_dict()[k]) for k, v in agent.q_network.state_dict().items())
+
+
+def test_deployable_state_is_small_and_acts_like_the_agent(tmp_path: Path) -> None:
+    cfg = DQNConfig.cpu().replace(network="mnih2013", learning_starts=2, batch_size=2)
+    agent = DQNAgent(cfg, obs_shape=(1, 2, 8, 8), n_actions=5, seed=0)
+    state = agent.deployable_state(half=True)
+    assert state["deployed"] and "optimizer" not in state and "target" not in state
+    assert all(v.dtype == torch.float16 for v in state["q"].values() if v.is_floating_point())
+    torch.save(state, tmp_path / "model.pt")
+    full = tmp_path / "full.pt"
+    agent.save(full, include_replay=False)
+    assert (tmp_path / "model.pt").stat().st_size < full.stat().st_size / 3  # no target, no Adam moments
+    shipped = DQNAgent.load(tmp_path / "model.pt")
+    obs = np.random.default_rng(0).integers(0, 256, (6, 1, 2, 8, 8), dtype=np.uint8)
+    np.testing.assert_allclose(shipped.q_values(obs), agent.q_values(obs), rtol=1e-2, atol=1e-3)

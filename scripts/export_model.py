@@ -1,0 +1,118 @@
+"""Ship a trained network: ``models/NAME.pt`` (the online network in half precision, with
+the training config it needs) and its card ``models/NAME.md`` (command, commit, seed,
+scenario, validation history, test table at the three randomness levels).
+
+    python scripts/export_model.py runs/sc_hv_v2_simul --name sc_hv_simultaneous_v2 \\
+        --command "symco train --preset cpu --schedule simultaneous --episodes 20000 --time-limit 40 --out runs/sc_hv_v2_simul" \\
+        --commit 1d4891a --episodes 200
+
+The test table is measured here, on seeds 10000.. (apart from the training and validation
+seeds), and also written to ``docs/results/models/NAME_test.csv``. A reader reruns one row
+with ``symco evaluate --checkpoint models/NAME.pt --episodes 200 --randomness LEVEL --out DIR``.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import pandas as pd
+
+from symco_sumo.agents.dqn import DQNAgent
+from symco_sumo.commands.evaluate import TEST_SEED
+from symco_sumo.environment import MergeParallelEnv
+from symco_sumo.files import read_json, write_csv, write_text, write_torch
+from symco_sumo.policies import make_policy
+from symco_sumo.rollout import mean_ci, run_episodes, scripted, wilson_pct
+from symco_sumo.training import TrainConfig, greedy_policy, policy_file
+
+
+def _row(label: str, level: str, df: pd.DataFrame) -> dict:
+    c, c_lo, c_hi = wilson_pct(df["crashed"].astype(float))
+    f, f_lo, f_hi = wilson_pct(df["merge_failed"].astype(float))
+    return {"policy": label, "randomness": level, "episodes": len(df), "crashed_pct": c, "crashed_ci_low": c_lo,
+            "crashed_ci_high": c_hi, "merge_failed_pct": f, "merge_failed_ci_low": f_lo,
+            "merge_failed_ci_high": f_hi, "distance_travelled_m": mean_ci(df["distance_travelled_m"])[0]}
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("run", help="a training run directory")
+    p.add_argument("--name", required=True, help="model name: models/NAME.pt and models/NAME.md")
+    p.add_argument("--weights", default="auto", help="which weights of the run (default auto = best.pt)")
+    p.add_argument("--command", required=True, help="the command that trained the run (for the card)")
+    p.add_argument("--commit", required=True, help="the commit the run was trained on (for the card)")
+    p.add_argument("--episodes", type=int, default=200, help="test episodes per randomness level")
+    p.add_argument("--models", default="models", help="output folder (default models)")
+    p.add_argument("--results", default="docs/results/models", help="folder of the test CSV")
+    args = p.parse_args()
+
+    run = Path(args.run)
+    src = policy_file(run, args.weights)
+    manifest = read_json(run / "config.json", "run config")
+    cfg = TrainConfig.from_dict(manifest["config"])
+    agent = DQNAgent.load(src, device="cpu")
+    state = agent.deployable_state(half=True) | {
+        "train_config": manifest["config"], "source": {"run": str(run), "file": src.name, "commit": args.commit}}
+    model = write_torch(Path(args.models) / f"{args.name}.pt", state)
+
+    policy, _ = greedy_policy(model, device="cpu")
+    rows = []
+    for level in ("low", "medium", "high"):
+        env = MergeParallelEnv(cfg.env.replace(randomness=level))
+        try:
+            rows.append(_row(f"learned ({args.name})", level,
+                             run_episodes(env, policy, args.episodes, TEST_SEED, progress=False)))
+        finally:
+            env.close()
+        for name in ("idle", "cooperative"):
+            env = MergeParallelEnv(cfg.env.replace(randomness=level, observation="kinematics"))
+            try:
+                rows.append(_row(f"{name} (scripted)", level,
+                                 run_episodes(env, scripted(make_policy(name)), args.episodes, TEST_SEED,
+                                              progress=False)))
+            finally:
+                env.close()
+        print(rows[-3]["policy"], level, f"crashed {rows[-3]['crashed_pct']:.1f} %",
+              f"merge failed {rows[-3]['merge_failed_pct']:.1f} %", flush=True)
+    table = pd.DataFrame(rows)
+    write_csv(Path(args.results) / f"{args.name}_test.csv", table)
+
+    vlog = pd.read_csv(run / "validation_log.csv") if (run / "validation_log.csv").exists() else pd.DataFrame()
+    best = read_json(run / "best.json", "best record") if (run / "best.json").exists() else {}
+    status = read_json(run / "trainer_state.json", "trainer state") if (run / "trainer_state.json").exists() else {}
+    r = cfg.env.reward
+    lines = [
+        f"# Model `{args.name}`", "",
+        f"- file: `models/{args.name}.pt` ({model.stat().st_size / 1e6:.1f} MB): the online Q-network in half "
+        f"precision with the training config; from `{src.name}` of the run",
+        f"- command: `{args.command}`",
+        f"- commit: `{args.commit}`; seed {cfg.seed}; trained {status.get('episode', '?')} episodes "
+        f"({status.get('status', '?')})",
+        f"- scenario: `{cfg.env.scenario or cfg.env.net_path}` (scenario v2, docs/scenario.md), mission "
+        f"{cfg.env.mission.upper()}, training randomness {cfg.env.randomness:g}×",
+        f"- network {cfg.dqn.network} on {cfg.env.observation.kind} {tuple(cfg.env.observation.stack_shape)}, "
+        f"schedule {cfg.schedule}, λ = ({r.lambda_e:g}, {r.lambda_c:g}, {r.lambda_s:g}), "
+        f"DQN: double {cfg.dqn.double_dqn}, loss {cfg.dqn.loss}, replay {cfg.dqn.replay}",
+        f"- deployed network: the best validation check, episode {best.get('episode', '?')} "
+        f"(crashed {100 * best.get('crashed', float('nan')):.0f} %, merge failed "
+        f"{100 * best.get('merge_failed', float('nan')):.0f} % on {best.get('episodes', '?')} validation episodes)",
+        "", "## Test (seeds 10000.., never trained or selected on)", "",
+        f"Made by `python scripts/export_model.py` (this card); one row again: `symco evaluate --checkpoint "
+        f"models/{args.name}.pt --episodes {args.episodes} --randomness LEVEL --out DIR`.", "",
+        "| policy | randomness | crashed % [95 % CI] | merge failed % [95 % CI] | distance m |", "|---|---|---|---|---|"]
+    for row in rows:
+        lines.append(f"| {row['policy']} | {row['randomness']} | {row['crashed_pct']:.1f} [{row['crashed_ci_low']:.1f}, "
+                     f"{row['crashed_ci_high']:.1f}] | {row['merge_failed_pct']:.1f} [{row['merge_failed_ci_low']:.1f}, "
+                     f"{row['merge_failed_ci_high']:.1f}] | {row['distance_travelled_m']:.0f} |")
+    if not vlog.empty:
+        lines += ["", "## Validation history (greedy, every AV, validation seeds 500000..)", "",
+                  "| episode | crashed % | merge failed % | distance m |", "|---|---|---|---|"]
+        lines += [f"| {int(v.episode)} | {100 * v.crashed:.0f} | {100 * v.merge_failed:.0f} | "
+                  f"{v.distance_travelled_m:.0f} |" for v in vlog.itertuples()]
+    write_text(Path(args.models) / f"{args.name}.md", "\n".join(lines) + "\n")
+    print(f"wrote {model} and {Path(args.models) / f'{args.name}.md'}")
+
+
+if __name__ == "__main__":
+    main()
