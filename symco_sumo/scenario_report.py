@@ -117,7 +117,10 @@ def report_markdown(report: dict) -> str:
              f"- network: `{g['net']}`, reference line {g['length_m']} m, {g['main_lanes']} main lane(s)",
              "- main road: " + ", ".join(f"`{e['edge']}` ({e['lanes']} lanes, {e['length_m']} m, "
                                          f"{e['speed_limit_mps']} m/s)" for e in g["main_road"]),
-             "- on-ramps found: " + ", ".join(f"`{r.get('edge')}`" for r in g["on_ramps"]),
+             "- on-ramps found (in road order): " + ", ".join(
+                 f"`{r.get('edge')}`" + (f" ({r['lanes']} lanes, {r['speed_limit_mps']:.1f} m/s, acceleration lane "
+                                        f"{r['accel_lane_m']:.0f} m at s = {r['merge_s']:.0f} m)" if "lanes" in r else "")
+                 + (" — the default" if r.get("default") else "") for r in g["on_ramps"]),
              "- ramp used: " + ", ".join(f"`{e['edge']}` ({e['lanes']} lanes, {e['length_m']} m, "
                                         f"{e['speed_limit_mps']} m/s)" for e in g["ramp_used"]),
              f"- merge edge `{g['merge_edge']}`, merge point at s = {g['merge_point_m']} m, acceleration lane "

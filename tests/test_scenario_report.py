@@ -46,3 +46,25 @@ def test_inspect_command_writes_json_and_markdown(tmp_path):
     assert report["geometry"]["main_lanes"] == 2 and report["geometry"]["acceleration_lane_m"] > 0
     md = (tmp_path / "report.md").read_text()
     assert "| yield_3 |" in md and "merge point" in md and "Premise" in r.stdout
+
+
+def test_the_report_lists_every_on_ramp_and_says_which_is_used(tmp_path):
+    from symco_sumo.environment import MergeParallelEnv
+    from symco_sumo.scenario_report import report_markdown
+    from symco_sumo.sim.describe import describe_network
+    from tests.sim.netbuild import merge_net
+
+    net = merge_net(tmp_path, "two", second_ramp={"id": "a_ramp", "lanes": 2, "gap_m": 150.0})
+    env = MergeParallelEnv(net_path=str(net), observation="kinematics")
+    try:
+        geometry = describe_network(env.network)
+    finally:
+        env.close()
+    ramps = geometry["on_ramps"]
+    assert len(ramps) == 2 and sum(r["default"] for r in ramps) == 1
+    assert ramps[0]["default"] and ramps[1]["edge"] == "a_ramp"  # the first downstream is the default
+    report = {"scenario": str(net), "mission": "hv", "randomness": "low", "episodes": 0, "first_seed": 0,
+              "traffic": {"platoon": "HA", "mission_slot": 0, "mission_offset_m": 0.0}, "geometry": geometry,
+              "probes": [], "premise": {"checks": {}, "premise_met": False}}
+    md = report_markdown(report)
+    assert "`a_ramp` (2 lanes" in md and md.count("— the default") == 1
