@@ -250,3 +250,17 @@ def test_a_run_directory_of_the_first_layout_still_loads(tmp_path):
     r = symco("train", "--episodes", 3, "--out", run, "--resume", "--quiet")
     assert r.returncode == 0, r.stderr
     assert list(pd.read_csv(run / "train_log.csv")["episode"]) == [0, 1, 2]
+
+
+def test_two_runs_with_one_seed_give_identical_train_logs(tmp_path):
+    """Reproducible from the seed: the same config trained twice logs the same episodes,
+    returns, losses and counters (wall time aside)."""
+    from symco_sumo.agents.dqn import DQNConfig
+    from symco_sumo.training import Trainer
+
+    cfg = TrainConfig.preset("cpu", episodes=3, checkpoint_every=3, validate_every=0, schedule="simultaneous",
+                             dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
+    for name in ("a", "b"):
+        Trainer(cfg, tmp_path / name, progress=False).run()
+    a, b = (pd.read_csv(tmp_path / n / "train_log.csv").drop(columns="wall_s") for n in ("a", "b"))
+    assert a["grad_steps"].iloc[-1] > 0 and a.equals(b)
