@@ -405,12 +405,7 @@ class MergeGymEnv(gym.Env):
         env = self.parallel
         others = [a for a in env.agents if a != self.agent]
         actions = {self.agent: int(action)} if self.agent in env.agents else {}
-        if others:
-            snap = env.snapshot
-            rows = [snap.index(a) for a in others]
-            levels = snap.speed_level[rows].tolist()
-            for a, act in zip(others, self.others(snap, rows, levels), strict=True):
-                actions[a] = act
+        actions |= self._others_actions(others)
         obs, rewards, terms, truncs, infos = env.step(actions)
         if self.agent in obs:
             self._last_obs = obs[self.agent]
@@ -418,8 +413,23 @@ class MergeGymEnv(gym.Env):
             terminated, truncated = terms[self.agent], truncs[self.agent]
             if not (terminated or truncated) and not env.agents:
                 truncated = True
+            if (terminated or truncated) and env.agents:
+                # our AV left the road while the others drive on: finish the episode with
+                # them, so that its metrics are whole
+                while env.agents:
+                    env.step(self._others_actions(list(env.agents)))
+                info = dict(info) | {"metrics": env.last_metrics}
             return obs[self.agent], rewards[self.agent], terminated, truncated, info
         return self._last_obs, 0.0, True, False, {}
+
+    def _others_actions(self, others: list[str]) -> dict:
+        """The other agents' actions from ``other_policy``, read off the snapshot."""
+        if not others:
+            return {}
+        snap = self.parallel.snapshot
+        rows = [snap.index(a) for a in others]
+        levels = snap.speed_level[rows].tolist()
+        return dict(zip(others, self.others(snap, rows, levels), strict=True))
 
     def render(self):
         """See :meth:`MergeParallelEnv.render`."""

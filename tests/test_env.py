@@ -264,3 +264,22 @@ def test_snapshot_carries_speed_levels_lane_changes_and_odometer(make_env):
     assert (snap2.speed_level[rows2] == 2).all() and (snap2.target_speed_mps[rows2] == 35.0).all()
     assert not snap2.lane_changed.any() and (snap2.odometer_m[rows2] > snap.odometer_m[rows]).all()
     np.testing.assert_array_equal(snap2.prev_accel[rows2], snap.accel[rows])  # Δa for the reward
+
+
+def test_gym_episode_metrics_are_whole_when_the_learning_av_leaves_first():
+    import gymnasium
+
+    # merge_2lane: 150 m of road after the merge, so av_0 (near the head) leaves the network
+    # while the others still drive
+    env = gymnasium.make("symco_sumo/Merge-v0", agent="av_0", scenario="merge_2lane", observation="kinematics",
+                         disable_env_checker=True)
+    try:
+        env.reset(seed=0)
+        done, info = False, {}
+        while not done:
+            _, _, term, trunc, info = env.step(1)
+            done = term or trunc
+        assert info.get("left_network") and "merge_failed" in info["metrics"]
+        assert info["metrics"]["episode_length_s"] == pytest.approx(18.0)  # the others drove on
+    finally:
+        env.close()
