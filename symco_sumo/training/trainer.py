@@ -23,6 +23,8 @@ The run directory (``--out``)::
     policy.pt            the learner's current w+ (no replay)
     disseminated.pt      the last w+ handed to all allies at a phase end
     best.pt, best.json   the best network on the validation seeds, and its record
+    timing.json          where the wall time went: collect (acting + env, in the workers:
+                         act_s, env_s), learn, validate, checkpoint; env and gradient steps
     trainer_state.json   written last at every checkpoint: episode and status
                          (running / interrupted / complete)
     tb/                  TensorBoard scalars against environment steps
@@ -58,7 +60,7 @@ from symco_sumo.training.worker import EpisodeJob, WorkerSpec, close_worker, pla
 
 # every file a run writes; a fresh start clears the ones an unfinished start left behind
 RUN_FILES = ("config.json", "train_log.csv", "validation_log.csv", "checkpoint.pt", "policy.pt",
-             "disseminated.pt", "frozen.pt", "best.pt", "best.json", "trainer_state.json")
+             "disseminated.pt", "frozen.pt", "best.pt", "best.json", "trainer_state.json", "timing.json")
 STATUSES = ("running", "interrupted", "complete")
 
 
@@ -142,9 +144,13 @@ class Trainer:
             with self._signals(), self._workers() as pool, self._board() as board, \
                     self._progress(episode) as bar:
                 while episode < self.config.episodes and not self._should_stop(t0):
-                    batch = self._collect(pool, agent, frozen, episode)
+                    with self._timed("collect_s"):
+                        batch = self._collect(pool, agent, frozen, episode)
                     for e, result in enumerate(batch, start=episode):
-                        losses = self._learn(agent, e, result)
+                        for k, v in result.get("timing", {}).items():
+                            self.timing[k] = self.timing.get(k, 0.0) + v
+                        with self._timed("learn_s"):
+                            losses = self._learn(agent, e, result)
                         env_steps += result["steps"]
                         self._log_episode(agent, e, result, losses, time.perf_counter() - t0)
                         board.episode(e, env_steps, result, losses, agent)
@@ -152,12 +158,14 @@ class Trainer:
                         frozen = self._disseminate(agent, episode, frozen)
                         bar.episode(result, agent)
                         if self.config.validate_every and episode % self.config.validate_every == 0:
-                            best = self._validate(pool, agent, episode, best)
+                            with self._timed("validate_s"):
+                                best = self._validate(pool, agent, episode, best)
                             board.validation(env_steps, best["last"])
                             bar.write(f"validation @ {episode}: best so far @ {best['episode']} "
                                       f"(crashed {best['crashed']:.0%}, merge failed {best['merge_failed']:.0%})")
                         if episode % self.config.checkpoint_every == 0:
-                            self._checkpoint(agent, episode, frozen, best, env_steps, "running")
+                            with self._timed("checkpoint_s"):
+                                self._checkpoint(agent, episode, frozen, best, env_steps, "running")
                 status = "complete" if episode >= self.config.episodes else "interrupted"
                 self._checkpoint(agent, episode, frozen, best, env_steps, status)
         except BaseException:
@@ -197,6 +205,7 @@ class Trainer:
         """``(agent, episode, frozen w-, best record)`` of a new run or the checkpoint."""
         cfg = self.config
         self._env_steps = 0
+        self.timing: dict[str, float] = {}  # where the wall time went, summed over the run
         if not self.resume:
             agent = DQNAgent(cfg.dqn, _net_shape(self.obs_shape), self.n_actions, seed=cfg.seed,
                              obs_dtype=self.obs_dtype,
@@ -217,6 +226,7 @@ class Trainer:
         if trainer is not None:
             episode, frozen, best = trainer["episode"], trainer["frozen"], trainer.get("best")
             self._env_steps = int(trainer.get("env_steps", 0))
+            self.timing = {k: float(v) for k, v in (trainer.get("timing") or {}).items()}
         else:  # run directories written before the single-file checkpoint
             state = run_status(self.run_dir)
             if state is None:
@@ -337,12 +347,24 @@ class Trainer:
         write_torch(self.run_dir / "disseminated.pt", deployed)
         best = None if best is None else {k: v for k, v in best.items() if k != "last"}
         state = agent.state_dict(include_replay=True)
-        state["trainer"] = {"episode": episode, "frozen": frozen, "best": best, "env_steps": env_steps}
+        state["trainer"] = {"episode": episode, "frozen": frozen, "best": best, "env_steps": env_steps,
+                            "timing": dict(self.timing)}
         write_torch(self.ckpt_path, state)
+        write_json(self.run_dir / "timing.json", {"episodes": episode, "env_steps": env_steps,
+                                                   "grad_steps": agent.grad_steps, **self.timing})
         write_json(self.run_dir / "trainer_state.json", {"episode": episode, "status": status,
                                                           "episodes": self.config.episodes})
 
     # ------------------------------------------------------------------ context
+    @contextlib.contextmanager
+    def _timed(self, key: str):
+        """Add the block's wall time to ``self.timing[key]`` (written to timing.json)."""
+        t = time.perf_counter()
+        try:
+            yield
+        finally:
+            self.timing[key] = self.timing.get(key, 0.0) + time.perf_counter() - t
+
     @contextlib.contextmanager
     def _signals(self):
         """SIGINT and SIGTERM stop the loop after the current episode, with a checkpoint."""

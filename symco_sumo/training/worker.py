@@ -16,6 +16,7 @@ import atexit
 import json
 import math
 import multiprocessing.util
+import time
 from dataclasses import dataclass
 from typing import Any
 
@@ -86,7 +87,10 @@ class RolloutWorker:
             self.frozen.load_state_dict({k: torch.as_tensor(v) for k, v in job.frozen_weights.items()})
         env = self.env
         rng = np.random.default_rng([self.spec.seed, job.seed])
+        t0 = time.perf_counter()
+        env_s = 0.0  # SUMO and the env's per-step work (reset, step); the rest is acting
         obs, _ = env.reset(seed=job.seed)
+        env_s += time.perf_counter() - t0
         obs = {a: o.reshape(self.net_shape) for a, o in obs.items()}
         agents = list(env.possible_agents)
         transitions: list[Transition] = []
@@ -103,7 +107,9 @@ class RolloutWorker:
                 q = np.where(np.array(learning)[:, None], q, self._q(self.frozen, batch))
             chosen = epsilon_greedy(q, job.epsilon, rng, explore=learning)
             actions = dict(zip(live, chosen.tolist(), strict=True))
+            t_env = time.perf_counter()
             nxt, rewards, terms, _, infos = env.step(actions)
+            env_s += time.perf_counter() - t_env
             nxt = {a: o.reshape(self.net_shape) for a, o in nxt.items()}
             for a, i, learns in zip(live, index, learning, strict=True):
                 ret[a] += rewards[a]
@@ -116,6 +122,7 @@ class RolloutWorker:
             "transitions": transitions,
             "metrics": dict(env.last_metrics),
             "steps": steps,
+            "timing": {"env_s": env_s, "act_s": time.perf_counter() - t0 - env_s},
             "return": float(np.mean(list(ret.values()))),
         }
 

@@ -264,3 +264,17 @@ def test_two_runs_with_one_seed_give_identical_train_logs(tmp_path):
         Trainer(cfg, tmp_path / name, progress=False).run()
     a, b = (pd.read_csv(tmp_path / n / "train_log.csv").drop(columns="wall_s") for n in ("a", "b"))
     assert a["grad_steps"].iloc[-1] > 0 and a.equals(b)
+
+
+def test_timing_says_where_the_wall_time_went(tmp_path):
+    from symco_sumo.agents.dqn import DQNConfig
+    from symco_sumo.training import Trainer
+
+    cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=2, validate_every=2, validate_episodes=1,
+                             dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
+    Trainer(cfg, tmp_path / "run", progress=False).run()
+    timing = json.loads((tmp_path / "run" / "timing.json").read_text())
+    assert timing["episodes"] == 2 and timing["env_steps"] >= 2 and timing["grad_steps"] > 0
+    for key in ("collect_s", "env_s", "act_s", "learn_s", "validate_s"):
+        assert timing[key] > 0, key
+    assert timing["env_s"] + timing["act_s"] <= timing["collect_s"] * 1.05 + 0.05  # in process: inside collect
