@@ -552,7 +552,13 @@ class DQNAgent:
             path: Checkpoint file.
             device: Overrides the saved config's device (e.g. "cpu" for a GPU checkpoint).
         """
-        state = read_checkpoint(path)
+        return cls.from_state(read_checkpoint(path), device=device, where=str(path))
+
+    @classmethod
+    def from_state(cls, state: dict[str, Any], device: str | None = None, where: str = "checkpoint") -> DQNAgent:
+        """Rebuild an agent from a state already read (:func:`read_checkpoint`), so a caller
+        that also needs the file's other keys reads it once."""
+        path = where
         try:
             config = DQNConfig.from_dict(state["config"])
             if device is not None:

@@ -357,7 +357,7 @@ class SumoBackend:
         states = self.controller.states
         levels_mps = self.controller.speed_levels_mps
         speed_level = np.fromiter((states[v].level if v in states else -1 for v in ids), np.int8, n)
-        target = np.array([levels_mps[k] if k >= 0 else math.nan for k in speed_level.tolist()], float).reshape(n)
+        target = np.append(np.asarray(levels_mps, float), math.nan)[speed_level]  # index -1: NaN
         changed = np.fromiter((v in states and states[v].last_changed for v in ids), bool, n)
         if ids != self._static_ids:  # vehicles came or went: rebuild the static columns
             vtype = self._vtype

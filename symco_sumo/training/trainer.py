@@ -214,7 +214,7 @@ class Trainer:
         from symco_sumo.agents.dqn import read_checkpoint
 
         state = read_checkpoint(self.ckpt_path)
-        agent = DQNAgent.load(self.ckpt_path, device=cfg.dqn.device)
+        agent = DQNAgent.from_state(state, device=cfg.dqn.device, where=str(self.ckpt_path))
         if agent.obs_shape != _net_shape(self.obs_shape) or agent.n_actions != self.n_actions:
             raise CheckpointError(
                 f"{self.ckpt_path}: made for observations {agent.obs_shape} / {agent.n_actions} "
