@@ -26,6 +26,11 @@ from symco_sumo.training import TrainConfig, Trainer, run_status
 RECIPES = {
     "today": {},  # the cpu preset: semi-sequential, conv3d, double DQN + Huber, merge-aware replay
     "simultaneous": {"schedule": "simultaneous"},
+    # simultaneous, one gradient step per policy step (4 AVs: 0.25 per transition)
+    "sim_u025": {"schedule": "simultaneous", "updates_per_step": 0.25},
+    # simultaneous, the Conv3D at half width, two gradient steps per policy step
+    "sim_w05_u05": {"schedule": "simultaneous", "updates_per_step": 0.5, "dqn": {"network_width": 0.5}},
+    "sim_w05_u025": {"schedule": "simultaneous", "updates_per_step": 0.25, "dqn": {"network_width": 0.5}},
 }
 CRASHED_MAX = 0.05
 MERGE_FAILED_MAX = 0.05
@@ -34,7 +39,10 @@ MERGE_FAILED_MAX = 0.05
 def config(recipe: str, seed: int, validate_every: int) -> TrainConfig:
     base = TrainConfig.preset("cpu", episodes=1_000_000, seed=seed, validate_every=validate_every,
                               validate_episodes=50, checkpoint_every=validate_every)
-    return dataclasses.replace(base, **RECIPES[recipe])
+    changes = dict(RECIPES[recipe])
+    if "dqn" in changes:
+        changes["dqn"] = base.dqn.replace(**changes["dqn"])
+    return dataclasses.replace(base, **changes)
 
 
 def summarize(run: Path, recipe: str, seed: int) -> dict:

@@ -258,6 +258,9 @@ def render_episode(env, policy, out: Path, *, steps=DEFAULT_STEPS, agent: str | 
                    seed: int = 0, fmt: str = "gif", fps: float = 3.0, dpi: int = 100,
                    progress: bool = True, policy_name: str = "") -> dict:
     """Run one episode of ``env`` (a velocity_map MergeParallelEnv) and write the pictures.
+    ``policy`` is a rollout policy ``(env, observations) -> {agent: action}``
+    (:mod:`symco_sumo.rollout`: a scripted policy wrapped by ``scripted``, or a checkpoint's
+    ``greedy_policy``).
 
     Returns ``{"agent": ..., "pngs": [...], "animation": path, "preview": path,
     "steps_run": n, "missing_steps": [...]}``.
@@ -305,11 +308,7 @@ def render_episode(env, policy, out: Path, *, steps=DEFAULT_STEPS, agent: str | 
             frames.append(renderer.animation_frame(snap, agent, current.get(agent), step, policy_name))
             if not env.agents:
                 break
-            agents = list(env.agents)
-            rows = [snap.index(a) for a in agents]
-            levels = snap.speed_level[rows].tolist()
-            actions = dict(zip(agents, policy(snap, rows, levels), strict=True))
-            obs, _, _, _, _ = env.step(actions)
+            obs, _, _, _, _ = env.step(policy(env, obs))
             snap = env.snapshot
             step += 1
             bar.update(1)

@@ -43,3 +43,21 @@ def test_render_bad_input_is_one_line_error(tmp_path, args, needles):
     for needle in needles:
         assert needle in r.stderr
     assert not (tmp_path / "x" / "episode.gif").exists()
+
+
+def test_render_a_shipped_model(tmp_path):
+    """--checkpoint models/NAME.pt: the trained network drives every AV, on the
+    VelocityMap size it was trained on; a --preset that does not fit is refused."""
+    from pathlib import Path
+
+    model = sorted((Path(__file__).parents[1] / "models").glob("*.pt"))[0]
+    out = tmp_path / "render"
+    r = symco("render", "--checkpoint", model, "--out", out, "--steps", "0", "--episode-seconds", 3,
+              "--dpi", 40, "--quiet")
+    assert r.returncode == 0, r.stderr
+    assert f"policy=checkpoint {model.name}" in r.stdout
+    assert iio.imread(out / "episode.gif").shape[0] == 4
+    r = symco("render", "--checkpoint", model, "--preset", "paper", "--out", tmp_path / "x", "--quiet")
+    assert r.returncode == 2 and "Traceback" not in r.stderr and "leave --preset out" in r.stderr
+    r = symco("render", "--checkpoint", tmp_path / "none.pt", "--out", tmp_path / "y", "--quiet")
+    assert r.returncode != 0 and "Traceback" not in r.stderr and "none.pt" in r.stderr

@@ -58,6 +58,9 @@ class DQNConfig:
 
     network: str = "conv3d"
     """Q-network name, a key of ``symco_sumo.agents.networks.NETWORKS``."""
+    network_width: float = 1.0
+    """Scales the network's channels and hidden width (1 = the published sizes; 0.5 halves
+    every layer, about a third of the Conv3D's cost per gradient step at the cpu preset)."""
     lr: float = 5e-4
     """Adam learning rate (paper: 0.0005)."""
     gamma: float = 0.95
@@ -121,6 +124,7 @@ class DQNConfig:
             )
 
         need(self.network in NETWORKS, "network", f"one of {sorted(NETWORKS)}")
+        need(is_num(self.network_width) and 0 < self.network_width <= 8, "network_width", "a number in (0, 8]")
         need(is_num(self.lr) and self.lr > 0, "lr", "> 0")
         need(is_num(self.gamma) and 0 <= self.gamma < 1, "gamma", "in [0, 1)")
         for name in ("batch_size", "replay_capacity", "target_period", "eps_decay_steps"):
@@ -301,7 +305,7 @@ class DQNAgent:
         # A private torch RNG: building an agent neither depends on nor disturbs global state.
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(torch_seed)
-            q = make_network(config.network, self.obs_shape, self.n_actions)
+            q = make_network(config.network, self.obs_shape, self.n_actions, width=float(config.network_width))
         self.q_network: QNetwork = q.to(self.device)
         self.target_network: QNetwork = copy.deepcopy(self.q_network).requires_grad_(False)
         self.optimizer = torch.optim.Adam(self.q_network.parameters(), lr=config.lr)

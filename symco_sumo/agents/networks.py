@@ -87,14 +87,20 @@ class QNetwork(nn.Module):
         obs_shape: Observation shape ``(C, T, H, W)``.
         n_actions: Number of discrete actions.
         hidden: Width of the hidden fully connected layer.
+        width: Scales every layer's channels and the hidden width (1 = the published
+            sizes); a cheaper network at the same depth and kernels.
     """
 
     name: ClassVar[str] = ""
 
-    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int) -> None:
+    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int, width: float = 1.0) -> None:
         super().__init__()
         self.obs_shape: ObsShape = _validate_shape(obs_shape, n_actions)
         self.n_actions = int(n_actions)
+        if isinstance(width, bool) or not isinstance(width, (int, float)) or not 0 < width <= 8:
+            raise ConfigError(f"network width: expected a number in (0, 8], got {width!r}")
+        self.width = float(width)
+        hidden = self._ch(hidden)
         self.features = self._build_features()
         with torch.no_grad():
             # Measured, not computed: the fitted kernels make hand formulas error-prone.
@@ -107,6 +113,10 @@ class QNetwork(nn.Module):
             nn.ReLU(),
             nn.Linear(hidden, self.n_actions),
         )
+
+    def _ch(self, n: int) -> int:
+        """``n`` channels (or units) scaled by ``width``."""
+        return max(1, round(n * self.width))
 
     def _build_features(self) -> nn.Module:
         raise NotImplementedError
@@ -161,15 +171,15 @@ class Conv3DQNet(QNetwork):
 
     name = "conv3d"
 
-    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int = 512) -> None:
-        super().__init__(obs_shape, n_actions, hidden)
+    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int = 512, width: float = 1.0) -> None:
+        super().__init__(obs_shape, n_actions, hidden, width)
 
     def _build_features(self) -> nn.Module:
         c, t, h, w = self.obs_shape
         specs = [
-            (32, (1, 8, 8), (1, 4, 4)),
-            (64, (3, 4, 4), (1, 2, 2)),
-            (64, (3, 3, 3), (1, 1, 1)),
+            (self._ch(32), (1, 8, 8), (1, 4, 4)),
+            (self._ch(64), (3, 4, 4), (1, 2, 2)),
+            (self._ch(64), (3, 3, 3), (1, 1, 1)),
         ]
         layers: list[nn.Module] = []
         size: tuple[int, ...] = (t, h, w)
@@ -192,12 +202,12 @@ class Mnih2013QNet(QNetwork):
 
     name = "mnih2013"
 
-    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int = 256) -> None:
-        super().__init__(obs_shape, n_actions, hidden)
+    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int = 256, width: float = 1.0) -> None:
+        super().__init__(obs_shape, n_actions, hidden, width)
 
     def _build_features(self) -> nn.Module:
         c, t, h, w = self.obs_shape
-        return _conv2d_stack(c * t, (h, w), [(16, 8, 4), (32, 4, 2)])
+        return _conv2d_stack(c * t, (h, w), [(self._ch(16), 8, 4), (self._ch(32), 4, 2)])
 
     def _select(self, x: torch.Tensor) -> torch.Tensor:
         return x.flatten(1, 2)  # (B, C, T, H, W) -> (B, C*T, H, W)
@@ -228,16 +238,17 @@ class Egorov2016QNet(QNetwork):
     name = "egorov2016"
 
     def __init__(
-        self, obs_shape: Sequence[int], n_actions: int, hidden: int = 256, n_frames: int = 2
+        self, obs_shape: Sequence[int], n_actions: int, hidden: int = 256, n_frames: int = 2,
+        width: float = 1.0,
     ) -> None:
         if int(n_frames) <= 0:
             raise ConfigError(f"n_frames must be > 0, actual value: {n_frames}")
         self.n_frames = min(int(n_frames), int(tuple(obs_shape)[1]))
-        super().__init__(obs_shape, n_actions, hidden)
+        super().__init__(obs_shape, n_actions, hidden, width)
 
     def _build_features(self) -> nn.Module:
         c, _, h, w = self.obs_shape
-        return _conv2d_stack(c * self.n_frames, (h, w), [(32, 5, 2), (64, 3, 2), (64, 3, 2)])
+        return _conv2d_stack(c * self.n_frames, (h, w), [(self._ch(32), 5, 2), (self._ch(64), 3, 2), (self._ch(64), 3, 2)])
 
     def _select(self, x: torch.Tensor) -> torch.Tensor:
         return x[:, :, -self.n_frames :].flatten(1, 2)
@@ -257,12 +268,12 @@ class Toghi2021QNet(QNetwork):
 
     name = "toghi2021"
 
-    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int = 512) -> None:
-        super().__init__(obs_shape, n_actions, hidden)
+    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int = 512, width: float = 1.0) -> None:
+        super().__init__(obs_shape, n_actions, hidden, width)
 
     def _build_features(self) -> nn.Module:
         c, _, h, w = self.obs_shape
-        return _conv2d_stack(c, (h, w), [(32, 8, 4), (64, 4, 2), (64, 3, 1)])
+        return _conv2d_stack(c, (h, w), [(self._ch(32), 8, 4), (self._ch(64), 4, 2), (self._ch(64), 3, 1)])
 
     def _select(self, x: torch.Tensor) -> torch.Tensor:
         return x[:, :, -1]  # newest frame, (B, C, H, W)
@@ -277,12 +288,12 @@ class MLPQNet(QNetwork):
 
     name = "mlp"
 
-    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int = 256) -> None:
-        super().__init__(obs_shape, n_actions, hidden)
+    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int = 256, width: float = 1.0) -> None:
+        super().__init__(obs_shape, n_actions, hidden, width)
 
     def _build_features(self) -> nn.Module:
         c, t, h, w = self.obs_shape
-        return nn.Sequential(nn.Flatten(), nn.Linear(c * t * h * w, 256), nn.ReLU())
+        return nn.Sequential(nn.Flatten(), nn.Linear(c * t * h * w, self._ch(256)), nn.ReLU())
 
 
 NETWORKS: dict[str, type[QNetwork]] = {

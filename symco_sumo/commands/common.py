@@ -51,6 +51,26 @@ def positive_float(text: str) -> float:
     return value
 
 
+def nonneg_float(text: str) -> float:
+    value = finite_float(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected a number >= 0, got {value}")
+    return value
+
+
+def randomness_levels(text: str) -> tuple[float, ...]:
+    """``low,medium,high`` (or numbers, comma separated) as spread factors."""
+    from symco_sumo.config import parse_randomness
+
+    parts = [p for p in text.replace(",", " ").split() if p]
+    if not parts:
+        raise argparse.ArgumentTypeError("expected randomness levels such as low,medium,high")
+    try:
+        return tuple(parse_randomness(p) for p in parts)
+    except ConfigError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
 def edge_list(text: str) -> tuple[str, ...]:
     edges = tuple(e for e in text.replace(",", " ").split() if e)
     if not edges:

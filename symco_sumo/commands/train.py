@@ -11,9 +11,11 @@ from symco_sumo.commands import EXIT_INTERRUPTED
 from symco_sumo.commands.common import (
     DEVICES,
     add_quiet,
+    nonneg_float,
     nonneg_int,
     positive_float,
     positive_int,
+    randomness_levels,
 )
 from symco_sumo.config import MISSIONS, SETTINGS, RewardConfig
 from symco_sumo.errors import ConfigError
@@ -72,6 +74,18 @@ def register(sub) -> None:
     p.add_argument("--validate-episodes", dest="validate_episodes", type=positive_int, default=None,
                    metavar="M", help="validation episodes per check (default 30; seeds 500000.., apart "
                                      "from training and test seeds)")
+    p.add_argument("--validate-randomness", dest="validate_randomness", type=randomness_levels, default=None,
+                   metavar="LEVELS", help="randomness levels of every validation check, M episodes at each, "
+                                          "e.g. low,medium,high (default: the training level)")
+    p.add_argument("--train-randomness", dest="train_randomness", type=randomness_levels, default=None,
+                   metavar="LEVELS", help="randomness levels the training episodes cycle through, e.g. "
+                                          "low,medium,high (default: the config's one level, low)")
+    p.add_argument("--updates-per-step", dest="updates_per_step", type=nonneg_float, default=None,
+                   metavar="U", help="gradient steps per stored transition; a fraction spreads them "
+                                     "(0.25 = one per policy step with 4 AVs; default 1)")
+    p.add_argument("--network-width", dest="network_width", type=positive_float, default=None,
+                   metavar="W", help="scale the network's channels and hidden layer (default 1 = the "
+                                     "published sizes; 0.5 costs about a third per gradient step)")
     p.add_argument("--device", choices=DEVICES, default=None, help="torch device (default auto)")
     p.add_argument("--out", required=True, metavar="DIR", help="run directory, e.g. runs/sc_hv")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its last checkpoint")
@@ -112,7 +126,8 @@ def config_from_args(args):
         cfg = TrainConfig.preset(args.preset)
     changes = {name: getattr(args, name) for name in
                ("episodes", "schedule", "phase_episodes", "workers", "ray", "seed", "checkpoint_every",
-                "validate_every", "validate_episodes") if getattr(args, name, None) is not None}
+                "validate_every", "validate_episodes", "validate_randomness", "train_randomness",
+                "updates_per_step") if getattr(args, name, None) is not None}
     env, dqn = cfg.env, cfg.dqn
     if args.net:
         env = env.replace(net_path=args.net, scenario=None)
@@ -135,6 +150,8 @@ def config_from_args(args):
         dqn = dqn.replace(network=args.network)
     if args.device:
         dqn = dqn.replace(device=args.device)
+    if args.network_width is not None:
+        dqn = dqn.replace(network_width=args.network_width)
     if args.reward_scale is not None:
         dqn = dqn.replace(reward_scale=args.reward_scale)
     return dataclasses.replace(cfg, env=env, dqn=dqn, **changes)

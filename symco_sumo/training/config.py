@@ -15,7 +15,7 @@ from typing import Any
 
 from symco_sumo.agents.dqn import DQNConfig
 from symco_sumo.agents.networks import IMAGE_NETWORKS
-from symco_sumo.config import EnvConfig, RewardConfig
+from symco_sumo.config import EnvConfig, RewardConfig, parse_randomness
 from symco_sumo.errors import ConfigError
 from symco_sumo.observe.config import VelocityMapConfig, observation_config
 
@@ -57,12 +57,20 @@ class TrainConfig:
     workers: int = 1  # rollout processes (or Ray actors with `ray`)
     ray: str | None = None  # "auto", "local" or a cluster address
     checkpoint_every: int = 50  # [episodes]
-    updates_per_step: int = 1  # gradient steps per stored transition
+    # gradient steps per stored transition; a fraction spreads them out (0.25: one step per
+    # four transitions, i.e. one per policy step with 4 AVs in the simultaneous schedule)
+    updates_per_step: float = 1
+    # randomness levels the training episodes cycle through (episode e plays
+    # levels[e % len]); empty: every episode at env.randomness
+    train_randomness: tuple[float, ...] = ()
     # model selection: every `validate_every` episodes (0 = never) the current network runs
     # greedily in every AV on `validate_episodes` validation seeds (VALIDATION_SEED + i, apart
     # from training and test seeds); the best one so far is kept as best.pt
     validate_every: int = 100
     validate_episodes: int = 30
+    # levels every validation check plays, validate_episodes at each (the seeds repeat per
+    # level); empty: env.randomness only
+    validate_randomness: tuple[float, ...] = ()
 
     def __post_init__(self):
         def need(ok, name, rule):
@@ -74,8 +82,20 @@ class TrainConfig:
 
         for name in ("episodes", "phase_episodes", "checkpoint_every", "workers", "validate_episodes"):
             need(is_int(getattr(self, name)) and getattr(self, name) >= 1, name, "an integer >= 1")
-        for name in ("updates_per_step", "validate_every"):
-            need(is_int(getattr(self, name)) and getattr(self, name) >= 0, name, "an integer >= 0")
+        need(is_int(self.validate_every) and self.validate_every >= 0, "validate_every", "an integer >= 0")
+        need(not isinstance(self.updates_per_step, bool) and isinstance(self.updates_per_step, (int, float))
+             and math.isfinite(self.updates_per_step) and self.updates_per_step >= 0,
+             "updates_per_step", "a finite number >= 0")
+        for name in ("train_randomness", "validate_randomness"):
+            value = getattr(self, name)
+            if isinstance(value, (str, int, float)):
+                value = (value,)
+            try:
+                levels = tuple(parse_randomness(v) for v in value)
+            except (ConfigError, TypeError) as e:
+                raise ConfigError(f"TrainConfig.{name}: expected randomness levels (low, medium, high "
+                                  f"or positive numbers), got {getattr(self, name)!r}") from e
+            object.__setattr__(self, name, levels)
         need(self.schedule in SCHEDULES, "schedule", f"one of {SCHEDULES}")
         need(is_int(self.seed) and self.seed >= 0, "seed", "an integer >= 0")
         need(isinstance(self.env, EnvConfig), "env", "an EnvConfig")
@@ -110,9 +130,21 @@ class TrainConfig:
     def replace(self, **changes) -> TrainConfig:
         return dataclasses.replace(self, **changes)
 
+    def episode_randomness(self, episode: int) -> float:
+        """The randomness level of training episode ``episode``."""
+        levels = self.train_randomness
+        return levels[episode % len(levels)] if levels else self.env.randomness
+
+    @property
+    def validation_levels(self) -> tuple[float, ...]:
+        """The randomness levels of every validation check."""
+        return self.validate_randomness or (self.env.randomness,)
+
     def to_dict(self) -> dict:
         d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
         d["env"] = self.env.to_dict()
+        d["train_randomness"] = list(self.train_randomness)
+        d["validate_randomness"] = list(self.validate_randomness)
         d["dqn"] = self.dqn.to_dict()
         return d
 

@@ -44,6 +44,7 @@ import numpy as np
 import pandas as pd
 
 from symco_sumo.agents.dqn import DQNAgent
+from symco_sumo.config import randomness_name
 from symco_sumo.errors import CheckpointError, ConfigError
 from symco_sumo.files import (
     append_csv_row,
@@ -129,7 +130,7 @@ class Trainer:
         self.obs_shape = tuple(space.shape)
         self.obs_dtype = np.dtype(space.dtype)
         self.spec = WorkerSpec(config.env.to_dict(), config.dqn.network, self.obs_shape,
-                               self.n_actions, config.seed)
+                               self.n_actions, config.seed, float(config.dqn.network_width))
 
     # ------------------------------------------------------------------ the loop
     def run(self) -> dict:
@@ -266,16 +267,21 @@ class Trainer:
             semi = cfg.schedule == "semi-sequential"
             learner = (e // cfg.phase_episodes) % len(self.agents) if semi else None
             jobs.append((self.spec, EpisodeJob(weights, frozen if semi else None, agent.epsilon,
-                                               learner, train_seed(cfg.seed, e))))
+                                               learner, train_seed(cfg.seed, e),
+                                               cfg.episode_randomness(e))))
         return pool.map(play_episode, jobs)
 
     def _learn(self, agent: DQNAgent, episode: int, result: dict) -> list[float]:
-        """Store the episode's transitions, each followed by ``updates_per_step`` gradient
-        steps; returns the losses."""
+        """Store the episode's transitions, each followed by its share of gradient steps:
+        after the n-th transition of the run, floor(n u) - floor((n-1) u) of them for
+        ``u = updates_per_step`` (a function of the checkpointed counter, so a resumed run
+        takes the same steps). Returns the losses."""
         losses = []
+        u = self.config.updates_per_step
         for t in result["transitions"]:
             agent.observe_transition(t, stream_prefix=f"{episode}:")
-            for _ in range(self.config.updates_per_step):
+            n = agent.steps
+            for _ in range(math.floor(n * u) - math.floor((n - 1) * u)):
                 stats = agent.train_step()
                 if stats:
                     losses.append(stats["loss"])
@@ -311,8 +317,9 @@ class Trainer:
         with the check just made under ``"last"``."""
         cfg = self.config
         weights = _weights(agent, clone=False)
-        jobs = [(self.spec, EpisodeJob(weights, None, 0.0, None, VALIDATION_SEED + i))
-                for i in range(cfg.validate_episodes)]
+        levels = cfg.validation_levels
+        jobs = [(self.spec, EpisodeJob(weights, None, 0.0, None, VALIDATION_SEED + i, level))
+                for level in levels for i in range(cfg.validate_episodes)]
         metrics = [res["metrics"] for res in pool.map(play_episode, jobs)]
         score = validation_score(metrics)
         record = {
@@ -321,8 +328,15 @@ class Trainer:
             "crashed": float(np.mean([m["crashed"] for m in metrics])),
             "merge_failed": float(np.mean([m["merge_failed"] for m in metrics])),
             "distance_travelled_m": -score[1],
-            "episodes": cfg.validate_episodes,
+            "episodes": len(metrics),
         }
+        if len(levels) > 1:  # and each level's own rates
+            n = cfg.validate_episodes
+            for j, level in enumerate(levels):
+                part = metrics[j * n:(j + 1) * n]
+                name = randomness_name(level)
+                record[f"crashed_{name}"] = float(np.mean([m["crashed"] for m in part]))
+                record[f"merge_failed_{name}"] = float(np.mean([m["merge_failed"] for m in part]))
         # rare and short: rewritten whole (atomically) at every check
         row = pd.DataFrame([{k: v for k, v in record.items() if k != "score"}])
         if self.vlog_path.exists():

@@ -36,23 +36,26 @@ class WorkerSpec:
     obs_shape: tuple[int, ...]  # the env's observation shape
     n_actions: int
     seed: int  # the run seed
+    network_width: float = 1.0  # DQNConfig.network_width
 
     @property
     def key(self) -> str:
-        return json.dumps([self.env, self.network, list(self.obs_shape), self.n_actions, self.seed],
-                          sort_keys=True, default=str)
+        return json.dumps([self.env, self.network, list(self.obs_shape), self.n_actions, self.seed,
+                           self.network_width], sort_keys=True, default=str)
 
 
 @dataclass(frozen=True)
 class EpisodeJob:
     """One episode to play. ``learner``: index of the exploring agent (semi-sequential),
-    or None (every agent explores with the online weights; ``epsilon`` 0 = greedy)."""
+    or None (every agent explores with the online weights; ``epsilon`` 0 = greedy).
+    ``randomness``: the episode's randomness level (None: the env config's)."""
 
     weights: dict
     frozen_weights: dict | None
     epsilon: float
     learner: int | None
     seed: int
+    randomness: float | None = None
 
 
 class RolloutWorker:
@@ -68,8 +71,8 @@ class RolloutWorker:
         self.spec = spec
         self.env = MergeParallelEnv(EnvConfig.from_dict(spec.env))
         self.net_shape = stack_shape(spec.obs_shape)
-        self.net = make_network(spec.network, self.net_shape, spec.n_actions).eval()
-        self.frozen = make_network(spec.network, self.net_shape, spec.n_actions).eval()
+        self.net = make_network(spec.network, self.net_shape, spec.n_actions, width=spec.network_width).eval()
+        self.frozen = make_network(spec.network, self.net_shape, spec.n_actions, width=spec.network_width).eval()
 
     def _q(self, net, batch: np.ndarray) -> np.ndarray:
         import torch
@@ -89,7 +92,8 @@ class RolloutWorker:
         rng = np.random.default_rng([self.spec.seed, job.seed])
         t0 = time.perf_counter()
         env_s = 0.0  # SUMO and the env's per-step work (reset, step); the rest is acting
-        obs, _ = env.reset(seed=job.seed)
+        options = None if job.randomness is None else {"randomness": job.randomness}
+        obs, _ = env.reset(seed=job.seed, options=options)
         env_s += time.perf_counter() - t0
         obs = {a: o.reshape(self.net_shape) for a, o in obs.items()}
         agents = list(env.possible_agents)

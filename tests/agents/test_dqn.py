@@ -11,6 +11,7 @@ import pytest
 import torch
 
 from symco_sumo.agents.dqn import DQNAgent, DQNConfig, epsilon_at
+from symco_sumo.errors import ConfigError
 
 # Toy MDP with image-like observations of shape (C, T, H, W) = (1, 2, 4, 4): two states
 # that alternate whatever the agent does; action == state earns 1, anything else 0.
@@ -355,3 +356,16 @@ def test_deployable_state_is_small_and_acts_like_the_agent(tmp_path: Path) -> No
     shipped = DQNAgent.load(tmp_path / "model.pt")
     obs = np.random.default_rng(0).integers(0, 256, (6, 1, 2, 8, 8), dtype=np.uint8)
     np.testing.assert_allclose(shipped.q_values(obs), agent.q_values(obs), rtol=1e-2, atol=1e-3)
+
+
+def test_network_width_travels_with_the_checkpoint(tmp_path):
+    cfg = DQNConfig.cpu().replace(network="mnih2013", network_width=0.5, device="cpu")
+    agent = DQNAgent(cfg, obs_shape=(4, 10, 64, 16), n_actions=5, seed=0)
+    full = DQNAgent(cfg.replace(network_width=1.0), obs_shape=(4, 10, 64, 16), n_actions=5, seed=0)
+    assert agent.q_network.parameter_count() < full.q_network.parameter_count() / 2.5
+    agent.save(tmp_path / "a.pt")
+    back = DQNAgent.load(tmp_path / "a.pt")
+    assert back.config.network_width == 0.5
+    assert back.q_network.parameter_count() == agent.q_network.parameter_count()
+    with pytest.raises(ConfigError, match="network_width"):
+        DQNConfig(network_width=-1)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 import torch
 
+from symco_sumo.errors import ConfigError
 from symco_sumo.agents.networks import (
     IMAGE_NETWORKS,
     NETWORKS,
@@ -123,3 +124,25 @@ def test_mlp_on_tables_and_grids() -> None:
     net = make_network("mlp", stack_shape((8, 9)), n_actions=5)
     q = net(torch.rand(4, 1, 1, 8, 9) * 2 - 1)
     assert q.shape == (4, 5) and torch.isfinite(q).all()
+
+
+@pytest.mark.parametrize("name", sorted(NETWORKS))
+def test_width_scales_every_layer(name):
+    """width 0.5: every conv and hidden layer at half its channels, same depth and
+    kernels; the output is still (B, n_actions)."""
+    shape = (4, 10, 64, 16) if name != "mlp" else (1, 1, 8, 7)
+    full = make_network(name, shape, 5)
+    half = make_network(name, shape, 5, width=0.5)
+    convs = lambda net: [m for m in net.modules() if isinstance(m, (torch.nn.Conv2d, torch.nn.Conv3d, torch.nn.Linear))]  # noqa: E731
+    a, b = convs(full), convs(half)
+    assert len(a) == len(b)
+    for x, y in zip(a[:-1], b[:-1], strict=True):  # every layer but the Q-value output
+        out_x = x.out_channels if hasattr(x, "out_channels") else x.out_features
+        out_y = y.out_channels if hasattr(y, "out_channels") else y.out_features
+        assert out_y == round(out_x / 2)
+        if hasattr(x, "kernel_size"):
+            assert x.kernel_size == y.kernel_size and x.stride == y.stride
+    assert half.parameter_count() < full.parameter_count() / 2.5
+    assert half(torch.zeros((2, *shape), dtype=torch.uint8)).shape == (2, 5)
+    with pytest.raises(ConfigError, match="width"):
+        make_network(name, shape, 5, width=0)

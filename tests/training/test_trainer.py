@@ -278,3 +278,63 @@ def test_timing_says_where_the_wall_time_went(tmp_path):
     for key in ("collect_s", "env_s", "act_s", "learn_s", "validate_s"):
         assert timing[key] > 0, key
     assert timing["env_s"] + timing["act_s"] <= timing["collect_s"] * 1.05 + 0.05  # in process: inside collect
+
+
+def test_fractional_updates_spread_gradient_steps_over_transitions(tmp_path):
+    """updates_per_step 0.25: after n stored transitions the learner has taken
+    floor(n / 4) minus the steps skipped before learning_starts."""
+    from symco_sumo.agents.dqn import DQNConfig
+    from symco_sumo.training import Trainer
+
+    dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu")
+    cfg = TrainConfig.preset("cpu", episodes=3, checkpoint_every=3, validate_every=0, schedule="simultaneous",
+                             updates_per_step=0.25, dqn=dqn)
+    Trainer(cfg, tmp_path / "quarter", progress=False).run()
+    log = pd.read_csv(tmp_path / "quarter" / "train_log.csv")
+    n = int(log["transitions"].iloc[-1])
+    # transitions 8.. (ready) take a step when their index is a multiple of 4
+    assert int(log["grad_steps"].iloc[-1]) == sum(1 for k in range(8, n + 1) if k % 4 == 0) > 0
+    Trainer(cfg.replace(updates_per_step=2), tmp_path / "two", progress=False).run()
+    log2 = pd.read_csv(tmp_path / "two" / "train_log.csv")
+    assert int(log2["grad_steps"].iloc[-1]) == 2 * (int(log2["transitions"].iloc[-1]) - 7)
+    for bad in (-1, float("nan"), True, "1"):
+        with pytest.raises(ConfigError, match="updates_per_step"):
+            TrainConfig(updates_per_step=bad)
+
+
+def test_training_and_validation_cycle_through_randomness_levels(tmp_path):
+    """train_randomness: episode e plays levels[e % n]; validate_randomness: every check
+    plays its episodes at each level and logs each level's rates."""
+    from symco_sumo.agents.dqn import DQNConfig
+    from symco_sumo.training import Trainer
+
+    cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=2, validate_every=2, validate_episodes=2,
+                             schedule="simultaneous", train_randomness=("low", "high"),
+                             validate_randomness="low,high".split(","),
+                             dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
+    assert cfg.train_randomness == (1.0, 4.0) and cfg.validation_levels == (1.0, 4.0)
+    assert [cfg.episode_randomness(e) for e in range(3)] == [1.0, 4.0, 1.0]
+    assert TrainConfig().episode_randomness(7) == 1.0 and TrainConfig().validation_levels == (1.0,)
+    assert TrainConfig.from_dict(cfg.to_dict()) == cfg
+    Trainer(cfg, tmp_path / "run", progress=False).run()
+    vlog = pd.read_csv(tmp_path / "run" / "validation_log.csv")
+    assert int(vlog["episodes"].iloc[0]) == 4
+    for col in ("crashed_low", "merge_failed_low", "crashed_high", "merge_failed_high"):
+        assert col in vlog
+    assert vlog["crashed"].iloc[0] == pytest.approx((vlog["crashed_low"] + vlog["crashed_high"]).iloc[0] / 2)
+    with pytest.raises(ConfigError, match="train_randomness"):
+        TrainConfig(train_randomness=("low", "extreme"))
+
+
+def test_train_cli_takes_the_recipe_options(tmp_path):
+    from symco_sumo.commands import build_parser
+    from symco_sumo.commands.train import config_from_args
+
+    args = build_parser().parse_args([
+        "train", "--out", str(tmp_path / "r"), "--updates-per-step", "0.25", "--network-width", "0.5",
+        "--train-randomness", "low,medium,high", "--validate-randomness", "low,high"])
+    cfg = config_from_args(args)
+    assert cfg.updates_per_step == 0.25 and cfg.dqn.network_width == 0.5
+    assert cfg.train_randomness == (1.0, 2.0, 4.0) and cfg.validate_randomness == (1.0, 4.0)
+    r = symco("train", "--out", tmp_path / "bad", "--train-randomness", "low,wild")
+    assert r.returncode == 2 and "Traceback" not in r.stderr and "wild" in r.stderr
