@@ -1,20 +1,24 @@
 """Time to competence: train recipes with a seed and report how long until the first
-validation check with crashed <= 5 % and merge failed <= 5 % (low randomness, 50
+validation check with crashed <= 5 % and merge failed <= 5 % at low randomness (50
 validation episodes), plus gradient steps/s, env steps/s and where the wall time went.
 
-    python scripts/bench_learning.py --recipe today --recipe simultaneous --seed 0 \\
-        --time-limit 30 --out runs/bench_learning
+    python scripts/bench_learning.py --recipe fast --recipe today --seed 0 --seed 1 --seed 2 \
+        --time-limit 25 --limit today=40 --out runs/bench_learning
 
 A recipe is a name from RECIPES (changes to the cpu preset). Recipes run one after another
 in this invocation, so their figures come from the same machine state; each run directory
-is resumable (rerun the same command to continue an interrupted one). Minutes to
-competence count training and validation wall time up to that check.
+is resumable (rerun the same command to continue an interrupted one, a finished one is
+read, not rerun). Minutes to competence count training and validation wall time up to that
+check. The last table gives each recipe's median over seeds and its speed-up over the
+baseline recipe (``--baseline``, default today); a recipe that never reached competence
+within its limit counts as "> limit", and a speed-up against it as "> ratio".
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import math
 from pathlib import Path
 
 import pandas as pd
@@ -24,14 +28,22 @@ from symco_sumo.training import TrainConfig, Trainer, run_status
 
 # recipe name -> changes to TrainConfig.preset("cpu")
 RECIPES = {
-    "today": {},  # the cpu preset: semi-sequential, conv3d, double DQN + Huber, merge-aware replay
-    "simultaneous": {"schedule": "simultaneous"},
-    # simultaneous, one gradient step per policy step (4 AVs: 0.25 per transition)
+    # the cpu preset of 2026-12-15: semi-sequential, full-width conv3d, double DQN + Huber,
+    # merge-aware replay, every episode at low randomness (spelled out: the preset moves on)
+    "today": {"schedule": "semi-sequential", "updates_per_step": 1, "dqn": {"network_width": 1.0},
+              "train_randomness": (), "validate_randomness": ()},
+    "simultaneous": {"schedule": "simultaneous", "updates_per_step": 1, "dqn": {"network_width": 1.0},
+                     "train_randomness": (), "validate_randomness": ()},  # models/sc_hv_simultaneous_v2's
+    # pilots of 2026-12-16 (docs/learning.md): fewer gradient steps per episode
     "sim_u025": {"schedule": "simultaneous", "updates_per_step": 0.25},
-    # simultaneous, the Conv3D at half width, two gradient steps per policy step
     "sim_w05_u05": {"schedule": "simultaneous", "updates_per_step": 0.5, "dqn": {"network_width": 0.5}},
-    "sim_w05_u025": {"schedule": "simultaneous", "updates_per_step": 0.25, "dqn": {"network_width": 0.5}},
+    # simultaneous, the Conv3D at a quarter width (a third of the cost per gradient step),
+    # one gradient step per transition as in "simultaneous"; training episodes cycle
+    # through the three randomness levels and every check validates at all three
+    "robust": {"schedule": "simultaneous", "dqn": {"network_width": 0.25},
+               "train_randomness": (1.0, 2.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
 }
+LEVEL = "low"  # the competence check's randomness
 CRASHED_MAX = 0.05
 MERGE_FAILED_MAX = 0.05
 
@@ -50,7 +62,10 @@ def summarize(run: Path, recipe: str, seed: int) -> dict:
     vlog = pd.read_csv(run / "validation_log.csv") if (run / "validation_log.csv").exists() else pd.DataFrame()
     timing = read_json(run / "timing.json", "timing") if (run / "timing.json").exists() else {}
     row = {"recipe": recipe, "seed": seed, "episodes": len(log)}
-    good = vlog[(vlog["crashed"] <= CRASHED_MAX) & (vlog["merge_failed"] <= MERGE_FAILED_MAX)] if len(vlog) else vlog
+    # a check over several levels logs each level's rates; a low-only check, the plain columns
+    crashed, failed = ((f"crashed_{LEVEL}", f"merge_failed_{LEVEL}") if f"crashed_{LEVEL}" in vlog
+                       else ("crashed", "merge_failed"))
+    good = vlog[(vlog[crashed] <= CRASHED_MAX) & (vlog[failed] <= MERGE_FAILED_MAX)] if len(vlog) else vlog
     if len(good):
         first = int(good["episode"].iloc[0])
         # train_log's wall_s is the wall time of this invocation, validation included
@@ -73,24 +88,66 @@ def main() -> None:
                    help="a recipe to run (repeat to compare in one invocation)")
     p.add_argument("--seed", type=int, action="append", default=None, help="run seed(s) (default 0)")
     p.add_argument("--time-limit", type=float, default=30.0, help="minutes per run (default 30)")
+    p.add_argument("--limit", action="append", default=[], metavar="RECIPE=MIN",
+                   help="another time limit for one recipe, e.g. today=40")
+    p.add_argument("--baseline", default="today", help="recipe the speed-ups are measured against")
+    p.add_argument("--summarize-only", action="store_true",
+                   help="train nothing: read the run directories in --out (finished or stopped at their limit)")
     p.add_argument("--validate-every", type=int, default=100, help="episodes between checks (default 100)")
     p.add_argument("--out", required=True, help="folder of the run directories and bench.csv")
     args = p.parse_args()
     out = Path(args.out)
+    limits = {r: args.time_limit for r in args.recipe}
+    for item in args.limit:
+        name, _, minutes = item.partition("=")
+        if name not in limits:
+            p.error(f"--limit {item}: {name!r} is not one of the --recipe names")
+        limits[name] = float(minutes)
     rows = []
     for seed in args.seed or [0]:
         for recipe in args.recipe:
             run = out / f"{recipe}_s{seed}"
             cfg = config(recipe, seed, args.validate_every)
             state = run_status(run) if (run / "checkpoint.pt").exists() else None
-            if state is None or state.get("status") != "complete":
+            if not args.summarize_only and (state is None or state.get("status") != "complete"):
                 Trainer(cfg, run, resume=state is not None, progress=True,
-                        time_limit_s=60.0 * args.time_limit).run()
-            rows.append(summarize(run, recipe, seed))
+                        time_limit_s=60.0 * limits[recipe]).run()
+            rows.append(summarize(run, recipe, seed) | {"limit_min": limits[recipe]})
             print(rows[-1], flush=True)
     table = pd.DataFrame(rows)
     table.to_csv(out / "bench.csv", index=False)
     print(table.to_string(index=False, float_format=lambda v: f"{v:.2f}"))
+    medians = median_table(table, args.baseline)
+    medians.to_csv(out / "bench_median.csv", index=False)
+    print(medians.to_string(index=False))
+
+
+def median_table(table: pd.DataFrame, baseline: str) -> pd.DataFrame:
+    """Per recipe: the median minutes to competence over its seeds (a run that never got
+    there counts as its time limit and makes the median a lower bound, "> x"), and the
+    speed-up over ``baseline``."""
+    out = []
+    for recipe, part in table.groupby("recipe", sort=False):
+        minutes = part["minutes_to_competence"].astype(float)
+        reached = minutes.notna()
+        values = minutes.where(reached, part["limit_min"])
+        med = float(values.median())
+        # a run that never got there sorts last (its limit is above any time reached), so
+        # the median is a reached time exactly when more than half the seeds got there
+        exact = bool(reached.sum() * 2 > len(part))
+        out.append({"recipe": recipe, "seeds": len(part), "reached": int(reached.sum()),
+                    "median_minutes": med, "exact": exact})
+    res = pd.DataFrame(out)
+    base = res[res["recipe"] == baseline]
+    if len(base):
+        b, b_exact = float(base["median_minutes"].iloc[0]), bool(base["exact"].iloc[0])
+        res["speedup"] = [
+            (f"{b / m:.2f}" if b_exact and e else f"> {b / m:.2f}" if not b_exact and e else "n/a")
+            if not math.isnan(m) and m > 0 else "n/a"
+            for m, e in zip(res["median_minutes"], res["exact"], strict=True)]
+    res["median_minutes"] = [f"{m:.1f}" if e else f"> {m:.1f}" for m, e in
+                             zip(res["median_minutes"], res["exact"], strict=True)]
+    return res
 
 
 if __name__ == "__main__":

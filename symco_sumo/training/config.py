@@ -44,6 +44,19 @@ def _cpu_env() -> EnvConfig:
     return EnvConfig(observation=VelocityMapConfig.cpu(dtype="uint8"))
 
 
+# Where the `paper` preset departs from the paper (docs/training.md names each): the DQN
+# variant that learns here (plain DQN with MSE collapsed, the semi-sequential schedule
+# never found the cooperative merge of scenario v2, docs/learning.md), and the paper's
+# 720,000 iterations spread over its 15,000 episodes: 48 gradient steps per episode, i.e.
+# 2/3 per stored transition with 4 AVs x 18 policy steps in the simultaneous schedule.
+PAPER_ITERATIONS = 720_000
+PAPER_DEVIATIONS: dict[str, Any] = {
+    "dqn": {"double_dqn": True, "loss": "huber"},
+    "schedule": "simultaneous",
+    "updates_per_step": PAPER_ITERATIONS / 15_000 / (4 * 18),
+}
+
+
 @dataclass(frozen=True)
 class TrainConfig:
     """A training run; saved as ``config.json`` in the run directory."""
@@ -117,7 +130,8 @@ class TrainConfig:
             base = cls(
                 env=EnvConfig(observation=VelocityMapConfig.paper(dtype="uint8")),
                 episodes=15_000,
-                dqn=DQNConfig.paper(),
+                dqn=DQNConfig.paper().replace(**PAPER_DEVIATIONS["dqn"]),
+                **{k: v for k, v in PAPER_DEVIATIONS.items() if k != "dqn"},
                 phase_episodes=100,
                 checkpoint_every=250,
                 validate_every=500,

@@ -5,7 +5,6 @@ from __future__ import annotations
 import pytest
 import torch
 
-from symco_sumo.errors import ConfigError
 from symco_sumo.agents.networks import (
     IMAGE_NETWORKS,
     NETWORKS,
@@ -15,6 +14,7 @@ from symco_sumo.agents.networks import (
     make_network,
     stack_shape,
 )
+from symco_sumo.errors import ConfigError
 
 PAPER = (4, 10, 64, 512)
 CPU = (4, 10, 16, 64)
