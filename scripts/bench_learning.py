@@ -37,10 +37,11 @@ RECIPES = {
     # pilots of 2026-12-16 (docs/learning.md): fewer gradient steps per episode
     "sim_u025": {"schedule": "simultaneous", "updates_per_step": 0.25},
     "sim_w05_u05": {"schedule": "simultaneous", "updates_per_step": 0.5, "dqn": {"network_width": 0.5}},
-    # simultaneous, the Conv3D at a quarter width (a third of the cost per gradient step),
+    # simultaneous, the Conv3D at half width (0.43x the cost per gradient step; a quarter
+    # width costs the same, scripts/bench_learner.py),
     # one gradient step per transition as in "simultaneous"; training episodes cycle
     # through the three randomness levels and every check validates at all three
-    "robust": {"schedule": "simultaneous", "dqn": {"network_width": 0.25},
+    "robust": {"schedule": "simultaneous", "dqn": {"network_width": 0.5},
                "train_randomness": (1.0, 2.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
 }
 LEVEL = "low"  # the competence check's randomness

@@ -35,7 +35,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from symco_sumo.agents.networks import NETWORKS, QNetwork, make_network
+from symco_sumo.agents.networks import NETWORKS, QNetwork, as_input, make_network
 from symco_sumo.agents.replay import MergeAwareReplay, Transition, UniformReplay
 from symco_sumo.errors import CheckpointError, ConfigError
 
@@ -414,7 +414,8 @@ class DQNAgent:
         batch = self.replay.sample(cfg.batch_size)
         dev = self.device
         obs = torch.from_numpy(batch.obs).to(dev, non_blocking=True)
-        next_obs = torch.from_numpy(batch.next_obs).to(dev, non_blocking=True)
+        # converted once: the target and (double DQN) the online network both read it
+        next_obs = as_input(torch.from_numpy(batch.next_obs).to(dev, non_blocking=True))
         actions = torch.from_numpy(batch.actions).to(dev)
         rewards = torch.from_numpy(batch.rewards).to(dev)
         if cfg.reward_scale != 1.0:

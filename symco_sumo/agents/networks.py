@@ -76,6 +76,15 @@ def _validate_shape(obs_shape: Sequence[int], n_actions: int) -> ObsShape:
     return shape  # type: ignore[return-value]
 
 
+def as_input(obs: torch.Tensor) -> torch.Tensor:
+    """A batch as the networks compute on it: float32, ``uint8`` pixels scaled to [0, 1]
+    (in place on the new tensor: one allocation). Converting once and passing the float
+    batch to several networks gives the same values as passing the ``uint8`` batch."""
+    if obs.dtype == torch.uint8:
+        return obs.to(torch.float32).div_(255.0)
+    return obs.to(torch.float32)
+
+
 class QNetwork(nn.Module):
     """Base class: input checks, ``uint8`` scaling and the fully connected head.
 
@@ -132,10 +141,7 @@ class QNetwork(nn.Module):
                 f"{type(self).__name__} expects (B, *{self.obs_shape}), "
                 f"actual shape: {tuple(obs.shape)}"
             )
-        if obs.dtype == torch.uint8:
-            x = obs.to(torch.float32) / 255.0
-        else:
-            x = obs.to(torch.float32)
+        x = as_input(obs)
         return self.head(self.features(self._select(x)))
 
     def parameter_count(self) -> int:
