@@ -1,0 +1,61 @@
+"""scripts/bench_learning.py: the competence check and the median / speed-up table."""
+
+import importlib.util
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+_PATH = Path(__file__).resolve().parents[2] / "scripts" / "bench_learning.py"
+_spec = importlib.util.spec_from_file_location("bench_learning", _PATH)
+bench = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(bench)
+
+
+def _run(tmp_path: Path, name: str, vlog: list[dict], episodes: int = 6) -> Path:
+    run = tmp_path / name
+    run.mkdir()
+    pd.DataFrame({"episode": range(episodes), "wall_s": [60.0 * (e + 1) for e in range(episodes)]}).to_csv(
+        run / "train_log.csv", index=False)
+    pd.DataFrame(vlog).to_csv(run / "validation_log.csv", index=False)
+    return run
+
+
+def test_competence_is_the_first_check_under_both_thresholds_at_low(tmp_path):
+    # a multi-level check: the low columns decide, not the pooled ones
+    run = _run(tmp_path, "multi", [
+        {"episode": 2, "crashed": 0.5, "merge_failed": 0.5, "crashed_low": 0.06, "merge_failed_low": 0.0},
+        {"episode": 4, "crashed": 0.3, "merge_failed": 0.3, "crashed_low": 0.04, "merge_failed_low": 0.05},
+    ])
+    row = bench.summarize(run, "robust", 0)
+    assert row["competent_at_episode"] == 4
+    assert row["minutes_to_competence"] == pytest.approx(4.0)  # wall time after episode 3
+    run = _run(tmp_path, "plain", [{"episode": 2, "crashed": 0.0, "merge_failed": 0.1},
+                                   {"episode": 4, "crashed": 0.1, "merge_failed": 0.0}])
+    assert bench.summarize(run, "today", 0)["competent_at_episode"] is None
+
+
+def test_median_and_speedup_are_lower_bounds_when_a_run_never_got_there():
+    table = pd.DataFrame([
+        {"recipe": "new", "seed": 0, "minutes_to_competence": 10.0, "limit_min": 30},
+        {"recipe": "new", "seed": 1, "minutes_to_competence": 14.0, "limit_min": 30},
+        {"recipe": "new", "seed": 2, "minutes_to_competence": None, "limit_min": 30},
+        {"recipe": "today", "seed": 0, "minutes_to_competence": None, "limit_min": 40},
+    ])
+    res = bench.median_table(table, "today").set_index("recipe")
+    assert res.loc["new", "median_minutes"] == "14.0" and res.loc["new", "reached"] == 2
+    assert res.loc["today", "median_minutes"] == "> 40.0"
+    assert res.loc["new", "speedup"] == "> 2.86"  # 40 / 14, the baseline's time being a lower bound
+    one_of_three = table.assign(minutes_to_competence=[10.0, None, None, 20.0])
+    res = bench.median_table(one_of_three, "today").set_index("recipe")
+    assert res.loc["new", "median_minutes"] == "> 30.0" and res.loc["new", "speedup"] == "n/a"
+    assert res.loc["today", "speedup"] == "1.00"
+
+
+def test_recipes_are_valid_train_configs():
+    for name in bench.RECIPES:
+        cfg = bench.config(name, seed=3, validate_every=50)
+        assert cfg.seed == 3 and cfg.validate_episodes == 50
+    assert bench.config("today", 0, 50).schedule == "semi-sequential"
+    robust = bench.config("robust", 0, 50)
+    assert robust.train_randomness == (1.0, 2.0, 4.0) and robust.dqn.network_width == 0.5
