@@ -43,6 +43,10 @@ RECIPES = {
     # through the three randomness levels and every check validates at all three
     "robust": {"schedule": "simultaneous", "dqn": {"network_width": 0.5},
                "train_randomness": (1.0, 2.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
+    # "robust" with demonstrations: every 4th training episode is driven by the scripted
+    # cooperative formation and stored in the replay (TrainConfig.demo_every)
+    "demo": {"schedule": "simultaneous", "dqn": {"network_width": 0.5}, "demo_every": 4,
+             "train_randomness": (1.0, 2.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
 }
 LEVEL = "low"  # the competence check's randomness
 CRASHED_MAX = 0.05

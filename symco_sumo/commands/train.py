@@ -80,6 +80,9 @@ def register(sub) -> None:
     p.add_argument("--train-randomness", dest="train_randomness", type=randomness_levels, default=None,
                    metavar="LEVELS", help="randomness levels the training episodes cycle through, e.g. "
                                           "low,medium,high (default: the config's one level, low)")
+    p.add_argument("--demo-every", dest="demo_every", type=nonneg_int, default=None, metavar="K",
+                   help="every K-th training episode is driven by the scripted cooperative formation and "
+                        "stored as a demonstration (0 = never; default: the preset's)")
     p.add_argument("--updates-per-step", dest="updates_per_step", type=nonneg_float, default=None,
                    metavar="U", help="gradient steps per stored transition; a fraction spreads them "
                                      "(0.25 = one per policy step with 4 AVs; default 1)")
@@ -127,7 +130,7 @@ def config_from_args(args):
     changes = {name: getattr(args, name) for name in
                ("episodes", "schedule", "phase_episodes", "workers", "ray", "seed", "checkpoint_every",
                 "validate_every", "validate_episodes", "validate_randomness", "train_randomness",
-                "updates_per_step") if getattr(args, name, None) is not None}
+                "updates_per_step", "demo_every") if getattr(args, name, None) is not None}
     env, dqn = cfg.env, cfg.dqn
     if args.net:
         env = env.replace(net_path=args.net, scenario=None)

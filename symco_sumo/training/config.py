@@ -73,6 +73,11 @@ class TrainConfig:
     # gradient steps per stored transition; a fraction spreads them out (0.25: one step per
     # four transitions, i.e. one per policy step with 4 AVs in the simultaneous schedule)
     updates_per_step: float = 1
+    # demonstrations: every demo_every-th training episode (e % demo_every == 0; 0 = never)
+    # is driven by the scripted cooperative formation (symco_sumo.policies) instead of the
+    # epsilon-greedy network, and its transitions go to the replay like any other: the
+    # off-policy learner sees the joint manoeuvre it would rarely stumble on
+    demo_every: int = 0
     # randomness levels the training episodes cycle through (episode e plays
     # levels[e % len]); empty: every episode at env.randomness
     train_randomness: tuple[float, ...] = ()
@@ -96,6 +101,7 @@ class TrainConfig:
         for name in ("episodes", "phase_episodes", "checkpoint_every", "workers", "validate_episodes"):
             need(is_int(getattr(self, name)) and getattr(self, name) >= 1, name, "an integer >= 1")
         need(is_int(self.validate_every) and self.validate_every >= 0, "validate_every", "an integer >= 0")
+        need(is_int(self.demo_every) and self.demo_every >= 0, "demo_every", "an integer >= 0")
         need(not isinstance(self.updates_per_step, bool) and isinstance(self.updates_per_step, (int, float))
              and math.isfinite(self.updates_per_step) and self.updates_per_step >= 0,
              "updates_per_step", "a finite number >= 0")
@@ -143,6 +149,10 @@ class TrainConfig:
 
     def replace(self, **changes) -> TrainConfig:
         return dataclasses.replace(self, **changes)
+
+    def is_demo(self, episode: int) -> bool:
+        """Whether training episode ``episode`` is a demonstration by the scripted formation."""
+        return bool(self.demo_every) and episode % self.demo_every == 0
 
     def episode_randomness(self, episode: int) -> float:
         """The randomness level of training episode ``episode``."""

@@ -268,7 +268,7 @@ class Trainer:
             learner = (e // cfg.phase_episodes) % len(self.agents) if semi else None
             jobs.append((self.spec, EpisodeJob(weights, frozen if semi else None, agent.epsilon,
                                                learner, train_seed(cfg.seed, e),
-                                               cfg.episode_randomness(e))))
+                                               cfg.episode_randomness(e), cfg.is_demo(e))))
         return pool.map(play_episode, jobs)
 
     def _learn(self, agent: DQNAgent, episode: int, result: dict) -> list[float]:

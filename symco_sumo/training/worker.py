@@ -48,7 +48,9 @@ class WorkerSpec:
 class EpisodeJob:
     """One episode to play. ``learner``: index of the exploring agent (semi-sequential),
     or None (every agent explores with the online weights; ``epsilon`` 0 = greedy).
-    ``randomness``: the episode's randomness level (None: the env config's)."""
+    ``randomness``: the episode's randomness level (None: the env config's). ``demo``: the
+    scripted cooperative formation drives every AV instead (a demonstration; every AV's
+    transition is returned)."""
 
     weights: dict
     frozen_weights: dict | None
@@ -56,6 +58,7 @@ class EpisodeJob:
     learner: int | None
     seed: int
     randomness: float | None = None
+    demo: bool = False
 
 
 class RolloutWorker:
@@ -97,6 +100,7 @@ class RolloutWorker:
         env_s += time.perf_counter() - t0
         obs = {a: o.reshape(self.net_shape) for a, o in obs.items()}
         agents = list(env.possible_agents)
+        demo = self._demonstrator() if job.demo else None
         transitions: list[Transition] = []
         ret = {a: 0.0 for a in agents}
         steps = 0
@@ -104,12 +108,17 @@ class RolloutWorker:
             steps += 1
             live = list(env.agents)
             index = [agents.index(a) for a in live]
-            learning = [job.learner is None or i == job.learner for i in index]
-            batch = np.stack([obs[a] for a in live])
-            q = self._q(self.net, batch)
-            if job.learner is not None:  # the allies drive greedily with w-
-                q = np.where(np.array(learning)[:, None], q, self._q(self.frozen, batch))
-            chosen = epsilon_greedy(q, job.epsilon, rng, explore=learning)
+            learning = [demo is not None or job.learner is None or i == job.learner for i in index]
+            if demo is not None:
+                snap = env.snapshot
+                rows = [snap.index(a) for a in live]
+                chosen = np.asarray(demo(snap, rows, snap.speed_level[rows].tolist()))
+            else:
+                batch = np.stack([obs[a] for a in live])
+                q = self._q(self.net, batch)
+                if job.learner is not None:  # the allies drive greedily with w-
+                    q = np.where(np.array(learning)[:, None], q, self._q(self.frozen, batch))
+                chosen = epsilon_greedy(q, job.epsilon, rng, explore=learning)
             actions = dict(zip(live, chosen.tolist(), strict=True))
             t_env = time.perf_counter()
             nxt, rewards, terms, _, infos = env.step(actions)
@@ -129,6 +138,12 @@ class RolloutWorker:
             "timing": {"env_s": env_s, "act_s": time.perf_counter() - t0 - env_s},
             "return": float(np.mean(list(ret.values()))),
         }
+
+    @staticmethod
+    def _demonstrator():
+        from symco_sumo.policies import make_policy
+
+        return make_policy("cooperative")
 
     def close(self) -> None:
         self.env.close()
