@@ -24,6 +24,7 @@ def build_parser() -> argparse.ArgumentParser:
     from symco_sumo.commands import (
         evaluate,
         experiment,
+        generate,
         inspect,
         render,
         scenarios,
@@ -37,7 +38,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
-    for module in (scenarios, inspect, simulate, render, train, evaluate, experiment):
+    for module in (scenarios, inspect, generate, simulate, render, train, evaluate, experiment):
         module.register(sub)
     return parser
 
