@@ -90,10 +90,13 @@ def main() -> None:
         f"- commit: `{args.commit}`; seed {cfg.seed}; trained {status.get('episode', '?')} episodes "
         f"({status.get('status', '?')})",
         f"- scenario: `{cfg.env.scenario or cfg.env.net_path}` (scenario v2, docs/scenario.md), mission "
-        f"{cfg.env.mission.upper()}, training randomness {cfg.env.randomness:g}×",
+        f"{cfg.env.mission.upper()}, training randomness "
+        f"{' / '.join(f'{v:g}×' for v in cfg.train_randomness) + ' (cycled per episode)' if cfg.train_randomness else f'{cfg.env.randomness:g}×'}"
+        f"{f', every {cfg.demo_every}th episode a demonstration by the scripted formation' if cfg.demo_every else ''}",
         f"- network {cfg.dqn.network} on {cfg.env.observation.kind} {tuple(cfg.env.observation.stack_shape)}, "
         f"schedule {cfg.schedule}, λ = ({r.lambda_e:g}, {r.lambda_c:g}, {r.lambda_s:g}), "
-        f"DQN: double {cfg.dqn.double_dqn}, loss {cfg.dqn.loss}, replay {cfg.dqn.replay}",
+        f"DQN: double {cfg.dqn.double_dqn}, loss {cfg.dqn.loss}, replay {cfg.dqn.replay}, network width "
+        f"{cfg.dqn.network_width:g}, {cfg.updates_per_step:g} gradient step(s) per transition",
         f"- deployed network: the best validation check, episode {best.get('episode', '?')} "
         f"(crashed {100 * best.get('crashed', float('nan')):.0f} %, merge failed "
         f"{100 * best.get('merge_failed', float('nan')):.0f} % on {best.get('episodes', '?')} validation episodes)",
@@ -106,10 +109,16 @@ def main() -> None:
                      f"{row['crashed_ci_high']:.1f}] | {row['merge_failed_pct']:.1f} [{row['merge_failed_ci_low']:.1f}, "
                      f"{row['merge_failed_ci_high']:.1f}] | {row['distance_travelled_m']:.0f} |")
     if not vlog.empty:
+        levels = [c[len("crashed_"):] for c in vlog.columns if c.startswith("crashed_")]
+        per_level = "".join(f" {lv}: crashed / merge failed % |" for lv in levels)
         lines += ["", "## Validation history (greedy, every AV, validation seeds 500000..)", "",
-                  "| episode | crashed % | merge failed % | distance m |", "|---|---|---|---|"]
-        lines += [f"| {int(v.episode)} | {100 * v.crashed:.0f} | {100 * v.merge_failed:.0f} | "
-                  f"{v.distance_travelled_m:.0f} |" for v in vlog.itertuples()]
+                  f"| episode | crashed % | merge failed % | distance m |{per_level}",
+                  "|---|---|---|---|" + "---|" * len(levels)]
+        for v in vlog.to_dict("records"):
+            cells = "".join(f" {100 * v[f'crashed_{lv}']:.0f} / {100 * v[f'merge_failed_{lv}']:.0f} |"
+                            for lv in levels)
+            lines.append(f"| {int(v['episode'])} | {100 * v['crashed']:.0f} | {100 * v['merge_failed']:.0f} | "
+                         f"{v['distance_travelled_m']:.0f} |{cells}")
     write_text(Path(args.models) / f"{args.name}.md", "\n".join(lines) + "\n")
     print(f"wrote {model} and {Path(args.models) / f'{args.name}.md'}")
 

@@ -350,3 +350,32 @@ def test_paper_preset_maps_the_papers_iterations_onto_its_episodes():
     assert cfg.episodes * per_episode * cfg.updates_per_step == pytest.approx(PAPER_ITERATIONS)
     assert cfg.schedule == "simultaneous" and cfg.dqn.double_dqn and cfg.dqn.loss == "huber"
     assert cfg.env.observation.stack_shape == (4, 10, 512, 64) and cfg.dqn.batch_size == 32
+
+
+def test_demonstration_episodes_are_driven_by_the_formation(tmp_path):
+    """demo_every 2: episodes 0 and 2 are the scripted cooperative formation (it merges
+    the mission vehicle at low randomness, with every AV's transition stored), 1 and 3
+    are the epsilon-greedy network; the rule is a function of the episode index."""
+    from symco_sumo.agents.dqn import DQNConfig
+    from symco_sumo.policies import make_policy
+    from symco_sumo.rollout import run_episodes, scripted
+    from symco_sumo.training import Trainer
+    from symco_sumo.training.config import train_seed
+
+    cfg = TrainConfig.preset("cpu", episodes=3, checkpoint_every=3, validate_every=0, schedule="simultaneous",
+                             demo_every=2, dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
+    assert [cfg.is_demo(e) for e in range(4)] == [True, False, True, False] and not TrainConfig().is_demo(0)
+    Trainer(cfg, tmp_path / "run", progress=False).run()
+    log = pd.read_csv(tmp_path / "run" / "train_log.csv")
+    from symco_sumo.environment import MergeParallelEnv
+
+    env = MergeParallelEnv(observation="kinematics")
+    try:
+        scripted_rows = run_episodes(env, scripted(make_policy("cooperative")), 1, train_seed(0, 2), progress=False)
+    finally:
+        env.close()
+    demo = log.iloc[2]
+    assert bool(demo["merged"]) == bool(scripted_rows["merged"].iloc[0])
+    assert demo["distance_travelled_m"] == pytest.approx(float(scripted_rows["distance_travelled_m"].iloc[0]))
+    with pytest.raises(ConfigError, match="demo_every"):
+        TrainConfig(demo_every=-1)
