@@ -47,6 +47,12 @@ RECIPES = {
     # cooperative formation and stored in the replay (TrainConfig.demo_every)
     "demo": {"schedule": "simultaneous", "dqn": {"network_width": 0.5}, "demo_every": 4,
              "train_randomness": (1.0, 2.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
+    # "robust" at low randomness only (training and validation)
+    "sim_w05": {"schedule": "simultaneous", "updates_per_step": 1, "dqn": {"network_width": 0.5},
+                "train_randomness": (), "validate_randomness": ()},
+    # "demo" at low randomness only (training and validation)
+    "demo_low": {"schedule": "simultaneous", "dqn": {"network_width": 0.5}, "demo_every": 4,
+                 "train_randomness": (), "validate_randomness": ()},
 }
 LEVEL = "low"  # the competence check's randomness
 CRASHED_MAX = 0.05
