@@ -118,6 +118,9 @@ def main() -> None:
     for seed in args.seed or [0]:
         for recipe in args.recipe:
             run = out / f"{recipe}_s{seed}"
+            if args.summarize_only and not (run / "train_log.csv").exists():
+                print(f"{run}: no run, skipped", flush=True)
+                continue
             cfg = config(recipe, seed, args.validate_every)
             state = run_status(run) if (run / "checkpoint.pt").exists() else None
             if not args.summarize_only and (state is None or state.get("status") != "complete"):
