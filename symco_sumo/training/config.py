@@ -53,7 +53,6 @@ PAPER_ITERATIONS = 720_000
 PAPER_DEVIATIONS: dict[str, Any] = {
     "dqn": {"double_dqn": True, "loss": "huber"},
     "schedule": "simultaneous",
-    "updates_per_step": PAPER_ITERATIONS / 15_000 / (4 * 18),
 }
 
 
@@ -133,9 +132,12 @@ class TrainConfig:
         if name == "cpu":
             base = cls()
         elif name == "paper":
+            env = EnvConfig(observation=VelocityMapConfig.paper(dtype="uint8"))
+            transitions = env.traffic.n_avs * round(env.episode_s / env.policy_period_s)  # a full episode's
             base = cls(
-                env=EnvConfig(observation=VelocityMapConfig.paper(dtype="uint8")),
+                env=env,
                 episodes=15_000,
+                updates_per_step=PAPER_ITERATIONS / 15_000 / transitions,
                 dqn=DQNConfig.paper().replace(**PAPER_DEVIATIONS["dqn"]),
                 **{k: v for k, v in PAPER_DEVIATIONS.items() if k != "dqn"},
                 phase_episodes=100,

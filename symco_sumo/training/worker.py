@@ -110,9 +110,8 @@ class RolloutWorker:
             index = [agents.index(a) for a in live]
             learning = [demo is not None or job.learner is None or i == job.learner for i in index]
             if demo is not None:
-                snap = env.snapshot
-                rows = [snap.index(a) for a in live]
-                chosen = np.asarray(demo(snap, rows, snap.speed_level[rows].tolist()))
+                scripted_actions = demo(env, obs)
+                chosen = np.array([scripted_actions[a] for a in live])
             else:
                 batch = np.stack([obs[a] for a in live])
                 q = self._q(self.net, batch)
@@ -142,8 +141,9 @@ class RolloutWorker:
     @staticmethod
     def _demonstrator():
         from symco_sumo.policies import make_policy
+        from symco_sumo.rollout import scripted
 
-        return make_policy("cooperative")
+        return scripted(make_policy("cooperative"))
 
     def close(self) -> None:
         self.env.close()
