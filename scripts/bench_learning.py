@@ -21,11 +21,13 @@ import dataclasses
 import math
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from symco_sumo.files import read_json
 from symco_sumo.training import TrainConfig, Trainer, run_status
 
+MODELS = Path(__file__).resolve().parents[1] / "models"
 # recipe name -> changes to TrainConfig.preset("cpu")
 RECIPES = {
     # the cpu preset of 2026-12-15: semi-sequential, full-width conv3d, double DQN + Huber,
@@ -47,16 +49,29 @@ RECIPES = {
     # cooperative formation and stored in the replay (TrainConfig.demo_every)
     "demo": {"schedule": "simultaneous", "dqn": {"network_width": 0.5}, "demo_every": 4,
              "train_randomness": (1.0, 2.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
-    # "robust" at low randomness only (training and validation)
+    # "simultaneous" with the half-width Conv3D, at low randomness only
     "sim_w05": {"schedule": "simultaneous", "updates_per_step": 1, "dqn": {"network_width": 0.5},
                 "train_randomness": (), "validate_randomness": ()},
     # "demo" at low randomness only (training and validation)
     "demo_low": {"schedule": "simultaneous", "dqn": {"network_width": 0.5}, "demo_every": 4,
                  "train_randomness": (), "validate_randomness": ()},
+    # "sim_w05" exploring less: epsilon falls to 0.02 instead of 0.1 (an exploring episode
+    # with a random Accelerate behind an HV crashes, docs/learning.md)
+    "sim_w05_e02": {"schedule": "simultaneous", "updates_per_step": 1,
+                    "dqn": {"network_width": 0.5, "eps_end": 0.02},
+                    "train_randomness": (), "validate_randomness": ()},
+    # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
+    # learning over the three levels, exploring at 0.1 -> 0.02
+    "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),
+                  "dqn": {"network_width": 0.5, "eps_start": 0.1, "eps_end": 0.02},
+                  "train_randomness": (1.0, 2.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
 }
 LEVEL = "low"  # the competence check's randomness
 CRASHED_MAX = 0.05
 MERGE_FAILED_MAX = 0.05
+# robust: a check at every level with the paper's Conv3D row as the bar (issue 13 §3)
+ROBUST_LEVELS = ("low", "medium", "high")
+ROBUST_MERGE_FAILED_MAX = 0.02
 
 
 def config(recipe: str, seed: int, validate_every: int) -> TrainConfig:
@@ -84,6 +99,14 @@ def summarize(run: Path, recipe: str, seed: int) -> dict:
                 "minutes_to_competence": float(log.loc[log["episode"] == first - 1, "wall_s"].iloc[0]) / 60}
     else:
         row |= {"competent_at_episode": None, "minutes_to_competence": None}
+    if all(f"crashed_{lv}" in vlog for lv in ROBUST_LEVELS):
+        ok = np.logical_and.reduce([(vlog[f"crashed_{lv}"] <= CRASHED_MAX)
+                                    & (vlog[f"merge_failed_{lv}"] <= ROBUST_MERGE_FAILED_MAX)
+                                    for lv in ROBUST_LEVELS])
+        first = int(vlog.loc[ok, "episode"].iloc[0]) if ok.any() else None
+        row["robust_at_episode"] = first
+        row["minutes_to_robust"] = (None if first is None else
+                                    float(log.loc[log["episode"] == first - 1, "wall_s"].iloc[0]) / 60)
     wall = sum(timing.get(k, 0.0) for k in ("collect_s", "learn_s", "validate_s", "checkpoint_s"))
     if wall:
         row |= {"grad_steps_per_s": timing["grad_steps"] / max(timing.get("learn_s", 0.0), 1e-9),

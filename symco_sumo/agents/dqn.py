@@ -527,6 +527,31 @@ class DQNAgent:
         if state.get("replay") is not None:
             self.replay.load_state_dict(_tree_to_numpy(state["replay"]))
 
+    def warm_start(self, state: dict[str, Any], where: str = "checkpoint") -> None:
+        """Start learning from another run's network: the online and target networks take
+        the weights in ``state`` (a checkpoint or a deployed model, full or half precision);
+        the optimizer, counters, exploration schedule and replay stay those of a new agent.
+        Its other hyper-parameters may differ, the network must not.
+
+        Raises:
+            CheckpointError: ``state`` holds another network, width, observation shape or
+                action count (``where`` names the file).
+        """
+        saved = state.get("config") or {}
+        for key, default in (("network", None), ("network_width", 1.0)):
+            theirs, mine = saved.get(key, default), getattr(self.config, key)
+            if theirs != mine:
+                raise CheckpointError(f"{where}: holds a network with {key} {theirs!r}; this run trains "
+                                      f"{key} {mine!r} (match --network / --network-width)")
+        if tuple(state.get("obs_shape", ())) != self.obs_shape or state.get("n_actions") != self.n_actions:
+            raise CheckpointError(
+                f"{where}: made for observations {tuple(state.get('obs_shape', ()))} / "
+                f"{state.get('n_actions')} actions; this run's are {self.obs_shape} / {self.n_actions} "
+                "(same observation preset and frames needed)")
+        q = {k: (v.float() if v.is_floating_point() else v) for k, v in state["q"].items()}
+        self.q_network.load_state_dict(q)
+        self.target_network.load_state_dict(q)
+
     def deployable_state(self, half: bool = True) -> dict[str, Any]:
         """The online network only (no target, optimizer, RNG or replay), in half precision
         by default: what a shipped model holds (``models/*.pt``). :meth:`load` reads it

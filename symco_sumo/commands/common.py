@@ -58,6 +58,13 @@ def nonneg_float(text: str) -> float:
     return value
 
 
+def unit_float(text: str) -> float:
+    value = finite_float(text)
+    if not 0 <= value <= 1:
+        raise argparse.ArgumentTypeError(f"expected a number in [0, 1], got {value}")
+    return value
+
+
 def randomness_levels(text: str) -> tuple[float, ...]:
     """``low,medium,high`` (or numbers, comma separated) as spread factors."""
     from symco_sumo.config import parse_randomness

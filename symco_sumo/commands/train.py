@@ -16,6 +16,7 @@ from symco_sumo.commands.common import (
     positive_float,
     positive_int,
     randomness_levels,
+    unit_float,
 )
 from symco_sumo.config import MISSIONS, SETTINGS, RewardConfig
 from symco_sumo.errors import ConfigError
@@ -89,6 +90,17 @@ def register(sub) -> None:
     p.add_argument("--network-width", dest="network_width", type=positive_float, default=None,
                    metavar="W", help="scale the network's channels and hidden layer (default 1 = the "
                                      "published sizes; 0.5 costs about a third per gradient step)")
+    p.add_argument("--init-from", dest="init_from", default=None, metavar="WEIGHTS",
+                   help="warm start: the network starts from these weights, a run directory (its best.pt) "
+                        "or a file (best.pt, checkpoint.pt, models/*.pt) of the same network, width and "
+                        "observation preset; optimizer, exploration and replay start fresh")
+    p.add_argument("--eps-start", dest="eps_start", type=unit_float, default=None, metavar="E",
+                   help="exploration rate at the first transition (default: the preset's, 1.0)")
+    p.add_argument("--eps-end", dest="eps_end", type=unit_float, default=None, metavar="E",
+                   help="exploration rate after the decay (default: the preset's, 0.1)")
+    p.add_argument("--eps-decay-steps", dest="eps_decay_steps", type=positive_int, default=None, metavar="N",
+                   help="transitions over which epsilon falls linearly from --eps-start to --eps-end "
+                        "(default: the preset's; cpu 3,000)")
     p.add_argument("--device", choices=DEVICES, default=None, help="torch device (default auto)")
     p.add_argument("--out", required=True, metavar="DIR", help="run directory, e.g. runs/sc_hv")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its last checkpoint")
@@ -157,6 +169,13 @@ def config_from_args(args):
         dqn = dqn.replace(network_width=args.network_width)
     if args.reward_scale is not None:
         dqn = dqn.replace(reward_scale=args.reward_scale)
+    eps = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps") if getattr(args, k) is not None}
+    if eps:
+        dqn = dqn.replace(**eps)
+    if args.init_from:
+        from symco_sumo.training.selection import policy_file
+
+        changes["init_from"] = str(policy_file(args.init_from))
     return dataclasses.replace(cfg, env=env, dqn=dqn, **changes)
 
 
@@ -182,7 +201,7 @@ def run(args) -> int:
     print(f"trained {result['episodes']} episodes ({state}): {cfg.dqn.network} on "
           f"{cfg.env.observation.kind}, setting λ=({cfg.env.reward.lambda_e:g}, {cfg.env.reward.lambda_c:g}, "
           f"{cfg.env.reward.lambda_s:g}), mission {cfg.env.mission}; checkpoint {result['checkpoint']}")
-    if cfg.episodes < SMOKE_EPISODES:
+    if cfg.episodes < SMOKE_EPISODES and not cfg.init_from:
         print(f"note: {cfg.episodes} episodes is a smoke run — an untrained policy that crashes or fails to "
               "merge; learning to merge took ≈ 600–1,100 episodes on scenario v1 (docs/learning.md). "
               "A real run: `symco train --preset cpu --episodes 20000 --time-limit 58 --out runs/NAME` "

@@ -88,6 +88,10 @@ class TrainConfig:
     # levels every validation check plays, validate_episodes at each (the seeds repeat per
     # level); empty: env.randomness only
     validate_randomness: tuple[float, ...] = ()
+    # warm start: a new run's network starts from this weights file (a checkpoint, best.pt
+    # or a deployed models/*.pt of the same network, width and observation shape); the
+    # optimizer, exploration schedule and replay start fresh. None: random initialisation
+    init_from: str | None = None
 
     def __post_init__(self):
         def need(ok, name, rule):
@@ -115,6 +119,8 @@ class TrainConfig:
                                   f"or positive numbers), got {getattr(self, name)!r}") from e
             object.__setattr__(self, name, levels)
         need(self.schedule in SCHEDULES, "schedule", f"one of {SCHEDULES}")
+        need(self.init_from is None or (isinstance(self.init_from, str) and self.init_from != ""),
+             "init_from", "a weights file path or None")
         need(is_int(self.seed) and self.seed >= 0, "seed", "an integer >= 0")
         need(isinstance(self.env, EnvConfig), "env", "an EnvConfig")
         need(isinstance(self.dqn, DQNConfig), "dqn", "a DQNConfig")

@@ -43,7 +43,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from symco_sumo.agents.dqn import DQNAgent
+from symco_sumo.agents.dqn import DQNAgent, read_checkpoint
 from symco_sumo.config import randomness_name
 from symco_sumo.errors import CheckpointError, ConfigError
 from symco_sumo.files import (
@@ -211,9 +211,9 @@ class Trainer:
             agent = DQNAgent(cfg.dqn, _net_shape(self.obs_shape), self.n_actions, seed=cfg.seed,
                              obs_dtype=self.obs_dtype,
                              quantize_obs=cfg.env.observation.kind == "velocity_map")
+            if cfg.init_from:
+                agent.warm_start(read_checkpoint(cfg.init_from), where=cfg.init_from)
             return agent, 0, _weights(agent), None
-        from symco_sumo.agents.dqn import read_checkpoint
-
         state = read_checkpoint(self.ckpt_path)
         agent = DQNAgent.from_state(state, device=cfg.dqn.device, where=str(self.ckpt_path))
         if agent.obs_shape != _net_shape(self.obs_shape) or agent.n_actions != self.n_actions:

@@ -59,3 +59,21 @@ def test_recipes_are_valid_train_configs():
     assert bench.config("today", 0, 50).schedule == "semi-sequential"
     robust = bench.config("robust", 0, 50)
     assert robust.train_randomness == (1.0, 2.0, 4.0) and robust.dqn.network_width == 0.5
+    assert bench.config("robust_ft", 0, 50).init_from.endswith("models/sc_hv_sim_w05_v2.pt")
+
+
+def test_robust_is_the_first_check_under_the_bar_at_every_level(tmp_path):
+    # crashed <= 5 % and merge failed <= 2 % at low, medium and high in one check
+    levels = ("low", "medium", "high")
+
+    def check(episode, crashed, failed):
+        return {"episode": episode, "crashed": 0.0, "merge_failed": 0.0,
+                **{f"crashed_{lv}": c for lv, c in zip(levels, crashed, strict=True)},
+                **{f"merge_failed_{lv}": f for lv, f in zip(levels, failed, strict=True)}}
+
+    run = _run(tmp_path, "ft", [check(2, (0, 0, 0), (0, 0, 0.04)), check(4, (0, 0.05, 0), (0.02, 0, 0))])
+    row = bench.summarize(run, "robust_ft", 0)
+    assert row["robust_at_episode"] == 4 and row["minutes_to_robust"] == pytest.approx(4.0)
+    assert row["competent_at_episode"] == 2
+    run = _run(tmp_path, "low_only", [{"episode": 2, "crashed": 0.0, "merge_failed": 0.0}])
+    assert "robust_at_episode" not in bench.summarize(run, "sim_w05", 0)

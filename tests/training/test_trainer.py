@@ -379,3 +379,43 @@ def test_demonstration_episodes_are_driven_by_the_formation(tmp_path):
     assert demo["distance_travelled_m"] == pytest.approx(float(scripted_rows["distance_travelled_m"].iloc[0]))
     with pytest.raises(ConfigError, match="demo_every"):
         TrainConfig(demo_every=-1)
+
+
+def test_warm_start_begins_from_the_given_weights(tmp_path):
+    """init_from: a new run's online and target networks start from another run's weights
+    (a deployed fp16 model too); counters and exploration start fresh; another width is
+    refused naming the file, and nothing is left behind."""
+    import torch
+
+    from symco_sumo.agents.dqn import DQNAgent, DQNConfig
+    from symco_sumo.commands import build_parser
+    from symco_sumo.commands.train import config_from_args
+    from symco_sumo.training import Trainer
+
+    dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu", network_width=0.5)
+    cfg = TrainConfig.preset("cpu", episodes=1, checkpoint_every=1, validate_every=0, schedule="simultaneous",
+                             dqn=dqn)
+    Trainer(cfg, tmp_path / "src", progress=False).run()
+    source = DQNAgent.load(tmp_path / "src" / "policy.pt")
+    deployed = tmp_path / "deployed.pt"
+    torch.save(source.deployable_state(half=True), deployed)
+    # no gradient step in the new run: its weights are the warm start's, as saved
+    Trainer(cfg.replace(init_from=str(deployed), updates_per_step=0), tmp_path / "warm", progress=False).run()
+    warm = DQNAgent.load(tmp_path / "warm" / "checkpoint.pt")
+    for name, w in source.q_network.state_dict().items():
+        assert torch.equal(warm.q_network.state_dict()[name], w.half().float()), name
+        assert torch.equal(warm.target_network.state_dict()[name], w.half().float()), name
+    assert warm.grad_steps == 0 and 0 < warm.steps <= source.steps + 100
+    with pytest.raises(CheckpointError, match="deployed.pt.*network_width 0.5"):
+        Trainer(cfg.replace(init_from=str(deployed), dqn=dqn.replace(network_width=1.0)), tmp_path / "wide",
+                progress=False).run()
+    assert not (tmp_path / "wide").exists()
+    # the command line: a run directory means its deployable weights; epsilon is settable
+    args = build_parser().parse_args(["train", "--out", str(tmp_path / "r"), "--init-from", str(tmp_path / "src"),
+                                      "--eps-start", "0.2", "--eps-end", "0.05", "--eps-decay-steps", "500"])
+    got = config_from_args(args)
+    assert got.init_from == str(tmp_path / "src" / "policy.pt")
+    assert (got.dqn.eps_start, got.dqn.eps_end, got.dqn.eps_decay_steps) == (0.2, 0.05, 500)
+    assert TrainConfig.from_dict(got.to_dict()) == got
+    r = symco("train", "--out", tmp_path / "bad", "--eps-end", "1.5")
+    assert r.returncode == 2 and "Traceback" not in r.stderr and "[0, 1]" in r.stderr
