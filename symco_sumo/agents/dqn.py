@@ -65,6 +65,9 @@ class DQNConfig:
     """Adam learning rate (paper: 0.0005)."""
     gamma: float = 0.95
     """Discount factor (paper: 0.95)."""
+    n_step: int = 1
+    """Rewards summed in each TD target: ``sum_{k<m} gamma^k r_{t+k} + gamma^m max Q(s_{t+m})``
+    with m <= n_step along the agent's own steps (1 = the paper's one-step target)."""
     batch_size: int = 32
     """Mini-batch size (paper: 32)."""
     replay_capacity: int = 10_000
@@ -127,7 +130,7 @@ class DQNConfig:
         need(is_num(self.network_width) and 0 < self.network_width <= 8, "network_width", "a number in (0, 8]")
         need(is_num(self.lr) and self.lr > 0, "lr", "> 0")
         need(is_num(self.gamma) and 0 <= self.gamma < 1, "gamma", "in [0, 1)")
-        for name in ("batch_size", "replay_capacity", "target_period", "eps_decay_steps"):
+        for name in ("batch_size", "replay_capacity", "target_period", "eps_decay_steps", "n_step"):
             need(is_int(getattr(self, name)) and getattr(self, name) > 0, name, "an int > 0")
         need(
             is_int(self.learning_starts) and self.learning_starts >= 0,
@@ -319,6 +322,8 @@ class DQNAgent:
                 self.obs_dtype,
                 replay_seed,
                 quantize=self.quantize_obs,
+                n_step=config.n_step,
+                gamma=config.gamma,
             )
         else:
             self.replay = MergeAwareReplay(
@@ -333,6 +338,8 @@ class DQNAgent:
                 merge_weight=config.merge_weight,
                 merge_scale_m=config.merge_scale_m,
                 eps=config.merge_eps,
+                n_step=config.n_step,
+                gamma=config.gamma,
             )
         self.steps = 0  # transitions observed
         self.grad_steps = 0
@@ -431,7 +438,9 @@ class DQNAgent:
                 next_q = next_q_target.gather(1, best).squeeze(1)
             else:
                 next_q = next_q_target.max(dim=1).values
-            target = rewards + cfg.gamma * (1.0 - dones) * next_q
+            # n-step: the batch's own discount gamma^m per row (m rewards summed)
+            discount = cfg.gamma if cfg.n_step == 1 else torch.from_numpy(batch.discounts).to(dev)
+            target = rewards + discount * (1.0 - dones) * next_q
         td = q - target
         if cfg.loss == "mse":
             per_sample = td.pow(2)

@@ -64,9 +64,15 @@ from symco_sumo.errors import ConfigError
 ObsShape = tuple[int, int, int, int]
 
 # Per-transition metadata [B]: two rows of frame indices (int32) + action (int64) +
-# reward (float32) + done (bool) + merge distance (float32) + priority (float64).
+# reward (float32) + done (bool) + merge distance (float32) + priority (float64) + the
+# n-step links (serial, next slot, next serial: int64 each).
 _META_BYTES_PER_T = 2 * 4  # two int32 indices per history frame
-_META_BYTES_FIXED = 8 + 4 + 1 + 4 + 8
+_META_BYTES_FIXED = 8 + 4 + 1 + 4 + 8 + 3 * 8
+# Streams whose last transition was not terminal keep a cursor (T frame references) and a
+# link to that transition. A stream that ends by truncation never says so, so only the
+# most recent MAX_STREAMS streams are kept: an older one that goes on costs a full stack
+# and starts a new n-step chain, never a wrong sample.
+MAX_STREAMS = 64
 
 
 class Transition(NamedTuple):
@@ -99,11 +105,15 @@ class Batch(NamedTuple):
         obs: ``(B, C, T, H, W)`` uint8 (value x 255), or the float ``obs_dtype`` when the
             buffer was built with ``quantize=False``.
         actions: ``(B,)`` int64.
-        rewards: ``(B,)`` float32.
-        next_obs: ``(B, C, T, H, W)``, same dtype as ``obs``.
+        rewards: ``(B,)`` float32; with ``n_step`` > 1 the discounted sum of up to n
+            rewards of the agent's following steps, ``sum_k gamma^k r_{t+k}``.
+        next_obs: ``(B, C, T, H, W)``, same dtype as ``obs``: the observation the target
+            bootstraps from (n steps ahead, or fewer where the agent's stream ended).
         dones: ``(B,)`` float32, 1.0 where the episode terminated (no bootstrap).
         weights: ``(B,)`` float32 importance-sampling weights (all 1 for uniform replay).
         indices: ``(B,)`` int64 buffer slots of the drawn transitions.
+        discounts: ``(B,)`` float32, ``gamma^m`` for the m rewards summed (``gamma`` with
+            ``n_step`` 1).
     """
 
     obs: np.ndarray
@@ -113,6 +123,7 @@ class Batch(NamedTuple):
     dones: np.ndarray
     weights: np.ndarray
     indices: np.ndarray
+    discounts: np.ndarray
 
 
 class _FrameStore:
@@ -176,6 +187,11 @@ class UniformReplay:
         seed: Seed of the sampling generator.
         quantize: Store float observations as uint8 (they must lie in [0, 1]); False keeps
             them in ``obs_dtype`` (any range, 4x the memory for float32).
+        n_step: Rewards summed per sampled transition (1 = one-step returns). Each stream's
+            transitions are linked in the order they are added, and a sample follows the
+            links for up to ``n_step`` steps, stopping at a termination, at the stream's
+            last stored transition or at an evicted one.
+        gamma: Discount of the n-step sums and of ``Batch.discounts``.
     """
 
     def __init__(
@@ -185,9 +201,17 @@ class UniformReplay:
         obs_dtype: Any = np.uint8,
         seed: int = 0,
         quantize: bool = True,
+        n_step: int = 1,
+        gamma: float = 0.99,
     ) -> None:
         if int(capacity) <= 0:
             raise ConfigError(f"capacity must be > 0, actual value: {capacity}")
+        if isinstance(n_step, bool) or not isinstance(n_step, (int, np.integer)) or n_step < 1:
+            raise ConfigError(f"n_step must be an integer >= 1, actual value: {n_step!r}")
+        if not (isinstance(gamma, (int, float)) and 0 <= gamma <= 1):
+            raise ConfigError(f"gamma must be in [0, 1], actual value: {gamma!r}")
+        self.n_step = int(n_step)
+        self.gamma = float(gamma)
         shape = tuple(int(v) for v in obs_shape)
         if len(shape) != 4 or any(v <= 0 for v in shape):
             raise ConfigError(
@@ -213,10 +237,18 @@ class UniformReplay:
         self._dones = np.zeros(n, dtype=bool)
         self._merge_m = np.full(n, np.inf, dtype=np.float32)
         self._priority = np.zeros(n, dtype=np.float64)
+        # n-step links: a slot's insertion serial, and the slot (and its serial, so that a
+        # reused slot breaks the link) of the same stream's next transition
+        self._serial = np.full(n, -1, dtype=np.int64)
+        self._next_slot = np.full(n, -1, dtype=np.int64)
+        self._next_serial = np.full(n, -1, dtype=np.int64)
+        self._added = 0
         self._pos = 0
         self._size = 0
-        # stream -> frame indices of its last next_obs (holding a reference each)
+        # stream -> frame indices of its last next_obs (holding a reference each), oldest
+        # stream first; stream -> (slot, serial) of its last transition
         self._cursors: dict[Hashable, np.ndarray] = {}
+        self._last: dict[Hashable, tuple[int, int]] = {}
         self._rng = np.random.Generator(np.random.PCG64(seed))
 
     # ------------------------------------------------------------------ sizes
@@ -242,6 +274,9 @@ class UniformReplay:
             self._dones,
             self._merge_m,
             self._priority,
+            self._serial,
+            self._next_slot,
+            self._next_serial,
         )
         return int(sum(a.nbytes for a in arrays))
 
@@ -329,7 +364,9 @@ class UniformReplay:
             self._frames.decref(self._next_ref[slot])
 
         cursor = self._cursors.get(stream)
-        if cursor is not None and self._matches(cursor, o):
+        # the stream goes on (its last next_obs is this obs): reuse its frames, link its step
+        continues = cursor is not None and self._matches(cursor, o)
+        if continues:
             obs_ref = cursor.copy()
         else:
             obs_ref = self._write_stack(o)
@@ -347,14 +384,27 @@ class UniformReplay:
             next_ref = self._write_stack(n)
         self._frames.incref(next_ref)
 
-        # Move the stream cursor: take the new references before dropping the old ones.
+        # Move the stream cursor (to the end: newest stream last): take the new references
+        # before dropping the old ones.
+        self._cursors.pop(stream, None)
         if not done:
             self._frames.incref(next_ref)
             self._cursors[stream] = next_ref.copy()
         if cursor is not None:
             self._frames.decref(cursor)
-            if done:
-                del self._cursors[stream]
+
+        serial = self._added
+        self._added += 1
+        prev = self._last.pop(stream, None)
+        if continues and prev is not None and self._serial[prev[0]] == prev[1]:
+            self._next_slot[prev[0]], self._next_serial[prev[0]] = slot, serial
+        self._serial[slot], self._next_slot[slot], self._next_serial[slot] = serial, -1, -1
+        if not done:
+            self._last[stream] = (slot, serial)
+        while len(self._cursors) > MAX_STREAMS:
+            oldest = next(iter(self._cursors))
+            self._frames.decref(self._cursors.pop(oldest))
+            self._last.pop(oldest, None)
 
         self._obs_ref[slot] = obs_ref
         self._next_ref[slot] = next_ref
@@ -396,18 +446,34 @@ class UniformReplay:
         return out
 
     def get(self, indices: np.ndarray, weights: np.ndarray | None = None) -> Batch:
-        """The transitions at ``indices`` as a :class:`Batch`."""
+        """The transitions at ``indices`` as a :class:`Batch` (n-step returns when the
+        buffer's ``n_step`` > 1)."""
         idx = np.asarray(indices, dtype=np.int64)
         if weights is None:
             weights = np.ones(len(idx), dtype=np.float32)
+        rewards = self._rewards[idx].copy()
+        done = self._dones[idx].copy()
+        discounts = np.full(len(idx), self.gamma, dtype=np.float32)
+        last = idx.copy()
+        for _ in range(1, self.n_step):
+            nxt = self._next_slot[last]
+            ok = ~done & (nxt >= 0)
+            ok[ok] = self._serial[nxt[ok]] == self._next_serial[last[ok]]
+            if not ok.any():
+                break
+            step = nxt[ok]
+            rewards[ok] += discounts[ok] * self._rewards[step]
+            discounts[ok] *= self.gamma
+            last[ok], done[ok] = step, self._dones[step]
         return Batch(
             obs=self.stacks(self._obs_ref[idx]),
             actions=self._actions[idx].copy(),
-            rewards=self._rewards[idx].copy(),
-            next_obs=self.stacks(self._next_ref[idx]),
-            dones=self._dones[idx].astype(np.float32),
+            rewards=rewards,
+            next_obs=self.stacks(self._next_ref[last]),
+            dones=done.astype(np.float32),
             weights=np.asarray(weights, dtype=np.float32),
             indices=idx,
+            discounts=discounts,
         )
 
     def sample(self, batch_size: int) -> Batch:
@@ -433,9 +499,14 @@ class UniformReplay:
             "dones": self._dones.copy(),
             "merge_m": self._merge_m.copy(),
             "priority": self._priority.copy(),
+            "serial": self._serial.copy(),
+            "next_slot": self._next_slot.copy(),
+            "next_serial": self._next_serial.copy(),
+            "added": self._added,
             "pos": self._pos,
             "size": self._size,
             "cursors": [(k, v.copy()) for k, v in self._cursors.items()],
+            "last": [(k, int(slot), int(serial)) for k, (slot, serial) in self._last.items()],
             "rng": self._rng.bit_generator.state,
         }
 
@@ -474,6 +545,11 @@ class UniformReplay:
         self._pos = int(state["pos"])
         self._size = int(state["size"])
         self._cursors = {k: np.asarray(v, dtype=np.int32).copy() for k, v in state["cursors"]}
+        # states saved before the n-step links have none: every chain starts afresh
+        for name in ("serial", "next_slot", "next_serial"):
+            getattr(self, f"_{name}")[:] = np.asarray(state[name]) if name in state else -1
+        self._added = int(state.get("added", 0))
+        self._last = {k: (int(slot), int(serial)) for k, slot, serial in state.get("last", [])}
         self._rng.bit_generator.state = state["rng"]
 
 
@@ -500,6 +576,7 @@ class MergeAwareReplay(UniformReplay):
         merge_weight: Weight of the closeness term.
         merge_scale_m: [m] decay length of the closeness term.
         eps: Floor keeping every transition drawable.
+        n_step, gamma: See :class:`UniformReplay`.
     """
 
     def __init__(
@@ -515,6 +592,8 @@ class MergeAwareReplay(UniformReplay):
         merge_weight: float = 1.0,
         merge_scale_m: float = 50.0,
         eps: float = 0.01,
+        n_step: int = 1,
+        gamma: float = 0.99,
     ) -> None:
         rules = (
             ("alpha", alpha, alpha >= 0, ">= 0"),
@@ -527,7 +606,7 @@ class MergeAwareReplay(UniformReplay):
         for name, value, ok, rule in rules:
             if not (ok and math.isfinite(value)):
                 raise ConfigError(f"{name} must be {rule}, actual value: {value}")
-        super().__init__(capacity, obs_shape, obs_dtype, seed, quantize)
+        super().__init__(capacity, obs_shape, obs_dtype, seed, quantize, n_step, gamma)
         self.alpha = float(alpha)
         self.beta = float(beta)
         self.reward_weight = float(reward_weight)

@@ -90,6 +90,9 @@ def register(sub) -> None:
     p.add_argument("--network-width", dest="network_width", type=positive_float, default=None,
                    metavar="W", help="scale the network's channels and hidden layer (default 1 = the "
                                      "published sizes; 0.5 costs about a third per gradient step)")
+    p.add_argument("--n-step", dest="n_step", type=positive_int, default=None, metavar="N",
+                   help="n-step returns: each TD target sums up to N of the agent's rewards before "
+                        "bootstrapping (default 1, the paper's one-step target)")
     p.add_argument("--init-from", dest="init_from", default=None, metavar="WEIGHTS",
                    help="warm start: the network starts from these weights, a run directory (its best.pt) "
                         "or a file (best.pt, checkpoint.pt, models/*.pt) of the same network, width and "
@@ -169,9 +172,10 @@ def config_from_args(args):
         dqn = dqn.replace(network_width=args.network_width)
     if args.reward_scale is not None:
         dqn = dqn.replace(reward_scale=args.reward_scale)
-    eps = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps") if getattr(args, k) is not None}
-    if eps:
-        dqn = dqn.replace(**eps)
+    learner = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps", "n_step")
+           if getattr(args, k) is not None}
+    if learner:
+        dqn = dqn.replace(**learner)
     if args.init_from:
         from symco_sumo.training.selection import policy_file
 

@@ -369,3 +369,22 @@ def test_network_width_travels_with_the_checkpoint(tmp_path):
     assert back.q_network.parameter_count() == agent.q_network.parameter_count()
     with pytest.raises(ConfigError, match="network_width"):
         DQNConfig(network_width=-1)
+
+
+def test_n_step_targets_sum_the_agents_rewards_to_the_termination() -> None:
+    """n_step 2 on two-step episodes whose second reward, 2a, depends on the first action a
+    (which s1 does not show): the first step's target is a + g * 2a (terminal, no
+    bootstrap), so Q(s0, a) -> a (1 + 2g); one-step DQN would bootstrap from Q(s1) -> 2 on
+    average and give a + 2g. The second step's target is its own reward."""
+    g = 0.9
+    agent = DQNAgent(toy_config(gamma=g, learning_starts=32, n_step=2), SHAPE, N_ACTIONS, seed=1)
+    assert agent.replay.n_step == 2 and agent.replay.gamma == g
+    for i in range(600):
+        a = i % N_ACTIONS
+        agent.observe(render(0), a, float(a), render(1), False, stream=i)
+        agent.observe(render(1), 0, 2.0 * a, render(0), True, stream=i)
+        agent.train_step()
+    np.testing.assert_allclose(agent.q_values(render(0)[None])[0], [0.0, 1 + 2 * g, 2 + 4 * g], atol=0.15)
+    assert agent.q_values(render(1)[None])[0, 0] == pytest.approx(2.0, abs=0.15)
+    with pytest.raises(ConfigError, match="n_step"):
+        toy_config(n_step=0)

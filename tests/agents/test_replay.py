@@ -289,3 +289,94 @@ def test_state_dict_round_trip(cls: type[UniformReplay]) -> None:
     _check_all(b, stored_a)
     for x, y in zip(a.sample(16), b.sample(16), strict=True):
         np.testing.assert_array_equal(x, y)
+
+
+def _episode(buf: UniformReplay, stream, rewards, terminal: bool, rng) -> list[np.ndarray]:
+    """One agent's episode of len(rewards) steps; returns its observations o_0..o_n."""
+    s = _Stream(rng, buf.obs_shape)
+    obs = [s.reset()]
+    for k, r in enumerate(rewards):
+        obs.append(s.step())
+        buf.add(obs[-2], 0, r, obs[-1], terminal and k == len(rewards) - 1, stream=stream)
+    return obs
+
+
+def test_n_step_returns_follow_each_stream_and_stop_at_its_end() -> None:
+    """n = 3: the batch sums r_t + g r_t+1 + g^2 r_t+2 along the transition's own stream
+    (another stream interleaved), bootstraps from o_t+3 with discount g^3, and near the
+    end sums fewer: to the termination (done) or the truncated stream's last step."""
+    g = 0.5
+    buf = UniformReplay(100, (1, 2, 2, 2), np.uint8, seed=0, n_step=3, gamma=g)
+    rng = np.random.default_rng(0)
+    a_rewards, b_rewards = [1.0, 2.0, 4.0, 8.0], [10.0, 20.0]
+    s_a, s_b = _Stream(rng, buf.obs_shape), _Stream(rng, buf.obs_shape)
+    a, b = [s_a.reset()], [s_b.reset()]
+    for k in range(4):  # a's steps 0-3 (terminal at the last), b's 0-1 (truncated) between them
+        a.append(s_a.step())
+        buf.add(a[-2], 0, a_rewards[k], a[-1], k == 3, stream="a")
+        if k < 2:
+            b.append(s_b.step())
+            buf.add(b[-2], 0, b_rewards[k], b[-1], False, stream="b")
+    slots_a, slots_b = [0, 2, 4, 5], [1, 3]
+    batch = buf.get(np.array(slots_a + slots_b))
+    np.testing.assert_allclose(batch.rewards, [1 + g * 2 + g * g * 4, 2 + g * 4 + g * g * 8, 4 + g * 8, 8,
+                                               10 + g * 20, 20])
+    np.testing.assert_allclose(batch.discounts, [g**3, g**3, g**2, g, g**2, g])
+    np.testing.assert_array_equal(batch.dones, [0, 1, 1, 1, 0, 0])
+    for j, want in enumerate([a[3], a[4], a[4], a[4], b[2], b[2]]):
+        np.testing.assert_array_equal(batch.next_obs[j], want)
+    np.testing.assert_array_equal(batch.obs[0], a[0])
+    # one-step buffers are unchanged: discount gamma, the stored next_obs
+    one = UniformReplay(100, (1, 2, 2, 2), np.uint8, seed=0, gamma=g)
+    obs = _episode(one, "a", a_rewards, True, np.random.default_rng(1))
+    batch = one.get(np.arange(4))
+    np.testing.assert_allclose(batch.rewards, a_rewards)
+    np.testing.assert_allclose(batch.discounts, g)
+    np.testing.assert_array_equal(batch.next_obs[1], obs[2])
+
+
+def test_n_step_chain_breaks_at_an_evicted_transition_and_survives_a_checkpoint() -> None:
+    g = 0.9
+    buf = MergeAwareReplay(4, (1, 1, 2, 2), np.uint8, seed=0, n_step=3, gamma=g)
+    _episode(buf, "a", [1.0, 1.0, 1.0], False, np.random.default_rng(0))  # slots 0-2
+    _episode(buf, "b", [5.0, 5.0], False, np.random.default_rng(1))  # slots 3, then 0 (evicts a's first)
+    # a's second step (slot 1) links to slot 2; a's third (slot 2) has no successor
+    np.testing.assert_allclose(buf.get(np.array([1, 2])).rewards, [1 + g, 1])
+    # b's first (slot 3) links to slot 0, now b's second
+    np.testing.assert_allclose(buf.get(np.array([3])).rewards, [5 + g * 5])
+    copy = MergeAwareReplay(4, (1, 1, 2, 2), np.uint8, seed=0, n_step=3, gamma=g)
+    copy.load_state_dict(buf.state_dict())
+    _episode(buf, "a", [2.0], False, np.random.default_rng(2))
+    _episode(copy, "a", [2.0], False, np.random.default_rng(2))
+    for x, y in zip(buf.get(np.arange(4)), copy.get(np.arange(4)), strict=True):
+        np.testing.assert_array_equal(x, y)
+    # a state saved before the links existed loads with every chain cut
+    old = {k: v for k, v in buf.state_dict().items() if k not in ("serial", "next_slot", "next_serial", "last")}
+    copy.load_state_dict(old)
+    np.testing.assert_allclose(copy.get(np.arange(4)).discounts, g)
+    with pytest.raises(Exception, match="n_step"):
+        UniformReplay(4, (1, 1, 2, 2), n_step=0)
+
+
+def test_truncated_streams_do_not_hold_frames_forever() -> None:
+    """Episodes that end by the time limit never send done; only the newest MAX_STREAMS
+    streams keep a cursor, so live frames stay bounded by the buffer, not the run."""
+    from symco_sumo.agents.replay import MAX_STREAMS
+
+    buf = UniformReplay(50, (1, 3, 2, 2), np.uint8, seed=0)
+    rng = np.random.default_rng(0)
+    for e in range(300):
+        _episode(buf, f"e{e}", [0.0, 0.0], False, rng)
+    assert len(buf._cursors) == MAX_STREAMS
+    held = np.unique(np.concatenate([buf._obs_ref[:50].ravel(), buf._next_ref[:50].ravel()]
+                                    + list(buf._cursors.values())))
+    assert buf._frames.live == len(held) <= 50 * 2 * 3 + MAX_STREAMS * 3
+
+
+def test_n_step_chain_never_crosses_into_a_new_episode_of_the_same_stream() -> None:
+    """A stream id reused after a truncated episode (no done): the new episode's first
+    obs is not the old one's last next_obs, so the old episode's last step is not linked."""
+    buf = UniformReplay(10, (1, 2, 2, 2), np.uint8, seed=0, n_step=3, gamma=0.5)
+    _episode(buf, "av0", [1.0, 1.0], False, np.random.default_rng(0))
+    _episode(buf, "av0", [7.0, 7.0], False, np.random.default_rng(1))
+    np.testing.assert_allclose(buf.get(np.arange(4)).rewards, [1.5, 1.0, 10.5, 7.0])
