@@ -27,3 +27,56 @@ def make_env():
     yield factory
     for env in made:
         env.close()
+
+
+def run_symco(*args, cwd=None, env: dict | None = None):
+    """``symco ARGS`` in this process, as a ``subprocess.CompletedProcess`` (returncode,
+    stdout, stderr): the same ``main`` as the console script without a fresh interpreter's
+    seconds of imports. An exception that escapes ``main`` fails the test with its
+    traceback (a subprocess would have printed it). Tests of signals, kills and the
+    installed script itself keep real subprocesses."""
+    import contextlib
+    import io
+    import os
+    import subprocess
+    import warnings
+
+    from symco_sumo.commands import main
+
+    out, err = io.StringIO(), io.StringIO()
+    saved_env = {k: os.environ.get(k) for k in (env or {})}
+    with contextlib.ExitStack() as stack:
+        stack.enter_context(warnings.catch_warnings())  # main() replaces showwarning
+        stack.enter_context(contextlib.redirect_stdout(out))
+        stack.enter_context(contextlib.redirect_stderr(err))
+        if cwd is not None:
+            stack.enter_context(contextlib.chdir(cwd))
+        os.environ.update({k: str(v) for k, v in (env or {}).items()})
+        if env and "TMPDIR" in env:  # tempfile caches its directory: point it there too
+            stack.enter_context(_tempdir(str(env["TMPDIR"])))
+        try:
+            status = main([str(a) for a in args])
+        except SystemExit as exc:  # argparse: --help and usage errors
+            status = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+        finally:
+            for k, v in saved_env.items():
+                if v is None:
+                    os.environ.pop(k, None)
+                else:
+                    os.environ[k] = v
+    return subprocess.CompletedProcess(list(args), status, out.getvalue(), err.getvalue())
+
+
+def _tempdir(path: str):
+    import contextlib
+    import tempfile
+
+    @contextlib.contextmanager
+    def use():
+        old, tempfile.tempdir = tempfile.tempdir, path
+        try:
+            yield
+        finally:
+            tempfile.tempdir = old
+
+    return use()

@@ -1,17 +1,14 @@
 """The `symco` command in subprocesses: smoke runs and bad input."""
 
-import subprocess
-import sys
 
 import pandas as pd
 import pytest
 
-from tests.conftest import NETS
+from tests.conftest import NETS, run_symco
 
 
 def symco(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "symco_sumo.commands", *map(str, args)], capture_output=True,
-                          text=True, cwd=cwd, timeout=300)
+    return run_symco(*args, cwd=cwd)
 
 
 def test_help_lists_every_option():

@@ -9,12 +9,12 @@ import sys
 import pandas as pd
 import pytest
 
+from tests.conftest import run_symco
 from tests.sim.netbuild import merge_net
 
 
 def symco(*args):
-    return subprocess.run([sys.executable, "-m", "symco_sumo.commands", *map(str, args)], capture_output=True,
-                          text=True, timeout=300)
+    return run_symco(*args)
 
 
 @pytest.fixture(scope="module")

@@ -1,13 +1,11 @@
 """What the quick start prints and writes explains itself: randomness by name, what the
 table means, Markdown without optional packages, and a smoke-run note after a short run."""
 
-import subprocess
-import sys
+from tests.conftest import run_symco
 
 
 def symco(*args):
-    return subprocess.run([sys.executable, "-m", "symco_sumo.commands", *map(str, args)], capture_output=True,
-                          text=True, timeout=600)
+    return run_symco(*args)
 
 
 def test_evaluate_prints_randomness_by_name_and_writes_a_markdown_table(tmp_path):

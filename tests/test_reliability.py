@@ -41,6 +41,16 @@ def symco(*args, scratch: Path, timeout: float = 300) -> subprocess.CompletedPro
                           text=True, timeout=timeout, env=_env(scratch), cwd=ROOT)
 
 
+def symco_here(*args, scratch: Path) -> subprocess.CompletedProcess:
+    """``symco`` in this process with TMPDIR at ``scratch``: for the tests of what a command
+    says and leaves behind, not of signals or of runs compared bit for bit with a
+    subprocess's (those keep :func:`symco`)."""
+    from tests.conftest import run_symco
+
+    scratch.mkdir(exist_ok=True)
+    return run_symco(*args, cwd=ROOT, env={"TMPDIR": scratch})
+
+
 def start(*args, scratch: Path, log: Path) -> subprocess.Popen:
     """A `symco` subprocess in the background; its stdout and stderr go to ``log``.out/.err."""
     with open(log.with_suffix(".out"), "w") as out, open(log.with_suffix(".err"), "w") as err:
@@ -136,7 +146,9 @@ def reference(tmp_path_factory):
     from symco_sumo.training import TrainConfig
 
     d = tmp_path_factory.mktemp("reference")
-    small = TrainConfig(dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
+    # a light network: what is compared is the learner's state, not what it learned
+    small = TrainConfig(dqn=DQNConfig.cpu().replace(network_width=0.25, learning_starts=8, batch_size=8,
+                                                    device="cpu"))
     (d / "small.json").write_text(json.dumps(small.to_dict()))
     train = (*TRAIN, "--config", d / "small.json")
     r = symco(*train, "--out", d / "run", scratch=d / "scratch")
@@ -308,7 +320,7 @@ def test_resume_refuses_a_broken_run_directory(tmp_path, finished_runs, damage):
         with open(path, "ab") as f:
             f.write(b"2,-1.5,Fal")  # a power loss in the middle of a row
     before = {p.name: p.read_bytes() for p in run.iterdir() if p.is_file()}
-    r = symco("train", "--episodes", 3, "--out", run, "--resume", "--quiet", scratch=tmp_path / "scratch")
+    r = symco_here("train", "--episodes", 3, "--out", run, "--resume", "--quiet", scratch=tmp_path / "scratch")
     if needle is None:
         assert r.returncode == 0, r.stderr
         assert list(pd.read_csv(path)["episode"]) == [0, 1, 2]
@@ -321,11 +333,11 @@ def test_resume_refuses_a_broken_run_directory(tmp_path, finished_runs, damage):
 def test_a_binary_config_file_is_one_line(tmp_path):
     binary = tmp_path / "config.json"
     binary.write_bytes(bytes(range(256)) * 4)
-    one_line_error(symco("train", "--config", binary, "--out", tmp_path / "run", scratch=tmp_path / "s"),
+    one_line_error(symco_here("train", "--config", binary, "--out", tmp_path / "run", scratch=tmp_path / "s"),
                    str(binary), "not a readable config file")
     binary = binary.with_suffix(".toml")
     binary.write_bytes(bytes(range(256)) * 4)
-    one_line_error(symco("train", "--config", binary, "--out", tmp_path / "run", scratch=tmp_path / "s"),
+    one_line_error(symco_here("train", "--config", binary, "--out", tmp_path / "run", scratch=tmp_path / "s"),
                    str(binary), "not a valid TOML config")
     assert not (tmp_path / "run").exists()
 
@@ -495,16 +507,16 @@ def test_a_rerun_with_fewer_episodes_leaves_only_its_own_fcd(tmp_path):
     """Item 4: 3 episodes, then 1 into the same --fcd-output: one file, and the same seed
     gives byte-identical results."""
     out, fcd, scratch = tmp_path / "out", tmp_path / "fcd", tmp_path / "scratch"
-    r = symco("simulate", "--episodes", 3, "--out", out, "--fcd-output", fcd, "--fcd-format", "csv", "--quiet",
-              scratch=scratch)
+    r = symco_here("simulate", "--episodes", 3, "--out", out, "--fcd-output", fcd, "--fcd-format", "csv", "--quiet",
+                   scratch=scratch)
     assert r.returncode == 0, r.stderr
     assert sorted(p.name for p in fcd.iterdir()) == [f"episode_{k:05d}.csv" for k in range(3)]
     first = (fcd / "episode_00000.csv").read_bytes()
-    r = symco("simulate", "--episodes", 1, "--out", out, "--fcd-output", fcd, "--quiet", scratch=scratch)
+    r = symco_here("simulate", "--episodes", 1, "--out", out, "--fcd-output", fcd, "--quiet", scratch=scratch)
     assert r.returncode == 0, r.stderr
     assert sorted(p.name for p in fcd.iterdir()) == ["episode_00000.xml"]
-    r = symco("simulate", "--episodes", 1, "--out", out, "--fcd-output", fcd, "--fcd-format", "csv", "--quiet",
-              scratch=scratch)
+    r = symco_here("simulate", "--episodes", 1, "--out", out, "--fcd-output", fcd, "--fcd-format", "csv", "--quiet",
+                   scratch=scratch)
     assert (fcd / "episode_00000.csv").read_bytes() == first
     assert len(pd.read_csv(out / "episodes.csv")) == 1
     assert scratch_dirs(scratch) == []
@@ -522,7 +534,7 @@ def test_plot_names_the_unfinished_trials(tmp_path):
                   "trial_seed": 0, "randomness": "low"}).to_csv(done / "eval_low" / "episodes.csv", index=False)
     (done / "DONE.json").write_text("{}")
     (trials / "HV_E-s0" / "train").mkdir(parents=True)
-    r = symco("plot", tmp_path, "--quiet", scratch=tmp_path / "s")
+    r = symco_here("plot", tmp_path, "--quiet", scratch=tmp_path / "s")
     assert r.returncode == 0, r.stderr
     assert "1 unfinished trial(s)" in r.stdout and "HV_E-s0" in r.stdout
     assert "HV_SC-s0" not in r.stdout.split("unfinished")[1].splitlines()[0]
@@ -531,13 +543,13 @@ def test_plot_names_the_unfinished_trials(tmp_path):
 def test_evaluate_says_a_run_is_unfinished_and_refuses_an_unreadable_state(tmp_path, finished_runs):
     run = _copy(finished_runs["conv3d"], tmp_path / "run")
     (run / "trainer_state.json").write_text(json.dumps({"episode": 1, "status": "interrupted", "episodes": 5}))
-    r = symco("evaluate", "--checkpoint", run, "--episodes", 1, "--out", tmp_path / "e", "--quiet",
-              scratch=tmp_path / "s")
+    r = symco_here("evaluate", "--checkpoint", run, "--episodes", 1, "--out", tmp_path / "e", "--quiet",
+                   scratch=tmp_path / "s")
     assert r.returncode == 0, r.stderr
     assert "unfinished run (interrupted at episode 1 of 5)" in r.stdout
     (run / "trainer_state.json").write_text("{")
-    one_line_error(symco("evaluate", "--checkpoint", run, "--episodes", 1, "--out", tmp_path / "e", "--quiet",
-                         scratch=tmp_path / "s"), "trainer_state.json")
+    one_line_error(symco_here("evaluate", "--checkpoint", run, "--episodes", 1, "--out", tmp_path / "e", "--quiet",
+                              scratch=tmp_path / "s"), "trainer_state.json")
     assert scratch_dirs(tmp_path / "s") == []
 
 

@@ -1,15 +1,14 @@
 """`symco render` in a subprocess: a short episode's pictures, and bad input."""
 
-import subprocess
-import sys
 
 import imageio.v3 as iio
 import pytest
 
+from tests.conftest import run_symco
+
 
 def symco(*args):
-    return subprocess.run([sys.executable, "-m", "symco_sumo.commands", *map(str, args)], capture_output=True,
-                          text=True, timeout=300)
+    return run_symco(*args)
 
 
 def test_render_writes_channel_pngs_animation_and_preview(tmp_path):

@@ -12,10 +12,18 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from tests.conftest import run_symco
+
 TINY = ("--budget", "tiny", "--seeds", "1", "--randomness-levels", "low", "--quiet")
 
 
 def symco(*args):
+    return run_symco(*args, env={"SYMCO_TRIAL_THREADS": "1"})
+
+
+def symco_process(*args):
+    """In a subprocess of its own: Ray's local mode started inside the test process took
+    minutes (and stays initialised for the tests after it)."""
     env = dict(os.environ, SYMCO_TRIAL_THREADS="1")
     return subprocess.run([sys.executable, "-m", "symco_sumo.commands", *map(str, args)],
                           capture_output=True, text=True, timeout=300, env=env)
@@ -153,7 +161,7 @@ def test_grid_definitions(tmp_path):
 
 def test_ray_local_mode(tmp_path):
     pytest.importorskip("ray")
-    r = symco("experiment", "settings", *TINY, "--settings", "HV+E", "--ray", "local", "--out", tmp_path)
+    r = symco_process("experiment", "settings", *TINY, "--settings", "HV+E", "--ray", "local", "--out", tmp_path)
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "trials" / "HV_E-s0" / "DONE.json").exists()
 

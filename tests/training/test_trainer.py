@@ -1,19 +1,17 @@
 """End-to-end: a tiny-budget `symco train` + `symco evaluate`, resume, bad configs."""
 
 import json
-import subprocess
-import sys
 
 import pandas as pd
 import pytest
 
 from symco_sumo.errors import CheckpointError, ConfigError
 from symco_sumo.training import TrainConfig
+from tests.conftest import run_symco
 
 
 def symco(*args):
-    return subprocess.run([sys.executable, "-m", "symco_sumo.commands", *map(str, args)], capture_output=True,
-                          text=True, timeout=600)
+    return run_symco(*args)
 
 
 def test_train_evaluate_and_resume(tmp_path):
