@@ -3,13 +3,12 @@ refused with one line (exit status 2, no traceback)."""
 
 from __future__ import annotations
 
-import subprocess
-import sys
+from pathlib import Path
 
 import pandas as pd
 import pytest
 
-from tests.conftest import run_symco
+from tests.conftest import NETS, run_symco
 from tests.sim.netbuild import merge_net
 
 
@@ -61,24 +60,18 @@ def test_contradictions_and_short_ramps_are_one_line(tmp_path, nets):
 
 
 def test_a_platoon_speed_no_vehicle_can_drive_is_refused(tmp_path):
-    r = subprocess.run([sys.executable, "-m", "symco_sumo.commands", "simulate", "--platoon-speed", "60",
-                        "--episodes", "1", "--out", str(tmp_path), "--quiet"], capture_output=True, text=True,
-                       timeout=120)
+    r = symco("simulate", "--platoon-speed", "60", "--episodes", "1", "--out", tmp_path, "--quiet")
     assert r.returncode == 2 and "platoon_speed_mps: expected <= 35" in r.stderr
     assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
 
 
 def test_a_policy_trained_on_one_network_is_evaluated_on_another(tmp_path):
     run = tmp_path / "run"
-    r = subprocess.run([sys.executable, "-m", "symco_sumo.commands", "train", "--episodes", "1",
-                        "--validate-every", "0", "--out", str(run), "--quiet"], capture_output=True, text=True,
-                       timeout=300)
+    r = symco("train", "--episodes", "1", "--validate-every", "0", "--out", run, "--quiet")
     assert r.returncode == 0, r.stderr
-    for where in (["--scenario", "merge_curve"], ["--net", "networks/merge_2lane/merge_2lane.net.xml"]):
-        out = tmp_path / where[1].replace("/", "_")
-        r = subprocess.run([sys.executable, "-m", "symco_sumo.commands", "evaluate", "--checkpoint", str(run),
-                            *where, "--episodes", "2", "--out", str(out), "--quiet"], capture_output=True,
-                           text=True, timeout=300)
+    for where in (["--scenario", "merge_curve"], ["--net", str(NETS["merge_2lane"])]):
+        out = tmp_path / Path(where[1]).name
+        r = symco("evaluate", "--checkpoint", run, *where, "--episodes", "2", "--out", out, "--quiet")
         assert r.returncode == 0, r.stderr
         assert len(pd.read_csv(out / "episodes.csv")) == 2
 
@@ -95,7 +88,6 @@ def test_a_shipped_model_file_carries_its_training_config(tmp_path):
     cfg = TrainConfig(env=EnvConfig(observation="kinematics"), dqn=DQNConfig.cpu().replace(network="mlp"))
     agent = DQNAgent(cfg.dqn, (1, 1, 16, 8), 5, seed=0, obs_dtype="float32", quantize_obs=False)
     torch.save(agent.deployable_state() | {"train_config": cfg.to_dict()}, tmp_path / "model.pt")
-    r = subprocess.run([sys.executable, "-m", "symco_sumo.commands", "evaluate", "--checkpoint",
-                        str(tmp_path / "model.pt"), "--episodes", "1", "--out", str(tmp_path / "e"), "--quiet"],
-                       capture_output=True, text=True, timeout=300)
+    r = symco("evaluate", "--checkpoint", tmp_path / "model.pt", "--episodes", "1", "--out", tmp_path / "e",
+              "--quiet")
     assert r.returncode == 0, r.stderr

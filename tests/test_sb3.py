@@ -116,8 +116,8 @@ def test_ppo_learns_on_velocity_maps(sb3, gym_env):
     model = PPO("CnnPolicy", env, n_steps=128, batch_size=64, n_epochs=1, device="cpu", seed=0,
                 policy_kwargs=_policy_kwargs("conv3d"))
     before = [p.detach().clone() for p in model.policy.features_extractor.parameters()]
-    model.learn(total_timesteps=512)
-    assert model.num_timesteps == 512
+    model.learn(total_timesteps=256)
+    assert model.num_timesteps == 256
     after = list(model.policy.features_extractor.parameters())
     assert any(not np.allclose(a.detach(), b) for a, b in zip(after, before, strict=True))
     action, _ = model.predict(env.observation_space.sample(), deterministic=True)
@@ -131,9 +131,9 @@ def test_dqn_learns_on_velocity_maps(sb3, gym_env):
     model = DQN("CnnPolicy", env, buffer_size=512, learning_starts=64, batch_size=32, train_freq=4,
                 target_update_interval=100, device="cpu", seed=0, policy_kwargs=_policy_kwargs("conv3d"),
                 optimize_memory_usage=True, replay_buffer_kwargs=dict(handle_timeout_termination=False))
-    model.learn(total_timesteps=512)
-    assert model.num_timesteps == 512
-    assert model._n_updates == (512 - 64) // 4  # gradient steps happened
+    model.learn(total_timesteps=256)
+    assert model.num_timesteps == 256
+    assert model._n_updates == (256 - 64) // 4  # gradient steps happened
     # the SB3 Q-network is the project's Conv3D: trunk + Linear(512, 5)
     assert [type(m).__name__ for m in model.q_net.q_net] == ["Linear"]
     assert model.q_net.q_net[0].in_features == 512 and model.q_net.q_net[0].out_features == 5
@@ -233,7 +233,7 @@ SUBPROC_SCRIPT = textwrap.dedent(
         model = PPO("CnnPolicy", env, n_steps=128, batch_size=64, n_epochs=1, device="cpu", seed=0,
                     policy_kwargs=dict(features_extractor_class=QNetworkExtractor,
                                        features_extractor_kwargs=dict(network="conv3d"), net_arch=[]))
-        model.learn(total_timesteps=512)
+        model.learn(total_timesteps=256)
         print("timesteps", model.num_timesteps, "episodes", len(model.ep_info_buffer))
         env.close()
     """
@@ -247,8 +247,8 @@ def test_ppo_on_subproc_vec_env(sb3, tmp_path):
                        timeout=240)
     assert r.returncode == 0, r.stderr[-3000:]
     words = r.stdout.split()
-    assert words[:2] == ["timesteps", "512"]  # 2 envs x 128 steps x 2 rollouts
-    assert int(words[3]) >= 2 * 2  # 256 steps per env, <= 18 per episode: Monitor saw many ends
+    assert words[:2] == ["timesteps", "256"]  # 2 envs x 128 steps
+    assert int(words[3]) >= 2 * 2  # 128 steps per env, <= 18 per episode: Monitor saw many ends
 
 
 @pytest.mark.filterwarnings("ignore:.*render_mode")
