@@ -9,7 +9,8 @@ workers of :mod:`symco_sumo.training` use it too).
 Counters. ``steps`` counts observed transitions (every AV's transition counts once); the
 epsilon schedule and ``learning_starts`` are in these units, as in the authors' code
 (learning starts at 640 transitions, epsilon decays over 20,000). ``grad_steps`` counts
-gradient steps; the target network is synced every ``target_period`` of them.
+gradient steps; the target network is synced every ``target_period`` of them (or, with
+``target_tau`` > 0, moved a fraction ``tau`` towards the online network after each).
 
 Example:
     >>> import numpy as np
@@ -73,7 +74,11 @@ class DQNConfig:
     replay_capacity: int = 10_000
     """Replay buffer size in transitions (paper: 10,000)."""
     target_period: int = 200
-    """Target network sync period [gradient steps] (paper: 200)."""
+    """Target network sync period [gradient steps] (paper: 200); unused when ``target_tau`` > 0."""
+    target_tau: float = 0.0
+    """Polyak averaging: after every gradient step the target moves ``tau`` of the way to the
+    online weights (``w- <- (1 - tau) w- + tau w``); 0 = the paper's hard copy every
+    ``target_period`` steps."""
     eps_start: float = 1.0
     """Initial exploration (paper: 1.0)."""
     eps_end: float = 0.1
@@ -130,6 +135,7 @@ class DQNConfig:
         need(is_num(self.network_width) and 0 < self.network_width <= 8, "network_width", "a number in (0, 8]")
         need(is_num(self.lr) and self.lr > 0, "lr", "> 0")
         need(is_num(self.gamma) and 0 <= self.gamma < 1, "gamma", "in [0, 1)")
+        need(is_num(self.target_tau) and 0 <= self.target_tau <= 1, "target_tau", "in [0, 1]")
         for name in ("batch_size", "replay_capacity", "target_period", "eps_decay_steps", "n_step"):
             need(is_int(getattr(self, name)) and getattr(self, name) > 0, name, "an int > 0")
         need(
@@ -458,7 +464,11 @@ class DQNAgent:
             torch.nn.utils.clip_grad_norm_(params, cfg.grad_clip)
         self.optimizer.step()
         self.grad_steps += 1
-        if self.grad_steps % cfg.target_period == 0:
+        if cfg.target_tau > 0:
+            with torch.no_grad():
+                torch._foreach_lerp_(list(self.target_network.parameters()), list(self.q_network.parameters()),
+                                     cfg.target_tau)
+        elif self.grad_steps % cfg.target_period == 0:
             self.sync_target()
 
         # One device->host sync for all statistics.

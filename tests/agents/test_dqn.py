@@ -233,6 +233,22 @@ def test_target_network_period() -> None:
     assert changed_at == [5, 10]
 
 
+def test_polyak_target_moves_tau_of_the_way_after_every_step() -> None:
+    agent = DQNAgent(toy_config(target_tau=0.25, target_period=5, learning_starts=8, batch_size=8), SHAPE, 3)
+    for i in range(8):
+        agent.observe(render(i % 2), i % 3, float(i % 2), render(1 - i % 2), False)
+    for _ in range(6):  # past target_period: no hard copy either
+        before = [p.detach().clone() for p in agent.target_network.parameters()]
+        agent.train_step()
+        for old, new, online in zip(before, agent.target_network.parameters(), agent.q_network.parameters(),
+                                    strict=True):
+            torch.testing.assert_close(new, 0.75 * old + 0.25 * online.detach())
+    assert not all(torch.equal(a, b) for a, b in zip(agent.target_network.parameters(),
+                                                      agent.q_network.parameters(), strict=True))
+    with pytest.raises(ConfigError, match="target_tau"):
+        toy_config(target_tau=1.5)
+
+
 def _assert_same_agent(a: DQNAgent, b: DQNAgent) -> None:
     for net_a, net_b in ((a.q_network, b.q_network), (a.target_network, b.target_network)):
         for (na, pa), (nb, pb) in zip(

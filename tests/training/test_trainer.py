@@ -330,9 +330,11 @@ def test_train_cli_takes_the_recipe_options(tmp_path):
 
     args = build_parser().parse_args([
         "train", "--out", str(tmp_path / "r"), "--updates-per-step", "0.25", "--network-width", "0.5",
-        "--train-randomness", "low,medium,high", "--validate-randomness", "low,high"])
+        "--train-randomness", "low,medium,high", "--validate-randomness", "low,high", "--n-step", "3",
+        "--target-tau", "0.005"])
     cfg = config_from_args(args)
     assert cfg.updates_per_step == 0.25 and cfg.dqn.network_width == 0.5
+    assert cfg.dqn.n_step == 3 and cfg.dqn.target_tau == 0.005
     assert cfg.train_randomness == (1.0, 2.0, 4.0) and cfg.validate_randomness == (1.0, 4.0)
     r = symco("train", "--out", tmp_path / "bad", "--train-randomness", "low,wild")
     assert r.returncode == 2 and "Traceback" not in r.stderr and "wild" in r.stderr
