@@ -69,6 +69,10 @@ RECIPES = {
     "sim_w05_polyak": {"schedule": "simultaneous", "updates_per_step": 1,
                        "dqn": {"network_width": 0.5, "target_tau": 0.005},
                        "train_randomness": (), "validate_randomness": ()},
+    # "sim_w05" with a dueling head (value + advantages)
+    "sim_w05_dueling": {"schedule": "simultaneous", "updates_per_step": 1,
+                        "dqn": {"network_width": 0.5, "dueling": True},
+                        "train_randomness": (), "validate_randomness": ()},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),

@@ -62,6 +62,8 @@ class DQNConfig:
     network_width: float = 1.0
     """Scales the network's channels and hidden width (1 = the published sizes; 0.5 halves
     every layer, about a third of the Conv3D's cost per gradient step at the cpu preset)."""
+    dueling: bool = False
+    """A dueling head (value + advantages) on the network's features; False = the paper's."""
     lr: float = 5e-4
     """Adam learning rate (paper: 0.0005)."""
     gamma: float = 0.95
@@ -158,6 +160,7 @@ class DQNConfig:
             need(is_num(v) and 0 <= v <= 1, name, "in [0, 1]")
         need(self.loss in LOSSES, "loss", f"one of {LOSSES}")
         need(isinstance(self.double_dqn, bool), "double_dqn", "a bool")
+        need(isinstance(self.dueling, bool), "dueling", "a bool")
         need(is_num(self.grad_clip) and self.grad_clip > 0, "grad_clip", "> 0")
         need(is_num(self.reward_scale) and 0 < self.reward_scale < math.inf, "reward_scale", "a finite number > 0")
         need(self.grad_clip_mode in CLIP_MODES, "grad_clip_mode", f"one of {CLIP_MODES}")
@@ -314,7 +317,8 @@ class DQNAgent:
         # A private torch RNG: building an agent neither depends on nor disturbs global state.
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(torch_seed)
-            q = make_network(config.network, self.obs_shape, self.n_actions, width=float(config.network_width))
+            q = make_network(config.network, self.obs_shape, self.n_actions, width=float(config.network_width),
+                             dueling=config.dueling)
         self.q_network: QNetwork = q.to(self.device)
         self.target_network: QNetwork = copy.deepcopy(self.q_network).requires_grad_(False)
         self.optimizer = torch.optim.Adam(self.q_network.parameters(), lr=config.lr)
@@ -557,11 +561,11 @@ class DQNAgent:
                 action count (``where`` names the file).
         """
         saved = state.get("config") or {}
-        for key, default in (("network", None), ("network_width", 1.0)):
+        for key, default in (("network", None), ("network_width", 1.0), ("dueling", False)):
             theirs, mine = saved.get(key, default), getattr(self.config, key)
             if theirs != mine:
                 raise CheckpointError(f"{where}: holds a network with {key} {theirs!r}; this run trains "
-                                      f"{key} {mine!r} (match --network / --network-width)")
+                                      f"{key} {mine!r} (match --network, --network-width, --dueling)")
         if tuple(state.get("obs_shape", ())) != self.obs_shape or state.get("n_actions") != self.n_actions:
             raise CheckpointError(
                 f"{where}: made for observations {tuple(state.get('obs_shape', ()))} / "

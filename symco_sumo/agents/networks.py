@@ -110,6 +110,8 @@ class QNetwork(nn.Module):
             raise ConfigError(f"network width: expected a number in (0, 8], got {width!r}")
         self.width = float(width)
         hidden = self._ch(hidden)
+        self.hidden = hidden
+        self.dueling = False
         self.features = self._build_features()
         with torch.no_grad():
             # Measured, not computed: the fitted kernels make hand formulas error-prone.
@@ -122,6 +124,14 @@ class QNetwork(nn.Module):
             nn.ReLU(),
             nn.Linear(hidden, self.n_actions),
         )
+
+    def make_dueling(self) -> QNetwork:
+        """Replace the head by a dueling one (Wang et al. 2016, "Dueling Network
+        Architectures for Deep Reinforcement Learning"): after the hidden layer, a value
+        ``V(s)`` and advantages ``A(s, a)``, combined as ``V + A - mean_a A``. Returns self."""
+        self.head = DuelingHead(self.flat_features, self.hidden, self.n_actions)
+        self.dueling = True
+        return self
 
     def _ch(self, n: int) -> int:
         """``n`` channels (or units) scaled by ``width``."""
@@ -147,6 +157,23 @@ class QNetwork(nn.Module):
     def parameter_count(self) -> int:
         """Number of trainable parameters."""
         return sum(p.numel() for p in self.parameters() if p.requires_grad)
+
+
+class DuelingHead(nn.Module):
+    """``Flatten -> Linear(flat, hidden) -> ReLU``, then ``V = Linear(hidden, 1)`` and
+    ``A = Linear(hidden, n_actions)``; Q = V + A - mean(A) (the mean keeps V and A
+    identifiable)."""
+
+    def __init__(self, flat: int, hidden: int, n_actions: int) -> None:
+        super().__init__()
+        self.trunk = nn.Sequential(nn.Flatten(), nn.Linear(flat, hidden), nn.ReLU())
+        self.value = nn.Linear(hidden, 1)
+        self.advantage = nn.Linear(hidden, n_actions)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        h = self.trunk(x)
+        a = self.advantage(h)
+        return self.value(h) + a - a.mean(dim=1, keepdim=True)
 
 
 def _conv2d_stack(
@@ -320,13 +347,15 @@ def stack_shape(obs_shape: Sequence[int]) -> ObsShape:
     raise ConfigError(f"obs_shape: expected (C, T, H, W) or (rows, features), got {shape}")
 
 
-def make_network(name: str, obs_shape: Sequence[int], n_actions: int, **kwargs: Any) -> QNetwork:
+def make_network(name: str, obs_shape: Sequence[int], n_actions: int, dueling: bool = False,
+                 **kwargs: Any) -> QNetwork:
     """Build a registered Q-network.
 
     Args:
         name: A key of :data:`NETWORKS`.
         obs_shape: Observation shape ``(C, T, H, W)``.
         n_actions: Number of discrete actions.
+        dueling: With a dueling head (:meth:`QNetwork.make_dueling`).
         **kwargs: Extra constructor arguments (e.g. ``hidden``, ``n_frames``).
 
     Raises:
@@ -336,4 +365,5 @@ def make_network(name: str, obs_shape: Sequence[int], n_actions: int, **kwargs: 
         cls = NETWORKS[name]
     except KeyError:
         raise ConfigError(f"unknown network {name!r}; choose one of {sorted(NETWORKS)}") from None
-    return cls(obs_shape, n_actions, **kwargs)
+    net = cls(obs_shape, n_actions, **kwargs)
+    return net.make_dueling() if dueling else net

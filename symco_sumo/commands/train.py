@@ -93,6 +93,9 @@ def register(sub) -> None:
     p.add_argument("--n-step", dest="n_step", type=positive_int, default=None, metavar="N",
                    help="n-step returns: each TD target sums up to N of the agent's rewards before "
                         "bootstrapping (default 1, the paper's one-step target)")
+    p.add_argument("--dueling", action="store_true", default=None,
+                   help="a dueling head: the hidden layer feeds a state value and per-action advantages "
+                        "(Wang et al. 2016) instead of the Q-values directly")
     p.add_argument("--target-tau", dest="target_tau", type=unit_float, default=None, metavar="TAU",
                    help="Polyak target updates: after every gradient step the target network moves TAU "
                         "of the way to the online one (default 0 = a hard copy every 200 steps, the paper)")
@@ -175,7 +178,7 @@ def config_from_args(args):
         dqn = dqn.replace(network_width=args.network_width)
     if args.reward_scale is not None:
         dqn = dqn.replace(reward_scale=args.reward_scale)
-    learner = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps", "n_step", "target_tau")
+    learner = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps", "n_step", "target_tau", "dueling")
            if getattr(args, k) is not None}
     if learner:
         dqn = dqn.replace(**learner)

@@ -130,7 +130,7 @@ class Trainer:
         self.obs_shape = tuple(space.shape)
         self.obs_dtype = np.dtype(space.dtype)
         self.spec = WorkerSpec(config.env.to_dict(), config.dqn.network, self.obs_shape,
-                               self.n_actions, config.seed, float(config.dqn.network_width))
+                               self.n_actions, config.seed, float(config.dqn.network_width), config.dqn.dueling)
 
     # ------------------------------------------------------------------ the loop
     def run(self) -> dict:

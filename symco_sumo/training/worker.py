@@ -37,11 +37,12 @@ class WorkerSpec:
     n_actions: int
     seed: int  # the run seed
     network_width: float = 1.0  # DQNConfig.network_width
+    dueling: bool = False  # DQNConfig.dueling
 
     @property
     def key(self) -> str:
         return json.dumps([self.env, self.network, list(self.obs_shape), self.n_actions, self.seed,
-                           self.network_width], sort_keys=True, default=str)
+                           self.network_width, self.dueling], sort_keys=True, default=str)
 
 
 @dataclass(frozen=True)
@@ -74,8 +75,8 @@ class RolloutWorker:
         self.spec = spec
         self.env = MergeParallelEnv(EnvConfig.from_dict(spec.env))
         self.net_shape = stack_shape(spec.obs_shape)
-        self.net = make_network(spec.network, self.net_shape, spec.n_actions, width=spec.network_width).eval()
-        self.frozen = make_network(spec.network, self.net_shape, spec.n_actions, width=spec.network_width).eval()
+        self.net, self.frozen = (make_network(spec.network, self.net_shape, spec.n_actions, width=spec.network_width,
+                                              dueling=spec.dueling).eval() for _ in range(2))
 
     def _q(self, net, batch: np.ndarray) -> np.ndarray:
         import torch

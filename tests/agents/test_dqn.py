@@ -404,3 +404,17 @@ def test_n_step_targets_sum_the_agents_rewards_to_the_termination() -> None:
     assert agent.q_values(render(1)[None])[0, 0] == pytest.approx(2.0, abs=0.15)
     with pytest.raises(ConfigError, match="n_step"):
         toy_config(n_step=0)
+
+
+def test_dueling_agent_learns_the_toy_mdp_and_travels_in_its_checkpoint(tmp_path: Path) -> None:
+    cfg = toy_config(dueling=True)
+    agent = DQNAgent(cfg, SHAPE, N_ACTIONS, seed=0)
+    run_toy(agent, 600)
+    obs = np.stack([render(0), render(1)])
+    np.testing.assert_array_equal(agent.act(obs, greedy=True), [0, 1])
+    agent.save(tmp_path / "a.pt")
+    back = DQNAgent.load(tmp_path / "a.pt")
+    assert back.q_network.dueling
+    np.testing.assert_array_equal(back.q_values(obs), agent.q_values(obs))
+    with pytest.raises(ConfigError, match="dueling"):
+        toy_config(dueling=1)

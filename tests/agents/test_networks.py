@@ -146,3 +146,17 @@ def test_width_scales_every_layer(name):
     assert half(torch.zeros((2, *shape), dtype=torch.uint8)).shape == (2, 5)
     with pytest.raises(ConfigError, match="width"):
         make_network(name, shape, 5, width=0)
+
+
+@pytest.mark.parametrize("name", sorted(NETWORKS))
+def test_dueling_head_is_value_plus_centred_advantages(name):
+    import torch
+
+    shape = SMALL_SHAPES[0]
+    net = make_network(name, shape, 5, dueling=True)
+    assert net.dueling and not make_network(name, shape, 5).dueling
+    x = torch.rand((3, *shape))
+    h = net.head.trunk(net.features(net._select(x)))
+    a = net.head.advantage(h)
+    torch.testing.assert_close(net(x), net.head.value(h) + a - a.mean(dim=1, keepdim=True))
+    torch.testing.assert_close(net(x).mean(dim=1, keepdim=True), net.head.value(h))

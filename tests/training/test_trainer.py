@@ -331,10 +331,10 @@ def test_train_cli_takes_the_recipe_options(tmp_path):
     args = build_parser().parse_args([
         "train", "--out", str(tmp_path / "r"), "--updates-per-step", "0.25", "--network-width", "0.5",
         "--train-randomness", "low,medium,high", "--validate-randomness", "low,high", "--n-step", "3",
-        "--target-tau", "0.005"])
+        "--target-tau", "0.005", "--dueling"])
     cfg = config_from_args(args)
     assert cfg.updates_per_step == 0.25 and cfg.dqn.network_width == 0.5
-    assert cfg.dqn.n_step == 3 and cfg.dqn.target_tau == 0.005
+    assert cfg.dqn.n_step == 3 and cfg.dqn.target_tau == 0.005 and cfg.dqn.dueling
     assert cfg.train_randomness == (1.0, 2.0, 4.0) and cfg.validate_randomness == (1.0, 4.0)
     r = symco("train", "--out", tmp_path / "bad", "--train-randomness", "low,wild")
     assert r.returncode == 2 and "Traceback" not in r.stderr and "wild" in r.stderr
@@ -419,3 +419,17 @@ def test_warm_start_begins_from_the_given_weights(tmp_path):
     assert TrainConfig.from_dict(got.to_dict()) == got
     r = symco("train", "--out", tmp_path / "bad", "--eps-end", "1.5")
     assert r.returncode == 2 and "Traceback" not in r.stderr and "[0, 1]" in r.stderr
+
+
+def test_a_dueling_n_step_polyak_learner_trains_through_the_rollout_workers(tmp_path):
+    """The workers act with the learner's network, dueling head included."""
+    from symco_sumo.agents.dqn import DQNAgent, DQNConfig
+    from symco_sumo.training import Trainer
+
+    dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu", network_width=0.25,
+                                  dueling=True, n_step=3, target_tau=0.01)
+    cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=2, validate_every=2, validate_episodes=1,
+                             schedule="simultaneous", dqn=dqn)
+    Trainer(cfg, tmp_path / "run", progress=False).run()
+    agent = DQNAgent.load(tmp_path / "run" / "best.pt")
+    assert agent.q_network.dueling and agent.grad_steps > 0 and agent.config.n_step == 3
