@@ -96,6 +96,8 @@ def run_plot(args) -> int:
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--budget", choices=tuple(BUDGETS), default="cpu",
                    help="paper: 15,000 train / 3,000 test episodes per level (REFERENCE values); "
+                   "full-cpu: 600 / 200 with the learning recipe of docs/learning.md (simultaneous, "
+                   "half-width network, validated every 50 episodes; ~40 min a trial on one core); "
                    "cpu: 300 / 100 with the cpu training preset (default); tiny: 3 / 2 (smoke test)")
     p.add_argument("--episodes", type=positive_int, default=None, metavar="N",
                    help="training episodes per trial (overrides the budget)")

@@ -50,9 +50,19 @@ TEST_SEED = 10_000  # first test episode seed: apart from training seeds, same f
 # budget -> (train episodes, test episodes per randomness level, TrainConfig preset)
 BUDGETS = {
     "paper": (15_000, 3_000, "paper"),
+    # the learning recipe of docs/learning.md ("sim_w05" in scripts/bench_learning.py):
+    # competent within 450-600 episodes at low randomness, ~35-45 min a trial on one core
+    "full-cpu": (600, 200, "cpu"),
     "cpu": (300, 100, "cpu"),
     "tiny": (3, 2, "cpu"),
 }
+# budget -> changes to its preset's TrainConfig (the DQN's under "dqn"); part of a trial's
+# definition, so a trial run with another recipe is refused, not mixed in
+RECIPES = {
+    "full-cpu": {"schedule": "simultaneous", "validate_every": 50, "validate_episodes": 50,
+                 "dqn": {"network_width": 0.5}},
+}
+MODEL_FILE = "model.pt"  # a finished trial's deployed network (half precision, with its config)
 
 
 def _ratio_label(r: float) -> str:
@@ -85,6 +95,7 @@ def build_trials(
     if budget not in BUDGETS:
         raise ConfigError(f"--budget: expected one of {sorted(BUDGETS)}, got {budget!r}")
     n_train, n_test, preset = BUDGETS[budget]
+    recipe = RECIPES.get(budget, {})
     n_train = episodes or n_train
     n_test = test_episodes or n_test
     levels = tuple(levels)
@@ -153,6 +164,7 @@ def build_trials(
                     seed=seed,
                     budget=budget,
                     preset=preset,
+                    recipe=recipe,
                     train_episodes=n_train,
                     test_episodes=n_test,
                     levels=list(levels),
@@ -166,6 +178,9 @@ def build_trials(
 def train_config(trial: dict) -> TrainConfig:
     """The TrainConfig of a trial."""
     base = TrainConfig.preset(trial["preset"])
+    recipe = dict(trial.get("recipe") or {})
+    dqn = base.dqn.replace(**recipe.pop("dqn", {}), network=trial["network"])
+    base = dataclasses.replace(base, **recipe)
     overrides = {"lambda_s": float(trial["lambda_s"])} if "lambda_s" in trial else {}
     env = base.env.replace(mission=trial["mission"],
                            reward=RewardConfig.preset(trial["setting"], **overrides))
@@ -177,17 +192,18 @@ def train_config(trial: dict) -> TrainConfig:
         workers=1,
         ray=None,
         checkpoint_every=min(base.checkpoint_every, trial["train_episodes"]),
-        dqn=base.dqn.replace(network=trial["network"]),
+        dqn=dqn,
     )
 
 
 # keys whose change makes a finished trial a different trial
 _IDENTITY = ("experiment", "mission", "setting", "network", "seed", "train_episodes", "test_episodes",
-             "preset", "lambda_s")
+             "preset", "lambda_s", "recipe")
 
 
 def _check_same(trial: dict, path: Path) -> None:
     old = read_json(path, "trial definition")
+    old.setdefault("recipe", {})  # trials written before recipes existed: the preset as is
     diff = [k for k in _IDENTITY if old.get(k) != trial.get(k)]
     if diff:
         raise SymcoError(
@@ -236,6 +252,7 @@ def run_trial(trial: dict, progress: bool = False) -> dict:
         done.unlink()
     for level in trial["levels"]:
         evals[level] = str(_evaluate(trial, cfg, policy_path, level, d, progress))
+    _deploy(cfg, policy_path, d / MODEL_FILE)
     record = {
         "name": trial["name"],
         "group": trial["group"],
@@ -243,11 +260,25 @@ def run_trial(trial: dict, progress: bool = False) -> dict:
         "train_episodes": trial["train_episodes"],
         "test_episodes": trial["test_episodes"],
         "evaluations": evals,
+        "model": MODEL_FILE,
         "wall_s": time.time() - t0,
         "finished": time.strftime("%Y-%m-%dT%H:%M:%S"),
     }
     write_json(done, record)
     return {**record, "skipped": False}
+
+
+def _deploy(cfg: TrainConfig, policy_path: Path, dst: Path) -> None:
+    """The deployed network in half precision with its training config, as models/*.pt
+    are: with DONE.json and eval_*/, all of a trial worth keeping (train/ is not)."""
+    import torch
+
+    from symco_sumo.agents.dqn import DQNAgent
+    from symco_sumo.files import atomic_write
+
+    agent = DQNAgent.load(policy_path, device="cpu")
+    state = agent.deployable_state(half=True) | {"train_config": cfg.to_dict()}
+    atomic_write(dst, lambda f: torch.save(state, f), binary=True)
 
 
 def _train(cfg: TrainConfig, run_dir: Path, progress: bool) -> Path | None:

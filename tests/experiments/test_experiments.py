@@ -157,6 +157,29 @@ def test_grid_definitions(tmp_path):
     reward = train_config(svo[4]).env.reward  # ratio 2: λS = 2 · (λC + λE)
     assert (reward.lambda_e, reward.lambda_c, reward.lambda_s) == (1.0, 1.0, 4.0)
     assert train_config(arch[1]).dqn.network == "mnih2013"
+    # full-cpu: the learning recipe rides on every trial and reaches its TrainConfig
+    full = build_trials("settings", tmp_path, budget="full-cpu", settings=["AV+C"])[0]
+    assert (full["train_episodes"], full["test_episodes"]) == (600, 200)
+    cfg = train_config(full)
+    assert cfg.schedule == "simultaneous" and cfg.dqn.network_width == 0.5 and cfg.validate_every == 50
+    assert cfg.env.mission == "av" and cfg.episodes == 600
+
+
+def test_a_finished_trial_needs_only_its_committed_files(settings_run, tmp_path):
+    """What a results folder keeps of a trial (trial.json, DONE.json, eval_*/ and the
+    half-precision model.pt; train/ is left out) is a finished trial: a rerun skips it,
+    and model.pt evaluates on its own."""
+    src, _ = settings_run
+    out = tmp_path / "committed"
+    shutil.copytree(src, out, ignore=shutil.ignore_patterns("train"))
+    trial = out / "trials" / "HV_SC-s0"
+    assert not (trial / "train").exists() and (trial / "model.pt").exists()
+    assert json.loads((trial / "DONE.json").read_text())["model"] == "model.pt"
+    r = symco("experiment", "settings", *TINY, "--settings", "HV+E,HV+SC", "--out", out)
+    assert r.returncode == 0, r.stderr
+    assert "0 run, 2 already done" in r.stdout and not (trial / "train").exists()
+    r = symco("evaluate", "--checkpoint", trial / "model.pt", "--episodes", 1, "--out", tmp_path / "e", "--quiet")
+    assert r.returncode == 0, r.stderr
 
 
 def test_ray_local_mode(tmp_path):
