@@ -78,6 +78,11 @@ RECIPES = {
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),
                   "dqn": {"network_width": 0.5, "eps_start": 0.1, "eps_end": 0.02},
                   "train_randomness": (1.0, 2.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
+    # "robust_ft" at a fifth of the learning rate (1e-4): robust_ft s0 was at its best after
+    # 50 episodes and then forgot the low-randomness merge
+    "robust_ft_lr": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),
+                     "dqn": {"network_width": 0.5, "eps_start": 0.1, "eps_end": 0.02, "lr": 1e-4},
+                     "train_randomness": (1.0, 2.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
 }
 LEVEL = "low"  # the competence check's randomness
 CRASHED_MAX = 0.05
