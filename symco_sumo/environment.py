@@ -143,6 +143,29 @@ def _scratch_root() -> str | None:
     return None
 
 
+def _remove_orphaned_scratch(root: str | None) -> None:
+    """Remove the scratch directories (``symco-<pid>-*``) of processes that no longer run:
+    a process killed with SIGKILL cannot remove its own. Directories of live processes,
+    of other users and without a pid in their name are left alone."""
+    base = Path(root or tempfile.gettempdir())
+    for d in base.glob("symco-*-*"):
+        pid = d.name.split("-")[1]
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            os.kill(int(pid), 0)
+            continue  # alive
+        except ProcessLookupError:
+            pass
+        except (PermissionError, OverflowError):
+            continue  # another user's process, or not a pid
+        try:
+            if d.stat().st_uid == os.getuid():
+                shutil.rmtree(d, ignore_errors=True)
+        except OSError:
+            pass
+
+
 class MergeParallelEnv(ParallelEnv):
     """All AVs of the platoon learn or act together (PettingZoo parallel API)."""
 
@@ -169,7 +192,10 @@ class MergeParallelEnv(ParallelEnv):
         self._obs_space = self.observer.space()
         self._act_space = spaces.Discrete(N_ACTIONS)
         self._backend = None
-        self._tmp = Path(tempfile.mkdtemp(prefix="symco-", dir=_scratch_root()))
+        root = _scratch_root()
+        _remove_orphaned_scratch(root)
+        # the pid in the name lets a later env tell a killed process's directory from a live one's
+        self._tmp = Path(tempfile.mkdtemp(prefix=f"symco-{os.getpid()}-", dir=root))
         self._episode = 0
         self._seed_rng = np.random.default_rng()
         self.snapshot: Snapshot | None = None

@@ -170,14 +170,14 @@ def test_kill_9_before_the_first_checkpoint_then_the_same_command(tmp_path, refe
     proc.kill()
     proc.wait()
     assert not (run / "checkpoint.pt").exists() and not (run / "trainer_state.json").exists()
-    left = scratch_dirs(scratch)  # a SIGKILLed process cannot remove its own
+    assert scratch_dirs(scratch)  # a SIGKILLed process cannot remove its own...
     r = symco(*train, "--out", run, scratch=scratch)
     assert r.returncode == 0, r.stderr
     log = pd.read_csv(run / "train_log.csv")
     assert list(log["episode"]) == list(range(20))
     assert json.loads((run / "trainer_state.json").read_text())["status"] == "complete"
     assert same_learner(policy_state(run), expected)
-    assert scratch_dirs(scratch) == left
+    assert scratch_dirs(scratch) == []  # ...the next command removes it (its pid is dead)
 
 
 def test_kill_9_after_a_checkpoint_then_resume(tmp_path, reference):
@@ -560,3 +560,16 @@ def test_soak_script_reports_resources(tmp_path):
     assert r.returncode == 0, r.stderr
     assert "RSS" in r.stdout and "fds" in r.stdout and "sumo children 0" in r.stdout
     assert scratch_dirs(tmp_path / "s") == []
+
+
+def test_scratch_of_live_processes_and_foreign_names_is_left_alone(tmp_path):
+    from symco_sumo.environment import _remove_orphaned_scratch
+
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    for name in (f"symco-{dead.pid}-abc", f"symco-{os.getpid()}-def", "symco-1-ghi", "symco-xyz", "other-5-x"):
+        (tmp_path / name).mkdir()
+    _remove_orphaned_scratch(str(tmp_path))
+    # pid 1 runs (init); a name with no pid is not ours to judge
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
+        [f"symco-{os.getpid()}-def", "symco-1-ghi", "symco-xyz", "other-5-x"])
