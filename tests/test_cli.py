@@ -1,5 +1,8 @@
-"""The `symco` command in subprocesses: smoke runs and bad input."""
+"""The `symco` command: smoke runs and bad input (in this process, tests/conftest.run_symco)."""
 
+
+import subprocess
+import sys
 
 import pandas as pd
 import pytest
@@ -87,3 +90,13 @@ def test_every_help_page_renders(command):
     r = symco(*command, "--help")
     assert r.returncode == 0, r.stderr
     assert "usage: symco" in r.stdout
+
+
+def test_help_and_usage_errors_load_no_learning_stack():
+    """Parsing the command line (every subcommand's --help, a usage error) imports neither
+    torch nor pandas nor libsumo: the answer comes in about a second, not after the
+    learning stack has loaded."""
+    code = ("import sys; from symco_sumo.commands import build_parser; build_parser(); "
+            "heavy = [m for m in ('torch', 'pandas', 'libsumo', 'traci') if m in sys.modules]; print(heavy)")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and r.stdout.strip() == "[]", r.stdout + r.stderr

@@ -40,6 +40,7 @@ from typing import Any, ClassVar
 import torch
 from torch import nn
 
+from symco_sumo.agents.config import IMAGE_NETWORKS  # noqa: F401  (re-exported)
 from symco_sumo.errors import ConfigError
 
 ObsShape = tuple[int, int, int, int]  # (C, T, H, W)
@@ -332,8 +333,6 @@ class MLPQNet(QNetwork):
 NETWORKS: dict[str, type[QNetwork]] = {
     cls.name: cls for cls in (Conv3DQNet, Mnih2013QNet, Egorov2016QNet, Toghi2021QNet, MLPQNet)
 }
-#: The paper's four architectures, for image stacks ``(C, T, H, W)`` (VelocityMaps).
-IMAGE_NETWORKS = ("conv3d", "mnih2013", "egorov2016", "toghi2021")
 
 
 def stack_shape(obs_shape: Sequence[int]) -> ObsShape:

@@ -20,7 +20,7 @@ from symco_sumo.commands.common import (
 )
 from symco_sumo.errors import SymcoError
 from symco_sumo.policies import POLICIES
-from symco_sumo.training.selection import WEIGHTS
+from symco_sumo.training.config import WEIGHTS
 
 TEST_SEED = 10_000  # first test seed: apart from the training and validation seeds
 WEIGHT_NOTES = {

@@ -6,7 +6,7 @@ import dataclasses
 import tomllib
 from pathlib import Path
 
-from symco_sumo.agents.networks import NETWORKS
+from symco_sumo.agents.config import NETWORK_NAMES
 from symco_sumo.commands import EXIT_INTERRUPTED
 from symco_sumo.commands.common import (
     DEVICES,
@@ -47,7 +47,7 @@ def register(sub) -> None:
     p.add_argument("--setting", type=str.upper, choices=tuple(SETTINGS), default=None,
                    help="reward setting (default SC)")
     p.add_argument("--mission", choices=MISSIONS, default=None, help="mission vehicle (default hv)")
-    p.add_argument("--network", choices=sorted(NETWORKS), default=None,
+    p.add_argument("--network", choices=sorted(NETWORK_NAMES), default=None,
                    help="Q-network (default conv3d for VelocityMaps, mlp otherwise)")
     x = p.add_mutually_exclusive_group()
     x.add_argument("--scenario", default=None, metavar="NAME", help="shipped scenario (default merge_paper)")

@@ -33,7 +33,7 @@ import signal
 import time
 from pathlib import Path
 
-from symco_sumo.agents.networks import IMAGE_NETWORKS
+from symco_sumo.agents.config import IMAGE_NETWORKS
 from symco_sumo.config import MISSIONS, SETTINGS, RewardConfig
 from symco_sumo.errors import ConfigError, SymcoError
 from symco_sumo.files import read_json, write_csv, write_json

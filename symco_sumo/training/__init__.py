@@ -6,33 +6,37 @@
 - :mod:`~symco_sumo.training.trainer`: :class:`Trainer`, the run directory;
 - :mod:`~symco_sumo.training.selection`: validation score, which weights to deploy, a
   greedy policy from a checkpoint.
+
+The names below load their module on first use: ``symco_sumo.training.config`` imports
+without torch, pandas or SUMO (the command line's ``--help`` needs no more).
 """
 
-from symco_sumo.training.config import (
-    PRESETS,
-    SCHEDULES,
-    TRAIN_SEED,
-    VALIDATION_SEED,
-    TrainConfig,
-    default_network,
-    train_seed,
-)
-from symco_sumo.training.selection import WEIGHTS, greedy_policy, policy_file, validation_score
-from symco_sumo.training.trainer import Trainer, env_spaces, run_status
+import importlib
 
-__all__ = [
-    "PRESETS",
-    "SCHEDULES",
-    "TRAIN_SEED",
-    "VALIDATION_SEED",
-    "WEIGHTS",
-    "TrainConfig",
-    "Trainer",
-    "default_network",
-    "env_spaces",
-    "greedy_policy",
-    "policy_file",
-    "run_status",
-    "train_seed",
-    "validation_score",
-]
+_WHERE = {
+    "PRESETS": "config",
+    "SCHEDULES": "config",
+    "TRAIN_SEED": "config",
+    "VALIDATION_SEED": "config",
+    "WEIGHTS": "config",
+    "TrainConfig": "config",
+    "default_network": "config",
+    "train_seed": "config",
+    "greedy_policy": "selection",
+    "policy_file": "selection",
+    "validation_score": "selection",
+    "Trainer": "trainer",
+    "env_spaces": "trainer",
+    "run_status": "trainer",
+}
+__all__ = sorted(_WHERE)
+
+
+def __getattr__(name: str):
+    if name in _WHERE:
+        return getattr(importlib.import_module(f"{__name__}.{_WHERE[name]}"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_WHERE))

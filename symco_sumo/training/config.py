@@ -13,13 +13,14 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
-from symco_sumo.agents.dqn import DQNConfig
-from symco_sumo.agents.networks import IMAGE_NETWORKS
+from symco_sumo.agents.config import IMAGE_NETWORKS, DQNConfig
 from symco_sumo.config import EnvConfig, RewardConfig, parse_randomness
 from symco_sumo.errors import ConfigError
 from symco_sumo.observe.config import VelocityMapConfig, observation_config
 
 SCHEDULES = ("semi-sequential", "simultaneous")
+# which weights file of a run directory to deploy (symco_sumo.training.selection.policy_file)
+WEIGHTS = ("auto", "best", "latest", "disseminated")
 PRESETS = ("cpu", "paper")
 # Episode seeds. Training episode e of a run with seed s: TRAIN_SEED + s * 1_000_003 + e;
 # validation episode i: VALIDATION_SEED + i; `symco evaluate` starts at 10,000 by default.

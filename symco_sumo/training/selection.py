@@ -16,8 +16,8 @@ from symco_sumo.agents.dqn import DQNAgent
 from symco_sumo.agents.networks import stack_shape
 from symco_sumo.errors import CheckpointError, ConfigError
 from symco_sumo.files import read_json
+from symco_sumo.training.config import WEIGHTS
 
-WEIGHTS = ("auto", "best", "latest", "disseminated")
 _WEIGHT_FILES = {"best": "best.pt", "latest": "policy.pt", "disseminated": "disseminated.pt"}
 
 

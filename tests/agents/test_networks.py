@@ -160,3 +160,9 @@ def test_dueling_head_is_value_plus_centred_advantages(name):
     a = net.head.advantage(h)
     torch.testing.assert_close(net(x), net.head.value(h) + a - a.mean(dim=1, keepdim=True))
     torch.testing.assert_close(net(x).mean(dim=1, keepdim=True), net.head.value(h))
+
+
+def test_the_torch_free_names_match_the_registry():
+    from symco_sumo.agents.config import IMAGE_NETWORKS, NETWORK_NAMES
+
+    assert set(NETWORK_NAMES) == set(NETWORKS) and set(IMAGE_NETWORKS) < set(NETWORKS)

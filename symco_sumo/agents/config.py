@@ -1,0 +1,191 @@
+"""The DQN learner's hyper-parameters: :class:`DQNConfig`, validated, with the paper's
+and the cpu presets. Plain Python (no torch), so that configs, the command line and
+its ``--help`` load without the learning stack; :mod:`symco_sumo.agents.dqn` re-exports
+it."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from symco_sumo.errors import ConfigError
+
+#: The registered Q-networks (``symco_sumo.agents.networks.NETWORKS``; a test checks both agree).
+NETWORK_NAMES = ("conv3d", "mnih2013", "egorov2016", "toghi2021", "mlp")
+#: The paper's four architectures, for image stacks ``(C, T, H, W)`` (VelocityMaps).
+IMAGE_NETWORKS = ("conv3d", "mnih2013", "egorov2016", "toghi2021")
+
+LOSSES = ("mse", "huber")
+CLIP_MODES = ("value", "norm", "none")
+REPLAYS = ("uniform", "merge_aware")
+DEVICES = ("auto", "cpu", "cuda")
+
+
+@dataclass(frozen=True)
+class DQNConfig:
+    """DQN hyper-parameters, validated on construction.
+
+    Defaults are the paper's Table II (and, where the paper is silent, the authors' code):
+    see :meth:`paper`. Counts in ``steps`` are observed transitions; in ``grad_steps``,
+    gradient steps.
+    """
+
+    network: str = "conv3d"
+    """Q-network name, a key of ``symco_sumo.agents.networks.NETWORKS``."""
+    network_width: float = 1.0
+    """Scales the network's channels and hidden width (1 = the published sizes; 0.5 halves
+    every layer, about a third of the Conv3D's cost per gradient step at the cpu preset)."""
+    dueling: bool = False
+    """A dueling head (value + advantages) on the network's features; False = the paper's."""
+    lr: float = 5e-4
+    """Adam learning rate (paper: 0.0005)."""
+    gamma: float = 0.95
+    """Discount factor (paper: 0.95)."""
+    n_step: int = 1
+    """Rewards summed in each TD target: ``sum_{k<m} gamma^k r_{t+k} + gamma^m max Q(s_{t+m})``
+    with m <= n_step along the agent's own steps (1 = the paper's one-step target)."""
+    batch_size: int = 32
+    """Mini-batch size (paper: 32)."""
+    replay_capacity: int = 10_000
+    """Replay buffer size in transitions (paper: 10,000)."""
+    target_period: int = 200
+    """Target network sync period [gradient steps] (paper: 200); unused when ``target_tau`` > 0."""
+    target_tau: float = 0.0
+    """Polyak averaging: after every gradient step the target moves ``tau`` of the way to the
+    online weights (``w- <- (1 - tau) w- + tau w``); 0 = the paper's hard copy every
+    ``target_period`` steps."""
+    eps_start: float = 1.0
+    """Initial exploration (paper: 1.0)."""
+    eps_end: float = 0.1
+    """Final exploration (paper: 0.1)."""
+    eps_decay_steps: int = 20_000
+    """Linear decay length [transitions observed] (authors' code: 20,000)."""
+    learning_starts: int = 640
+    """Transitions in the replay before the first gradient step (authors' code: 640)."""
+    loss: str = "mse"
+    """TD loss: "mse" (authors' code) or "huber" (smooth L1, delta 1)."""
+    double_dqn: bool = False
+    """Select the bootstrap action with the online network (van Hasselt et al. 2016)."""
+    reward_scale: float = 1.0
+    """Rewards are multiplied by this in the TD target (they are stored as observed): a
+    common DQN device to keep Q-values near the loss's scale; 1 = the paper."""
+    grad_clip: float = 1.0
+    """Clip threshold: each gradient element to [-c, c] ("value", authors' code) or the
+    global norm to c ("norm")."""
+    grad_clip_mode: str = "value"
+    """One of "value", "norm" or "none"."""
+    replay: str = "merge_aware"
+    """Either "uniform" (authors' code) or "merge_aware" (the paper's prioritization)."""
+    merge_alpha: float = 0.6
+    """Merge-aware priority exponent (PER's alpha)."""
+    merge_beta: float = 0.4
+    """Merge-aware importance-sampling exponent (PER's beta)."""
+    merge_reward_weight: float = 1.0
+    """Weight of |reward| in the merge-aware priority."""
+    merge_weight: float = 1.0
+    """Weight of exp(-|distance to merge| / merge_scale_m) in the priority."""
+    merge_scale_m: float = 50.0
+    """[m] decay length of the closeness term."""
+    merge_eps: float = 0.01
+    """Priority floor, keeps every transition drawable."""
+    device: str = "auto"
+    """One of "auto" (CUDA when available), "cpu" or "cuda"."""
+
+    def __post_init__(self) -> None:
+        def need(ok: bool, name: str, rule: str) -> None:
+            if not ok:
+                raise ConfigError(f"DQNConfig.{name}: expected {rule}, got {getattr(self, name)!r}")
+
+        def is_int(v: Any) -> bool:
+            return isinstance(v, (int, np.integer)) and not isinstance(v, bool)
+
+        def is_num(v: Any) -> bool:
+            return (
+                isinstance(v, (int, float, np.integer, np.floating))
+                and not isinstance(v, bool)
+                and math.isfinite(float(v))
+            )
+
+        need(self.network in NETWORK_NAMES, "network", f"one of {sorted(NETWORK_NAMES)}")
+        need(is_num(self.network_width) and 0 < self.network_width <= 8, "network_width", "a number in (0, 8]")
+        need(is_num(self.lr) and self.lr > 0, "lr", "> 0")
+        need(is_num(self.gamma) and 0 <= self.gamma < 1, "gamma", "in [0, 1)")
+        need(is_num(self.target_tau) and 0 <= self.target_tau <= 1, "target_tau", "in [0, 1]")
+        for name in ("batch_size", "replay_capacity", "target_period", "eps_decay_steps", "n_step"):
+            need(is_int(getattr(self, name)) and getattr(self, name) > 0, name, "an int > 0")
+        need(
+            is_int(self.learning_starts) and self.learning_starts >= 0,
+            "learning_starts",
+            "an int >= 0",
+        )
+        need(
+            self.batch_size <= self.replay_capacity,
+            "batch_size",
+            f"<= replay_capacity ({self.replay_capacity})",
+        )
+        need(
+            self.learning_starts <= self.replay_capacity,
+            "learning_starts",
+            f"<= replay_capacity ({self.replay_capacity}), or training never starts",
+        )
+        for name in ("eps_start", "eps_end"):
+            v = getattr(self, name)
+            need(is_num(v) and 0 <= v <= 1, name, "in [0, 1]")
+        need(self.loss in LOSSES, "loss", f"one of {LOSSES}")
+        need(isinstance(self.double_dqn, bool), "double_dqn", "a bool")
+        need(isinstance(self.dueling, bool), "dueling", "a bool")
+        need(is_num(self.grad_clip) and self.grad_clip > 0, "grad_clip", "> 0")
+        need(is_num(self.reward_scale) and 0 < self.reward_scale < math.inf, "reward_scale", "a finite number > 0")
+        need(self.grad_clip_mode in CLIP_MODES, "grad_clip_mode", f"one of {CLIP_MODES}")
+        need(self.replay in REPLAYS, "replay", f"one of {REPLAYS}")
+        need(is_num(self.merge_alpha) and self.merge_alpha >= 0, "merge_alpha", ">= 0")
+        need(is_num(self.merge_beta) and 0 <= self.merge_beta <= 1, "merge_beta", "in [0, 1]")
+        for name in ("merge_reward_weight", "merge_weight"):
+            v = getattr(self, name)
+            need(is_num(v) and v >= 0, name, ">= 0")
+        need(is_num(self.merge_scale_m) and self.merge_scale_m > 0, "merge_scale_m", "> 0")
+        need(is_num(self.merge_eps) and self.merge_eps > 0, "merge_eps", "> 0")
+        need(self.device in DEVICES, "device", f"one of {DEVICES}")
+
+    @classmethod
+    def paper(cls) -> DQNConfig:
+        """The paper's setting: Table II, Conv3D, merge-aware replay; MSE loss, gradient
+        value clipping at 1, 640 warm-up transitions and 20,000-step epsilon decay from
+        the authors' code."""
+        return cls()
+
+    @classmethod
+    def cpu(cls) -> DQNConfig:
+        """A setting that learns within an hour on two CPU cores at the CPU observation
+        preset (4 x 10 x 64 x 16): shorter warm-up (200) and epsilon decay (3,000), a 5,000
+        transition buffer, and double DQN with the Huber loss (the plain-DQN/MSE run
+        collapsed late in training, docs/learning.md); everything else as the paper."""
+        return cls(replay_capacity=5_000, learning_starts=200, eps_decay_steps=3_000,
+                   double_dqn=True, loss="huber")
+
+    def replace(self, **changes: Any) -> DQNConfig:
+        """A copy with ``changes`` applied (and validated)."""
+        return dataclasses.replace(self, **changes)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain dict of every field (for run directories and checkpoints)."""
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_dict(cls, values: dict[str, Any]) -> DQNConfig:
+        """Build from a dict, rejecting unknown keys (no silent typos)."""
+        known = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(values) - known)
+        if unknown:
+            raise ConfigError(f"DQNConfig: unknown fields {unknown}; expected some of {sorted(known)}")
+        return cls(**values)
+
+
+def epsilon_at(config: DQNConfig, steps: int) -> float:
+    """Linear epsilon schedule: ``eps_start`` at 0 to ``eps_end`` at ``eps_decay_steps``."""
+    frac = min(1.0, max(0, steps) / config.eps_decay_steps)
+    return config.eps_start + frac * (config.eps_end - config.eps_start)
