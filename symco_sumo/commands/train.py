@@ -211,7 +211,8 @@ def run(args) -> int:
     print(f"trained {result['episodes']} episodes ({state}): {cfg.dqn.network} on "
           f"{cfg.env.observation.kind}, setting λ=({cfg.env.reward.lambda_e:g}, {cfg.env.reward.lambda_c:g}, "
           f"{cfg.env.reward.lambda_s:g}), mission {cfg.env.mission}; checkpoint {result['checkpoint']}")
-    if cfg.episodes < SMOKE_EPISODES and not cfg.init_from:
+    # the note is about the default recipe (docs/learning.md): other recipes learn sooner or later
+    if cfg.episodes < SMOKE_EPISODES and not cfg.init_from and cfg.schedule == "semi-sequential":
         print(f"note: {cfg.episodes} episodes is a smoke run — an untrained policy that crashes or fails to "
               "merge; learning to merge took ≈ 600–1,100 episodes on scenario v1 (docs/learning.md). "
               "A real run: `symco train --preset cpu --episodes 20000 --time-limit 58 --out runs/NAME` "
