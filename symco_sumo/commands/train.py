@@ -178,8 +178,8 @@ def config_from_args(args):
         dqn = dqn.replace(network_width=args.network_width)
     if args.reward_scale is not None:
         dqn = dqn.replace(reward_scale=args.reward_scale)
-    learner = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps", "n_step", "target_tau", "dueling")
-           if getattr(args, k) is not None}
+    learner = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps", "n_step", "target_tau",
+                                             "dueling") if getattr(args, k) is not None}
     if learner:
         dqn = dqn.replace(**learner)
     if args.init_from:
