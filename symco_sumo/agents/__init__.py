@@ -9,6 +9,7 @@ The names below load their module (and torch) on first use, so that
 
 import importlib
 
+# (symco_sumo.lazy does this for other packages; agents/ imports nothing from outside it)
 _WHERE = {
     "DQNConfig": "config",
     "IMAGE_NETWORKS": "config",

@@ -11,7 +11,7 @@ The names below load their module on first use: ``symco_sumo.training.config`` i
 without torch, pandas or SUMO (the command line's ``--help`` needs no more).
 """
 
-import importlib
+from symco_sumo.lazy import lazy_attributes
 
 _WHERE = {
     "PRESETS": "config",
@@ -30,13 +30,4 @@ _WHERE = {
     "run_status": "trainer",
 }
 __all__ = sorted(_WHERE)
-
-
-def __getattr__(name: str):
-    if name in _WHERE:
-        return getattr(importlib.import_module(f"{__name__}.{_WHERE[name]}"), name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_WHERE))
+__getattr__, __dir__ = lazy_attributes(__name__, _WHERE)

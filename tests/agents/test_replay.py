@@ -10,6 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from symco_sumo.agents.replay import Batch, MergeAwareReplay, UniformReplay
+from symco_sumo.errors import ConfigError
 
 
 def _chi2_critical(dof: int, z: float = 3.09) -> float:
@@ -354,7 +355,7 @@ def test_n_step_chain_breaks_at_an_evicted_transition_and_survives_a_checkpoint(
     old = {k: v for k, v in buf.state_dict().items() if k not in ("serial", "next_slot", "next_serial", "last")}
     copy.load_state_dict(old)
     np.testing.assert_allclose(copy.get(np.arange(4)).discounts, g)
-    with pytest.raises(Exception, match="n_step"):
+    with pytest.raises(ConfigError, match="n_step"):
         UniformReplay(4, (1, 1, 2, 2), n_step=0)
 
 
