@@ -73,6 +73,16 @@ RECIPES = {
     "sim_w05_dueling": {"schedule": "simultaneous", "updates_per_step": 1,
                         "dqn": {"network_width": 0.5, "dueling": True},
                         "train_randomness": (), "validate_randomness": ()},
+    # session 6 (docs/learning.md): the TD target's horizon propagates one step per target
+    # sync, ~60 syncs (12,000 gradient steps) to reach gamma 0.95's ~20-step horizon, and a
+    # greedy network of a short horizon under-prices a crash. Two ways to propagate faster:
+    # Polyak targets with 3-step returns, and a shorter discount horizon (gamma 0.9)
+    "sim_w05_polyak_n3": {"schedule": "simultaneous", "updates_per_step": 1,
+                          "dqn": {"network_width": 0.5, "target_tau": 0.005, "n_step": 3},
+                          "train_randomness": (), "validate_randomness": ()},
+    "sim_w05_polyak_g09": {"schedule": "simultaneous", "updates_per_step": 1,
+                           "dqn": {"network_width": 0.5, "target_tau": 0.005, "gamma": 0.9},
+                           "train_randomness": (), "validate_randomness": ()},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),

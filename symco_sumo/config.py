@@ -184,6 +184,10 @@ class EnvConfig:
 
     scenario: str | None = "merge_paper"  # a shipped scenario name, or None with net_path
     net_path: str | None = None  # any .net.xml (overrides scenario)
+    # a pool of networks (shipped names or .net.xml / scenario.toml paths; see
+    # symco_sumo.scenarios.expand_networks): every episode draws one of them, and
+    # scenario is then ignored; empty: the one network of scenario / net_path
+    networks: tuple[str, ...] = ()
     routes_path: str | None = None  # optional background demand (.rou.xml)
     main_route: tuple[str, ...] | None = None  # override the detected main road (edge ids)
     ramp_edge: str | None = None  # override the detected on-ramp edge
@@ -213,7 +217,15 @@ class EnvConfig:
 
     def __post_init__(self):
         name = "EnvConfig"
-        if self.scenario is None and self.net_path is None:
+        if isinstance(self.networks, str) or not all(isinstance(n, str) and n for n in self.networks):
+            raise ConfigError(f"{name}.networks: expected a list of network names or paths, got {self.networks!r}")
+        object.__setattr__(self, "networks", tuple(self.networks))
+        if self.networks:
+            clash = [f for f in ("net_path", "main_route", "ramp_edge", "routes_path") if getattr(self, f) is not None]
+            if clash:
+                raise ConfigError(f"{name}.networks: give either a pool of networks or {clash[0]}, not both "
+                                  "(a pooled network takes its overrides from a scenario.toml beside it)")
+        elif self.scenario is None and self.net_path is None:
             raise ConfigError(f"{name}: give a scenario name or a net_path")
         if self.mission not in MISSIONS:
             raise ConfigError(f"{name}.mission: expected 'hv' or 'av', got {self.mission!r}")

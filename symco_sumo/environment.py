@@ -16,6 +16,11 @@ it is truncated after ``episode_s``. At the episode's end every agent's ``info``
 ``info["metrics"]``, the episode's metrics row (:mod:`symco_sumo.metrics`); the key
 ``"episode"`` is left to Gymnasium's ``RecordEpisodeStatistics`` and SB3's ``Monitor``.
 
+Networks: ``EnvConfig.networks`` names a pool (:func:`symco_sumo.scenarios.expand_networks`);
+each reset then draws one network from the episode's seed (:func:`draw_network`), or takes
+``options={"network": NAME}``. Every network is analysed once, and observed in its own
+road frame; ``env.network_name`` says which one the episode runs on.
+
 Seeds: any integer >= 0 (64-bit included) seeds an episode; SUMO's own ``--seed`` takes
 the seed itself below 2**31 - 1 and a fixed hash of it above (:func:`sumo_seed`).
 
@@ -46,7 +51,7 @@ from symco_sumo.metrics import EpisodeMetrics
 from symco_sumo.observe import make_observer
 from symco_sumo.policies import make_policy
 from symco_sumo.reward import compute_rewards, visibility
-from symco_sumo.scenarios import resolve
+from symco_sumo.scenarios import network_source, resolve
 from symco_sumo.sim.control import ACTION_NAMES, N_ACTIONS
 from symco_sumo.sim.network import analyze_network
 from symco_sumo.snapshot import AV, Snapshot
@@ -70,6 +75,15 @@ def check_seed(seed) -> int:
     return int(seed)
 
 _NETWORK_CACHE: dict = {}
+# the stream of an episode seed that draws its network from a pool (apart from the traffic's)
+NETWORK_STREAM = 0x6E6574
+
+
+def draw_network(seed: int, n: int) -> int:
+    """Index of the network that episode ``seed`` plays in a pool of ``n``."""
+    if n == 1:
+        return 0
+    return int(np.random.default_rng([NETWORK_STREAM, int(seed)]).integers(n))
 
 
 def _network(net_path, main_route, ramp_edge):
@@ -181,14 +195,23 @@ class MergeParallelEnv(ParallelEnv):
         self._renderer = None
         self.config = make_config(config, **options)
         cfg = self.config
-        src = resolve(cfg.scenario, cfg.net_path, cfg.main_route, cfg.ramp_edge, cfg.routes_path)
-        self.source = src
-        self.network = _network(src.net_path, src.main_route, src.ramp_edge)
-        _check_speeds(cfg, self.network)
+        if cfg.networks:
+            sources = [network_source(n) for n in cfg.networks]
+            self.network_names = cfg.networks
+        else:
+            src = resolve(cfg.scenario, cfg.net_path, cfg.main_route, cfg.ramp_edge, cfg.routes_path)
+            sources = [src]
+            self.network_names = (cfg.scenario if cfg.net_path is None else str(cfg.net_path),)
+        # the pool: every network analysed once (and cached across envs in this process)
+        self._sources = sources
+        self._infos = [_network(s.net_path, s.main_route, s.ramp_edge) for s in sources]
+        for info in self._infos:
+            _check_speeds(cfg, info)
+        self._observers: dict[int, object] = {}
         n_avs = cfg.traffic.n_avs
         self.possible_agents = [f"av_{i}" for i in range(n_avs)] + (["mission"] if cfg.mission == "av" else [])
         self.agents: list[str] = []
-        self.observer = make_observer(cfg.observation, self.network.road)
+        self._use(0)
         self._obs_space = self.observer.space()
         self._act_space = spaces.Discrete(N_ACTIONS)
         self._backend = None
@@ -203,6 +226,36 @@ class MergeParallelEnv(ParallelEnv):
         self.fcd_paths: list[Path] = []  # finished FCD files, one per ended episode
         self._fcd_part: Path | None = None  # the FCD file SUMO is writing now
         self._episode_ended = False  # the current episode reached its end
+
+    def _use(self, k: int) -> None:
+        """Make pool network ``k`` the current one (its source, analysis and observer)."""
+        self._current = k
+        self.source = self._sources[k]
+        self.network = self._infos[k]
+        self.network_name = self.network_names[k]
+        if k not in self._observers:
+            observer = make_observer(self.config.observation, self.network.road)
+            if hasattr(self, "_obs_space") and observer.space().shape != self._obs_space.shape:
+                raise ConfigError(f"networks: {self.network_name} gives observations of shape "
+                                  f"{observer.space().shape}, the pool's first network {self._obs_space.shape}")
+            self._observers[k] = observer
+        self.observer = self._observers[k]
+
+    def _pick(self, seed: int, options: dict | None) -> int:
+        """The pool index of this episode's network: ``options["network"]`` (a name of
+        the pool or an index), else drawn from the seed."""
+        n = len(self._infos)
+        if not options or options.get("network") is None:
+            return draw_network(seed, n)
+        want = options["network"]
+        if isinstance(want, (int, np.integer)) and not isinstance(want, bool):
+            if not 0 <= want < n:
+                raise ConfigError(f"reset options['network']: expected an index in [0, {n}), got {want}")
+            return int(want)
+        if want in self.network_names:
+            return self.network_names.index(want)
+        raise ConfigError(f"reset options['network']: {want!r} is not in this env's networks "
+                          f"({', '.join(self.network_names)})")
 
     # PettingZoo wants the same space object on every call: all agents share one.
     def observation_space(self, agent):
@@ -241,6 +294,14 @@ class MergeParallelEnv(ParallelEnv):
             from symco_sumo.config import parse_randomness
 
             randomness = parse_randomness(options["randomness"])
+        k = self._pick(seed, options)
+        if k != self._current:
+            self._use(k)
+            if self._renderer is not None:  # it draws the previous network's road
+                self._renderer.close()
+                self._renderer = None
+        if self._backend is not None:
+            self._backend.use_network(self.network, self.source.routes_path)
         rng = np.random.default_rng(seed)
         specs = spawn(self.network, cfg.traffic, mission=cfg.mission, randomness=randomness, rng=rng)
         routes = write_routes(specs, self._tmp / "episode.rou.xml")
@@ -274,7 +335,7 @@ class MergeParallelEnv(ParallelEnv):
         masks = visibility(snap, rows, cfg.perception_range_m, cfg.v2v)
         obs = self.observer.reset(snap, rows, masks)
         observations = {a: obs[r] for a, r in zip(self.agents, rows, strict=True)}
-        infos = {a: {"seed": seed} for a in self.agents}
+        infos = {a: {"seed": seed, "network": self.network_name} for a in self.agents}
         return observations, infos
 
     def step(self, actions: dict):

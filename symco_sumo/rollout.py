@@ -27,9 +27,11 @@ def scripted(policy) -> Policy:
     return act
 
 
-def run_episodes(env, policy: Policy, episodes: int, seed: int, *, randomness=None,
+def run_episodes(env, policy: Policy, episodes: int, seed: int, *, randomness=None, network=None,
                  progress: bool = True, desc: str = "episodes", fcd_format: str = "xml") -> pd.DataFrame:
-    """``episodes`` episodes with seeds ``seed, seed + 1, …``; one metrics row each."""
+    """``episodes`` episodes with seeds ``seed, seed + 1, …``; one metrics row each, with
+    the network it ran on. ``network``: a name of the env's pool for every episode (None:
+    each episode's draw)."""
     from tqdm.auto import tqdm
 
     from symco_sumo.fcd import convert
@@ -38,7 +40,7 @@ def run_episodes(env, policy: Policy, episodes: int, seed: int, *, randomness=No
     bar = tqdm(range(episodes), desc=desc, disable=not progress, unit="ep", dynamic_ncols=True)
     merges = crashes = 0
     for k in bar:
-        options = {"randomness": randomness} if randomness is not None else None
+        options = {k: v for k, v in (("randomness", randomness), ("network", network)) if v is not None} or None
         obs, _ = env.reset(seed=seed + k, options=options)
         ret = 0.0
         while env.agents:
@@ -47,7 +49,7 @@ def run_episodes(env, policy: Policy, episodes: int, seed: int, *, randomness=No
         m = dict(env.last_metrics)
         if env.config.fcd_dir is not None:
             m["fcd_file"] = str(convert(env.flush_fcd(), fcd_format))
-        row = {"episode": k, "seed": seed + k, **m, "mean_return": ret}
+        row = {"episode": k, "seed": seed + k, "network": env.network_name, **m, "mean_return": ret}
         rows.append(row)
         merges += (not m["merge_failed"])
         crashes += m["crashed"]

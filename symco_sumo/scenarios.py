@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from symco_sumo.errors import ScenarioError
+from symco_sumo.errors import ScenarioError, SymcoError
 from symco_sumo.resources import data_dirs
 from symco_sumo.sim.network import load_scenario_file
 
@@ -68,3 +68,106 @@ def resolve(scenario: str | None = None, net_path=None, main_route=None, ramp_ed
         routes_path=routes,
         description=toml.get("description", ""),
     )
+
+
+# ---------------------------------------------------------------------- network pools
+#: where ``gen:A-B`` builds the generator's networks (the default of ``symco generate --out``)
+GENERATED_DIR = Path("runs/generated")
+
+
+def _generated(first: int, last: int, root: Path) -> list[str]:
+    """Networks of generator seeds ``first..last`` under ``root``: built with netconvert
+    once (a folder whose spec.json is the seed's draw is reused), never checked here."""
+    from symco_sumo.sim.generate import MergeSpec, read_spec, write_network
+
+    nets = []
+    for seed in range(first, last + 1):
+        name = f"gen_{seed}"
+        net = root / name / f"{name}.net.xml"
+        spec = MergeSpec.sample(seed)
+        try:
+            current = net.is_file() and read_spec(net.parent) == spec
+        except SymcoError:
+            current = False
+        if not current:
+            net = write_network(spec, root, name, seed=seed)
+        nets.append(str(net))
+    return nets
+
+
+def _directory(folder: Path) -> list[str]:
+    """A ``symco generate`` folder (its qualified networks, by generated.csv) or any folder
+    of networks (every ``*.net.xml`` in it and in its subfolders, sorted)."""
+    import csv
+
+    table = folder / "generated.csv"
+    if table.is_file():
+        with table.open(newline="", encoding="utf-8") as f:
+            rows = list(csv.DictReader(f))
+        if rows and not {"net", "status"} <= set(rows[0]):
+            raise ScenarioError(f"{table}: expected the columns 'net' and 'status' of `symco generate`")
+        nets = [str(folder / r["net"]) for r in rows if r["status"] == "qualified"]
+        if not nets:
+            raise ScenarioError(f"{table}: no network there qualified (status 'qualified'); list the .net.xml "
+                                "files to train on them anyway, or generate more")
+        return nets
+    nets = sorted({str(p) for p in (*folder.glob("*.net.xml"), *folder.glob("*/*.net.xml"))})
+    if not nets:
+        raise ScenarioError(f"{folder}: no .net.xml in it or in its subfolders")
+    return nets
+
+
+def expand_networks(specs, generated_dir: Path | str = GENERATED_DIR) -> tuple[str, ...]:
+    """A pool of networks from the command line's ``--networks`` items, in order, without
+    repeats. Each item is one of:
+
+    - a shipped scenario name (``merge_paper``);
+    - a ``.net.xml`` or a ``scenario.toml``;
+    - a folder: the networks ``symco generate`` qualified there (its ``generated.csv``), or,
+      in any other folder, every ``*.net.xml`` in it and its subfolders;
+    - ``gen:A-B`` (or ``gen:A``): the generator's networks of seeds A..B, built under
+      ``generated_dir`` with netconvert the first time (not checked for the premise: run
+      ``symco generate`` and give its folder for qualified networks only).
+
+    Returns scenario names and file paths, the entries of ``EnvConfig.networks``.
+    """
+    names = set(shipped_scenarios())
+    out: list[str] = []
+    for item in specs:
+        text = str(item).strip()
+        if not text:
+            raise ScenarioError("networks: an empty entry")
+        if text.startswith("gen:"):
+            first, sep, last = text[4:].partition("-")
+            try:
+                a, b = int(first), int(last) if sep else int(first)
+            except ValueError:
+                raise ScenarioError(f"networks: {text!r}: expected gen:A-B with generator seeds A <= B") from None
+            if a < 0 or b < a:
+                raise ScenarioError(f"networks: {text!r}: expected gen:A-B with generator seeds 0 <= A <= B")
+            found = _generated(a, b, Path(generated_dir))
+        elif text in names:
+            found = [text]
+        else:
+            path = Path(text)
+            if path.is_dir():
+                found = _directory(path)
+            elif path.is_file():
+                found = [text]
+            else:
+                raise ScenarioError(f"networks: {text!r} is not a shipped scenario ({', '.join(sorted(names))}), "
+                                    "a .net.xml, a scenario.toml, a folder of networks or gen:A-B")
+        out.extend(n for n in found if n not in out)
+    if not out:
+        raise ScenarioError("networks: expected at least one network")
+    return tuple(out)
+
+
+def network_source(entry: str) -> ScenarioSource:
+    """The :class:`ScenarioSource` of one ``EnvConfig.networks`` entry."""
+    return resolve(scenario=entry) if entry in shipped_scenarios() else resolve(net_path=entry)
+
+
+def same_network(a: str, b: str) -> bool:
+    """Whether two pool entries name the same .net.xml."""
+    return network_source(a).net_path.resolve() == network_source(b).net_path.resolve()

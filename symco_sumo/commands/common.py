@@ -86,13 +86,18 @@ def edge_list(text: str) -> tuple[str, ...]:
 
 
 # ---------------------------------------------------------------------- shared options
-def add_scenario_args(p: argparse.ArgumentParser) -> None:
+def add_scenario_args(p: argparse.ArgumentParser, networks_help: str | None = None) -> None:
+    """The scenario options; ``networks_help`` adds ``--networks`` (a pool) with that help."""
     g = p.add_argument_group("scenario")
     x = g.add_mutually_exclusive_group()
     x.add_argument("--scenario", default=None, metavar="NAME",
                    help="a shipped scenario (see `symco scenarios`); default merge_paper")
     x.add_argument("--net", default=None, metavar="PATH",
                    help="any SUMO .net.xml with an on-ramp (or a scenario .toml)")
+    if networks_help:
+        x.add_argument("--networks", nargs="+", default=None, metavar="NET", help=networks_help)
+        g.add_argument("--generated-dir", dest="generated_dir", default="runs/generated", metavar="DIR",
+                       help="where gen:A-B networks are built and found (default runs/generated)")
     g.add_argument("--routes", default=None, metavar="FILE",
                    help="extra background demand (.rou.xml) loaded beside the episode's vehicles")
     g.add_argument("--main-route", type=edge_list, default=None, metavar="EDGES",
@@ -143,11 +148,20 @@ def env_options(args) -> dict:
     traffic = {k: v for k, v in (("platoon", args.platoon), ("mission_slot", args.mission_slot),
                                  ("spacing_m", args.spacing_m), ("platoon_speed_mps", args.platoon_speed))
                if v is not None}
+    networks = getattr(args, "networks", None)
+    if networks:
+        from symco_sumo.scenarios import expand_networks
+
+        if args.routes or args.main_route or args.ramp_edge:
+            raise ConfigError("--networks: --routes, --main-route and --ramp-edge apply to one network; put "
+                              "them in a scenario.toml beside each .net.xml instead")
+        networks = expand_networks(networks, args.generated_dir)
     opts = dict(
+        networks=networks or (),
         traffic=TrafficConfig(**traffic),
         perception_range_m=args.perception_range_m,
         v2v=not args.no_v2v,
-        scenario=None if args.net else (args.scenario or "merge_paper"),
+        scenario=None if (args.net or networks) else (args.scenario or "merge_paper"),
         net_path=args.net,
         routes_path=args.routes,
         main_route=args.main_route,

@@ -41,7 +41,10 @@ def register(sub) -> None:
     src.add_argument("--checkpoint", default=None, metavar="PATH",
                      help="a run directory, or a weights file (best.pt, policy.pt, checkpoint.pt, models/*.pt)")
     src.add_argument("--policy", choices=POLICIES, default=None, help="a scripted policy")
-    add_scenario_args(p)
+    add_scenario_args(p, networks_help=(
+        "evaluate on each of these networks in turn, --episodes each on the same seeds (shipped names, "
+        ".net.xml or scenario.toml files, folders, gen:A-B; see `symco train --help`); writes networks.csv "
+        "and networks.md, one row per network with its role for a checkpoint: train, validate or held out"))
     add_reward_args(p)
     p.set_defaults(setting=None)
     p.add_argument("--weights", choices=WEIGHTS, default="auto",
@@ -77,7 +80,56 @@ def checkpoint_env(ckpt: Path) -> dict:
         train = TrainConfig.from_dict(data.get("config", {}) if isinstance(data, dict) else data)
     else:
         train = TrainConfig()
-    return {"observation": train.env.observation, "reward": train.env.reward}
+    return {"observation": train.env.observation, "reward": train.env.reward,
+            "train_networks": train.train_networks, "validate_networks": train.validate_networks}
+
+
+def network_role(name: str, trained: dict | None) -> str:
+    """``train``, ``validate`` or ``held out``: what a checkpoint's run did with a network."""
+    if trained is None:
+        return ""
+    from symco_sumo.errors import ScenarioError
+    from symco_sumo.scenarios import same_network
+
+    def among(names) -> bool:
+        for other in names:
+            try:
+                if same_network(name, other):
+                    return True
+            except ScenarioError:  # a network of the run that is not on this machine
+                continue
+        return False
+
+    if among(trained["train_networks"]):
+        return "train"
+    if among(trained["validate_networks"]):
+        return "validate"
+    return "held out"
+
+
+def per_network(df, trained: dict | None):
+    """One row per network: crashed and merge-failed % with 95 % intervals, and its role."""
+    import pandas as pd
+
+    from symco_sumo.rollout import wilson_pct
+
+    rows = []
+    for name, part in df.groupby("network", sort=False):
+        row = {"network": name, "role": network_role(name, trained), "episodes": len(part)}
+        for col in ("crashed", "merge_failed"):
+            row[f"{col}_pct"], row[f"{col}_ci95_low"], row[f"{col}_ci95_high"] = wilson_pct(part[col].astype(float))
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def per_network_markdown(table) -> str:
+    lines = ["| network | role | episodes | crashed % [95 % CI] | merge failed % [95 % CI] |",
+             "|---|---|---|---|---|"]
+    for r in table.itertuples(index=False):
+        lines.append(f"| {r.network} | {r.role} | {r.episodes} | {r.crashed_pct:.1f} [{r.crashed_ci95_low:.1f}, "
+                     f"{r.crashed_ci95_high:.1f}] | {r.merge_failed_pct:.1f} [{r.merge_failed_ci95_low:.1f}, "
+                     f"{r.merge_failed_ci95_high:.1f}] |")
+    return "\n".join(lines) + "\n"
 
 
 def run(args) -> int:
@@ -90,6 +142,7 @@ def run(args) -> int:
         raise SymcoError("give exactly one of --checkpoint PATH or --policy NAME")
     opts = env_options(args)
     fcd_dir, fcd_format = fcd_options(args)
+    trained = None
     if args.checkpoint:
         from symco_sumo.training import greedy_policy, policy_file, run_status
 
@@ -111,17 +164,28 @@ def run(args) -> int:
         policy = scripted(make_policy(args.policy, seed=args.seed))
         name = f"policy {args.policy}"
     env = MergeParallelEnv(fcd_dir=fcd_dir, **opts)
+    pool = opts["networks"] or (None,)
+    files = ["episodes.csv", "summary.csv", "summary.md"] + (["networks.csv", "networks.md"] if opts["networks"] else [])
     try:
-        out = prepare_out(args.out, ["episodes.csv", "summary.csv", "summary.md"])
-        df = run_episodes(env, policy, args.episodes, args.seed, progress=not args.quiet,
-                          desc="evaluate", fcd_format=fcd_format)
+        out = prepare_out(args.out, files)
+        parts = [run_episodes(env, policy, args.episodes, args.seed, network=net, progress=not args.quiet,
+                              desc="evaluate" if net is None else f"evaluate {Path(net).name}",
+                              fcd_format=fcd_format) for net in pool]
     finally:
         env.close()
         remove_partial_fcd(fcd_dir)
+    import pandas as pd
+
+    df = pd.concat(parts, ignore_index=True)
     summary = summarize(df)
     write_csv(out / "summary.csv", summary)
     write_text(out / "summary.md", summary_markdown(summary))
     write_csv(out / "episodes.csv", df)
+    if opts["networks"]:
+        table = per_network(df, trained)
+        write_csv(out / "networks.csv", table)
+        write_text(out / "networks.md", per_network_markdown(table))
+        print(per_network_markdown(table))
     print_summary(summary, f"{args.episodes} episodes, {name}, mission={args.mission}, "
                            f"randomness={randomness_name(opts['randomness'])}")
     print("crashed %: episodes with any collision; merge failed %: the mission vehicle never reached a "

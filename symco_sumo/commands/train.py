@@ -52,6 +52,17 @@ def register(sub) -> None:
     x = p.add_mutually_exclusive_group()
     x.add_argument("--scenario", default=None, metavar="NAME", help="shipped scenario (default merge_paper)")
     x.add_argument("--net", default=None, metavar="PATH", help="any .net.xml with an on-ramp")
+    x.add_argument("--networks", nargs="+", default=None, metavar="NET",
+                   help="train over a pool of networks, each episode on one drawn from its seed: shipped "
+                        "names, .net.xml or scenario.toml files, folders (a `symco generate` folder gives "
+                        "its qualified networks; any other folder every .net.xml in it and its "
+                        "subfolders) or gen:A-B (the generator's seeds A..B, built once, unchecked)")
+    p.add_argument("--validate-networks", dest="validate_networks", nargs="+", default=None, metavar="NET",
+                   help="validation checks play these networks instead (the same forms as --networks; "
+                        "none of them may be a training network); default: the training networks")
+    p.add_argument("--generated-dir", dest="generated_dir", default="runs/generated", metavar="DIR",
+                   help="where gen:A-B networks are built and found (default runs/generated, the default "
+                        "of `symco generate --out`)")
     p.add_argument("--episodes", type=positive_int, default=None, metavar="N",
                    help="training episodes (preset's default)")
     p.add_argument("--schedule", choices=SCHEDULES, default=None,
@@ -154,9 +165,18 @@ def config_from_args(args):
                 "updates_per_step", "demo_every") if getattr(args, name, None) is not None}
     env, dqn = cfg.env, cfg.dqn
     if args.net:
-        env = env.replace(net_path=args.net, scenario=None)
+        env = env.replace(net_path=args.net, scenario=None, networks=())
     elif args.scenario:
-        env = env.replace(scenario=args.scenario, net_path=None)
+        env = env.replace(scenario=args.scenario, net_path=None, networks=())
+    elif args.networks:
+        from symco_sumo.scenarios import expand_networks
+
+        env = env.replace(networks=expand_networks(args.networks, args.generated_dir), scenario=None,
+                          net_path=None)
+    if args.validate_networks:
+        from symco_sumo.scenarios import expand_networks
+
+        changes["validate_networks"] = expand_networks(args.validate_networks, args.generated_dir)
     if args.mission:
         env = env.replace(mission=args.mission)
     if args.setting:

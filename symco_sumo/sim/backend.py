@@ -122,6 +122,18 @@ class SumoBackend:
         self._last_accel: dict[str, float] = {}  # acceleration at the previous snapshot
         self._last_snapshot: Snapshot | None = None
 
+    def use_network(self, info: NetworkInfo, extra_routes: Path | None = None) -> None:
+        """Run the next episodes on another analysed network (a pool's draw): the next
+        :meth:`reset` loads it into the same SUMO. The same network again changes nothing."""
+        if info is self.info:
+            return
+        self.info = info
+        self.extra_routes = Path(extra_routes) if extra_routes else None
+        levels, hold = self.controller.speed_levels_mps, self.controller.hold_s
+        self.controller = Controller(levels, frozenset(info.dead_end_lanes), hold_s=hold)
+        self._anchor = None  # the merge junction of the new network
+        self._ctx_range = info.frame.length + 1000.0
+
     # ------------------------------------------------------------------ lifecycle
     def _args(self, seed: int, routes: Path, fcd_path: Path | None) -> list[str]:
         route_files = [str(routes)] + ([str(self.extra_routes)] if self.extra_routes else [])

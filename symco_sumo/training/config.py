@@ -89,6 +89,10 @@ class TrainConfig:
     # levels every validation check plays, validate_episodes at each (the seeds repeat per
     # level); empty: env.randomness only
     validate_randomness: tuple[float, ...] = ()
+    # networks every validation check plays instead of the training ones (EnvConfig.networks
+    # entries, none of them a training network): check episode i plays validate_networks
+    # [i % len]. Empty: the training networks (a pool's checks cycle over it the same way)
+    validate_networks: tuple[str, ...] = ()
     # warm start: a new run's network starts from this weights file (a checkpoint, best.pt
     # or a deployed models/*.pt of the same network, width and observation shape); the
     # optimizer, exploration schedule and replay start fresh. None: random initialisation
@@ -119,12 +123,21 @@ class TrainConfig:
                 raise ConfigError(f"TrainConfig.{name}: expected randomness levels (low, medium, high "
                                   f"or positive numbers), got {getattr(self, name)!r}") from e
             object.__setattr__(self, name, levels)
+        need(not isinstance(self.validate_networks, str)
+             and all(isinstance(n, str) and n for n in self.validate_networks),
+             "validate_networks", "a list of network names or paths")
+        object.__setattr__(self, "validate_networks", tuple(self.validate_networks))
         need(self.schedule in SCHEDULES, "schedule", f"one of {SCHEDULES}")
         need(self.init_from is None or (isinstance(self.init_from, str) and self.init_from != ""),
              "init_from", "a weights file path or None")
         need(is_int(self.seed) and self.seed >= 0, "seed", "an integer >= 0")
         need(isinstance(self.env, EnvConfig), "env", "an EnvConfig")
         need(isinstance(self.dqn, DQNConfig), "dqn", "a DQNConfig")
+        if self.validate_networks and not self.env.networks:
+            clash = [f for f in ("main_route", "ramp_edge", "routes_path") if getattr(self.env, f) is not None]
+            if clash:
+                raise ConfigError(f"TrainConfig.validate_networks: the training network's {clash[0]} override "
+                                  "cannot travel with a pool; put it in a scenario.toml beside the .net.xml")
         kind = self.env.observation.kind
         image = self.dqn.network in IMAGE_NETWORKS
         if image != (kind == "velocity_map"):
@@ -173,8 +186,40 @@ class TrainConfig:
         """The randomness levels of every validation check."""
         return self.validate_randomness or (self.env.randomness,)
 
+    @property
+    def train_networks(self) -> tuple[str, ...]:
+        """The networks training episodes draw from: the env's pool, or its one network."""
+        env = self.env
+        return env.networks or (env.scenario if env.net_path is None else str(env.net_path),)
+
+    @property
+    def worker_env(self) -> EnvConfig:
+        """The env every rollout worker runs: the training pool, and the validation
+        networks beside it when there are any (each job names its network)."""
+        if not self.validate_networks:
+            return self.env
+        pool = self.train_networks + tuple(n for n in self.validate_networks if n not in self.train_networks)
+        return self.env.replace(networks=pool, scenario=None, net_path=None)
+
+    def episode_network(self, seed: int) -> str | None:
+        """The network of the training episode of seed ``seed`` (None: the env's one)."""
+        from symco_sumo.environment import draw_network
+
+        nets = self.train_networks
+        if len(nets) == 1 and not self.validate_networks:
+            return None
+        return nets[draw_network(seed, len(nets))]
+
+    def validation_network(self, i: int) -> str | None:
+        """The network of validation episode ``i`` of a check (None: the env's one)."""
+        nets = self.validate_networks or self.train_networks
+        if len(nets) == 1 and not self.validate_networks:
+            return None
+        return nets[i % len(nets)]
+
     def to_dict(self) -> dict:
         d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        d["validate_networks"] = list(self.validate_networks)
         d["env"] = self.env.to_dict()
         d["train_randomness"] = list(self.train_randomness)
         d["validate_randomness"] = list(self.validate_randomness)

@@ -129,7 +129,15 @@ class Trainer:
         self.agents, space, self.n_actions = env_spaces(config.env)
         self.obs_shape = tuple(space.shape)
         self.obs_dtype = np.dtype(space.dtype)
-        self.spec = WorkerSpec(config.env.to_dict(), config.dqn.network, self.obs_shape,
+        if config.validate_networks:
+            from symco_sumo.scenarios import same_network
+
+            shared = [v for v in config.validate_networks for t in config.train_networks if same_network(v, t)]
+            if shared:
+                raise ConfigError(f"validate networks: {shared[0]} is also a training network; validation "
+                                  "needs networks apart from the training ones")
+        self.spec_pooled = bool(config.worker_env.networks)
+        self.spec = WorkerSpec(config.worker_env.to_dict(), config.dqn.network, self.obs_shape,
                                self.n_actions, config.seed, float(config.dqn.network_width), config.dqn.dueling)
 
     # ------------------------------------------------------------------ the loop
@@ -266,9 +274,10 @@ class Trainer:
         for e in range(episode, min(episode + cfg.workers, cfg.episodes)):
             semi = cfg.schedule == "semi-sequential"
             learner = (e // cfg.phase_episodes) % len(self.agents) if semi else None
+            seed = train_seed(cfg.seed, e)
             jobs.append((self.spec, EpisodeJob(weights, frozen if semi else None, agent.epsilon,
-                                               learner, train_seed(cfg.seed, e),
-                                               cfg.episode_randomness(e), cfg.is_demo(e))))
+                                               learner, seed, cfg.episode_randomness(e), cfg.is_demo(e),
+                                               cfg.episode_network(seed))))
         return pool.map(play_episode, jobs)
 
     def _learn(self, agent: DQNAgent, episode: int, result: dict) -> list[float]:
@@ -290,8 +299,10 @@ class Trainer:
     def _log_episode(self, agent: DQNAgent, episode: int, result: dict, losses: list[float],
                      wall_s: float) -> None:
         m = result["metrics"]
+        pooled = {"network": result["network"]} if self.spec_pooled else {}  # which network of the pool
         append_csv_row(self.log_path, {
             "episode": episode,
+            **pooled,
             "return": result["return"],
             "crashed": m["crashed"],
             "merged": m["merged"],
@@ -318,9 +329,11 @@ class Trainer:
         cfg = self.config
         weights = _weights(agent, clone=False)
         levels = cfg.validation_levels
-        jobs = [(self.spec, EpisodeJob(weights, None, 0.0, None, VALIDATION_SEED + i, level))
+        jobs = [(self.spec, EpisodeJob(weights, None, 0.0, None, VALIDATION_SEED + i, level, False,
+                                       cfg.validation_network(i)))
                 for level in levels for i in range(cfg.validate_episodes)]
-        metrics = [res["metrics"] for res in pool.map(play_episode, jobs)]
+        results = pool.map(play_episode, jobs)
+        metrics = [res["metrics"] for res in results]
         score = validation_score(metrics)
         record = {
             "episode": episode,
@@ -330,6 +343,8 @@ class Trainer:
             "distance_travelled_m": -score[1],
             "episodes": len(metrics),
         }
+        if self.spec_pooled:  # the networks the check played
+            record["networks"] = ";".join(dict.fromkeys(res["network"] for res in results))
         if len(levels) > 1:  # and each level's own rates
             n = cfg.validate_episodes
             for j, level in enumerate(levels):

@@ -60,6 +60,7 @@ class EpisodeJob:
     seed: int
     randomness: float | None = None
     demo: bool = False
+    network: str | None = None  # a name of the env's pool (None: the env's one network)
 
 
 class RolloutWorker:
@@ -96,7 +97,8 @@ class RolloutWorker:
         rng = np.random.default_rng([self.spec.seed, job.seed])
         t0 = time.perf_counter()
         env_s = 0.0  # SUMO and the env's per-step work (reset, step); the rest is acting
-        options = None if job.randomness is None else {"randomness": job.randomness}
+        options = {k: v for k, v in (("randomness", job.randomness), ("network", job.network)) if v is not None}
+        options = options or None
         obs, _ = env.reset(seed=job.seed, options=options)
         env_s += time.perf_counter() - t0
         obs = {a: o.reshape(self.net_shape) for a, o in obs.items()}
@@ -134,6 +136,7 @@ class RolloutWorker:
         return {
             "transitions": transitions,
             "metrics": dict(env.last_metrics),
+            "network": env.network_name,
             "steps": steps,
             "timing": {"env_s": env_s, "act_s": time.perf_counter() - t0 - env_s},
             "return": float(np.mean(list(ret.values()))),

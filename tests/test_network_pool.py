@@ -1,0 +1,167 @@
+"""Pools of networks (issue 15, part 2): ``--networks`` entries, an env that draws one
+network per episode, training over a pool with validation networks apart, and evaluation
+per network."""
+
+from __future__ import annotations
+
+import json
+import os
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from symco_sumo.config import EnvConfig
+from symco_sumo.environment import draw_network
+from symco_sumo.errors import ConfigError, ScenarioError
+from symco_sumo.scenarios import NETWORKS_DIR, expand_networks
+from tests.conftest import run_symco
+
+PAPER = str(NETWORKS_DIR / "merge_paper" / "merge_paper.net.xml")
+
+
+def test_entries_expand_to_names_and_files_in_order_without_repeats(tmp_path):
+    assert expand_networks(["merge_2lane", "merge_paper", "merge_2lane"]) == ("merge_2lane", "merge_paper")
+    assert expand_networks([PAPER]) == (PAPER,)
+    # any folder: every .net.xml in it and one level below, sorted
+    (tmp_path / "a").mkdir()
+    for p in (tmp_path / "b.net.xml", tmp_path / "a" / "c.net.xml"):
+        p.write_text("<net/>")
+    (tmp_path / "a" / "notes.txt").write_text("")
+    assert expand_networks([tmp_path]) == tuple(sorted([str(tmp_path / "b.net.xml"), str(tmp_path / "a" / "c.net.xml")]))
+    # a `symco generate` folder: its qualified networks only
+    gen = tmp_path / "gen"
+    gen.mkdir()
+    pd.DataFrame({"seed": [1, 2, 3], "net": ["gen_1/gen_1.net.xml", "gen_2/gen_2.net.xml", "gen_3/gen_3.net.xml"],
+                  "status": ["qualified", "rejected", "qualified"]}).to_csv(gen / "generated.csv", index=False)
+    assert expand_networks([gen]) == (str(gen / "gen_1/gen_1.net.xml"), str(gen / "gen_3/gen_3.net.xml"))
+
+
+@pytest.mark.parametrize(("entry", "needle"), [
+    ("no_such_scenario", "is not a shipped scenario"),
+    ("gen:5-2", "expected gen:A-B with generator seeds 0 <= A <= B"),
+    ("gen:x", "expected gen:A-B"),
+    ("", "an empty entry"),
+])
+def test_bad_entries_say_what_was_expected(entry, needle):
+    with pytest.raises(ScenarioError, match=needle):
+        expand_networks([entry])
+
+
+def test_folders_without_networks_are_refused(tmp_path):
+    with pytest.raises(ScenarioError, match="no .net.xml"):
+        expand_networks([tmp_path])
+    pd.DataFrame({"net": ["g/g.net.xml"], "status": ["rejected"]}).to_csv(tmp_path / "generated.csv", index=False)
+    with pytest.raises(ScenarioError, match="no network there qualified"):
+        expand_networks([tmp_path])
+
+
+def test_generator_seeds_are_built_once_and_reused(tmp_path):
+    nets = expand_networks(["gen:3-4"], generated_dir=tmp_path)
+    assert nets == (str(tmp_path / "gen_3" / "gen_3.net.xml"), str(tmp_path / "gen_4" / "gen_4.net.xml"))
+    stamp = os.stat(nets[0]).st_mtime_ns
+    assert expand_networks(["gen:3"], generated_dir=tmp_path) == nets[:1]
+    assert os.stat(nets[0]).st_mtime_ns == stamp  # not rebuilt
+
+
+def test_a_pool_excludes_single_network_overrides():
+    with pytest.raises(ConfigError, match="either a pool of networks or net_path"):
+        EnvConfig(networks=("merge_paper",), net_path=PAPER)
+    with pytest.raises(ConfigError, match="networks: expected a list"):
+        EnvConfig(networks="merge_paper")
+    assert EnvConfig.from_dict(EnvConfig(networks=("merge_paper",)).to_dict()).networks == ("merge_paper",)
+
+
+def test_draws_depend_on_the_seed_only():
+    draws = [draw_network(s, 3) for s in range(60)]
+    assert draws == [draw_network(s, 3) for s in range(60)] and set(draws) == {0, 1, 2}
+    assert {draw_network(s, 1) for s in range(10)} == {0}
+
+
+def _episode(env, seed, options=None):
+    obs, infos = env.reset(seed=seed, options=options)
+    frames, rewards = [next(iter(obs.values()))], []
+    while env.agents:
+        obs, rew, _, _, _ = env.step({a: 1 for a in env.agents})
+        rewards.append(sorted(rew.items()))
+        if obs:
+            frames.append(next(iter(obs.values())))
+    return infos, frames, rewards, dict(env.last_metrics)
+
+
+def test_a_pooled_episode_equals_the_same_episode_on_its_own_network(make_env):
+    """After an episode on another network, the pool's episode on merge_2lane (SUMO
+    reloaded, its own road frame and observer) is the one a merge_2lane env plays."""
+    pool = make_env(networks=("merge_paper", "merge_2lane"), observation="velocity_map")
+    _episode(pool, 1, {"network": "merge_paper"})
+    infos, frames, rewards, metrics = _episode(pool, 4, {"network": 1})
+    pool.close()
+    assert infos["av_0"]["network"] == "merge_2lane" and pool.network_name == "merge_2lane"
+    single = make_env(scenario="merge_2lane", observation="velocity_map")
+    _, frames1, rewards1, metrics1 = _episode(single, 4)
+    assert rewards == rewards1 and metrics == metrics1
+    assert all(np.array_equal(a, b) for a, b in zip(frames, frames1, strict=True))
+
+
+def test_reset_draws_or_takes_the_network(make_env):
+    env = make_env(networks=("merge_paper", "merge_2lane", "merge_curve"))
+    seen = {}
+    for seed in range(8):
+        _, infos = env.reset(seed=seed)
+        seen[seed] = infos["av_0"]["network"]
+        assert seen[seed] == env.network_names[draw_network(seed, 3)]
+    assert len(set(seen.values())) >= 2
+    with pytest.raises(ConfigError, match="'merge_x' is not in this env's networks"):
+        env.reset(seed=0, options={"network": "merge_x"})
+    with pytest.raises(ConfigError, match=r"expected an index in \[0, 3\)"):
+        env.reset(seed=0, options={"network": 3})
+
+
+def test_training_draws_from_the_pool_and_validates_apart(tmp_path):
+    from symco_sumo.agents.dqn import DQNConfig
+    from symco_sumo.training import TrainConfig, Trainer
+
+    env = EnvConfig(networks=("merge_paper", "merge_2lane"), scenario=None)
+    dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu", network_width=0.25)
+    cfg = TrainConfig.preset("cpu", env=env, dqn=dqn, episodes=6, checkpoint_every=6, validate_every=6,
+                             validate_episodes=2, schedule="simultaneous", validate_networks=("merge_curve",))
+    assert TrainConfig.from_dict(cfg.to_dict()) == cfg
+    assert cfg.worker_env.networks == ("merge_paper", "merge_2lane", "merge_curve")
+    Trainer(cfg, tmp_path / "run", progress=False).run()
+    log = pd.read_csv(tmp_path / "run" / "train_log.csv")
+    assert set(log["network"]) <= {"merge_paper", "merge_2lane"}
+    from symco_sumo.training.config import train_seed
+
+    assert list(log["network"]) == [cfg.episode_network(train_seed(0, e)) for e in range(6)]
+    vlog = pd.read_csv(tmp_path / "run" / "validation_log.csv")
+    assert list(vlog["networks"]) == ["merge_curve"]
+    # a validation network that is also a training network is refused
+    with pytest.raises(ConfigError, match="merge_2lane is also a training network"):
+        Trainer(cfg.replace(validate_networks=("merge_2lane",)), tmp_path / "other", progress=False)
+    assert not (tmp_path / "other").exists()
+
+
+def test_cli_trains_over_networks_and_evaluates_each(tmp_path):
+    run = tmp_path / "run"
+    r = run_symco("train", "--preset", "cpu", "--schedule", "simultaneous", "--network-width", "0.25",
+                  "--networks", "merge_paper", "merge_2lane", "--validate-networks", "merge_curve",
+                  "--episodes", "2", "--validate-every", "2", "--validate-episodes", "1", "--out", run, "--quiet")
+    assert r.returncode == 0, r.stderr
+    config = json.loads((run / "config.json").read_text())
+    config = config.get("config", config)
+    assert config["env"]["networks"] == ["merge_paper", "merge_2lane"] and config["validate_networks"] == ["merge_curve"]
+    out = tmp_path / "eval"
+    r = run_symco("evaluate", "--checkpoint", run, "--networks", "merge_2lane", "merge_curve", PAPER,
+                  "--episodes", "2", "--out", out, "--quiet")
+    assert r.returncode == 0, r.stderr
+    table = pd.read_csv(out / "networks.csv")
+    assert list(table["role"]) == ["train", "validate", "train"] and list(table["episodes"]) == [2, 2, 2]
+    episodes = pd.read_csv(out / "episodes.csv")
+    assert list(episodes["seed"]) == [10000, 10001] * 3
+    assert "| merge_curve | validate | 2 |" in (out / "networks.md").read_text()
+    # bad input: one line, exit 2, nothing written
+    for args, needle in ((("--networks", "nowhere"), "'nowhere' is not a shipped scenario"),
+                         (("--networks", "merge_paper", "--ramp-edge", "x"), "--networks: --routes")):
+        r = run_symco("evaluate", "--policy", "idle", *args, "--episodes", "1", "--out", tmp_path / "bad")
+        assert r.returncode == 2 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
+        assert not (tmp_path / "bad").exists()
