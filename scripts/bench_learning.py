@@ -83,6 +83,16 @@ RECIPES = {
     "sim_w05_polyak_g09": {"schedule": "simultaneous", "updates_per_step": 1,
                            "dqn": {"network_width": 0.5, "target_tau": 0.005, "gamma": 0.9},
                            "train_randomness": (), "validate_randomness": ()},
+    # Q-values that start at the warm-up data's value scale (DQNConfig.value_init): a crash's
+    # lost future counts from the first gradient step
+    "sim_w05_polyak_vinit": {"schedule": "simultaneous", "updates_per_step": 1,
+                             "dqn": {"network_width": 0.5, "target_tau": 0.005, "value_init": True},
+                             "train_randomness": (), "validate_randomness": ()},
+    # one explorer per episode (TrainConfig.explorers): the other three AVs act greedily, so
+    # an episode's crashes are mostly the explorer's own
+    "sim_w05_polyak_x1": {"schedule": "simultaneous", "updates_per_step": 1, "explorers": 1,
+                          "dqn": {"network_width": 0.5, "target_tau": 0.005},
+                          "train_randomness": (), "validate_randomness": ()},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),

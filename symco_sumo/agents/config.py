@@ -70,6 +70,13 @@ class DQNConfig:
     """TD loss: "mse" (authors' code) or "huber" (smooth L1, delta 1)."""
     double_dqn: bool = False
     """Select the bootstrap action with the online network (van Hasselt et al. 2016)."""
+    value_init: bool = False
+    """At the first gradient step, shift the output layer's bias (the value stream's, with
+    a dueling head) by ``mean replay reward / (1 - gamma)``: the value of earning the warm-up
+    data's mean reward for ever. A bootstrapped Q-value otherwise grows by about one
+    discounted reward per target sync (tens of syncs to reach gamma 0.95's scale), and until
+    then a termination (a crash: no future reward) looks almost free. False = PyTorch's
+    default initialisation (the paper). Ignored by a warm start, whose network has its scale."""
     reward_scale: float = 1.0
     """Rewards are multiplied by this in the TD target (they are stored as observed): a
     common DQN device to keep Q-values near the loss's scale; 1 = the paper."""
@@ -138,6 +145,7 @@ class DQNConfig:
         need(self.loss in LOSSES, "loss", f"one of {LOSSES}")
         need(isinstance(self.double_dqn, bool), "double_dqn", "a bool")
         need(isinstance(self.dueling, bool), "dueling", "a bool")
+        need(isinstance(self.value_init, bool), "value_init", "a bool")
         need(is_num(self.grad_clip) and self.grad_clip > 0, "grad_clip", "> 0")
         need(is_num(self.reward_scale) and 0 < self.reward_scale < math.inf, "reward_scale", "a finite number > 0")
         need(self.grad_clip_mode in CLIP_MODES, "grad_clip_mode", f"one of {CLIP_MODES}")

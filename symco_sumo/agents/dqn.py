@@ -180,6 +180,7 @@ class DQNAgent:
             )
         self.steps = 0  # transitions observed
         self.grad_steps = 0
+        self.warm_started = False  # warm_start() gave the network its weights (and their scale)
 
     # ----------------------------------------------------------------- acting
     @property
@@ -244,6 +245,13 @@ class DQNAgent:
         """Copy the online weights into the target network."""
         self.target_network.load_state_dict(self.q_network.state_dict())
 
+    def _init_value(self) -> None:
+        """DQNConfig.value_init: every Q-value starts near the warm-up data's value scale."""
+        scale = self.replay.mean_reward() * self.config.reward_scale / (1.0 - self.config.gamma)
+        with torch.no_grad():
+            self.q_network.output_bias().add_(scale)
+        self.sync_target()
+
     def train_step(self) -> dict[str, float]:
         """One gradient step on a replay mini-batch.
 
@@ -255,6 +263,8 @@ class DQNAgent:
         if not self.ready:
             return {}
         cfg = self.config
+        if cfg.value_init and self.grad_steps == 0 and not self.warm_started:
+            self._init_value()
         batch = self.replay.sample(cfg.batch_size)
         dev = self.device
         obs = torch.from_numpy(batch.obs).to(dev, non_blocking=True)
@@ -401,6 +411,7 @@ class DQNAgent:
         q = {k: (v.float() if v.is_floating_point() else v) for k, v in state["q"].items()}
         self.q_network.load_state_dict(q)
         self.target_network.load_state_dict(q)
+        self.warm_started = True
 
     def deployable_state(self, half: bool = True) -> dict[str, Any]:
         """The online network only (no target, optimizer, RNG or replay), in half precision

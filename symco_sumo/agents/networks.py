@@ -134,6 +134,10 @@ class QNetwork(nn.Module):
         self.dueling = True
         return self
 
+    def output_bias(self) -> nn.Parameter:
+        """The bias every Q-value adds: the last layer's, or the value stream's (dueling)."""
+        return self.head.value.bias if self.dueling else self.head[-1].bias
+
     def _ch(self, n: int) -> int:
         """``n`` channels (or units) scaled by ``width``."""
         return max(1, round(n * self.width))

@@ -255,6 +255,10 @@ class UniformReplay:
     def __len__(self) -> int:
         return self._size
 
+    def mean_reward(self) -> float:
+        """Mean reward of the stored transitions (0 when empty)."""
+        return float(self._rewards[: self._size].mean()) if self._size else 0.0
+
     @property
     def frame_nbytes(self) -> int:
         """Bytes of one stored frame ``(C, H, W)``."""

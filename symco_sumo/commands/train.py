@@ -95,6 +95,12 @@ def register(sub) -> None:
     p.add_argument("--demo-every", dest="demo_every", type=nonneg_int, default=None, metavar="K",
                    help="every K-th training episode is driven by the scripted cooperative formation and "
                         "stored as a demonstration (0 = never; default: the preset's)")
+    p.add_argument("--explorers", type=nonneg_int, default=None, metavar="K",
+                   help="simultaneous schedule: K AVs explore in each training episode (rotating), the "
+                        "others act greedily; every AV's transitions are stored (default 0 = all explore)")
+    p.add_argument("--value-init", dest="value_init", action="store_true", default=None,
+                   help="start every Q-value at the warm-up data's mean reward / (1 - gamma) (the output "
+                        "bias, at the first gradient step), so that a crash's lost future counts at once")
     p.add_argument("--updates-per-step", dest="updates_per_step", type=nonneg_float, default=None,
                    metavar="U", help="gradient steps per stored transition; a fraction spreads them "
                                      "(0.25 = one per policy step with 4 AVs; default 1)")
@@ -162,7 +168,7 @@ def config_from_args(args):
     changes = {name: getattr(args, name) for name in
                ("episodes", "schedule", "phase_episodes", "workers", "ray", "seed", "checkpoint_every",
                 "validate_every", "validate_episodes", "validate_randomness", "train_randomness",
-                "updates_per_step", "demo_every") if getattr(args, name, None) is not None}
+                "updates_per_step", "demo_every", "explorers") if getattr(args, name, None) is not None}
     env, dqn = cfg.env, cfg.dqn
     if args.net:
         env = env.replace(net_path=args.net, scenario=None, networks=())
@@ -199,7 +205,7 @@ def config_from_args(args):
     if args.reward_scale is not None:
         dqn = dqn.replace(reward_scale=args.reward_scale)
     learner = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps", "n_step", "target_tau",
-                                             "dueling") if getattr(args, k) is not None}
+                                             "dueling", "value_init") if getattr(args, k) is not None}
     if learner:
         dqn = dqn.replace(**learner)
     if args.init_from:

@@ -78,6 +78,12 @@ class TrainConfig:
     # epsilon-greedy network, and its transitions go to the replay like any other: the
     # off-policy learner sees the joint manoeuvre it would rarely stumble on
     demo_every: int = 0
+    # simultaneous schedule: how many AVs explore (epsilon-greedy) in each training episode;
+    # the others act greedily, and every AV's transitions are stored. The explorers rotate:
+    # episode e's are agents (e*k .. e*k + k-1) mod n. 0 = every AV explores. With four
+    # AVs exploring at once, one random Accelerate or lane change by any of them ends most
+    # episodes in a crash the others could not have prevented (docs/learning.md)
+    explorers: int = 0
     # randomness levels the training episodes cycle through (episode e plays
     # levels[e % len]); empty: every episode at env.randomness
     train_randomness: tuple[float, ...] = ()
@@ -110,6 +116,9 @@ class TrainConfig:
             need(is_int(getattr(self, name)) and getattr(self, name) >= 1, name, "an integer >= 1")
         need(is_int(self.validate_every) and self.validate_every >= 0, "validate_every", "an integer >= 0")
         need(is_int(self.demo_every) and self.demo_every >= 0, "demo_every", "an integer >= 0")
+        need(is_int(self.explorers) and self.explorers >= 0, "explorers", "an integer >= 0")
+        need(self.explorers == 0 or self.schedule == "simultaneous", "explorers",
+             "0 with the semi-sequential schedule (its one learner is the explorer)")
         need(not isinstance(self.updates_per_step, bool) and isinstance(self.updates_per_step, (int, float))
              and math.isfinite(self.updates_per_step) and self.updates_per_step >= 0,
              "updates_per_step", "a finite number >= 0")
@@ -171,6 +180,13 @@ class TrainConfig:
 
     def replace(self, **changes) -> TrainConfig:
         return dataclasses.replace(self, **changes)
+
+    def episode_explorers(self, episode: int, n_agents: int) -> tuple[int, ...] | None:
+        """The agents that explore in training episode ``episode`` (None: all of them)."""
+        k = self.explorers
+        if not k or k >= n_agents:
+            return None
+        return tuple(sorted((episode * k + j) % n_agents for j in range(k)))
 
     def is_demo(self, episode: int) -> bool:
         """Whether training episode ``episode`` is a demonstration by the scripted formation."""

@@ -277,7 +277,8 @@ class Trainer:
             seed = train_seed(cfg.seed, e)
             jobs.append((self.spec, EpisodeJob(weights, frozen if semi else None, agent.epsilon,
                                                learner, seed, cfg.episode_randomness(e), cfg.is_demo(e),
-                                               cfg.episode_network(seed))))
+                                               cfg.episode_network(seed),
+                                               cfg.episode_explorers(e, len(self.agents)))))
         return pool.map(play_episode, jobs)
 
     def _learn(self, agent: DQNAgent, episode: int, result: dict) -> list[float]:

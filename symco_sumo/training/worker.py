@@ -61,6 +61,7 @@ class EpisodeJob:
     randomness: float | None = None
     demo: bool = False
     network: str | None = None  # a name of the env's pool (None: the env's one network)
+    explorers: tuple[int, ...] | None = None  # agents that explore (None: every learning agent)
 
 
 class RolloutWorker:
@@ -120,7 +121,8 @@ class RolloutWorker:
                 q = self._q(self.net, batch)
                 if job.learner is not None:  # the allies drive greedily with w-
                     q = np.where(np.array(learning)[:, None], q, self._q(self.frozen, batch))
-                chosen = epsilon_greedy(q, job.epsilon, rng, explore=learning)
+                explore = learning if job.explorers is None else [i in job.explorers for i in index]
+                chosen = epsilon_greedy(q, job.epsilon, rng, explore=explore)
             actions = dict(zip(live, chosen.tolist(), strict=True))
             t_env = time.perf_counter()
             nxt, rewards, terms, _, infos = env.step(actions)

@@ -418,3 +418,38 @@ def test_dueling_agent_learns_the_toy_mdp_and_travels_in_its_checkpoint(tmp_path
     np.testing.assert_array_equal(back.q_values(obs), agent.q_values(obs))
     with pytest.raises(ConfigError, match="dueling"):
         toy_config(dueling=1)
+
+
+@pytest.mark.parametrize("dueling", [False, True])
+def test_value_init_starts_q_at_the_warm_up_datas_value_scale(dueling: bool) -> None:
+    """value_init: before the first gradient step every Q-value is shifted by mean reward /
+    (1 - gamma), in the online and the target network; off, nothing moves."""
+    def agent(**changes):
+        a = DQNAgent(toy_config(learning_starts=16, batch_size=8, dueling=dueling, **changes), SHAPE, N_ACTIONS, seed=3)
+        for t in range(16):
+            a.observe(render(t % 2), 0, 3.0 if t % 2 else 1.0, render(1 - t % 2), False, stream="av0")
+        return a
+
+    probe = torch.from_numpy(np.stack([render(0), render(1)]))
+    on, off = agent(value_init=True), agent()
+    before = on.q_network(probe).detach()
+    assert torch.equal(before, off.q_network(probe).detach())  # same seed, same initial weights
+    on._init_value()
+    shift = 2.0 / (1 - 0.5)  # mean reward 2, gamma 0.5
+    assert torch.allclose(on.q_network(probe) - before, torch.full_like(before, shift), atol=1e-5)
+    assert torch.allclose(on.target_network(probe), on.q_network(probe))
+    # train_step does it once, at the first gradient step only
+    fresh = agent(value_init=True)
+    fresh.train_step()
+    assert fresh.q_network(probe).mean() > before.mean() + 0.5 * shift
+    bias = fresh.q_network.output_bias().detach().clone()
+    fresh.train_step()
+    assert (fresh.q_network.output_bias().detach() - bias).abs().max() < 0.5 * shift
+    # a warm start keeps its network's own scale
+    warm = agent(value_init=True)
+    warm.warm_start(off.state_dict(include_replay=False))
+    w0 = warm.q_network(probe).detach()
+    warm.train_step()
+    assert (warm.q_network(probe).detach() - w0).abs().max() < 0.5 * shift
+    with pytest.raises(ConfigError, match="value_init"):
+        toy_config(value_init=1)

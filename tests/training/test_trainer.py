@@ -433,3 +433,45 @@ def test_a_dueling_n_step_polyak_learner_trains_through_the_rollout_workers(tmp_
     Trainer(cfg, tmp_path / "run", progress=False).run()
     agent = DQNAgent.load(tmp_path / "run" / "best.pt")
     assert agent.q_network.dueling and agent.grad_steps > 0 and agent.config.n_step == 3
+
+
+def test_explorers_explore_while_the_other_avs_act_greedily(tmp_path):
+    """explorers k: episode e's explorers are agents (e k .. e k + k - 1) mod n; at epsilon
+    1 they act at random while every other AV takes its argmax, and all are stored."""
+    import numpy as np
+    import torch
+
+    from symco_sumo.agents.networks import stack_shape
+    from symco_sumo.training.worker import EpisodeJob, RolloutWorker, WorkerSpec
+
+    cfg = TrainConfig.preset("cpu", schedule="simultaneous", explorers=1)
+    assert [cfg.episode_explorers(e, 4) for e in range(5)] == [(0,), (1,), (2,), (3,), (0,)]
+    assert cfg.replace(explorers=2).episode_explorers(1, 4) == (2, 3)
+    assert cfg.replace(explorers=0).episode_explorers(0, 4) is None
+    assert cfg.replace(explorers=9).episode_explorers(0, 4) is None
+    with pytest.raises(ConfigError, match="explorers"):
+        TrainConfig(explorers=1)  # the semi-sequential default
+    env = cfg.env.replace(observation="kinematics")
+    from symco_sumo.training.trainer import env_spaces
+
+    agents, space, n = env_spaces(env)
+    spec = WorkerSpec(env.to_dict(), "mlp", tuple(space.shape), n, 0)
+    worker = RolloutWorker(spec)
+    try:
+        weights = {k: v.numpy() for k, v in worker.net.state_dict().items()}
+        res = worker.run(EpisodeJob(weights, None, 1.0, None, 7, explorers=(2,)))
+    finally:
+        worker.close()
+    by_agent = {}
+    for t in res["transitions"]:
+        by_agent.setdefault(t.stream, []).append(t)
+    assert set(by_agent) == set(range(len(agents)))  # every AV's transitions are stored
+    shape = stack_shape(tuple(space.shape))
+    for i, ts in by_agent.items():
+        with torch.no_grad():
+            q = worker.net(torch.as_tensor(np.stack([t.obs.reshape(shape) for t in ts]))).numpy()
+        greedy = [int(t.action) == int(a) for t, a in zip(ts, q.argmax(1), strict=True)]
+        if i == 2:
+            assert not all(greedy)  # random at epsilon 1 (5 actions, ~18 steps)
+        else:
+            assert all(greedy), i
