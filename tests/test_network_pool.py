@@ -165,3 +165,23 @@ def test_cli_trains_over_networks_and_evaluates_each(tmp_path):
         r = run_symco("evaluate", "--policy", "idle", *args, "--episodes", "1", "--out", tmp_path / "bad")
         assert r.returncode == 2 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
         assert not (tmp_path / "bad").exists()
+
+
+def test_cross_scenario_table_has_a_row_per_network_and_policy_and_resumes(tmp_path, monkeypatch, capsys):
+    import runpy
+    import sys
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parents[1] / "scripts" / "cross_scenario.py"
+    model = Path(__file__).resolve().parents[1] / "models" / "sc_hv_sim_w05_polyak_v2.pt"
+    argv = ["cross_scenario.py", "--checkpoint", str(model), "--networks", "merge_2lane", "merge_paper",
+            "--episodes", "1", "--out", str(tmp_path)]
+    monkeypatch.setattr(sys, "argv", argv)
+    runpy.run_path(str(script), run_name="__main__")
+    table = pd.read_csv(tmp_path / "cross_scenario.csv")
+    assert list(table["network"]) == ["merge_2lane"] * 3 + ["merge_paper"] * 3
+    assert list(table["role"].fillna("")) == ["", "", "held out", "", "", "train"]
+    capsys.readouterr()
+    runpy.run_path(str(script), run_name="__main__")  # every row is there: nothing is rerun
+    assert "crashed" not in capsys.readouterr().out.replace("crashed %", "")
+    assert len(pd.read_csv(tmp_path / "cross_scenario.csv")) == 6
