@@ -120,6 +120,8 @@ def register(sub) -> None:
                    help="warm start: the network starts from these weights, a run directory (its best.pt) "
                         "or a file (best.pt, checkpoint.pt, models/*.pt) of the same network, width and "
                         "observation preset; optimizer, exploration and replay start fresh")
+    p.add_argument("--lr", type=positive_float, default=None, metavar="LR",
+                   help="Adam learning rate (default: the preset's, 0.0005 as the paper)")
     p.add_argument("--eps-start", dest="eps_start", type=unit_float, default=None, metavar="E",
                    help="exploration rate at the first transition (default: the preset's, 1.0)")
     p.add_argument("--eps-end", dest="eps_end", type=unit_float, default=None, metavar="E",
@@ -205,7 +207,7 @@ def config_from_args(args):
     if args.reward_scale is not None:
         dqn = dqn.replace(reward_scale=args.reward_scale)
     learner = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps", "n_step", "target_tau",
-                                             "dueling", "value_init") if getattr(args, k) is not None}
+                                             "dueling", "value_init", "lr") if getattr(args, k) is not None}
     if learner:
         dqn = dqn.replace(**learner)
     if args.init_from:
