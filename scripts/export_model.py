@@ -43,6 +43,11 @@ def main() -> None:
     p.add_argument("--command", required=True, help="the command that trained the run (for the card)")
     p.add_argument("--commit", required=True, help="the commit the run was trained on (for the card)")
     p.add_argument("--episodes", type=int, default=200, help="test episodes per randomness level")
+    p.add_argument("--levels", default="low,medium,high",
+                   help="randomness levels of the test table, comma-separated (default low,medium,high)")
+    p.add_argument("--networks-table", default=None, metavar="MD",
+                   help="a per-network test table (scripts/cross_scenario.py's cross_scenario.md) to put in "
+                        "the card, for a model trained over a pool of networks")
     p.add_argument("--models", default="models", help="output folder (default models)")
     p.add_argument("--results", default="docs/results/models", help="folder of the test CSV")
     args = p.parse_args()
@@ -58,7 +63,7 @@ def main() -> None:
 
     policy, _ = greedy_policy(model, device="cpu")
     rows = []
-    for level in ("low", "medium", "high"):
+    for level in [lv.strip() for lv in args.levels.split(",") if lv.strip()]:
         env = MergeParallelEnv(cfg.env.replace(randomness=level))
         try:
             rows.append(_row(f"learned ({args.name})", level,
@@ -89,18 +94,26 @@ def main() -> None:
         f"- command: `{args.command}`",
         f"- commit: `{args.commit}`; seed {cfg.seed}; trained {status.get('episode', '?')} episodes "
         f"({status.get('status', '?')})",
-        f"- scenario: `{cfg.env.scenario or cfg.env.net_path}` (scenario v2, docs/scenario.md), mission "
-        f"{cfg.env.mission.upper()}, training randomness "
+        (f"- networks: trained over {len(cfg.train_networks)} ({', '.join(f'`{n}`' for n in cfg.train_networks)}), "
+         f"one drawn per episode; validated on {', '.join(f'`{n}`' for n in cfg.validate_networks) or 'the same'} "
+         "(docs/generator.md); mission " if cfg.env.networks else
+         f"- scenario: `{cfg.env.scenario or cfg.env.net_path}` (scenario v2, docs/scenario.md), mission ")
+        + f"{cfg.env.mission.upper()}, training randomness "
         f"{' / '.join(f'{v:g}×' for v in cfg.train_randomness) + ' (cycled per episode)' if cfg.train_randomness else f'{cfg.env.randomness:g}×'}"
         f"{f', every {cfg.demo_every}th episode a demonstration by the scripted formation' if cfg.demo_every else ''}",
         f"- network {cfg.dqn.network} on {cfg.env.observation.kind} {tuple(cfg.env.observation.stack_shape)}, "
         f"schedule {cfg.schedule}, λ = ({r.lambda_e:g}, {r.lambda_c:g}, {r.lambda_s:g}), "
         f"DQN: double {cfg.dqn.double_dqn}, loss {cfg.dqn.loss}, replay {cfg.dqn.replay}, network width "
         f"{cfg.dqn.network_width:g}, {cfg.updates_per_step:g} gradient step(s) per transition",
+        f"- DQN extras: n-step {cfg.dqn.n_step}, target tau {cfg.dqn.target_tau:g}, dueling {cfg.dqn.dueling}, "
+        f"value init {cfg.dqn.value_init}, lr {cfg.dqn.lr:g}, explorers {cfg.explorers or 'all'}"
+        + (f", warm start from `{cfg.init_from}`" if cfg.init_from else ""),
         f"- deployed network: the best validation check, episode {best.get('episode', '?')} "
         f"(crashed {100 * best.get('crashed', float('nan')):.0f} %, merge failed "
         f"{100 * best.get('merge_failed', float('nan')):.0f} % on {best.get('episodes', '?')} validation episodes)",
         "", "## Test (seeds 10000.., never trained or selected on)", "",
+        *(["On the pool of training networks (each episode's network drawn from its seed)." , ""]
+          if cfg.env.networks else []),
         f"Made by `python scripts/export_model.py` (this card); one row again: `symco evaluate --checkpoint "
         f"models/{args.name}.pt --episodes {args.episodes} --randomness LEVEL --out DIR`.", "",
         "| policy | randomness | crashed % [95 % CI] | merge failed % [95 % CI] | distance m |", "|---|---|---|---|---|"]
@@ -108,6 +121,9 @@ def main() -> None:
         lines.append(f"| {row['policy']} | {row['randomness']} | {row['crashed_pct']:.1f} [{row['crashed_ci_low']:.1f}, "
                      f"{row['crashed_ci_high']:.1f}] | {row['merge_failed_pct']:.1f} [{row['merge_failed_ci_low']:.1f}, "
                      f"{row['merge_failed_ci_high']:.1f}] | {row['distance_travelled_m']:.0f} |")
+    if args.networks_table:
+        lines += ["", "## Test per network", "", f"From `{args.networks_table}` (scripts/cross_scenario.py).", "",
+                  Path(args.networks_table).read_text(encoding="utf-8").strip()]
     if not vlog.empty:
         levels = [c[len("crashed_"):] for c in vlog.columns if c.startswith("crashed_")]
         per_level = "".join(f" {lv}: crashed / merge failed % |" for lv in levels)
