@@ -7,7 +7,11 @@ The five meta-actions of the paper (REFERENCE §1) are, in this order::
 Accelerate / decelerate move the AV's *target speed* one level in
 ``speed_levels_mps`` (default 15 / 25 / 35 m/s, the authors' target-speed set); SUMO
 then reaches it with the vType's acceleration limits (speed mode 6: max accel and max
-decel respected, **safe-speed check off**, so an AV can rear-end). Lane changes use
+decel respected, **safe-speed check off**, so an AV can rear-end). The speed sent is the
+level's, capped at the AV's lane speed limit (``vehicle.getAllowedSpeed``, refreshed every
+policy step): TraCI's ``setSpeed`` would otherwise drive past the limit that every SUMO
+driver keeps, and on an 80 km/h road the 25 m/s level would run the AVs into the
+22.2 m/s traffic ahead. Lane changes use
 SUMO's ``changeLane`` with lane-change mode 0 (no autonomous changes, others not
 respected when following the request), so an AV can cut in unsafely. A change towards a
 lane that does not exist, or into a lane that ends (the acceleration lane), is no
@@ -37,6 +41,7 @@ class AVState:
     level: int
     lane_changes: int = 0
     last_changed: bool = False
+    sent_mps: float = -1.0  # the speed last sent to SUMO (the level's, capped at the limit)
 
 
 @dataclass
@@ -59,7 +64,14 @@ class Controller:
         conn.vehicle.setLaneChangeMode(vid, AV_LANE_CHANGE_MODE)
         level = min(range(len(self.speed_levels_mps)), key=lambda i: abs(self.speed_levels_mps[i] - speed_mps))
         self.states[vid] = AVState(level)
-        conn.vehicle.setSpeed(vid, self.speed_levels_mps[level])
+        self._send(conn, vid, self.states[vid])
+
+    def _send(self, conn, vid: str, st: AVState) -> None:
+        """Command the level's speed, capped at the lane's speed limit (sent when it changes)."""
+        speed = min(self.speed_levels_mps[st.level], conn.vehicle.getAllowedSpeed(vid))
+        if speed != st.sent_mps:
+            conn.vehicle.setSpeed(vid, speed)
+            st.sent_mps = speed
 
     def reset(self) -> None:
         self.states.clear()
@@ -76,20 +88,24 @@ class Controller:
             new = st.level + (1 if action == ACCELERATE else -1)
             if 0 <= new < len(self.speed_levels_mps) and new != st.level:
                 st.level = new
-                conn.vehicle.setSpeed(vid, self.speed_levels_mps[new])
         elif action in (LANE_LEFT, LANE_RIGHT):
-            lane_id = conn.vehicle.getLaneID(vid)
-            if not lane_id or lane_id.startswith(":"):
-                return  # inside a junction: no lane to change to
-            edge = conn.vehicle.getRoadID(vid)
-            index = conn.vehicle.getLaneIndex(vid)
-            target = index + (1 if action == LANE_LEFT else -1)
-            if not 0 <= target < conn.edge.getLaneNumber(edge):
-                return
-            if f"{edge}_{target}" in self.dead_end_lanes:
-                return
-            conn.vehicle.changeLane(vid, target, self.hold_s)
-            st.lane_changes += 1
-            st.last_changed = True
+            self._change_lane(conn, vid, st, action)
         elif action != IDLE:
             raise ValueError(f"action: expected an integer in 0..4, got {action}")
+        self._send(conn, vid, st)  # a new level, or a new lane's limit
+
+    def _change_lane(self, conn, vid: str, st: AVState, action: int) -> None:
+        """Request a change one lane left or right, when there is a lane to go to."""
+        lane_id = conn.vehicle.getLaneID(vid)
+        if not lane_id or lane_id.startswith(":"):
+            return  # inside a junction: no lane to change to
+        edge = conn.vehicle.getRoadID(vid)
+        index = conn.vehicle.getLaneIndex(vid)
+        target = index + (1 if action == LANE_LEFT else -1)
+        if not 0 <= target < conn.edge.getLaneNumber(edge):
+            return
+        if f"{edge}_{target}" in self.dead_end_lanes:
+            return
+        conn.vehicle.changeLane(vid, target, self.hold_s)
+        st.lane_changes += 1
+        st.last_changed = True
