@@ -185,3 +185,20 @@ def test_cross_scenario_table_has_a_row_per_network_and_policy_and_resumes(tmp_p
     runpy.run_path(str(script), run_name="__main__")  # every row is there: nothing is rerun
     assert "crashed" not in capsys.readouterr().out.replace("crashed %", "")
     assert len(pd.read_csv(tmp_path / "cross_scenario.csv")) == 6
+
+
+def test_avs_keep_the_lane_speed_limit_on_a_slow_network(tmp_path, make_env):
+    """On an 80 km/h network (generator seed 13) the 25 m/s level is capped at 22.22 m/s:
+    idle AVs follow the traffic instead of rear-ending it."""
+    from symco_sumo.sim.generate import MergeSpec
+
+    assert MergeSpec.sample(13).main_speed_kmh == 80
+    (net,) = expand_networks(["gen:13"], generated_dir=tmp_path)
+    env = make_env(networks=(net,))
+    env.reset(seed=10000)
+    limit = 80 / 3.6
+    while env.agents:
+        env.step({a: 1 for a in env.agents})
+        snap = env.snapshot
+        assert (snap.speed[snap.role == 1] <= limit + 0.05).all()
+    assert not env.last_metrics["crashed"]
