@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from symco_sumo.commands.evaluate import TEST_SEED, checkpoint_env, network_role
+from symco_sumo.commands.evaluate import TEST_SEED, checkpoint_env, checkpoint_networks, network_role
 from symco_sumo.environment import MergeParallelEnv
 from symco_sumo.files import write_csv, write_text
 from symco_sumo.policies import make_policy
@@ -62,7 +62,7 @@ def main() -> None:
     learned = []
     for c in args.checkpoint:
         ckpt = policy_file(c)
-        learned.append((ckpt, checkpoint_env(ckpt)))
+        learned.append((ckpt, checkpoint_env(ckpt) | checkpoint_networks(ckpt)))
     reward = learned[0][1]["reward"]
     policies = [] if args.no_scripted else [("idle", lambda: scripted(make_policy("idle")), "kinematics", None),
                                            ("cooperative (scripted)", lambda: scripted(make_policy("cooperative")),

@@ -63,10 +63,9 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
-def checkpoint_env(ckpt: Path) -> dict:
-    """The observation and reward a checkpoint was trained with: the training config a
-    shipped model carries (``models/*.pt``), else its run's config.json, else the default
-    training config."""
+def checkpoint_train_config(ckpt: Path):
+    """The training config a checkpoint was made with: the one a shipped model carries
+    (``models/*.pt``), else its run's config.json, else the default training config."""
     from symco_sumo.agents.dqn import read_checkpoint
     from symco_sumo.files import read_json
     from symco_sumo.training import TrainConfig
@@ -74,14 +73,23 @@ def checkpoint_env(ckpt: Path) -> dict:
     embedded = read_checkpoint(ckpt).get("train_config")
     run_cfg = ckpt.parent / "config.json"
     if embedded is not None:
-        train = TrainConfig.from_dict(embedded)
-    elif run_cfg.exists():
+        return TrainConfig.from_dict(embedded)
+    if run_cfg.exists():
         data = read_json(run_cfg, "run config")
-        train = TrainConfig.from_dict(data.get("config", {}) if isinstance(data, dict) else data)
-    else:
-        train = TrainConfig()
-    return {"observation": train.env.observation, "reward": train.env.reward,
-            "train_networks": train.train_networks, "validate_networks": train.validate_networks}
+        return TrainConfig.from_dict(data.get("config", {}) if isinstance(data, dict) else data)
+    return TrainConfig()
+
+
+def checkpoint_env(ckpt: Path) -> dict:
+    """The observation and reward a checkpoint was trained with (EnvConfig fields)."""
+    train = checkpoint_train_config(ckpt)
+    return {"observation": train.env.observation, "reward": train.env.reward}
+
+
+def checkpoint_networks(ckpt: Path) -> dict:
+    """The networks a checkpoint's run trained (``train``) and validated (``validate``) on."""
+    train = checkpoint_train_config(ckpt)
+    return {"train_networks": train.train_networks, "validate_networks": train.validate_networks}
 
 
 def network_role(name: str, trained: dict | None) -> str:
@@ -147,7 +155,7 @@ def run(args) -> int:
         from symco_sumo.training import greedy_policy, policy_file, run_status
 
         ckpt = policy_file(args.checkpoint, args.weights)
-        trained = checkpoint_env(ckpt)
+        trained = checkpoint_env(ckpt) | checkpoint_networks(ckpt)
         opts["observation"] = trained["observation"]
         if args.setting is None:
             opts["reward"] = trained["reward"]
