@@ -112,7 +112,8 @@ def main() -> None:
         f"(crashed {100 * best.get('crashed', float('nan')):.0f} %, merge failed "
         f"{100 * best.get('merge_failed', float('nan')):.0f} % on {best.get('episodes', '?')} validation episodes)",
         "", "## Test (seeds 10000.., never trained or selected on)", "",
-        *(["On the pool of training networks (each episode's network drawn from its seed)." , ""]
+        *(["On the pool of training networks (each episode's network drawn from its seed, as in training; "
+           "`symco evaluate --networks` plays each network on its own instead, as in the per-network table).", ""]
           if cfg.env.networks else []),
         f"Made by `python scripts/export_model.py` (this card); one row again: `symco evaluate --checkpoint "
         f"models/{args.name}.pt --episodes {args.episodes} --randomness LEVEL --out DIR`.", "",
