@@ -23,7 +23,12 @@ from pathlib import Path
 
 import pandas as pd
 
-from symco_sumo.commands.evaluate import TEST_SEED, checkpoint_env, checkpoint_networks, network_role
+from symco_sumo.commands.evaluate import (
+    TEST_SEED,
+    checkpoint_env,
+    checkpoint_networks,
+    network_role,
+)
 from symco_sumo.environment import MergeParallelEnv
 from symco_sumo.files import write_csv, write_text
 from symco_sumo.policies import make_policy
