@@ -496,9 +496,10 @@ def test_kill_9_during_simulate_leaves_no_complete_looking_fcd(tmp_path):
         root = ET.parse(f).getroot()  # raises on a cut file
         assert root.tag == "fcd-export" and len(root) > 0, f
     # the episode SUMO was writing (and, if the kill fell inside reset, the one before it,
-    # whole but not yet renamed)
+    # whole but not yet renamed); none when the kill fell between two episodes (after one
+    # was finished and renamed, before SUMO started the next)
     parts = {p.name for p in (out / "fcd").glob("*.part")}
-    assert parts and parts <= {f"episode_{k:05d}.xml.part" for k in (len(xml), len(xml) + 1)}, parts
+    assert parts <= {f"episode_{k:05d}.xml.part" for k in (len(xml), len(xml) + 1)}, parts
     assert not (out / "episodes.csv").exists()
 
 
