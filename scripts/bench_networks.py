@@ -72,12 +72,10 @@ def bench_train(networks: tuple[str, ...], episodes: int) -> tuple[float, float]
     """(s per episode, s per policy step) of the learning recipe over ``networks``."""
     import pandas as pd
 
-    from symco_sumo.config import EnvConfig
     from symco_sumo.training import TrainConfig, Trainer
 
     base = TrainConfig.preset("cpu")
     env = base.env.replace(networks=networks, scenario=None) if len(networks) > 1 else base.env
-    assert isinstance(env, EnvConfig)
     cfg = base.replace(env=env, episodes=episodes, schedule="simultaneous", validate_every=0,
                        checkpoint_every=episodes, dqn=base.dqn.replace(network_width=0.5))
     with tempfile.TemporaryDirectory(prefix="bench_networks_") as tmp:
@@ -86,7 +84,7 @@ def bench_train(networks: tuple[str, ...], episodes: int) -> tuple[float, float]
         Trainer(cfg, run, progress=False).run()
         dt = time.perf_counter() - t0
         log = pd.read_csv(run / "train_log.csv")
-    # policy steps: transitions / live agents is not logged; the env's steps per episode are
+    # policy steps, approximately: every AV stores one transition per step
     steps = float(log["transitions"].iloc[-1]) / env.traffic.n_avs
     return dt / episodes, dt / max(steps, 1.0), math.nan
 

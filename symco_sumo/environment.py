@@ -51,7 +51,7 @@ from symco_sumo.metrics import EpisodeMetrics
 from symco_sumo.observe import make_observer
 from symco_sumo.policies import make_policy
 from symco_sumo.reward import compute_rewards, visibility
-from symco_sumo.scenarios import network_source, resolve
+from symco_sumo.scenarios import draw_network, network_source, resolve
 from symco_sumo.sim.control import ACTION_NAMES, N_ACTIONS
 from symco_sumo.sim.network import analyze_network
 from symco_sumo.snapshot import AV, Snapshot
@@ -75,15 +75,6 @@ def check_seed(seed) -> int:
     return int(seed)
 
 _NETWORK_CACHE: dict = {}
-# the stream of an episode seed that draws its network from a pool (apart from the traffic's)
-NETWORK_STREAM = 0x6E6574
-
-
-def draw_network(seed: int, n: int) -> int:
-    """Index of the network that episode ``seed`` plays in a pool of ``n``."""
-    if n == 1:
-        return 0
-    return int(np.random.default_rng([NETWORK_STREAM, int(seed)]).integers(n))
 
 
 def _network(net_path, main_route, ramp_edge):

@@ -163,6 +163,19 @@ def expand_networks(specs, generated_dir: Path | str = GENERATED_DIR) -> tuple[s
     return tuple(out)
 
 
+# the stream of an episode seed that draws its network from a pool (apart from the traffic's)
+NETWORK_STREAM = 0x6E6574
+
+
+def draw_network(seed: int, n: int) -> int:
+    """Index of the network that episode ``seed`` plays in a pool of ``n``."""
+    if n == 1:
+        return 0
+    import numpy as np
+
+    return int(np.random.default_rng([NETWORK_STREAM, int(seed)]).integers(n))
+
+
 def network_source(entry: str) -> ScenarioSource:
     """The :class:`ScenarioSource` of one ``EnvConfig.networks`` entry."""
     return resolve(scenario=entry) if entry in shipped_scenarios() else resolve(net_path=entry)

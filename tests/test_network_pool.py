@@ -12,9 +12,8 @@ import pandas as pd
 import pytest
 
 from symco_sumo.config import EnvConfig
-from symco_sumo.environment import draw_network
 from symco_sumo.errors import ConfigError, ScenarioError
-from symco_sumo.scenarios import NETWORKS_DIR, expand_networks
+from symco_sumo.scenarios import NETWORKS_DIR, draw_network, expand_networks
 from tests.conftest import run_symco
 
 PAPER = str(NETWORKS_DIR / "merge_paper" / "merge_paper.net.xml")

@@ -219,7 +219,7 @@ class TrainConfig:
 
     def episode_network(self, seed: int) -> str | None:
         """The network of the training episode of seed ``seed`` (None: the env's one)."""
-        from symco_sumo.environment import draw_network
+        from symco_sumo.scenarios import draw_network
 
         nets = self.train_networks
         if len(nets) == 1 and not self.validate_networks:
