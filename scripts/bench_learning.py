@@ -98,6 +98,14 @@ RECIPES = {
     "sim_w05_polyak_n3_x1": {"schedule": "simultaneous", "updates_per_step": 1, "explorers": 1,
                              "dqn": {"network_width": 0.5, "target_tau": 0.005, "n_step": 3},
                              "train_randomness": (), "validate_randomness": ()},
+    # safe exploration (TrainConfig.safe_exploration): an exploring AV's random action is
+    # drawn among the actions safe in its situation, so exploration alone rarely crashes
+    "sim_w05_polyak_safe": {"schedule": "simultaneous", "updates_per_step": 1, "safe_exploration": True,
+                            "dqn": {"network_width": 0.5, "target_tau": 0.005},
+                            "train_randomness": (), "validate_randomness": ()},
+    "sim_w05_polyak_n3_safe": {"schedule": "simultaneous", "updates_per_step": 1, "safe_exploration": True,
+                               "dqn": {"network_width": 0.5, "target_tau": 0.005, "n_step": 3},
+                               "train_randomness": (), "validate_randomness": ()},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from symco_sumo.sim.control import ACCELERATE, DECELERATE, IDLE, LANE_LEFT, N_ACTIONS
+from symco_sumo.sim.control import ACCELERATE, DECELERATE, IDLE, LANE_LEFT, LANE_RIGHT, N_ACTIONS
 from symco_sumo.snapshot import MISSION, Snapshot
 
 POLICIES = ("idle", "random", "cooperative", "careful")  # plus yield_K (K = an AV's index)
@@ -56,6 +56,35 @@ def mission_merge_action(snap: Snapshot, row: int, safe: bool) -> int:
     ok_ahead = gap_a > 0.5 * v + 2.0 + 2.0 * max(0.0, v - v_a)
     ok_behind = gap_b > 0.5 * min(v_b, 40.0) + 2.0 + 2.0 * max(0.0, v_b - v)
     return LANE_LEFT if ok_ahead and ok_behind else (IDLE if safe else DECELERATE)
+
+
+def safe_actions(snap: Snapshot, row: int, headway_s: float = 1.0) -> np.ndarray:
+    """Which meta-actions the careful driver's rule calls safe for ``row`` now: a bool mask
+    ``(N_ACTIONS,)``, the set an exploring AV draws its random action from under
+    safe exploration (``TrainConfig.safe_exploration``).
+
+    * DECELERATE: always.
+    * IDLE and ACCELERATE: when the gap ahead is at least ``headway_s`` · speed
+      + 2 · closing speed + 2 m (:class:`CarefulPolicy`'s rule).
+    * LANE_LEFT / LANE_RIGHT: under the same rule, when the target lane's gaps ahead and
+      behind also allow ``headway_s`` each way (:func:`lane_gaps`; a side without a lane
+      has no vehicles, so there the change is a no-op and counts as IDLE).
+
+    It judges the situation, not the policy: the greedy action is never masked.
+    """
+    gap, v_lead = leader_gap(snap, row)
+    v = float(snap.v_s[row])
+    closing = max(0.0, v - v_lead) if np.isfinite(v_lead) else 0.0
+    keep = gap >= headway_s * float(snap.speed[row]) + 2.0 * closing + 2.0
+    mask = np.zeros(N_ACTIONS, dtype=bool)
+    mask[DECELERATE] = True
+    mask[IDLE] = mask[ACCELERATE] = keep
+    for action, offset in ((LANE_LEFT, 4.0), (LANE_RIGHT, -4.0)):
+        gap_a, gap_b, v_a, v_b = lane_gaps(snap, row, offset)
+        ok_ahead = gap_a > headway_s * v + 2.0 + 2.0 * max(0.0, v - v_a)
+        ok_behind = gap_b > headway_s * min(v_b, 40.0) + 2.0 + 2.0 * max(0.0, v_b - v)
+        mask[action] = keep and ok_ahead and ok_behind
+    return mask
 
 
 class IdlePolicy:

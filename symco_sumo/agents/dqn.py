@@ -46,20 +46,28 @@ def epsilon_greedy(
     epsilon: float,
     rng: np.random.Generator,
     explore: Sequence[bool] | None = None,
+    allowed: np.ndarray | None = None,
 ) -> np.ndarray:
     """ε-greedy actions ``(B,)`` int64 from Q-values ``(B, n_actions)``.
 
     Row by row, in order: a row that may explore (``explore[i]``, default all) draws
     ``rng.random()`` and, below ``epsilon``, a uniform action ``rng.integers(0, n)``; every
-    other row takes its argmax. The draws depend only on ``rng``'s state and the rows that
-    explore, so an episode played with one seed is the same in any process.
+    other row takes its argmax. ``allowed`` (bool ``(B, n_actions)``, optional) narrows a
+    row's random action to its allowed ones, ``rng.integers(0, count)`` among them (safe
+    exploration); a row with none allowed draws from all. The greedy action is never
+    masked. The draws depend only on ``rng``'s state and the rows that explore, so an
+    episode played with one seed is the same in any process.
     """
     q_values = np.asarray(q_values)
     actions = q_values.argmax(axis=1).astype(np.int64)
     n = q_values.shape[1]
     for i in range(len(actions)):
         if (explore is None or explore[i]) and rng.random() < epsilon:
-            actions[i] = int(rng.integers(0, n))
+            choices = np.flatnonzero(allowed[i]) if allowed is not None else ()
+            if len(choices):
+                actions[i] = int(choices[rng.integers(0, len(choices))])
+            else:
+                actions[i] = int(rng.integers(0, n))
     return actions
 
 

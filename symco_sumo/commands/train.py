@@ -98,6 +98,10 @@ def register(sub) -> None:
     p.add_argument("--explorers", type=nonneg_int, default=None, metavar="K",
                    help="simultaneous schedule: K AVs explore in each training episode (rotating), the "
                         "others act greedily; every AV's transitions are stored (default 0 = all explore)")
+    p.add_argument("--safe-exploration", dest="safe_exploration", action="store_true", default=None,
+                   help="an exploring AV draws its random action among the actions that are safe in its "
+                        "situation (no Accelerate, Idle or lane change into a short gap); the greedy action, "
+                        "validation and evaluation stay unmasked (default: uniform over all five)")
     p.add_argument("--value-init", dest="value_init", action="store_true", default=None,
                    help="start every Q-value at the warm-up data's mean reward / (1 - gamma) (the output "
                         "bias, at the first gradient step), so that a crash's lost future counts at once")
@@ -170,7 +174,7 @@ def config_from_args(args):
     changes = {name: getattr(args, name) for name in
                ("episodes", "schedule", "phase_episodes", "workers", "ray", "seed", "checkpoint_every",
                 "validate_every", "validate_episodes", "validate_randomness", "train_randomness",
-                "updates_per_step", "demo_every", "explorers") if getattr(args, name, None) is not None}
+                "updates_per_step", "demo_every", "explorers", "safe_exploration") if getattr(args, name, None) is not None}
     env, dqn = cfg.env, cfg.dqn
     if args.net:
         env = env.replace(net_path=args.net, scenario=None, networks=())

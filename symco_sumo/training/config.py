@@ -84,6 +84,12 @@ class TrainConfig:
     # AVs exploring at once, one random Accelerate or lane change by any of them ends most
     # episodes in a crash the others could not have prevented (docs/learning.md)
     explorers: int = 0
+    # safe exploration: an exploring AV's random action is drawn among the actions the
+    # careful driver's rule calls safe in that situation (policies.safe_actions: no
+    # Accelerate, Idle or lane change into a short gap) instead of all five. The greedy
+    # action is never masked, so the network still learns from its own crashes; validation,
+    # evaluation and deployment are unmasked. False: uniform over all actions (the paper)
+    safe_exploration: bool = False
     # randomness levels the training episodes cycle through (episode e plays
     # levels[e % len]); empty: every episode at env.randomness
     train_randomness: tuple[float, ...] = ()
@@ -117,6 +123,7 @@ class TrainConfig:
         need(is_int(self.validate_every) and self.validate_every >= 0, "validate_every", "an integer >= 0")
         need(is_int(self.demo_every) and self.demo_every >= 0, "demo_every", "an integer >= 0")
         need(is_int(self.explorers) and self.explorers >= 0, "explorers", "an integer >= 0")
+        need(isinstance(self.safe_exploration, bool), "safe_exploration", "true or false")
         need(self.explorers == 0 or self.schedule == "simultaneous", "explorers",
              "0 with the semi-sequential schedule (its one learner is the explorer)")
         need(not isinstance(self.updates_per_step, bool) and isinstance(self.updates_per_step, (int, float))

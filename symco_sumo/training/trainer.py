@@ -278,7 +278,8 @@ class Trainer:
             jobs.append((self.spec, EpisodeJob(weights, frozen if semi else None, agent.epsilon,
                                                learner, seed, cfg.episode_randomness(e), cfg.is_demo(e),
                                                cfg.episode_network(seed),
-                                               cfg.episode_explorers(e, len(self.agents)))))
+                                               cfg.episode_explorers(e, len(self.agents)),
+                                               cfg.safe_exploration)))
         return pool.map(play_episode, jobs)
 
     def _learn(self, agent: DQNAgent, episode: int, result: dict) -> list[float]:

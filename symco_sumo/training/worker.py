@@ -62,6 +62,7 @@ class EpisodeJob:
     demo: bool = False
     network: str | None = None  # a name of the env's pool (None: the env's one network)
     explorers: tuple[int, ...] | None = None  # agents that explore (None: every learning agent)
+    safe_exploration: bool = False  # random actions drawn among policies.safe_actions
 
 
 class RolloutWorker:
@@ -122,7 +123,8 @@ class RolloutWorker:
                 if job.learner is not None:  # the allies drive greedily with w-
                     q = np.where(np.array(learning)[:, None], q, self._q(self.frozen, batch))
                 explore = learning if job.explorers is None else [i in job.explorers for i in index]
-                chosen = epsilon_greedy(q, job.epsilon, rng, explore=explore)
+                allowed = self._safe_masks(env, live) if job.safe_exploration and job.epsilon > 0 else None
+                chosen = epsilon_greedy(q, job.epsilon, rng, explore=explore, allowed=allowed)
             actions = dict(zip(live, chosen.tolist(), strict=True))
             t_env = time.perf_counter()
             nxt, rewards, terms, _, infos = env.step(actions)
@@ -143,6 +145,14 @@ class RolloutWorker:
             "timing": {"env_s": env_s, "act_s": time.perf_counter() - t0 - env_s},
             "return": float(np.mean(list(ret.values()))),
         }
+
+    @staticmethod
+    def _safe_masks(env, live: list[str]) -> np.ndarray:
+        """``(len(live), N_ACTIONS)`` bool: each live AV's safe actions in the current snapshot."""
+        from symco_sumo.policies import safe_actions
+
+        snap = env.snapshot
+        return np.stack([safe_actions(snap, snap.index(a)) for a in live])
 
     @staticmethod
     def _demonstrator():
