@@ -47,14 +47,23 @@ def lane_gaps(snap: Snapshot, row: int, offset_m: float) -> tuple[float, float, 
     return float(gap_a), float(gap_b), float(v_a), float(v_b)
 
 
+def _lane_room(gap_a: float, gap_b: float, v: float, v_a: float, v_b: float,
+               headway_s: float) -> tuple[bool, bool]:
+    """Whether the gaps ahead and behind in a target lane allow a change at speed ``v``:
+    ``headway_s`` of the changer's speed (ahead) or the follower's (behind, at most 40 m/s)
+    plus 2 m and 2 m per m/s of closing speed. A side with no vehicle (gap inf) has room."""
+    ok_ahead = not np.isfinite(gap_a) or gap_a > headway_s * v + 2.0 + 2.0 * max(0.0, v - v_a)
+    ok_behind = not np.isfinite(gap_b) or gap_b > headway_s * min(v_b, 40.0) + 2.0 + 2.0 * max(0.0, v_b - v)
+    return ok_ahead, ok_behind
+
+
 def mission_merge_action(snap: Snapshot, row: int, safe: bool) -> int:
     """An autonomous mission vehicle on the ramp: change left as soon as the gaps in the
     main lane are safe (0.5 s headway plus a closing-speed term each way), else hold
     (or brake when its own gap ahead is not ``safe``)."""
     gap_a, gap_b, v_a, v_b = lane_gaps(snap, row, 4.0)
     v = snap.v_s[row]
-    ok_ahead = gap_a > 0.5 * v + 2.0 + 2.0 * max(0.0, v - v_a)
-    ok_behind = gap_b > 0.5 * min(v_b, 40.0) + 2.0 + 2.0 * max(0.0, v_b - v)
+    ok_ahead, ok_behind = _lane_room(gap_a, gap_b, v, v_a, v_b, 0.5)
     return LANE_LEFT if ok_ahead and ok_behind else (IDLE if safe else DECELERATE)
 
 
@@ -81,8 +90,7 @@ def safe_actions(snap: Snapshot, row: int, headway_s: float = 1.0) -> np.ndarray
     mask[IDLE] = mask[ACCELERATE] = keep
     for action, offset in ((LANE_LEFT, 4.0), (LANE_RIGHT, -4.0)):
         gap_a, gap_b, v_a, v_b = lane_gaps(snap, row, offset)
-        ok_ahead = gap_a > headway_s * v + 2.0 + 2.0 * max(0.0, v - v_a)
-        ok_behind = gap_b > headway_s * min(v_b, 40.0) + 2.0 + 2.0 * max(0.0, v_b - v)
+        ok_ahead, ok_behind = _lane_room(gap_a, gap_b, v, v_a, v_b, headway_s)
         mask[action] = keep and ok_ahead and ok_behind
     return mask
 
