@@ -77,6 +77,14 @@ class DQNConfig:
     discounted reward per target sync (tens of syncs to reach gamma 0.95's scale), and until
     then a termination (a crash: no future reward) looks almost free. False = PyTorch's
     default initialisation (the paper). Ignored by a warm start, whose network has its scale."""
+    return_bound: float = 0.0
+    """Weight of a lower-bound penalty on the Q-value (optimality tightening, He et al. 2017,
+    "Learning to Play in a Day"; self-imitation, Oh et al. 2018, in value form): where
+    ``Q(s, a)`` is below the discounted return the agent observed after ``(s, a)`` (its
+    stored rewards until the episode ended, or its stored stream stops), the loss adds
+    ``return_bound`` times the TD loss's function of the shortfall. A bootstrapped value
+    grows by about one discounted reward per target update; an observed return lifts the
+    actions that led to a merge or a long safe drive at once. 0 = off (the paper)."""
     reward_scale: float = 1.0
     """Rewards are multiplied by this in the TD target (they are stored as observed): a
     common DQN device to keep Q-values near the loss's scale; 1 = the paper."""
@@ -122,6 +130,7 @@ class DQNConfig:
         need(is_num(self.lr) and self.lr > 0, "lr", "> 0")
         need(is_num(self.gamma) and 0 <= self.gamma < 1, "gamma", "in [0, 1)")
         need(is_num(self.target_tau) and 0 <= self.target_tau <= 1, "target_tau", "in [0, 1]")
+        need(is_num(self.return_bound) and self.return_bound >= 0, "return_bound", "a number >= 0")
         for name in ("batch_size", "replay_capacity", "target_period", "eps_decay_steps", "n_step"):
             need(is_int(getattr(self, name)) and getattr(self, name) > 0, name, "an int > 0")
         need(

@@ -301,6 +301,14 @@ class DQNAgent:
             per_sample = td.pow(2)
         else:
             per_sample = F.smooth_l1_loss(q, target, reduction="none")
+        if cfg.return_bound > 0:  # lift Q up to the observed return where it is below it
+            observed = torch.from_numpy(self.replay.returns_to_go(batch.indices)).to(dev)
+            if cfg.reward_scale != 1.0:
+                observed = observed * cfg.reward_scale
+            shortfall = F.relu(observed - q)
+            bound = shortfall.pow(2) if cfg.loss == "mse" else F.smooth_l1_loss(
+                shortfall, torch.zeros_like(shortfall), reduction="none")
+            per_sample = per_sample + cfg.return_bound * bound
         loss = (weights * per_sample).mean()
 
         self.optimizer.zero_grad(set_to_none=True)

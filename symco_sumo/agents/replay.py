@@ -480,6 +480,30 @@ class UniformReplay:
             discounts=discounts,
         )
 
+    def returns_to_go(self, indices: np.ndarray) -> np.ndarray:
+        """``(B,)`` float32: each transition's discounted return ``sum_k gamma^k r_{t+k}``
+        along its stream's stored steps, up to the step that terminated the episode, the
+        stream's last stored step (a time-limit truncation: no bootstrap, the tail is left
+        out) or a link broken by eviction."""
+        idx = np.asarray(indices, dtype=np.int64)
+        total = self._rewards[idx].astype(np.float64)
+        discount = np.full(len(idx), self.gamma)
+        last = idx.copy()
+        live = ~self._dones[idx]
+        while live.any():
+            nxt = self._next_slot[last]
+            ok = live & (nxt >= 0)
+            ok[ok] = self._serial[nxt[ok]] == self._next_serial[last[ok]]
+            if not ok.any():
+                break
+            step = nxt[ok]
+            total[ok] += discount[ok] * self._rewards[step]
+            discount[ok] *= self.gamma
+            last[ok] = step
+            live = ok
+            live[ok] = ~self._dones[step]
+        return total.astype(np.float32)
+
     def sample(self, batch_size: int) -> Batch:
         """Draw a mini-batch (with replacement)."""
         idx, w = self.sample_indices(batch_size)

@@ -102,6 +102,10 @@ def register(sub) -> None:
                    help="an exploring AV draws its random action among the actions that are safe in its "
                         "situation (no Accelerate, Idle or lane change into a short gap); the greedy action, "
                         "validation and evaluation stay unmasked (default: uniform over all five)")
+    p.add_argument("--return-bound", dest="return_bound", type=nonneg_float, default=None, metavar="W",
+                   help="weight of a lower-bound penalty: a Q-value below the discounted return observed "
+                        "after its step (in the replay) is pulled up to it (0 = off, the paper; default: "
+                        "the preset's)")
     p.add_argument("--value-init", dest="value_init", action="store_true", default=None,
                    help="start every Q-value at the warm-up data's mean reward / (1 - gamma) (the output "
                         "bias, at the first gradient step), so that a crash's lost future counts at once")
@@ -211,7 +215,7 @@ def config_from_args(args):
     if args.reward_scale is not None:
         dqn = dqn.replace(reward_scale=args.reward_scale)
     learner = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps", "n_step", "target_tau",
-                                             "dueling", "value_init", "lr") if getattr(args, k) is not None}
+                                             "dueling", "value_init", "lr", "return_bound") if getattr(args, k) is not None}
     if learner:
         dqn = dqn.replace(**learner)
     if args.init_from:
