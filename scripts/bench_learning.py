@@ -107,12 +107,13 @@ RECIPES = {
                                "dqn": {"network_width": 0.5, "target_tau": 0.005, "n_step": 3},
                                "train_randomness": (), "validate_randomness": ()},
     # a lower bound from observed returns (DQNConfig.return_bound): Q(s, a) is pulled up to the
-    # discounted return that followed (s, a) in the replay, with and without safe exploration
+    # discounted return that followed (s, a) in the replay, with and without safe exploration;
+    # weight 2: with the Huber loss a weight of 1 only balances the TD pull (DQNConfig docs)
     "sim_w05_polyak_rb": {"schedule": "simultaneous", "updates_per_step": 1,
-                          "dqn": {"network_width": 0.5, "target_tau": 0.005, "return_bound": 1.0},
+                          "dqn": {"network_width": 0.5, "target_tau": 0.005, "return_bound": 2.0},
                           "train_randomness": (), "validate_randomness": ()},
     "sim_w05_polyak_rb_safe": {"schedule": "simultaneous", "updates_per_step": 1, "safe_exploration": True,
-                               "dqn": {"network_width": 0.5, "target_tau": 0.005, "return_bound": 1.0},
+                               "dqn": {"network_width": 0.5, "target_tau": 0.005, "return_bound": 2.0},
                                "train_randomness": (), "validate_randomness": ()},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02

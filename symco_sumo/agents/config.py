@@ -84,7 +84,11 @@ class DQNConfig:
     stored rewards until the episode ended, or its stored stream stops), the loss adds
     ``return_bound`` times the TD loss's function of the shortfall. A bootstrapped value
     grows by about one discounted reward per target update; an observed return lifts the
-    actions that led to a merge or a long safe drive at once. 0 = off (the paper)."""
+    actions that led to a merge or a long safe drive at once. Where the TD target is below
+    the observed return the two pull against each other: with the MSE loss Q settles at
+    (target + w·G) / (1 + w); with the Huber loss both pulls are capped at 1, so a weight
+    of 1 only stops Q from falling below the return and a weight w > 1 lifts it to within
+    1/w of it. 0 = off (the paper)."""
     reward_scale: float = 1.0
     """Rewards are multiplied by this in the TD target (they are stored as observed): a
     common DQN device to keep Q-values near the loss's scale; 1 = the paper."""

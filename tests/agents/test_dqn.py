@@ -453,3 +453,42 @@ def test_value_init_starts_q_at_the_warm_up_datas_value_scale(dueling: bool) -> 
     assert (warm.q_network(probe).detach() - w0).abs().max() < 0.5 * shift
     with pytest.raises(ConfigError, match="value_init"):
         toy_config(value_init=1)
+
+
+def test_return_bound_lifts_q_to_the_observed_return() -> None:
+    """Two-step episodes s0 -a-> s1 -> end with rewards 0 then 10; the target network never
+    syncs, so the TD target of Q(s0, a) stays at g * (initial Q(s1)) ~ 0. The observed
+    return is g * 10 = 9: with the MSE loss and weight w, Q(s0, a) settles at 9 w / (1 + w)
+    (the bound against the stale target); without, near 0. Q(s1), a terminal step, learns
+    10 either way."""
+    g = 0.9
+
+    def trained(bound: float) -> DQNAgent:
+        agent = DQNAgent(toy_config(gamma=g, learning_starts=32, target_period=10**6, return_bound=bound),
+                         SHAPE, N_ACTIONS, seed=2)
+        for i in range(400):
+            agent.observe(render(0), 1, 0.0, render(1), False, stream=i)
+            agent.observe(render(1), 1, 10.0, render(0), True, stream=i)
+            agent.train_step()
+        return agent
+
+    one, four, without = trained(1.0), trained(4.0), trained(0.0)
+    assert one.q_values(render(0)[None])[0, 1] == pytest.approx(9 * 1 / 2, abs=0.8)
+    assert four.q_values(render(0)[None])[0, 1] == pytest.approx(9 * 4 / 5, abs=0.8)
+    assert abs(without.q_values(render(0)[None])[0, 1]) < 1.5
+    for agent in (one, four, without):
+        assert agent.q_values(render(1)[None])[0, 1] == pytest.approx(10.0, abs=1.0)
+    with pytest.raises(ConfigError, match="return_bound"):
+        toy_config(return_bound=-1.0)
+
+
+def test_return_bound_off_reads_no_returns(monkeypatch: pytest.MonkeyPatch) -> None:
+    from symco_sumo.agents.replay import UniformReplay
+
+    def fail(self, indices):
+        raise AssertionError("returns_to_go called with return_bound 0")
+
+    monkeypatch.setattr(UniformReplay, "returns_to_go", fail)
+    agent = DQNAgent(toy_config(learning_starts=8, batch_size=4), SHAPE, N_ACTIONS, seed=0)
+    run_toy(agent, 20)
+    assert agent.grad_steps > 0

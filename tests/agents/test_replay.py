@@ -381,3 +381,26 @@ def test_n_step_chain_never_crosses_into_a_new_episode_of_the_same_stream() -> N
     _episode(buf, "av0", [1.0, 1.0], False, np.random.default_rng(0))
     _episode(buf, "av0", [7.0, 7.0], False, np.random.default_rng(1))
     np.testing.assert_allclose(buf.get(np.arange(4)).rewards, [1.5, 1.0, 10.5, 7.0])
+
+
+def test_returns_to_go_follow_each_stream_to_its_episodes_end() -> None:
+    """The discounted sum of a transition's own stream's rewards from it to the termination
+    or the stream's last stored step (a truncation, no tail), another stream interleaved;
+    a new episode of the same stream starts a new sum; an evicted link stops the sum."""
+    g = 0.5
+    buf = UniformReplay(6, (1, 2, 2, 2), np.uint8, seed=0, n_step=1, gamma=g)
+    rng = np.random.default_rng(0)
+    s_a, s_b = _Stream(rng, buf.obs_shape), _Stream(rng, buf.obs_shape)
+    a, b = [s_a.reset()], [s_b.reset()]
+    for k, (ra, rb) in enumerate(zip([1.0, 2.0, 4.0], [8.0, 8.0, 8.0], strict=True)):
+        a.append(s_a.step())
+        buf.add(a[-2], 0, ra, a[-1], k == 2, stream="a")  # slots 0, 2, 4; terminal at 4
+        b.append(s_b.step())
+        buf.add(b[-2], 0, rb, b[-1], False, stream="b")  # slots 1, 3, 5; truncated
+    np.testing.assert_allclose(buf.returns_to_go(np.arange(6)),
+                               [1 + g * 2 + g * g * 4, 8 + g * 8 + g * g * 8, 2 + g * 4, 8 + g * 8, 4, 8])
+    _episode(buf, "a", [3.0], True, rng)  # a new episode of stream a, into slot 0
+    np.testing.assert_allclose(buf.returns_to_go(np.array([0, 2])), [3.0, 2 + g * 4])
+    assert buf.returns_to_go(np.array([1]))[0] == pytest.approx(8 + g * 8 + g * g * 8)
+    _episode(buf, "c", [5.0], True, rng)  # evicts slot 1: b's first step still sums its own
+    np.testing.assert_allclose(buf.returns_to_go(np.array([3])), [8 + g * 8])
