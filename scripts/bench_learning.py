@@ -115,6 +115,11 @@ RECIPES = {
     "sim_w05_polyak_rb_safe": {"schedule": "simultaneous", "updates_per_step": 1, "safe_exploration": True,
                                "dqn": {"network_width": 0.5, "target_tau": 0.005, "return_bound": 2.0},
                                "train_randomness": (), "validate_randomness": ()},
+    # the kinematics table (15 nearest vehicles + ego, 8 columns) and an MLP instead of
+    # VelocityMaps and the Conv3D: a gradient step costs ~1 ms, not ~80
+    "kin_mlp_polyak": {"schedule": "simultaneous", "updates_per_step": 1, "env": {"observation": "kinematics"},
+                       "dqn": {"network": "mlp", "target_tau": 0.005},
+                       "train_randomness": (), "validate_randomness": ()},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),
@@ -140,6 +145,8 @@ def config(recipe: str, seed: int, validate_every: int) -> TrainConfig:
     changes = dict(RECIPES[recipe])
     if "dqn" in changes:
         changes["dqn"] = base.dqn.replace(**changes["dqn"])
+    if "env" in changes:
+        changes["env"] = base.env.replace(**changes["env"])
     return dataclasses.replace(base, **changes)
 
 
