@@ -120,6 +120,11 @@ RECIPES = {
     "kin_mlp_polyak": {"schedule": "simultaneous", "updates_per_step": 1, "env": {"observation": "kinematics"},
                        "dqn": {"network": "mlp", "target_tau": 0.005},
                        "train_randomness": (), "validate_randomness": ()},
+    # "sim_w05_polyak" on a 5-frame VelocityMap history instead of 10: the Conv3D's gradient
+    # step costs ~1/3 (the first layer runs over every frame)
+    "sim_w05_polyak_t5": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
+                          "dqn": {"network_width": 0.5, "target_tau": 0.005},
+                          "train_randomness": (), "validate_randomness": ()},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),
@@ -145,8 +150,10 @@ def config(recipe: str, seed: int, validate_every: int) -> TrainConfig:
     changes = dict(RECIPES[recipe])
     if "dqn" in changes:
         changes["dqn"] = base.dqn.replace(**changes["dqn"])
-    if "env" in changes:
-        changes["env"] = base.env.replace(**changes["env"])
+    env = base.env.replace(**changes.pop("env", {}))
+    if "observation" in changes:  # fields of the env's observation config (e.g. history)
+        env = env.replace(observation=dataclasses.replace(env.observation, **changes.pop("observation")))
+    changes["env"] = env
     return dataclasses.replace(base, **changes)
 
 
