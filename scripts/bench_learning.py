@@ -125,6 +125,13 @@ RECIPES = {
     "sim_w05_polyak_t5": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
                           "dqn": {"network_width": 0.5, "target_tau": 0.005},
                           "train_randomness": (), "validate_randomness": ()},
+    # a curriculum on the 5-frame history: the shipped low-randomness model of
+    # "sim_w05_polyak_t5" goes on learning over low / medium / high at a fifth of the rate
+    "robust_ft_t5": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_polyak_t5_v2.pt"),
+                     "observation": {"history": 5},
+                     "dqn": {"network_width": 0.5, "target_tau": 0.005, "eps_start": 0.1, "eps_end": 0.02,
+                             "lr": 1e-4},
+                     "train_randomness": (1.0, 2.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),
