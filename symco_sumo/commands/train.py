@@ -44,6 +44,9 @@ def register(sub) -> None:
     p.add_argument("--observation", choices=tuple(OBSERVATIONS), default=None,
                    help="what each AV observes: velocity_map (the paper's; default), occupancy_grid "
                         "or kinematics (these two train the mlp network)")
+    p.add_argument("--history", type=positive_int, default=None, metavar="T",
+                   help="frames stacked in each observation (VelocityMap or occupancy grid; default: the "
+                        "preset's, 10 for VelocityMaps); 5 makes the Conv3D's gradient step ~3x cheaper")
     p.add_argument("--setting", type=str.upper, choices=tuple(SETTINGS), default=None,
                    help="reward setting (default SC)")
     p.add_argument("--mission", choices=MISSIONS, default=None, help="mission vehicle (default hv)")
@@ -206,6 +209,11 @@ def config_from_args(args):
         env = env.replace(observation=default_observation(args.observation))
         if args.network is None:
             dqn = dqn.replace(network=default_network(args.observation))
+    if args.history is not None:
+        if not hasattr(env.observation, "history"):
+            raise ConfigError(f"--history: the {env.observation.kind} observation stacks no frames "
+                              f"(use velocity_map or occupancy_grid)")
+        env = env.replace(observation=dataclasses.replace(env.observation, history=args.history))
     if args.network:
         dqn = dqn.replace(network=args.network)
     if args.device:

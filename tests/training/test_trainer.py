@@ -340,6 +340,10 @@ def test_train_cli_takes_the_recipe_options(tmp_path):
     assert cfg.train_randomness == (1.0, 2.0, 4.0) and cfg.validate_randomness == (1.0, 4.0)
     r = symco("train", "--out", tmp_path / "bad", "--train-randomness", "low,wild")
     assert r.returncode == 2 and "Traceback" not in r.stderr and "wild" in r.stderr
+    cfg = config_from_args(build_parser().parse_args(["train", "--out", str(tmp_path / "h"), "--history", "5"]))
+    assert cfg.env.observation.stack_shape == (4, 5, 64, 16)
+    r = symco("train", "--out", tmp_path / "bad_h", "--observation", "kinematics", "--history", "5")
+    assert r.returncode == 2 and "--history" in r.stderr and not (tmp_path / "bad_h").exists()
 
 
 def test_paper_preset_maps_the_papers_iterations_onto_its_episodes():
