@@ -1,5 +1,5 @@
 """Benchmark the DQN learner's gradient step on the CPU under variants: threads, network width,
-batch size, memory format, torch.compile, oneDNN.
+batch size, memory format, torch.compile, oneDNN, the observation's frame history.
 
 What is measured: ``DQNAgent.train_step()`` for the Conv3D Q-network at the cpu observation
 preset, (C, T, H, W) = (4, 10, 64, 16), uint8 observations, 5 actions, ``DQNConfig.cpu()``
@@ -53,6 +53,7 @@ BASE: dict[str, Any] = {
     "channels_last": False,
     "compile": False,
     "mkldnn": True,
+    "history": SHAPE[1],
 }
 # variant name -> changes to BASE; baseline first
 VARIANTS: dict[str, dict[str, Any]] = {
@@ -66,6 +67,9 @@ VARIANTS: dict[str, dict[str, Any]] = {
     "compile": {"compile": True},
     "mkldnn_off": {"mkldnn": False},
     "width=0.5,threads=2": {"width": 0.5, "threads": 2},
+    # the observation's frame history: the first Conv3d layer runs over every frame
+    "width=0.5,history=5": {"width": 0.5, "history": 5},
+    "width=0.5,history=4": {"width": 0.5, "history": 4},
 }
 COLUMNS = ("variant", "ms_per_step", "steps_per_s", "ms_per_1k_samples", "ratio", "note")
 
@@ -81,8 +85,9 @@ def measure(spec: dict[str, Any], iters: int) -> dict[str, Any]:
         learning_starts=N_FILL,
         device="cpu",
     )
-    agent = DQNAgent(cfg, obs_shape=SHAPE, n_actions=N_ACTIONS, seed=0)
-    _fill(agent, SHAPE, N_FILL, seed=1)
+    shape = (SHAPE[0], spec["history"], *SHAPE[2:])
+    agent = DQNAgent(cfg, obs_shape=shape, n_actions=N_ACTIONS, seed=0)
+    _fill(agent, shape, N_FILL, seed=1)
     notes = []
     if spec["channels_last"]:
         agent.q_network.to(memory_format=torch.channels_last_3d)
