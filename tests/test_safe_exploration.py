@@ -110,3 +110,24 @@ def test_config_and_cli_flag(tmp_path):
     assert TrainConfig.from_dict(cfg.to_dict()).safe_exploration
     with pytest.raises(ConfigError, match="safe_exploration"):
         TrainConfig(safe_exploration="yes")
+
+
+def test_trainer_passes_safe_exploration_to_its_episodes(tmp_path, monkeypatch):
+    """A training run with safe_exploration computes the masks in its training episodes
+    (in process, one worker), and a run without it computes none."""
+    import symco_sumo.policies as policies
+    from symco_sumo.agents.dqn import DQNConfig
+    from symco_sumo.training import Trainer
+    from symco_sumo.training.config import TrainConfig
+
+    calls = []
+    real = policies.safe_actions
+    monkeypatch.setattr(policies, "safe_actions", lambda snap, row, *a, **k: calls.append(row) or real(snap, row))
+    dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu", network="mlp")
+    for safe, out in ((False, "plain"), (True, "safe")):
+        calls.clear()
+        env = TrainConfig.preset("cpu").env.replace(observation="kinematics")
+        cfg = TrainConfig.preset("cpu", episodes=1, checkpoint_every=1, validate_every=0, schedule="simultaneous",
+                                 safe_exploration=safe, dqn=dqn, env=env)
+        Trainer(cfg, tmp_path / out, progress=False).run()
+        assert bool(calls) == safe
