@@ -29,6 +29,14 @@ def leader_gap(snap: Snapshot, row: int, lane_halfwidth_m: float = 1.8) -> tuple
     return float(gap), float(snap.v_s[j])
 
 
+def keeps_distance(snap: Snapshot, row: int, headway_s: float) -> bool:
+    """The careful driver's rule: the gap ahead is at least ``headway_s`` · speed + 2 m per
+    m/s of closing speed + 2 m (always true with nobody ahead)."""
+    gap, v_lead = leader_gap(snap, row)
+    closing = max(0.0, snap.v_s[row] - v_lead) if np.isfinite(v_lead) else 0.0
+    return bool(gap >= headway_s * snap.speed[row] + 2.0 * closing + 2.0)
+
+
 def lane_gaps(snap: Snapshot, row: int, offset_m: float) -> tuple[float, float, float, float]:
     """Gaps [m] ahead and behind ``row`` in the lane ``offset_m`` to its left, with the
     Frenet speeds of that leader and follower (inf when there is none)."""
@@ -74,17 +82,15 @@ def safe_actions(snap: Snapshot, row: int, headway_s: float = 1.0) -> np.ndarray
 
     * DECELERATE: always.
     * IDLE and ACCELERATE: when the gap ahead is at least ``headway_s`` · speed
-      + 2 · closing speed + 2 m (:class:`CarefulPolicy`'s rule).
+      + 2 · closing speed + 2 m (:func:`keeps_distance`, :class:`CarefulPolicy`'s rule).
     * LANE_LEFT / LANE_RIGHT: under the same rule, when the target lane's gaps ahead and
       behind also allow ``headway_s`` each way (:func:`lane_gaps`; a side without a lane
       has no vehicles, so there the change is a no-op and counts as IDLE).
 
     It judges the situation, not the policy: the greedy action is never masked.
     """
-    gap, v_lead = leader_gap(snap, row)
     v = float(snap.v_s[row])
-    closing = max(0.0, v - v_lead) if np.isfinite(v_lead) else 0.0
-    keep = gap >= headway_s * float(snap.speed[row]) + 2.0 * closing + 2.0
+    keep = keeps_distance(snap, row, headway_s)
     mask = np.zeros(N_ACTIONS, dtype=bool)
     mask[DECELERATE] = True
     mask[IDLE] = mask[ACCELERATE] = keep
@@ -176,9 +182,7 @@ class CarefulPolicy:
         self.middle_level = middle_level
 
     def action(self, snap: Snapshot, row: int, level: int) -> int:
-        gap, v_lead = leader_gap(snap, row)
-        closing = max(0.0, snap.v_s[row] - v_lead) if np.isfinite(v_lead) else 0.0
-        safe = gap >= self.headway_s * snap.speed[row] + 2.0 * closing + 2.0
+        safe = keeps_distance(snap, row, self.headway_s)
         if snap.role[row] == MISSION and not snap.on_main[row]:  # an autonomous mission vehicle
             return mission_merge_action(snap, row, safe)
         if not safe:

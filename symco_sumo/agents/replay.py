@@ -455,20 +455,7 @@ class UniformReplay:
         idx = np.asarray(indices, dtype=np.int64)
         if weights is None:
             weights = np.ones(len(idx), dtype=np.float32)
-        rewards = self._rewards[idx].copy()
-        done = self._dones[idx].copy()
-        discounts = np.full(len(idx), self.gamma, dtype=np.float32)
-        last = idx.copy()
-        for _ in range(1, self.n_step):
-            nxt = self._next_slot[last]
-            ok = ~done & (nxt >= 0)
-            ok[ok] = self._serial[nxt[ok]] == self._next_serial[last[ok]]
-            if not ok.any():
-                break
-            step = nxt[ok]
-            rewards[ok] += discounts[ok] * self._rewards[step]
-            discounts[ok] *= self.gamma
-            last[ok], done[ok] = step, self._dones[step]
+        rewards, discounts, last, done = self._follow(idx, self.n_step - 1, np.float32)
         return Batch(
             obs=self.stacks(self._obs_ref[idx]),
             actions=self._actions[idx].copy(),
@@ -485,24 +472,32 @@ class UniformReplay:
         along its stream's stored steps, up to the step that terminated the episode, the
         stream's last stored step (a time-limit truncation: no bootstrap, the tail is left
         out) or a link broken by eviction."""
-        idx = np.asarray(indices, dtype=np.int64)
-        total = self._rewards[idx].astype(np.float64)
-        discount = np.full(len(idx), self.gamma)
+        total, *_ = self._follow(np.asarray(indices, dtype=np.int64), None, np.float64)
+        return total.astype(np.float32)
+
+    def _follow(self, idx: np.ndarray, max_steps: int | None,
+                dtype: type) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Walk each transition's stream links at most ``max_steps`` steps on (None: to the
+        end), stopping at a termination, the stream's last stored step or a link broken by
+        eviction. Returns ``(sum_k gamma^k r_{t+k}, gamma^m, last slot, done)`` per row, the
+        sums and discounts in ``dtype``; m is the number of rewards summed."""
+        total = self._rewards[idx].astype(dtype)
+        done = self._dones[idx].copy()
+        discount = np.full(len(idx), self.gamma, dtype=dtype)
         last = idx.copy()
-        live = ~self._dones[idx]
-        while live.any():
+        steps = 0
+        while max_steps is None or steps < max_steps:
             nxt = self._next_slot[last]
-            ok = live & (nxt >= 0)
+            ok = ~done & (nxt >= 0)
             ok[ok] = self._serial[nxt[ok]] == self._next_serial[last[ok]]
             if not ok.any():
                 break
             step = nxt[ok]
             total[ok] += discount[ok] * self._rewards[step]
             discount[ok] *= self.gamma
-            last[ok] = step
-            live = ok
-            live[ok] = ~self._dones[step]
-        return total.astype(np.float32)
+            last[ok], done[ok] = step, self._dones[step]
+            steps += 1
+        return total, discount, last, done
 
     def sample(self, batch_size: int) -> Batch:
         """Draw a mini-batch (with replacement)."""
