@@ -125,6 +125,19 @@ RECIPES = {
     "sim_w05_polyak_t5": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
                           "dqn": {"network_width": 0.5, "target_tau": 0.005},
                           "train_randomness": (), "validate_randomness": ()},
+    # "sim_w05_polyak_t5" with a replay of 50,000 transitions instead of 5,000: with four AVs
+    # storing 72 transitions an episode, 5,000 hold the last ~70 episodes only, so the replay
+    # follows the greedy policy's latest mode (crashing, or never letting the mission in);
+    # the replay stores each frame once, so ten times the capacity costs ~0.2 GB (4 KB a frame), not 2
+    "sim_w05_polyak_t5_r50k": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
+                               "dqn": {"network_width": 0.5, "target_tau": 0.005, "replay_capacity": 50_000},
+                               "train_randomness": (), "validate_randomness": ()},
+    # the same with uniform sampling instead of the merge-aware priorities
+    "sim_w05_polyak_t5_r50k_uni": {"schedule": "simultaneous", "updates_per_step": 1,
+                                   "observation": {"history": 5},
+                                   "dqn": {"network_width": 0.5, "target_tau": 0.005, "replay_capacity": 50_000,
+                                           "replay": "uniform"},
+                                   "train_randomness": (), "validate_randomness": ()},
     # a curriculum on the 5-frame history: the shipped low-randomness model of
     # "sim_w05_polyak_t5" goes on learning over low / medium / high at a fifth of the rate
     "robust_ft_t5": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_polyak_t5_v2.pt"),
