@@ -132,6 +132,12 @@ RECIPES = {
     "sim_w05_polyak_t5_r50k": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
                                "dqn": {"network_width": 0.5, "target_tau": 0.005, "replay_capacity": 50_000},
                                "train_randomness": (), "validate_randomness": ()},
+    # "sim_w05_polyak_t5" with uniform sampling instead of the merge-aware priorities: the
+    # priority grows with |reward|, so the rare merged steps (+10 to every AV) are drawn far
+    # more often than they occur, which may lift every action's Q-value alike
+    "sim_w05_polyak_t5_uni": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
+                              "dqn": {"network_width": 0.5, "target_tau": 0.005, "replay": "uniform"},
+                              "train_randomness": (), "validate_randomness": ()},
     # the same with uniform sampling instead of the merge-aware priorities
     "sim_w05_polyak_t5_r50k_uni": {"schedule": "simultaneous", "updates_per_step": 1,
                                    "observation": {"history": 5},
