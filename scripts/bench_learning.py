@@ -144,6 +144,14 @@ RECIPES = {
                                    "dqn": {"network_width": 0.5, "target_tau": 0.005, "replay_capacity": 50_000,
                                            "replay": "uniform"},
                                    "train_randomness": (), "validate_randomness": ()},
+    # "sim_w05_polyak_t5_r50k" with demonstrations: every 4th training episode is driven by
+    # the scripted formation, and the large replay keeps them for ~700 episodes instead of
+    # ~70. Off-policy Q-learning still learns the reward's values; the demonstrations only
+    # show it the joint manoeuvre that epsilon-greedy AVs rarely stumble on
+    "sim_w05_polyak_t5_r50k_demo": {"schedule": "simultaneous", "updates_per_step": 1, "demo_every": 4,
+                                    "observation": {"history": 5},
+                                    "dqn": {"network_width": 0.5, "target_tau": 0.005, "replay_capacity": 50_000},
+                                    "train_randomness": (), "validate_randomness": ()},
     # a curriculum on the 5-frame history: the shipped low-randomness model of
     # "sim_w05_polyak_t5" goes on learning over low / medium / high at a fifth of the rate
     "robust_ft_t5": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_polyak_t5_v2.pt"),
