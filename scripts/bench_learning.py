@@ -152,6 +152,13 @@ RECIPES = {
                                     "observation": {"history": 5},
                                     "dqn": {"network_width": 0.5, "target_tau": 0.005, "replay_capacity": 50_000},
                                     "train_randomness": (), "validate_randomness": ()},
+    # "sim_w05_polyak_t5" where a crash is terminal only for the AVs in it
+    # (TrainConfig.crash_terminal "involved"): an ally's crash no longer zeroes the value of
+    # the AVs that were not in it
+    "sim_w05_polyak_t5_inv": {"schedule": "simultaneous", "updates_per_step": 1, "crash_terminal": "involved",
+                              "observation": {"history": 5},
+                              "dqn": {"network_width": 0.5, "target_tau": 0.005},
+                              "train_randomness": (), "validate_randomness": ()},
     # a curriculum on the 5-frame history: the shipped low-randomness model of
     # "sim_w05_polyak_t5" goes on learning over low / medium / high at a fifth of the rate
     "robust_ft_t5": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_polyak_t5_v2.pt"),

@@ -172,7 +172,15 @@ def _remove_orphaned_scratch(root: str | None) -> None:
 
 
 class MergeParallelEnv(ParallelEnv):
-    """All AVs of the platoon learn or act together (PettingZoo parallel API)."""
+    """All AVs of the platoon learn or act together (PettingZoo parallel API).
+
+    ``step`` ends the episode for every agent on any crash (terminated) or at the time
+    limit (truncated). Each live agent's info holds ``reward_terms`` (the named terms of
+    :func:`~symco_sumo.reward.compute_rewards`), ``target_speed_mps``, ``merge_distance_m``
+    (its distance past the merge point, negative before it) and ``collided`` (whether its
+    own vehicle was in a collision this step); an agent whose vehicle left the network gets
+    ``{"left_network": True}``, and every info of the last step carries ``metrics``.
+    """
 
     metadata = {"name": "symco_merge_v0", "render_modes": list(RENDER_MODES), "render_fps": 1,
                 "is_parallelizable": True}
@@ -358,7 +366,8 @@ class MergeParallelEnv(ParallelEnv):
             terminations[a] = crashed
             truncations[a] = truncated and not crashed
             infos[a] = {"reward_terms": t, "target_speed_mps": float(snap.target_speed_mps[r]),
-                        "merge_distance_m": float(snap.s[r] - self.network.merge_s)}
+                        "merge_distance_m": float(snap.s[r] - self.network.merge_s),
+                        "collided": bool(snap.collided[r])}
         # agents whose vehicle left the network (reached the end of the road)
         for a in self.agents:
             if a not in live:

@@ -105,6 +105,11 @@ def register(sub) -> None:
                    help="an exploring AV draws its random action among the actions that are safe in its "
                         "situation (no Accelerate, Idle or lane change into a short gap); the greedy action, "
                         "validation and evaluation stay unmasked (default: uniform over all five)")
+    p.add_argument("--crash-terminal", dest="crash_terminal", choices=("all", "involved"), default=None,
+                   help="which AVs a crash is terminal for in the replay: all (the paper: the episode "
+                        "ends, no AV's value goes on) or involved (only the AVs in the crash; for the "
+                        "others the end is a cut like the time limit, their value bootstraps). The episode "
+                        "ends either way (default: all)")
     p.add_argument("--return-bound", dest="return_bound", type=nonneg_float, default=None, metavar="W",
                    help="weight of a lower-bound penalty: a Q-value below the discounted return observed "
                         "after its step (in the replay) is pulled up to it (0 = off, the paper; default: "
@@ -181,7 +186,7 @@ def config_from_args(args):
     changes = {name: getattr(args, name) for name in
                ("episodes", "schedule", "phase_episodes", "workers", "ray", "seed", "checkpoint_every",
                 "validate_every", "validate_episodes", "validate_randomness", "train_randomness",
-                "updates_per_step", "demo_every", "explorers", "safe_exploration") if getattr(args, name, None) is not None}
+                "updates_per_step", "demo_every", "explorers", "safe_exploration", "crash_terminal") if getattr(args, name, None) is not None}
     env, dqn = cfg.env, cfg.dqn
     if args.net:
         env = env.replace(net_path=args.net, scenario=None, networks=())

@@ -19,6 +19,7 @@ from symco_sumo.errors import ConfigError
 from symco_sumo.observe.config import VelocityMapConfig, observation_config
 
 SCHEDULES = ("semi-sequential", "simultaneous")
+CRASH_TERMINAL = ("all", "involved")  # TrainConfig.crash_terminal
 # which weights file of a run directory to deploy (symco_sumo.training.selection.policy_file)
 WEIGHTS = ("auto", "best", "latest", "disseminated")
 PRESETS = ("cpu", "paper")
@@ -90,6 +91,14 @@ class TrainConfig:
     # action is never masked, so the network still learns from its own crashes; validation,
     # evaluation and deployment are unmasked. False: uniform over all actions (the paper)
     safe_exploration: bool = False
+    # which AVs a crash is terminal for in the stored transitions. "all" (the paper): the
+    # episode ends on any crash, and every AV's last transition is terminal (no future
+    # value). "involved": terminal only for the AVs in the crash; for the others the end
+    # is stored like the 18 s time limit, a cut whose value bootstraps from the next state.
+    # With four AVs exploring, most crashes are one AV's random action; under "all" they
+    # zero the other three's values too, whatever those did (docs/learning.md). The env and
+    # its metrics are unchanged: the episode still ends and counts as crashed
+    crash_terminal: str = "all"
     # randomness levels the training episodes cycle through (episode e plays
     # levels[e % len]); empty: every episode at env.randomness
     train_randomness: tuple[float, ...] = ()
@@ -124,6 +133,7 @@ class TrainConfig:
         need(is_int(self.demo_every) and self.demo_every >= 0, "demo_every", "an integer >= 0")
         need(is_int(self.explorers) and self.explorers >= 0, "explorers", "an integer >= 0")
         need(isinstance(self.safe_exploration, bool), "safe_exploration", "true or false")
+        need(self.crash_terminal in CRASH_TERMINAL, "crash_terminal", f"one of {CRASH_TERMINAL}")
         need(self.explorers == 0 or self.schedule == "simultaneous", "explorers",
              "0 with the semi-sequential schedule (its one learner is the explorer)")
         need(not isinstance(self.updates_per_step, bool) and isinstance(self.updates_per_step, (int, float))

@@ -63,6 +63,7 @@ class EpisodeJob:
     network: str | None = None  # a name of the env's pool (None: the env's one network)
     explorers: tuple[int, ...] | None = None  # agents that explore (None: every learning agent)
     safe_exploration: bool = False  # random actions drawn among policies.safe_actions
+    crash_terminal: str = "all"  # TrainConfig.crash_terminal: "involved" = only the AVs in the crash
 
 
 class RolloutWorker:
@@ -134,7 +135,7 @@ class RolloutWorker:
                 ret[a] += rewards[a]
                 if learns:
                     transitions.append(Transition(
-                        i, obs[a], actions[a], rewards[a], nxt[a], bool(terms[a]),
+                        i, obs[a], actions[a], rewards[a], nxt[a], self._terminal(job, terms[a], infos[a]),
                         float(infos[a].get("merge_distance_m", math.inf))))
             obs = nxt
         return {
@@ -145,6 +146,14 @@ class RolloutWorker:
             "timing": {"env_s": env_s, "act_s": time.perf_counter() - t0 - env_s},
             "return": float(np.mean(list(ret.values()))),
         }
+
+    @staticmethod
+    def _terminal(job: EpisodeJob, terminated: bool, info: dict) -> bool:
+        """Whether a stored transition is terminal: the env's termination, except that with
+        ``crash_terminal="involved"`` a crash the AV was not in is a cut (bootstrapped)."""
+        if job.crash_terminal == "involved" and info.get("collided") is False:
+            return False
+        return bool(terminated)
 
     @staticmethod
     def _safe_masks(env, live: list[str]) -> np.ndarray:
