@@ -159,6 +159,19 @@ RECIPES = {
                               "observation": {"history": 5},
                               "dqn": {"network_width": 0.5, "target_tau": 0.005},
                               "train_randomness": (), "validate_randomness": ()},
+    # "sim_w05_polyak_t5" with the MSE loss (the authors' code) instead of Huber: with
+    # rewards of ~5 a step and Q-values of ~80, nearly every TD error is far beyond Huber's
+    # delta of 1, where the Huber loss is an L1 loss, and an L1 fit converges to the *median*
+    # of the targets: an action that crashes in a third of its outcomes has the median
+    # target of one that never does. The squared loss fits the mean, crashes included
+    "sim_w05_polyak_t5_mse": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
+                              "dqn": {"network_width": 0.5, "target_tau": 0.005, "loss": "mse"},
+                              "train_randomness": (), "validate_randomness": ()},
+    # the same aim with Huber kept: rewards scaled by 0.02 in the targets (Q-values ~1.6),
+    # so TD errors fall mostly inside Huber's quadratic zone
+    "sim_w05_polyak_t5_rs": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
+                             "dqn": {"network_width": 0.5, "target_tau": 0.005, "reward_scale": 0.02},
+                             "train_randomness": (), "validate_randomness": ()},
     # a curriculum on the 5-frame history: the shipped low-randomness model of
     # "sim_w05_polyak_t5" goes on learning over low / medium / high at a fifth of the rate
     "robust_ft_t5": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_polyak_t5_v2.pt"),
