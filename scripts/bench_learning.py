@@ -167,6 +167,11 @@ RECIPES = {
     "sim_w05_polyak_t5_mse": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
                               "dqn": {"network_width": 0.5, "target_tau": 0.005, "loss": "mse"},
                               "train_randomness": (), "validate_randomness": ()},
+    # "sim_w05_polyak_t5_mse" for robustness: training episodes cycle low / medium / high
+    # randomness and every check plays 50 episodes at each level
+    "sim_w05_polyak_t5_mse_mix": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
+                                  "dqn": {"network_width": 0.5, "target_tau": 0.005, "loss": "mse"},
+                                  "train_randomness": (1.0, 2.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
     # the same aim with Huber kept: rewards scaled by 0.02 in the targets (Q-values ~1.6),
     # so TD errors fall mostly inside Huber's quadratic zone
     "sim_w05_polyak_t5_rs": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
