@@ -167,6 +167,14 @@ RECIPES = {
     "sim_w05_polyak_t5_mse": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
                               "dqn": {"network_width": 0.5, "target_tau": 0.005, "loss": "mse"},
                               "train_randomness": (), "validate_randomness": ()},
+    # "sim_w05_polyak_t5_mse" with a replay of 50,000 transitions: once the greedy AVs stop
+    # crashing, a 5,000-transition replay (~70 episodes) soon holds no crash left to fit,
+    # and the network forgets what an Accelerate behind an HV leads to (the competent
+    # seed-2 network of "_mse" crashed in every training episode 100 episodes later)
+    "sim_w05_polyak_t5_mse_r50k": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
+                                   "dqn": {"network_width": 0.5, "target_tau": 0.005, "loss": "mse",
+                                           "replay_capacity": 50_000},
+                                   "train_randomness": (), "validate_randomness": ()},
     # "sim_w05_polyak_t5_mse" for robustness: training episodes cycle low / medium / high
     # randomness and every check plays 50 episodes at each level
     "sim_w05_polyak_t5_mse_mix": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
