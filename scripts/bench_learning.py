@@ -175,6 +175,14 @@ RECIPES = {
                                    "dqn": {"network_width": 0.5, "target_tau": 0.005, "loss": "mse",
                                            "replay_capacity": 50_000},
                                    "train_randomness": (), "validate_randomness": ()},
+    # "sim_w05_polyak_t5_mse" checked every 10 episodes instead of 50, each check screened
+    # on its first 10 episodes (TrainConfig.validate_screen: a check whose first 10 crash or
+    # fail the merge in more than 20 % stops there); the greedy network swings within tens
+    # of episodes, and a check every 50 can step over a competent phase
+    "sim_w05_polyak_t5_mse_v10": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
+                                  "validate_every": 10, "checkpoint_every": 50, "validate_screen": 10,
+                                  "dqn": {"network_width": 0.5, "target_tau": 0.005, "loss": "mse"},
+                                  "train_randomness": (), "validate_randomness": ()},
     # "sim_w05_polyak_t5_mse" for robustness: training episodes cycle low / medium / high
     # randomness and every check plays 50 episodes at each level
     "sim_w05_polyak_t5_mse_mix": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},

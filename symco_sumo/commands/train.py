@@ -89,6 +89,13 @@ def register(sub) -> None:
     p.add_argument("--validate-episodes", dest="validate_episodes", type=positive_int, default=None,
                    metavar="M", help="validation episodes per check (default 30; seeds 500000.., apart "
                                      "from training and test seeds)")
+    p.add_argument("--validate-screen", dest="validate_screen", type=nonneg_int, default=None, metavar="K",
+                   help="a check first plays its first K episodes and stops there when their crash rate + "
+                        "merge-failed rate is above --validate-screen-rate; a stopped check never replaces a "
+                        "best network that played the full check (0 = off, the default)")
+    p.add_argument("--validate-screen-rate", dest="validate_screen_rate", type=nonneg_float, default=None,
+                   metavar="R", help="the screen's bar, crash rate + merge-failed rate over its K episodes "
+                                     "(default 0.2)")
     p.add_argument("--validate-randomness", dest="validate_randomness", type=randomness_levels, default=None,
                    metavar="LEVELS", help="randomness levels of every validation check, M episodes at each, "
                                           "e.g. low,medium,high (default: the training level)")
@@ -185,7 +192,8 @@ def config_from_args(args):
         cfg = TrainConfig.preset(args.preset)
     changes = {name: getattr(args, name) for name in
                ("episodes", "schedule", "phase_episodes", "workers", "ray", "seed", "checkpoint_every",
-                "validate_every", "validate_episodes", "validate_randomness", "train_randomness",
+                "validate_every", "validate_episodes", "validate_screen", "validate_screen_rate",
+                "validate_randomness", "train_randomness",
                 "updates_per_step", "demo_every", "explorers", "safe_exploration", "crash_terminal") if getattr(args, name, None) is not None}
     env, dqn = cfg.env, cfg.dqn
     if args.net:

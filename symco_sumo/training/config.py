@@ -107,6 +107,15 @@ class TrainConfig:
     # from training and test seeds); the best one so far is kept as best.pt
     validate_every: int = 100
     validate_episodes: int = 30
+    # screening: a check first plays its first `validate_screen` episodes (0 = off: every
+    # check plays them all) and stops there when more than `validate_screen_rate` of them
+    # crashed or failed the merge (crash rate + merge-failed rate, as the selection score).
+    # A network that fails that early cannot be the best one, and a screened check costs
+    # validate_screen episodes instead of validate_episodes x levels, so checks can come
+    # more often for the same time. A screened check is logged with its episodes played
+    # and never replaces a best network that played the full check
+    validate_screen: int = 0
+    validate_screen_rate: float = 0.2
     # levels every validation check plays, validate_episodes at each (the seeds repeat per
     # level); empty: env.randomness only
     validate_randomness: tuple[float, ...] = ()
@@ -130,6 +139,11 @@ class TrainConfig:
         for name in ("episodes", "phase_episodes", "checkpoint_every", "workers", "validate_episodes"):
             need(is_int(getattr(self, name)) and getattr(self, name) >= 1, name, "an integer >= 1")
         need(is_int(self.validate_every) and self.validate_every >= 0, "validate_every", "an integer >= 0")
+        need(is_int(self.validate_screen) and 0 <= self.validate_screen,
+             "validate_screen", "an integer >= 0 (0 = every check plays all its episodes)")
+        need(not isinstance(self.validate_screen_rate, bool) and isinstance(self.validate_screen_rate, (int, float))
+             and 0 <= self.validate_screen_rate <= 2, "validate_screen_rate",
+             "a number in [0, 2] (crash rate + merge-failed rate)")
         need(is_int(self.demo_every) and self.demo_every >= 0, "demo_every", "an integer >= 0")
         need(is_int(self.explorers) and self.explorers >= 0, "explorers", "an integer >= 0")
         need(isinstance(self.safe_exploration, bool), "safe_exploration", "true or false")

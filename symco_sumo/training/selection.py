@@ -30,6 +30,20 @@ def validation_score(metrics: list[dict]) -> tuple[float, float]:
     return crashed + failed, -distance
 
 
+def replaces_best(record: dict, best: dict | None) -> bool:
+    """Whether a validation check's ``record`` becomes the new best network: a lower
+    :func:`validation_score`, except that a screened check (``record["screened"]``: it
+    stopped after its first episodes, ``TrainConfig.validate_screen``) never replaces a
+    best that played the full check."""
+    if best is None:
+        return True
+    if record.get("screened") and not best.get("screened"):
+        return False
+    if best.get("screened") and not record.get("screened"):
+        return True
+    return tuple(record["score"]) < tuple(best["score"])
+
+
 def policy_file(run_or_file, weights: str = "auto") -> Path:
     """The weights file to deploy from a run directory (or a file, returned as is).
 

@@ -56,7 +56,7 @@ from symco_sumo.files import (
     write_torch,
 )
 from symco_sumo.training.config import VALIDATION_SEED, TrainConfig, train_seed
-from symco_sumo.training.selection import validation_score
+from symco_sumo.training.selection import replaces_best, validation_score
 from symco_sumo.training.worker import EpisodeJob, WorkerSpec, close_worker, play_episode
 
 # every file a run writes; a fresh start clears the ones an unfinished start left behind
@@ -334,7 +334,12 @@ class Trainer:
         jobs = [(self.spec, EpisodeJob(weights, None, 0.0, None, VALIDATION_SEED + i, level, False,
                                        cfg.validation_network(i)))
                 for level in levels for i in range(cfg.validate_episodes)]
-        results = pool.map(play_episode, jobs)
+        screen = min(cfg.validate_screen, len(jobs))
+        results = pool.map(play_episode, jobs[:screen]) if screen else []
+        # crash rate + merge-failed rate of the first episodes (the score's first key)
+        screened = bool(screen) and validation_score([r["metrics"] for r in results])[0] > cfg.validate_screen_rate
+        if not screened:
+            results += pool.map(play_episode, jobs[screen:])
         metrics = [res["metrics"] for res in results]
         score = validation_score(metrics)
         record = {
@@ -345,9 +350,11 @@ class Trainer:
             "distance_travelled_m": -score[1],
             "episodes": len(metrics),
         }
+        if cfg.validate_screen:
+            record["screened"] = screened
         if self.spec_pooled:  # the networks the check played
             record["networks"] = ";".join(dict.fromkeys(res["network"] for res in results))
-        if len(levels) > 1:  # and each level's own rates
+        if len(levels) > 1 and not screened:  # and each level's own rates
             n = cfg.validate_episodes
             for j, level in enumerate(levels):
                 part = metrics[j * n:(j + 1) * n]
@@ -359,7 +366,7 @@ class Trainer:
         if self.vlog_path.exists():
             row = pd.concat([read_csv_log(self.vlog_path, "validation log"), row], ignore_index=True)
         write_csv(self.vlog_path, row)
-        if best is None or tuple(score) < tuple(best["score"]):
+        if replaces_best(record, best):
             state = agent.state_dict(include_replay=False) | {"selection": record}
             write_torch(self.run_dir / "best.pt", state)
             write_json(self.run_dir / "best.json", record, indent=1)
