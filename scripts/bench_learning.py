@@ -183,6 +183,13 @@ RECIPES = {
                                   "validate_every": 10, "checkpoint_every": 50, "validate_screen": 10,
                                   "dqn": {"network_width": 0.5, "target_tau": 0.005, "loss": "mse"},
                                   "train_randomness": (), "validate_randomness": ()},
+    # "sim_w05_polyak_t5_mse_r50k" with the screened checks every 10 episodes
+    "sim_w05_polyak_t5_mse_r50k_v10": {"schedule": "simultaneous", "updates_per_step": 1,
+                                       "observation": {"history": 5},
+                                       "validate_every": 10, "checkpoint_every": 50, "validate_screen": 10,
+                                       "dqn": {"network_width": 0.5, "target_tau": 0.005, "loss": "mse",
+                                               "replay_capacity": 50_000},
+                                       "train_randomness": (), "validate_randomness": ()},
     # "sim_w05_polyak_t5_mse" for robustness: training episodes cycle low / medium / high
     # randomness and every check plays 50 episodes at each level
     "sim_w05_polyak_t5_mse_mix": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
