@@ -143,6 +143,13 @@ def register(sub) -> None:
                    help="warm start: the network starts from these weights, a run directory (its best.pt) "
                         "or a file (best.pt, checkpoint.pt, models/*.pt) of the same network, width and "
                         "observation preset; optimizer, exploration and replay start fresh")
+    p.add_argument("--loss", choices=("mse", "huber"), default=None,
+                   help="TD loss: mse (the authors' code) or huber (smooth L1, delta 1; the cpu preset's). "
+                        "With Q-values far above 1 most TD errors lie beyond delta, where Huber fits the "
+                        "median of the targets, not their mean (docs/learning.md)")
+    p.add_argument("--replay-capacity", dest="replay_capacity", type=positive_int, default=None, metavar="N",
+                   help="replay size in transitions (default: the preset's, cpu 5,000, paper 10,000; the "
+                        "replay stores each frame once, ~4 KB at the cpu preset)")
     p.add_argument("--lr", type=positive_float, default=None, metavar="LR",
                    help="Adam learning rate (default: the preset's, 0.0005 as the paper)")
     p.add_argument("--eps-start", dest="eps_start", type=unit_float, default=None, metavar="E",
@@ -236,7 +243,8 @@ def config_from_args(args):
     if args.reward_scale is not None:
         dqn = dqn.replace(reward_scale=args.reward_scale)
     learner = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps", "n_step", "target_tau",
-                                             "dueling", "value_init", "lr", "return_bound") if getattr(args, k) is not None}
+                                             "dueling", "value_init", "lr", "return_bound", "loss", "replay_capacity")
+               if getattr(args, k) is not None}
     if learner:
         dqn = dqn.replace(**learner)
     if args.init_from:

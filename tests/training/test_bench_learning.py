@@ -77,3 +77,17 @@ def test_robust_is_the_first_check_under_the_bar_at_every_level(tmp_path):
     assert row["competent_at_episode"] == 2
     run = _run(tmp_path, "low_only", [{"episode": 2, "crashed": 0.0, "merge_failed": 0.0}])
     assert "robust_at_episode" not in bench.summarize(run, "sim_w05", 0)
+
+
+def test_the_documented_symco_train_command_is_the_mse_recipe(tmp_path):
+    """docs/learning.md's `symco train` line for the recipe that met the 20-minute median
+    builds exactly the bench's config (episodes and output aside)."""
+    from symco_sumo.commands import build_parser
+    from symco_sumo.commands.train import config_from_args
+
+    line = ("train --preset cpu --schedule simultaneous --network-width 0.5 --target-tau 0.005 --history 5 "
+            "--loss mse --replay-capacity 50000 --validate-every 10 --validate-screen 10 --validate-episodes 50 "
+            "--checkpoint-every 50 --episodes 20000 --time-limit 25 --out").split() + [str(tmp_path / "run")]
+    cfg = config_from_args(build_parser().parse_args(line))
+    assert cfg.dqn.loss == "mse" and cfg.dqn.replay_capacity == 50_000 and cfg.validate_screen == 10
+    assert cfg.to_dict() == bench.config("sim_w05_polyak_t5_mse_r50k_v10", 0, 10).replace(episodes=20_000).to_dict()
