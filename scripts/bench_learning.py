@@ -190,6 +190,13 @@ RECIPES = {
                                        "dqn": {"network_width": 0.5, "target_tau": 0.005, "loss": "mse",
                                                "replay_capacity": 50_000},
                                        "train_randomness": (), "validate_randomness": ()},
+    # "sim_w05_polyak_t5_mse_r50k" for robustness: training episodes cycle low / medium /
+    # high, each check plays 50 episodes at every level after a 10-episode screen at low
+    "sim_w05_polyak_t5_mse_r50k_mix": {"schedule": "simultaneous", "updates_per_step": 1,
+                                       "observation": {"history": 5}, "validate_screen": 10,
+                                       "dqn": {"network_width": 0.5, "target_tau": 0.005, "loss": "mse",
+                                               "replay_capacity": 50_000},
+                                       "train_randomness": (1.0, 2.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
     # "sim_w05_polyak_t5_mse" for robustness: training episodes cycle low / medium / high
     # randomness and every check plays 50 episodes at each level
     "sim_w05_polyak_t5_mse_mix": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
