@@ -4,8 +4,8 @@
 
 Loads a ``checkpoint.pt`` (the learner with its replay), draws ``--batches`` uniform
 mini-batches of ``--batch`` transitions from the replay (priorities ignored) and computes
-each one's TD error ``target - Q(s, a)`` as the learner does (double DQN when the run used
-it, n-step discounts as stored, rewards times ``reward_scale``). Prints the share of errors
+each one's TD error ``target - Q(s, a)`` with the learner's own target
+(``DQNAgent.td_target``: double DQN when the run used it, n-step discounts, ``reward_scale``). Prints the share of errors
 beyond 1 in absolute value, where the Huber loss is an L1 loss (whose fit is the median
 of the targets, not their mean), the median and 90th percentile of ``|error|`` and the mean
 Q-value. The figures of docs/learning.md, "Session of 2026-12-17".
@@ -23,19 +23,11 @@ from symco_sumo.agents.networks import as_input
 
 
 def td_errors(agent: DQNAgent, batch) -> tuple[np.ndarray, np.ndarray]:
-    cfg = agent.config
+    """``target - Q(s, a)`` with the learner's own target (:meth:`DQNAgent.td_target`), and Q."""
     with torch.no_grad():
         obs = as_input(torch.from_numpy(batch.obs))
-        nxt = as_input(torch.from_numpy(batch.next_obs))
         q = agent.q_network(obs).gather(1, torch.from_numpy(batch.actions).long()[:, None])[:, 0]
-        q_next = agent.target_network(nxt)
-        pick = agent.q_network(nxt).argmax(1, keepdim=True) if cfg.double_dqn else q_next.argmax(1, keepdim=True)
-        bootstrap = q_next.gather(1, pick)[:, 0]
-        rewards = torch.from_numpy(batch.rewards) * cfg.reward_scale
-        discounts = (cfg.gamma if cfg.n_step == 1 else torch.from_numpy(np.asarray(batch.discounts, np.float32)))
-        done = torch.from_numpy(batch.dones.astype(np.float32))
-        target = rewards + discounts * (1.0 - done) * bootstrap
-    return (target - q).numpy(), q.numpy()
+        return (agent.td_target(batch) - q).numpy(), q.numpy()
 
 
 def main() -> None:

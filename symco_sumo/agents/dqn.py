@@ -36,7 +36,7 @@ import torch.nn.functional as F
 
 from symco_sumo.agents.config import DQNConfig, epsilon_at
 from symco_sumo.agents.networks import QNetwork, as_input, make_network
-from symco_sumo.agents.replay import MergeAwareReplay, Transition, UniformReplay
+from symco_sumo.agents.replay import Batch, MergeAwareReplay, Transition, UniformReplay
 from symco_sumo.errors import CheckpointError, ConfigError
 
 _FORMAT = 1  # checkpoint layout version
@@ -260,6 +260,28 @@ class DQNAgent:
             self.q_network.output_bias().add_(scale)
         self.sync_target()
 
+    def td_target(self, batch: Batch) -> torch.Tensor:
+        """Each transition's TD target ``r·reward_scale + gamma^m (1 - done) Q-(s', a*)``
+        (no gradient): ``a*`` is the online network's argmax with double DQN, else the
+        target network's; ``gamma^m`` is the batch's own discount with n-step returns."""
+        cfg, dev = self.config, self.device
+        # converted once: the target and (double DQN) the online network both read it
+        next_obs = as_input(torch.from_numpy(batch.next_obs).to(dev, non_blocking=True))
+        rewards = torch.from_numpy(batch.rewards).to(dev)
+        if cfg.reward_scale != 1.0:
+            rewards = rewards * cfg.reward_scale
+        dones = torch.from_numpy(batch.dones).to(dev)
+        with torch.no_grad():
+            next_q_target = self.target_network(next_obs)
+            if cfg.double_dqn:
+                best = self.q_network(next_obs).argmax(dim=1, keepdim=True)
+                next_q = next_q_target.gather(1, best).squeeze(1)
+            else:
+                next_q = next_q_target.max(dim=1).values
+            # n-step: the batch's own discount gamma^m per row (m rewards summed)
+            discount = cfg.gamma if cfg.n_step == 1 else torch.from_numpy(batch.discounts).to(dev)
+            return rewards + discount * (1.0 - dones) * next_q
+
     def train_step(self) -> dict[str, float]:
         """One gradient step on a replay mini-batch.
 
@@ -276,26 +298,11 @@ class DQNAgent:
         batch = self.replay.sample(cfg.batch_size)
         dev = self.device
         obs = torch.from_numpy(batch.obs).to(dev, non_blocking=True)
-        # converted once: the target and (double DQN) the online network both read it
-        next_obs = as_input(torch.from_numpy(batch.next_obs).to(dev, non_blocking=True))
         actions = torch.from_numpy(batch.actions).to(dev)
-        rewards = torch.from_numpy(batch.rewards).to(dev)
-        if cfg.reward_scale != 1.0:
-            rewards = rewards * cfg.reward_scale
-        dones = torch.from_numpy(batch.dones).to(dev)
         weights = torch.from_numpy(batch.weights).to(dev)
 
         q = self.q_network(obs).gather(1, actions[:, None]).squeeze(1)
-        with torch.no_grad():
-            next_q_target = self.target_network(next_obs)
-            if cfg.double_dqn:
-                best = self.q_network(next_obs).argmax(dim=1, keepdim=True)
-                next_q = next_q_target.gather(1, best).squeeze(1)
-            else:
-                next_q = next_q_target.max(dim=1).values
-            # n-step: the batch's own discount gamma^m per row (m rewards summed)
-            discount = cfg.gamma if cfg.n_step == 1 else torch.from_numpy(batch.discounts).to(dev)
-            target = rewards + discount * (1.0 - dones) * next_q
+        target = self.td_target(batch)
         td = q - target
         if cfg.loss == "mse":
             per_sample = td.pow(2)
