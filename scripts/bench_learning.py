@@ -17,7 +17,6 @@ within its limit counts as "> limit", and a speed-up against it as "> ratio".
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import math
 from pathlib import Path
 
@@ -236,14 +235,7 @@ ROBUST_MERGE_FAILED_MAX = 0.02
 def config(recipe: str, seed: int, validate_every: int) -> TrainConfig:
     base = TrainConfig.preset("cpu", episodes=1_000_000, seed=seed, validate_every=validate_every,
                               validate_episodes=50, checkpoint_every=validate_every)
-    changes = dict(RECIPES[recipe])
-    if "dqn" in changes:
-        changes["dqn"] = base.dqn.replace(**changes["dqn"])
-    env = base.env.replace(**changes.pop("env", {}))
-    if "observation" in changes:  # fields of the env's observation config (e.g. history)
-        env = env.replace(observation=dataclasses.replace(env.observation, **changes.pop("observation")))
-    changes["env"] = env
-    return dataclasses.replace(base, **changes)
+    return base.with_changes(RECIPES[recipe])
 
 
 def summarize(run: Path, recipe: str, seed: int) -> dict:

@@ -27,7 +27,9 @@ Example:
 
 from __future__ import annotations
 
+import gzip
 import os
+import shutil
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -42,14 +44,21 @@ FCD_COLUMNS = ("id", "x", "y", "angle", "type", "speed", "pos", "lane", "acceler
 #: Textual vehicle attributes of SUMO's ``fcd_file.xsd``, kept as strings; every other
 #: column is converted to float when all its values parse as numbers.
 STRING_COLUMNS = ("id", "type", "lane", "edge", "leaderID")
-FORMATS = ("xml", "csv", "parquet")
+FORMATS = ("xml", "xml.gz", "csv", "parquet")
 
 
 def _vehicle_rows(path: Path) -> list[dict[str, str]]:
-    """One ``{"time": ..., attribute: value, ...}`` per ``<vehicle>`` of a ``<timestep>``."""
+    """One ``{"time": ..., attribute: value, ...}`` per ``<vehicle>`` of a ``<timestep>``
+    (a ``.gz`` file is decompressed as it is read)."""
+    opener = gzip.open if path.name.endswith(".gz") else open
+    with opener(path, "rb") as f:
+        return _parse_rows(f)
+
+
+def _parse_rows(f) -> list[dict[str, str]]:
     rows: list[dict[str, str]] = []
     root = time = None
-    for event, elem in ET.iterparse(path, events=("start", "end")):
+    for event, elem in ET.iterparse(f, events=("start", "end")):
         if root is None:
             root = elem  # <fcd-export>
         if event == "start":
@@ -76,7 +85,7 @@ def read_fcd(path) -> pd.DataFrame:
     path = Path(path)
     try:
         rows = _vehicle_rows(path)
-    except ET.ParseError as exc:
+    except (ET.ParseError, EOFError, gzip.BadGzipFile) as exc:
         raise ValueError(f"{path}: not a readable FCD XML file ({exc})") from None
     df = pd.DataFrame.from_records(rows) if rows else pd.DataFrame(columns=["time"])
     for col in FCD_COLUMNS:
@@ -93,13 +102,24 @@ def read_fcd(path) -> pd.DataFrame:
 
 
 def convert(path, fmt: str) -> Path:
-    """Convert one FCD XML file to ``csv`` or ``parquet`` beside it (atomically) and
-    remove the XML. ``xml`` leaves it as SUMO wrote it."""
+    """Convert one FCD XML file to ``xml.gz`` (the same XML, gzip-compressed: ~1/10 of
+    the size, read back by :func:`read_fcd`), ``csv`` or ``parquet`` beside it
+    (atomically) and remove the XML. ``xml`` leaves it as SUMO wrote it."""
     path = Path(path)
     if fmt not in FORMATS:
-        raise ValueError(f"fcd format: expected xml, csv or parquet, got {fmt!r}")
+        raise ValueError(f"fcd format: expected one of {', '.join(FORMATS)}, got {fmt!r}")
     if fmt == "xml":
         return path
+    if fmt == "xml.gz":
+        out = path.with_name(path.name + ".gz")
+
+        def compress(f):
+            with open(path, "rb") as src, gzip.GzipFile(filename="", fileobj=f, mode="wb", mtime=0) as gz:
+                shutil.copyfileobj(src, gz)
+
+        atomic_write(out, compress, binary=True)
+        os.unlink(path)
+        return out
     df = read_fcd(path)
     out = path.with_suffix(f".{fmt}")
     if fmt == "csv":

@@ -28,7 +28,7 @@ def test_scenarios_lists_both_networks():
     assert "merge_paper" in r.stdout and "merge_2lane" in r.stdout and "110.0" in r.stdout
 
 
-@pytest.mark.parametrize("fmt", ["xml", "csv", "parquet"])
+@pytest.mark.parametrize("fmt", ["xml", "xml.gz", "csv", "parquet"])
 def test_simulate_writes_metrics_and_fcd(tmp_path, fmt):
     out = tmp_path / "run"
     r = symco("simulate", "--episodes", 2, "--policy", "cooperative", "--out", out, "--quiet",
@@ -39,8 +39,8 @@ def test_simulate_writes_metrics_and_fcd(tmp_path, fmt):
     assert {"crashed", "merged", "merge_failed", "time_to_merge_s", "distance_travelled_m",
             "mean_speed_av_mps", "mean_speed_hv_mps", "mean_speed_mission_mps"} <= set(df.columns)
     files = sorted((out / "fcd").iterdir())
-    assert [f.suffix for f in files] == [f".{fmt}"] * 2
-    if fmt == "xml":
+    assert [f.name.split(".", 1)[1] for f in files] == [fmt] * 2
+    if fmt.startswith("xml"):
         from symco_sumo.fcd import read_fcd
 
         fcd = read_fcd(files[0])

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gzip
 import math
 import re
 import shutil
@@ -69,14 +70,17 @@ def test_read_fcd_keeps_every_column_of_a_sumo_episode(fcd_xml):
         assert (df[col].dtype == float) != (col in STRING_COLUMNS), (col, df[col].dtype)
 
 
-@pytest.mark.parametrize("fmt", ["csv", "parquet"])
+@pytest.mark.parametrize("fmt", ["xml.gz", "csv", "parquet"])
 def test_conversion_round_trips(fcd_xml, tmp_path, fmt):
     xml = shutil.copy(fcd_xml, tmp_path / "episode_00000.xml")
     expected = read_fcd(xml)
+    size = xml.stat().st_size
     out = convert(xml, fmt)
     assert out == tmp_path / f"episode_00000.{fmt}"
     assert sorted(p.name for p in tmp_path.iterdir()) == [out.name]  # XML gone, no temp file
-    back = pd.read_csv(out) if fmt == "csv" else pd.read_parquet(out)
+    if fmt == "xml.gz":
+        assert gzip.decompress(out.read_bytes()).startswith(b"<?xml") and out.stat().st_size < size / 4
+    back = {"csv": pd.read_csv, "parquet": pd.read_parquet, "xml.gz": read_fcd}[fmt](out)
     pd.testing.assert_frame_equal(back, expected, check_dtype=fmt == "parquet")
 
 
@@ -85,6 +89,13 @@ def test_convert_rejects_an_unknown_format_and_keeps_the_xml(fcd_xml, tmp_path):
     with pytest.raises(ValueError, match="'feather'"):
         convert(xml, "feather")
     assert convert(xml, "xml") == xml and xml.exists()
+
+
+def test_a_truncated_gzip_names_the_file(fcd_xml, tmp_path):
+    gz = convert(shutil.copy(fcd_xml, tmp_path / "episode_00000.xml"), "xml.gz")
+    gz.write_bytes(gz.read_bytes()[:200])
+    with pytest.raises(ValueError, match="episode_00000.xml.gz: not a readable FCD"):
+        read_fcd(gz)
 
 
 def test_any_attribute_set_is_read_by_name(fcd_xml, tmp_path):

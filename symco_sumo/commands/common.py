@@ -12,7 +12,7 @@ from symco_sumo.config import MISSIONS, SETTINGS
 from symco_sumo.errors import ConfigError
 
 BACKENDS = ("libsumo", "traci")
-FCD_FORMATS = ("xml", "csv", "parquet")
+FCD_FORMATS = ("xml", "xml.gz", "csv", "parquet")  # symco_sumo.fcd.FORMATS
 DEVICES = ("auto", "cpu", "cuda")
 
 
@@ -181,8 +181,8 @@ def add_fcd_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--fcd-output", default=None, metavar="DIR",
                    help="write SUMO's FCD trajectories, one file per episode (DIR/episode_00000.xml, ...)")
     p.add_argument("--fcd-format", choices=FCD_FORMATS, default=None,
-                   help="keep SUMO's XML or convert each FCD file to csv/parquet after its episode "
-                        "(needs --fcd-output); default xml")
+                   help="keep SUMO's XML, gzip it (xml.gz: ~1/10 of the size, the same XML) or convert "
+                        "each FCD file to csv/parquet after its episode (needs --fcd-output); default xml")
 
 
 def fcd_options(args) -> tuple[str | None, str]:
@@ -214,13 +214,13 @@ def make_dir(path, option: str = "--out") -> Path:
 
 
 def clear_fcd_dir(path) -> None:
-    """Remove an earlier run's episode files (``episode_*.xml|csv|parquet`` and unfinished
-    ``*.part``) so that a rerun with fewer episodes leaves only its own."""
+    """Remove an earlier run's episode files (``episode_*.xml|xml.gz|csv|parquet`` and
+    unfinished ``*.part``) so that a rerun with fewer episodes leaves only its own."""
     path = Path(path)
     if not path.is_dir():
         return
     for f in path.iterdir():
-        if f.name.startswith("episode_") and f.suffix in (".xml", ".csv", ".parquet", ".part"):
+        if f.name.startswith("episode_") and f.name.endswith((".xml", ".xml.gz", ".csv", ".parquet", ".part")):
             f.unlink()
 
 

@@ -66,7 +66,7 @@ def _label(trials: list[dict], group: str) -> str:
 
 def _fcd_files(trial: dict) -> list[Path]:
     d = Path(trial["dir"]) / "eval_low" / "fcd"
-    return sorted(p for p in d.glob("episode_*") if p.suffix in (".xml", ".csv", ".parquet"))
+    return sorted(p for p in d.glob("episode_*") if p.name.endswith((".xml", ".xml.gz", ".csv", ".parquet")))
 
 
 def _read(path: Path) -> pd.DataFrame:

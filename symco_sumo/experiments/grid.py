@@ -6,7 +6,7 @@ in its own directory ``OUT/trials/<name>/``::
     trial.json                 the trial's definition (a plain dict)
     train/                     a :class:`~symco_sumo.training.Trainer` run dir
     eval_<level>/episodes.csv  one metrics row per test episode (written complete)
-    eval_low/fcd/              SUMO FCD of the first few low-randomness test episodes
+    eval_low/fcd/              SUMO FCD of the first few low-randomness test episodes (.xml.gz)
     DONE.json                  written last: the trial is complete
 
 Re-running the same command skips trials with ``DONE.json``, resumes training from
@@ -50,17 +50,20 @@ TEST_SEED = 10_000  # first test episode seed: apart from training seeds, same f
 # budget -> (train episodes, test episodes per randomness level, TrainConfig preset)
 BUDGETS = {
     "paper": (15_000, 3_000, "paper"),
-    # the learning recipe of docs/learning.md ("sim_w05" in scripts/bench_learning.py):
-    # competent within 450-600 episodes at low randomness, ~35-45 min a trial on one core
+    # the learning recipe of docs/learning.md ("sim_w05_polyak_t5_mse_r50k_v10" in
+    # scripts/bench_learning.py): HV+SC competent at episode 420 and 460 for two of three
+    # seeds (the third not by 650); 600 episodes are ~23 min of training on one core
     "full-cpu": (600, 200, "cpu"),
     "cpu": (300, 100, "cpu"),
     "tiny": (3, 2, "cpu"),
 }
-# budget -> changes to its preset's TrainConfig (the DQN's under "dqn"); part of a trial's
-# definition, so a trial run with another recipe is refused, not mixed in
+# budget -> changes to its preset's TrainConfig (TrainConfig.with_changes); part of a
+# trial's definition (JSON), so a trial run with another recipe is refused, not mixed in
 RECIPES = {
-    "full-cpu": {"schedule": "simultaneous", "validate_every": 50, "validate_episodes": 50,
-                 "dqn": {"network_width": 0.5}},
+    "full-cpu": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
+                 "validate_every": 10, "validate_episodes": 50, "validate_screen": 10,
+                 "checkpoint_every": 50,
+                 "dqn": {"network_width": 0.5, "target_tau": 0.005, "loss": "mse", "replay_capacity": 50_000}},
 }
 MODEL_FILE = "model.pt"  # a finished trial's deployed network (half precision, with its config)
 
@@ -153,8 +156,10 @@ def build_trials(
             )
     root = Path(out) / "trials"
     trials = []
-    for cell in cells:
-        for seed in range(seeds):
+    # seed-major: a grid stopped part-way (or shared across sessions) covers every cell
+    # with seed 0 before any cell gets seed 1
+    for seed in range(seeds):
+        for cell in cells:
             prefix = "svo" if experiment == "svo" else ""
             name = f"{prefix}{cell['group']}-s{seed}".replace("+", "_")
             trials.append(
@@ -177,10 +182,8 @@ def build_trials(
 
 def train_config(trial: dict) -> TrainConfig:
     """The TrainConfig of a trial."""
-    base = TrainConfig.preset(trial["preset"])
-    recipe = dict(trial.get("recipe") or {})
-    dqn = base.dqn.replace(**recipe.pop("dqn", {}), network=trial["network"])
-    base = dataclasses.replace(base, **recipe)
+    base = TrainConfig.preset(trial["preset"]).with_changes(trial.get("recipe") or {})
+    dqn = base.dqn.replace(network=trial["network"])
     overrides = {"lambda_s": float(trial["lambda_s"])} if "lambda_s" in trial else {}
     env = base.env.replace(mission=trial["mission"],
                            reward=RewardConfig.preset(trial["setting"], **overrides))
@@ -327,7 +330,8 @@ def _evaluate(trial: dict, cfg: TrainConfig, policy_path: Path, level: str, d: P
             continue
         env = MergeParallelEnv(env_cfg, fcd_dir=str(part / "fcd") if fcd else None)
         try:
-            df = run_episodes(env, policy, count, TEST_SEED + first, progress=progress, desc=desc)
+            df = run_episodes(env, policy, count, TEST_SEED + first, progress=progress, desc=desc,
+                              fcd_format="xml.gz")
         finally:
             env.close()
         df["episode"] += first

@@ -212,6 +212,21 @@ class TrainConfig:
     def replace(self, **changes) -> TrainConfig:
         return dataclasses.replace(self, **changes)
 
+    def with_changes(self, changes: dict) -> TrainConfig:
+        """This config with a *recipe* applied: a plain dict of TrainConfig fields whose
+        ``"dqn"``, ``"env"`` and ``"observation"`` entries are dicts of changes to
+        :class:`DQNConfig`, :class:`EnvConfig` and the env's observation config (e.g.
+        ``{"loss": "mse"}``, ``{"history": 5}``). The recipes of ``scripts/bench_learning.py``
+        and of the experiments' budgets are such dicts, so they stay JSON in a trial's
+        definition."""
+        changes = dict(changes)
+        dqn = self.dqn.replace(**changes.pop("dqn", {}))
+        env = self.env.replace(**changes.pop("env", {}))
+        if "observation" in changes:
+            env = env.replace(observation=dataclasses.replace(env.observation, **changes.pop("observation")))
+        lists = {k: tuple(v) for k, v in changes.items() if isinstance(v, list)}  # JSON keeps tuples as lists
+        return dataclasses.replace(self, **{**changes, **lists}, dqn=dqn, env=env)
+
     def episode_explorers(self, episode: int, n_agents: int) -> tuple[int, ...] | None:
         """The agents that explore in training episode ``episode`` (None: all of them)."""
         k = self.explorers

@@ -57,7 +57,7 @@ def test_settings_end_to_end(settings_run):
     assert (trial / "DONE.json").exists() and (trial / "train" / "policy.pt").exists()
     eps = pd.read_csv(trial / "eval_low" / "episodes.csv")
     assert len(eps) == 2 and eps["fcd_file"].notna().all()
-    assert len(list((trial / "eval_low" / "fcd").glob("episode_*.xml"))) == 2
+    assert len(list((trial / "eval_low" / "fcd").glob("episode_*.xml.gz"))) == 2
     assert not list(out.glob("trials/*/eval_*.part"))
 
 
@@ -161,7 +161,9 @@ def test_grid_definitions(tmp_path):
     full = build_trials("settings", tmp_path, budget="full-cpu", settings=["AV+C"])[0]
     assert (full["train_episodes"], full["test_episodes"]) == (600, 200)
     cfg = train_config(full)
-    assert cfg.schedule == "simultaneous" and cfg.dqn.network_width == 0.5 and cfg.validate_every == 50
+    assert cfg.schedule == "simultaneous" and cfg.dqn.network_width == 0.5 and cfg.validate_every == 10
+    assert cfg.dqn.loss == "mse" and cfg.dqn.replay_capacity == 50_000 and cfg.env.observation.history == 5
+    assert cfg.validate_screen == 10
     assert cfg.env.mission == "av" and cfg.episodes == 600
 
 

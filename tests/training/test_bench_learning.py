@@ -91,3 +91,15 @@ def test_the_documented_symco_train_command_is_the_mse_recipe(tmp_path):
     cfg = config_from_args(build_parser().parse_args(line))
     assert cfg.dqn.loss == "mse" and cfg.dqn.replay_capacity == 50_000 and cfg.validate_screen == 10
     assert cfg.to_dict() == bench.config("sim_w05_polyak_t5_mse_r50k_v10", 0, 10).replace(episodes=20_000).to_dict()
+
+
+def test_the_full_cpu_budget_trains_the_benchmarked_recipe():
+    """``symco experiment --budget full-cpu`` trains HV+SC exactly as the time-to-competence
+    recipe of docs/learning.md does; only the number of episodes differs."""
+    from symco_sumo.experiments.grid import build_trials, train_config
+
+    trial = next(t for t in build_trials("settings", "unused", budget="full-cpu") if t["group"] == "HV+SC")
+    grid = train_config(trial).to_dict()
+    bench_cfg = bench.config("sim_w05_polyak_t5_mse_r50k_v10", seed=0, validate_every=10).to_dict()
+    assert grid.pop("episodes") == 600 and bench_cfg.pop("episodes") == 1_000_000
+    assert grid == bench_cfg
