@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import argparse
 import shlex
-import subprocess
 import sys
 from pathlib import Path
 
@@ -78,15 +77,6 @@ def parser() -> argparse.ArgumentParser:
                    help="output folder of models_table.csv and models_table.md "
                         "(default: docs/results/models of the repository)")
     return p
-
-
-def _commit() -> str:
-    try:
-        r = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
-                           text=True, timeout=10)
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-    return r.stdout.strip() if r.returncode == 0 and r.stdout.strip() else "unknown"
 
 
 def _row(label: str, level: str, df) -> dict:
@@ -192,11 +182,11 @@ def run(args, argv: list[str]) -> int:
 
     import pandas as pd
 
-    from symco_sumo.files import write_csv, write_text
+    from symco_sumo.files import git_commit, write_csv, write_text
 
     command = shlex.join(["python", "scripts/models_table.py", *argv])
     csv = write_csv(out / "models_table.csv", pd.DataFrame(rows))
-    md = write_text(out / "models_table.md", _markdown(rows, command, _commit(), args.episodes))
+    md = write_text(out / "models_table.md", _markdown(rows, command, git_commit(ROOT), args.episodes))
     print(f"wrote {csv} and {md}")
     return 0
 

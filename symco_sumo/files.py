@@ -164,3 +164,21 @@ def read_json(path: str | os.PathLike[str], what: str = "JSON file") -> Any:
         return json.loads(text)
     except json.JSONDecodeError as exc:
         raise ConfigError(f"{path}: not a valid {what} ({exc.msg} at line {exc.lineno})") from None
+
+
+def git_commit(path: str | os.PathLike[str] | None = None) -> str:
+    """The short git commit of the checkout holding ``path`` (default: this package),
+    ``-dirty`` appended when tracked files differ from it; ``"unknown"`` outside git."""
+    import subprocess
+
+    cwd = Path(path) if path is not None else Path(__file__).resolve().parent
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=cwd, capture_output=True,
+                              text=True, timeout=10)
+        if head.returncode != 0 or not head.stdout.strip():
+            return "unknown"
+        dirty = subprocess.run(["git", "diff", "--quiet", "HEAD", "--", "."], cwd=cwd, capture_output=True,
+                               timeout=10).returncode == 1
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return head.stdout.strip() + ("-dirty" if dirty else "")

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from symco_sumo.commands.common import add_quiet, make_dir, positive_int
 from symco_sumo.errors import SymcoError
-from symco_sumo.experiments.grid import BUDGETS, MISSIONS, NETWORK_NAMES, SETTINGS
+from symco_sumo.experiments.grid import ARCHITECTURES, BUDGETS, MISSIONS, NETWORK_NAMES, SETTINGS
 
 
 def _csv_list(text: str) -> list[str]:
@@ -88,6 +88,11 @@ def run_plot(args) -> int:
               f"or missing): {', '.join(unfinished)}")
     write_results(out, echo=not args.quiet)
     paths = make_figures(out)
+    if args.models:
+        from symco_sumo.experiments.models import export_models
+
+        make_dir(args.models, "--models")
+        paths += export_models(out, args.models)
     for p in paths:
         print(f"wrote {p}")
     return 0
@@ -142,11 +147,13 @@ def register(sub) -> None:
                    help="Q-network (default conv3d)")
     _common(e)
 
-    e = esub.add_parser("architectures", help="the four Q-networks on one setting",
-                        description="conv3d, mnih2013, egorov2016 and toghi2021 trained and tested "
-                        "on one setting (default HV+SC): the paper's architecture table.")
+    e = esub.add_parser("architectures", help="the four Q-networks (and the occupancy grid) on one setting",
+                        description="conv3d, mnih2013, egorov2016 and toghi2021 on the VelocityMap, and an "
+                        "MLP on the occupancy grid (occupancy_mlp), trained and tested on one setting "
+                        "(default HV+SC): the paper's architecture and representation tables.")
     e.add_argument("--networks", type=_csv_list, default=None, metavar="LIST",
-                   help=f"only these networks (default all: {','.join(NETWORK_NAMES)})")
+                   help=f"only these groups (default all: {','.join(ARCHITECTURES)}; occupancy_mlp is a "
+                   "fully connected network on the occupancy grid, the others read the VelocityMap)")
     e.add_argument("--setting", type=str.upper, choices=SETTINGS, default="SC",
                    help="reward setting (default SC)")
     e.add_argument("--mission", choices=MISSIONS, default="hv",
@@ -165,8 +172,13 @@ def register(sub) -> None:
     _common(e)
 
     p = sub.add_parser("plot", help="remake results.csv/md and figures of an experiment directory",
-                       description="Rebuild OUT/results.csv, OUT/results.md and OUT/figures/*.png|pdf "
-                       "from the trials found in DIR (figures whose data is missing are skipped).")
+                       description="Rebuild OUT/results.csv, OUT/results.md, OUT/verdicts.md (H1-H3, when "
+                       "their groups are there), OUT/cost.csv|md and OUT/figures/*.png|pdf from the trials "
+                       "found in DIR (figures whose data is missing are skipped).")
     p.add_argument("dir", metavar="DIR", help="an experiment directory (the --out of `symco experiment`)")
     p.add_argument("--quiet", action="store_true", help="do not print the table")
+    p.add_argument("--models", default=None, metavar="DEST",
+                   help="also copy each group's lowest-seed deployed network (model.pt, half precision) "
+                        "to DEST/<trial>_seed<k>.pt, e.g. models/settings/hv_sc_seed0.pt, with a "
+                        "DEST/README.md card of their trials, commits and test results")
     p.set_defaults(func=run_plot)

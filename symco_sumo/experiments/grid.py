@@ -15,7 +15,8 @@ Re-running the same command skips trials with ``DONE.json``, resumes training fr
 Experiments:
 
 - ``settings``: mission {hv, av} × setting {E, C, S, SC} × seeds.
-- ``architectures``: the four Q-networks on one setting (default HV+SC).
+- ``architectures``: the four Q-networks on one setting (default HV+SC), and a fully
+  connected network on the occupancy grid (``occupancy_mlp``).
 - ``svo``: λE = λC = 1 and λS = ratio · (λC + λE) for a sweep of ratios (mission hv).
 
 :func:`run_trial` takes and returns plain dicts, so it runs unchanged in this process,
@@ -36,12 +37,17 @@ from pathlib import Path
 from symco_sumo.agents.config import IMAGE_NETWORKS
 from symco_sumo.config import MISSIONS, SETTINGS, RewardConfig
 from symco_sumo.errors import ConfigError, SymcoError
-from symco_sumo.files import read_json, write_csv, write_json
+from symco_sumo.files import git_commit, read_json, write_csv, write_json
+from symco_sumo.observe.config import observation_config
 from symco_sumo.training.config import TrainConfig
 
 EXPERIMENTS = ("settings", "architectures", "svo")
 SETTINGS = tuple(SETTINGS)
-NETWORK_NAMES = IMAGE_NETWORKS
+NETWORK_NAMES = IMAGE_NETWORKS  # Q-networks on the VelocityMap
+# the architectures experiment's groups: the four VelocityMap networks, and the paper's
+# other representation, the occupancy grid, through a fully connected network
+OCCUPANCY_GROUP = "occupancy_mlp"
+ARCHITECTURES = (*IMAGE_NETWORKS, OCCUPANCY_GROUP)
 SVO_RATIOS = (0.0, 0.25, 0.5, 1.0, 2.0, 4.0)
 LEVELS = ("low", "medium", "high")
 FCD_EPISODES = 5  # low-randomness test episodes with FCD, for trajectory figures
@@ -132,12 +138,16 @@ def build_trials(
         if wanted:  # keep the user's order
             cells.sort(key=lambda c: wanted.index(c["group"]))
     elif experiment == "architectures":
-        nets = list(networks) if networks else list(NETWORK_NAMES)
-        bad = [n for n in nets if n not in NETWORK_NAMES]
+        nets = list(networks) if networks else list(ARCHITECTURES)
+        bad = [n for n in nets if n not in ARCHITECTURES]
         if bad:
-            raise ConfigError(f"--networks: unknown {bad}; expected some of {list(NETWORK_NAMES)}")
+            raise ConfigError(f"--networks: unknown {bad}; expected some of {list(ARCHITECTURES)}")
         for n in nets:
-            cells.append(dict(group=n, mission=mission, setting=setting, network=n))
+            if n == OCCUPANCY_GROUP:  # the occupancy grid's defaults (one frame, as highway-env)
+                cells.append(dict(group=n, mission=mission, setting=setting, network="mlp",
+                                  observation="occupancy_grid"))
+            else:
+                cells.append(dict(group=n, mission=mission, setting=setting, network=n))
     else:
         rs = list(ratios) if ratios is not None and len(ratios) else list(SVO_RATIOS)
         for r in rs:
@@ -187,6 +197,8 @@ def train_config(trial: dict) -> TrainConfig:
     overrides = {"lambda_s": float(trial["lambda_s"])} if "lambda_s" in trial else {}
     env = base.env.replace(mission=trial["mission"],
                            reward=RewardConfig.preset(trial["setting"], **overrides))
+    if "observation" in trial:
+        env = env.replace(observation=observation_config(trial["observation"]))
     return dataclasses.replace(
         base,
         env=env,
@@ -200,8 +212,8 @@ def train_config(trial: dict) -> TrainConfig:
 
 
 # keys whose change makes a finished trial a different trial
-_IDENTITY = ("experiment", "mission", "setting", "network", "seed", "train_episodes", "test_episodes",
-             "preset", "lambda_s", "recipe")
+_IDENTITY = ("experiment", "mission", "setting", "network", "observation", "seed", "train_episodes",
+             "test_episodes", "preset", "lambda_s", "recipe")
 
 
 def _check_same(trial: dict, path: Path) -> None:
@@ -253,8 +265,11 @@ def run_trial(trial: dict, progress: bool = False) -> dict:
     if done.exists():  # asked for more levels than an earlier run evaluated
         evals = read_json(done, "trial record").get("evaluations", {})
         done.unlink()
+    eval_s = {}
     for level in trial["levels"]:
+        t = time.time()
         evals[level] = str(_evaluate(trial, cfg, policy_path, level, d, progress))
+        eval_s[level] = time.time() - t  # ~0 for a level evaluated by an earlier invocation
     _deploy(cfg, policy_path, d / MODEL_FILE)
     record = {
         "name": trial["name"],
@@ -264,11 +279,23 @@ def run_trial(trial: dict, progress: bool = False) -> dict:
         "test_episodes": trial["test_episodes"],
         "evaluations": evals,
         "model": MODEL_FILE,
-        "wall_s": time.time() - t0,
+        "wall_s": time.time() - t0,  # this invocation's (a resumed trial's is partial)
+        "train_s": _train_seconds(d / "train"),  # summed over every invocation
+        "eval_s": eval_s,
+        "commit": git_commit(),  # of the code that finished the trial
         "finished": time.strftime("%Y-%m-%dT%H:%M:%S"),
     }
     write_json(done, record)
     return {**record, "skipped": False}
+
+
+def _train_seconds(run_dir: Path) -> float | None:
+    """Training wall time summed over resumes (the trainer's timing.json), or None."""
+    timing = run_dir / "timing.json"
+    if not timing.exists():
+        return None
+    data = read_json(timing, "training timing")  # act_s and env_s are parts of collect_s
+    return float(sum(data.get(k, 0.0) for k in ("collect_s", "learn_s", "validate_s", "checkpoint_s")))
 
 
 def _deploy(cfg: TrainConfig, policy_path: Path, dst: Path) -> None:

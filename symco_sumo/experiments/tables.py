@@ -3,7 +3,10 @@
 Rows: one per group (setting, network or λS/(λC+λE) ratio) × randomness level.
 Columns: crashed C %, merging failed MF %, distance travelled DT m, each with a 95 %
 confidence interval over every test episode of every seed (Wilson for the two
-proportions, normal for DT), and the numbers of seeds and episodes.
+proportions, normal for DT); the spread over training seeds (``C % per seed``,
+``MF % per seed``: each seed's rate, in seed order); and the numbers of seeds and episodes.
+
+:func:`cost_table` gives the wall time of every finished trial (training and evaluation).
 """
 
 from __future__ import annotations
@@ -50,6 +53,9 @@ def results_table(episodes: pd.DataFrame) -> pd.DataFrame:
             row[name] = v
             row[f"{name} lo"] = lo
             row[f"{name} hi"] = hi
+        for name, col in (("C %", "crashed"), ("MF %", "merge_failed")):
+            per_seed = 100 * g[col].astype(float).groupby(g["trial_seed"]).mean()
+            row[f"{name} per seed"] = " / ".join(f"{v:.1f}" for v in per_seed.sort_index())
         row["seeds"] = g["trial_seed"].nunique()
         row["episodes"] = len(g)
         rows.append(row)
@@ -68,7 +74,8 @@ def to_markdown(table: pd.DataFrame) -> str:
     """``value [lo, hi]`` cells, one markdown table per experiment."""
     parts = []
     for exp, t in table.groupby("experiment", sort=False):
-        head = [GROUP_TITLE.get(exp, "group"), "randomness", "C %", "MF %", "DT m", "seeds", "episodes"]
+        head = [GROUP_TITLE.get(exp, "group"), "randomness", "C %", "MF %", "DT m",
+                "C % per seed", "MF % per seed", "seeds", "episodes"]
         lines = [f"### {exp}", "", "| " + " | ".join(head) + " |",
                  "|" + "|".join("---" for _ in head) + "|"]
         for _, r in t.iterrows():
@@ -77,14 +84,62 @@ def to_markdown(table: pd.DataFrame) -> str:
                 lo, hi = r[f"{name} lo"], r[f"{name} hi"]
                 ci = f" [{lo:{fmt}}, {hi:{fmt}}]" if not (math.isnan(lo) or math.isnan(hi)) else ""
                 cells.append(f"{r[name]:{fmt}}{ci}")
-            cells += [str(int(r["seeds"])), str(int(r["episodes"]))]
+            cells += [r["C % per seed"], r["MF % per seed"], str(int(r["seeds"])), str(int(r["episodes"]))]
             lines.append("| " + " | ".join(cells) + " |")
         parts.append("\n".join(lines))
     return "\n\n".join(parts) + "\n"
 
 
+PAPER_HOURS = 33.0  # REFERENCE §1: one 15,000-episode training run on a V100 + Xeon 6126
+PAPER_EPISODES = 15_000
+
+
+def cost_table(out) -> pd.DataFrame:
+    """Wall time of every finished trial (``DONE.json``): training minutes summed over
+    resumes (the trainer's ``timing.json``) and evaluation minutes over its levels."""
+    from symco_sumo.files import read_json
+
+    rows = []
+    for done in sorted(Path(out).glob("trials/*/DONE.json")):
+        rec = read_json(done, "trial record")
+        train_s = rec.get("train_s")
+        timing = done.parent / "train" / "timing.json"
+        if train_s is None and timing.exists():  # trials finished before train_s was recorded
+            t = read_json(timing, "training timing")
+            train_s = sum(t.get(k, 0.0) for k in ("collect_s", "learn_s", "validate_s", "checkpoint_s"))
+        eval_s = sum(rec["eval_s"].values()) if "eval_s" in rec else (
+            rec["wall_s"] - train_s if train_s is not None else None)  # one-invocation trials
+        rows.append({"trial": done.parent.name, "experiment": rec.get("experiment"), "group": str(rec.get("group")),
+                     "train_episodes": rec.get("train_episodes"),
+                     "train_min": None if train_s is None else train_s / 60,
+                     "eval_min": None if eval_s is None else eval_s / 60,
+                     "finished": rec.get("finished")})
+    table = pd.DataFrame(rows)
+    if not table.empty:
+        table["total_min"] = table["train_min"] + table["eval_min"]
+    return table
+
+
+def cost_markdown(cost: pd.DataFrame) -> str:
+    """Per-trial minutes, their sum, and the paper's cost for the same episodes."""
+    lines = ["| trial | train episodes | train min | eval min | total min |", "|---|---|---|---|---|"]
+    for _, r in cost.iterrows():
+        lines.append(f"| {r['trial']} | {r['train_episodes']} | {r['train_min']:.1f} | {r['eval_min']:.1f} "
+                     f"| {r['total_min']:.1f} |")
+    total_h = cost["total_min"].sum() / 60
+    episodes = cost["train_episodes"].sum()
+    paper_h = PAPER_HOURS * episodes / PAPER_EPISODES
+    lines += ["", f"{len(cost)} trials, {episodes} training episodes: **{total_h:.1f} h** of one core "
+              f"(mean {cost['total_min'].mean():.1f} min a trial). At the paper's {PAPER_HOURS:g} h per "
+              f"{PAPER_EPISODES:,} episodes on a V100, the same episodes would take {paper_h:.1f} h; the paper "
+              f"trained {PAPER_EPISODES:,} episodes a run, {PAPER_HOURS:g} h a trial."]
+    return "\n".join(lines) + "\n"
+
+
 def write_results(out, *, echo: bool = True) -> pd.DataFrame:
-    """Write ``out/results.csv`` and ``out/results.md`` (and print the markdown)."""
+    """Write ``out/results.csv`` and ``out/results.md`` (and print the markdown), the
+    hypotheses' verdicts (``verdicts.md``) and the trials' cost (``cost.csv``, ``cost.md``)."""
+    from symco_sumo.experiments.verdicts import verdicts_markdown
     from symco_sumo.files import write_csv, write_text
 
     out = Path(out)
@@ -95,9 +150,18 @@ def write_results(out, *, echo: bool = True) -> pd.DataFrame:
     write_csv(out / "results.csv", table)
     md = to_markdown(table)
     write_text(out / "results.md", md)
+    verdicts = verdicts_markdown(table)
+    if verdicts:
+        write_text(out / "verdicts.md", verdicts)
+    cost = cost_table(out)
+    if not cost.empty and cost["total_min"].notna().all():
+        write_csv(out / "cost.csv", cost)
+        write_text(out / "cost.md", cost_markdown(cost))
     if echo:
         print(md)
+        if verdicts:
+            print(verdicts)
     return table
 
 
-__all__ = ["load_episodes", "results_table", "to_markdown", "write_results"]
+__all__ = ["cost_markdown", "cost_table", "load_episodes", "results_table", "to_markdown", "write_results"]

@@ -49,7 +49,13 @@ def test_settings_end_to_end(settings_run):
     for col in ("C %", "C % lo", "C % hi", "MF %", "DT m", "DT m lo", "DT m hi"):
         assert col in table and table[col].notna().all()
     assert (table["episodes"] == 2).all()
+    assert set(table["MF % per seed"].astype(str)) <= {"0.0", "50.0", "100.0"}  # one seed, 2 episodes
     assert "| HV+SC | low |" in (out / "results.md").read_text()
+    cost = pd.read_csv(out / "cost.csv")  # every finished trial's minutes, and their sum
+    assert list(cost["trial"]) == ["HV_E-s0", "HV_SC-s0"] and (cost["train_min"] > 0).all()
+    assert (cost["eval_min"] > 0).all() and "training episodes" in (out / "cost.md").read_text()
+    done = json.loads((out / "trials" / "HV_SC-s0" / "DONE.json").read_text())
+    assert set(done["eval_s"]) == {"low"} and done["train_s"] > 0 and done["commit"]
     assert "HV+SC" in r.stdout
     for name in ("trajectories", "distance", "guide_speed", "training"):
         assert {f"{name}.png", f"{name}.pdf"} <= figures(out)
@@ -62,17 +68,28 @@ def test_settings_end_to_end(settings_run):
 
 
 def test_architectures_and_plot(tmp_path):
-    r = symco("experiment", "architectures", *TINY, "--networks", "conv3d,mnih2013", "--out", tmp_path)
+    r = symco("experiment", "architectures", *TINY, "--networks", "conv3d,occupancy_mlp", "--out", tmp_path)
     assert r.returncode == 0, r.stderr
     table = pd.read_csv(tmp_path / "results.csv")
-    assert list(table["group"]) == ["conv3d", "mnih2013"]
+    assert list(table["group"]) == ["conv3d", "occupancy_mlp"]
     assert (table["experiment"] == "architectures").all()
+    cfg = json.loads((tmp_path / "trials" / "occupancy_mlp-s0" / "train" / "config.json").read_text())
+    assert cfg["config"]["dqn"]["network"] == "mlp"
+    assert cfg["config"]["env"]["observation"]["kind"] == "occupancy_grid"
     shutil.rmtree(tmp_path / "figures")
     (tmp_path / "results.csv").unlink()
-    r = symco("plot", tmp_path, "--quiet")
+    models = tmp_path / "models" / "architectures"
+    r = symco("plot", tmp_path, "--quiet", "--models", models)
     assert r.returncode == 0, r.stderr
     assert {"training.png", "training.pdf", "distance.png"} <= figures(tmp_path)
     assert (tmp_path / "results.csv").exists()
+    # each group's lowest-seed network, with a card naming its trial and test results
+    assert sorted(p.name for p in models.iterdir()) == ["README.md", "conv3d_seed0.pt", "occupancy_mlp_seed0.pt"]
+    card = (models / "README.md").read_text()
+    assert "| `occupancy_mlp_seed0.pt` | occupancy_mlp seed 0 | 3 |" in card and "low 0.0 / " in card
+    r = symco("evaluate", "--checkpoint", models / "occupancy_mlp_seed0.pt", "--episodes", 1,
+              "--out", tmp_path / "e", "--quiet")
+    assert r.returncode == 0, r.stderr
 
 
 def test_svo_sweep(tmp_path):
@@ -147,7 +164,10 @@ def test_grid_definitions(tmp_path):
 
     assert len(build_trials("settings", tmp_path, seeds=2)) == 16
     arch = build_trials("architectures", tmp_path)
-    assert [t["network"] for t in arch] == ["conv3d", "mnih2013", "egorov2016", "toghi2021"]
+    assert [t["network"] for t in arch] == ["conv3d", "mnih2013", "egorov2016", "toghi2021", "mlp"]
+    assert arch[-1]["group"] == "occupancy_mlp" and arch[-1]["observation"] == "occupancy_grid"
+    seed_major = build_trials("settings", tmp_path, seeds=2)
+    assert [t["name"] for t in seed_major[7:9]] == ["AV_SC-s0", "HV_E-s1"]  # every cell's seed 0 first
     assert {(t["mission"], t["setting"]) for t in arch} == {("hv", "SC")}
     svo = build_trials("svo", tmp_path, budget="paper")
     assert [t["ratio"] for t in svo] == [0, 0.25, 0.5, 1, 2, 4]

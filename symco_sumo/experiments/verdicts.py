@@ -1,0 +1,132 @@
+"""The paper's hypotheses judged from a results table (REFERENCE §1, Hypotheses).
+
+- **H1** (HV mission): HV+SC fails the merge less often than HV+C and HV+E, without
+  crashing more.
+- **H2** (AV mission): AV+C and AV+SC are alike, and both fail the merge less often than
+  AV+E.
+- **H3** (SVO sweep): too much altruism hurts: the crashed + merge-failed rate is
+  lowest at a ratio λS/(λC+λE) inside the sweep, not at its largest ratio.
+
+Every comparison uses the table's 95 % intervals (over all test episodes of all seeds):
+``a`` is *clearly* lower than ``b`` when a's upper bound is below b's lower bound; when
+only the point estimates differ that way the difference is *within the intervals*.
+A hypothesis is judged at each randomness level its groups were tested at; one whose
+groups are missing from the table is left out.
+"""
+
+from __future__ import annotations
+
+import pandas as pd
+
+LEVELS = ("low", "medium", "high")
+
+
+def compare(a: pd.Series, b: pd.Series, metric: str) -> str:
+    """``"clearly lower"``, ``"clearly higher"``, ``"lower within CIs"``,
+    ``"higher within CIs"`` or ``"equal"``: a's ``metric`` against b's."""
+    if a[f"{metric} hi"] < b[f"{metric} lo"]:
+        return "clearly lower"
+    if a[f"{metric} lo"] > b[f"{metric} hi"]:
+        return "clearly higher"
+    if a[metric] == b[metric]:
+        return "equal"
+    return "lower within CIs" if a[metric] < b[metric] else "higher within CIs"
+
+
+def _rows(table: pd.DataFrame, experiment: str, level: str) -> dict[str, pd.Series]:
+    t = table[(table["experiment"] == experiment) & (table["randomness"] == level)]
+    return {str(r["group"]): r for _, r in t.iterrows()}
+
+
+def _cell(r: pd.Series, metric: str) -> str:
+    return f"{r[metric]:.1f} [{r[f'{metric} lo']:.1f}, {r[f'{metric} hi']:.1f}]"
+
+
+def judge_h1(r: dict[str, pd.Series]) -> tuple[str, str]:
+    """(verdict, why) for H1 from the rows HV+SC, HV+C, HV+E of one level."""
+    sc = r["HV+SC"]
+    mf = {k: compare(sc, r[f"HV+{k}"], "MF %") for k in ("C", "E")}
+    crash = {k: compare(sc, r[f"HV+{k}"], "C %") for k in ("C", "E")}
+    more_crashes = [k for k, v in crash.items() if v == "clearly higher"]
+    if more_crashes:
+        return "does not hold", f"HV+SC crashes clearly more than HV+{' and HV+'.join(more_crashes)}"
+    if all(v == "clearly lower" for v in mf.values()):
+        return "holds", "HV+SC's merge-failed rate is clearly below both, its crash rate not clearly above either"
+    if all(v in ("clearly lower", "lower within CIs") for v in mf.values()):
+        return "holds within CIs only", "; ".join(f"MF vs HV+{k}: {v}" for k, v in mf.items())
+    return "does not hold", "; ".join(f"MF vs HV+{k}: {v}" for k, v in mf.items())
+
+
+def judge_h2(r: dict[str, pd.Series]) -> tuple[str, str]:
+    """(verdict, why) for H2 from the rows AV+C, AV+SC, AV+E of one level."""
+    c, sc, e = r["AV+C"], r["AV+SC"], r["AV+E"]
+    alike = [m for m in ("MF %", "C %") if compare(c, sc, m).startswith("clearly")]
+    better = {k: compare(x, e, "MF %") for k, x in (("AV+C", c), ("AV+SC", sc))}
+    why = "; ".join(f"MF {k} vs AV+E: {v}" for k, v in better.items())
+    if alike:
+        why = f"AV+C and AV+SC differ clearly in {' and '.join(alike)}; " + why
+    if not alike and all(v == "clearly lower" for v in better.values()):
+        return "holds", why
+    if not alike and all(v in ("clearly lower", "lower within CIs") for v in better.values()):
+        return "holds within CIs only", why
+    return "does not hold", why
+
+
+def judge_h3(rows: pd.DataFrame) -> tuple[str, str]:
+    """(verdict, why) for H3 from one level's rows of the SVO sweep (one per ratio)."""
+    rows = rows.sort_values("ratio")
+    score = rows["C %"] + rows["MF %"]
+    best = rows.loc[score.idxmin()]
+    ratios = list(rows["ratio"])
+    at = f"lowest C % + MF % = {score.min():.1f} at λS/(λC+λE) = {best['ratio']:g}"
+    if best["ratio"] == ratios[-1]:
+        return "does not hold", f"{at}, the sweep's largest ratio: more altruism kept helping"
+    if best["ratio"] == ratios[0]:
+        return "partly: no sympathy is best", f"{at}, the sweep's smallest ratio"
+    return "holds", f"{at}, inside the sweep ({ratios[0]:g}–{ratios[-1]:g}); at the largest: " \
+        f"{score.iloc[-1]:.1f}"
+
+
+def verdicts(table: pd.DataFrame) -> list[dict]:
+    """One dict per hypothesis × level: hypothesis, randomness, verdict, why, seeds, and
+    the numbers compared (``"<group> <metric>"`` cells)."""
+    out = []
+    for level in LEVELS:
+        r = _rows(table, "settings", level)
+        for h, groups, judge in (("H1", ("HV+SC", "HV+C", "HV+E"), judge_h1),
+                                 ("H2", ("AV+C", "AV+SC", "AV+E"), judge_h2)):
+            if all(g in r for g in groups):
+                verdict, why = judge(r)
+                cells = {f"{g} {m}": _cell(r[g], m) for g in groups for m in ("MF %", "C %")}
+                seeds = min(int(r[g]["seeds"]) for g in groups)
+                out.append({"hypothesis": h, "randomness": level, "verdict": verdict, "why": why,
+                            "seeds": seeds, **cells})
+        svo = table[(table["experiment"] == "svo") & (table["randomness"] == level)]
+        if "ratio" in svo and svo["ratio"].nunique() >= 3:
+            verdict, why = judge_h3(svo)
+            out.append({"hypothesis": "H3", "randomness": level, "verdict": verdict, "why": why,
+                        "seeds": int(svo["seeds"].min()),
+                        **{f"{r['ratio']:g} C+MF %": f"{r['C %'] + r['MF %']:.1f}" for _, r in svo.iterrows()}})
+    return out
+
+
+def verdicts_markdown(table: pd.DataFrame) -> str:
+    """The verdicts as markdown, one table per hypothesis; empty when none can be judged."""
+    rows = verdicts(table)
+    if not rows:
+        return ""
+    parts = ["## Verdicts", "", "Intervals are 95 % over all test episodes of all seeds; "
+             "'clearly' means the intervals do not overlap (symco_sumo/experiments/verdicts.py)."]
+    for h in ("H1", "H2", "H3"):
+        hrows = [r for r in rows if r["hypothesis"] == h]
+        if not hrows:
+            continue
+        cols = [k for k in hrows[0] if k not in ("hypothesis", "randomness", "verdict", "why", "seeds")]
+        head = ["randomness", "verdict", *cols, "seeds", "why"]
+        parts += ["", f"### {h}", "", "| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
+        for r in hrows:
+            parts.append("| " + " | ".join(str(r.get(k, "")) for k in head) + " |")
+    return "\n".join(parts) + "\n"
+
+
+__all__ = ["compare", "judge_h1", "judge_h2", "judge_h3", "verdicts", "verdicts_markdown"]
