@@ -21,6 +21,13 @@ from symco_sumo.rollout import mean_ci, wilson_pct
 
 LEVEL_ORDER = {"low": 0, "medium": 1, "high": 2}
 GROUP_TITLE = {"settings": "setting", "architectures": "network", "svo": "λS/(λC+λE)"}
+# the paper's architecture table (REFERENCE §1): network -> level -> (C %, MF %, DT m)
+PAPER_ARCHITECTURES = {
+    "conv3d": {"low": (3.3, 0.2, 334), "medium": (2.4, 0.4, 373), "high": (4.8, 1.0, 351)},
+    "mnih2013": {"low": (9.6, 7.2, 350), "medium": (41.2, 41.2, 240), "high": (12.9, 10.8, 344)},
+    "egorov2016": {"low": (19.7, 9.0, 312), "medium": (7.3, 1.7, 366), "high": (18.9, 8.4, 313)},
+    "toghi2021": {"low": (6.2, 0.0, 288), "medium": (65.2, 65.2, 304), "high": (78.9, 31.4, 212)},
+}
 
 
 def load_episodes(out) -> pd.DataFrame:
@@ -74,8 +81,9 @@ def to_markdown(table: pd.DataFrame) -> str:
     """``value [lo, hi]`` cells, one markdown table per experiment."""
     parts = []
     for exp, t in table.groupby("experiment", sort=False):
+        paper = exp == "architectures"  # the paper's row beside ours
         head = [GROUP_TITLE.get(exp, "group"), "randomness", "C %", "MF %", "DT m",
-                "C % per seed", "MF % per seed", "seeds", "episodes"]
+                "C % per seed", "MF % per seed", "seeds", "episodes"] + (["paper C / MF / DT"] if paper else [])
         lines = [f"### {exp}", "", "| " + " | ".join(head) + " |",
                  "|" + "|".join("---" for _ in head) + "|"]
         for _, r in t.iterrows():
@@ -85,6 +93,9 @@ def to_markdown(table: pd.DataFrame) -> str:
                 ci = f" [{lo:{fmt}}, {hi:{fmt}}]" if not (math.isnan(lo) or math.isnan(hi)) else ""
                 cells.append(f"{r[name]:{fmt}}{ci}")
             cells += [r["C % per seed"], r["MF % per seed"], str(int(r["seeds"])), str(int(r["episodes"]))]
+            if paper:
+                ref = PAPER_ARCHITECTURES.get(str(r["group"]), {}).get(r["randomness"])
+                cells.append(f"{ref[0]:g} / {ref[1]:g} / {ref[2]:g}" if ref else "—")
             lines.append("| " + " | ".join(cells) + " |")
         parts.append("\n".join(lines))
     return "\n\n".join(parts) + "\n"

@@ -73,6 +73,8 @@ def test_architectures_and_plot(tmp_path):
     table = pd.read_csv(tmp_path / "results.csv")
     assert list(table["group"]) == ["conv3d", "occupancy_mlp"]
     assert (table["experiment"] == "architectures").all()
+    md = (tmp_path / "results.md").read_text()  # the paper's row beside ours; it has no occupancy row
+    assert "paper C / MF / DT" in md and "| 3.3 / 0.2 / 334 |" in md and "| — |" in md
     cfg = json.loads((tmp_path / "trials" / "occupancy_mlp-s0" / "train" / "config.json").read_text())
     assert cfg["config"]["dqn"]["network"] == "mlp"
     assert cfg["config"]["env"]["observation"]["kind"] == "occupancy_grid"
