@@ -21,6 +21,10 @@ from symco_sumo.rollout import mean_ci, wilson_pct
 
 LEVEL_ORDER = {"low": 0, "medium": 1, "high": 2}
 GROUP_TITLE = {"settings": "setting", "architectures": "network", "svo": "λS/(λC+λE)"}
+# groups in the order the experiments define them (settings: HV then AV, E C S SC;
+# architectures: the paper's networks, then the occupancy grid); others as first seen
+GROUP_ORDER = (*(f"{m}+{s}" for m in ("HV", "AV") for s in ("E", "C", "S", "SC")),
+               "conv3d", "mnih2013", "egorov2016", "toghi2021", "occupancy_mlp")
 # the paper's architecture table (REFERENCE §1): network -> level -> (C %, MF %, DT m)
 PAPER_ARCHITECTURES = {
     "conv3d": {"low": (3.3, 0.2, 334), "medium": (2.4, 0.4, 373), "high": (4.8, 1.0, 351)},
@@ -69,7 +73,7 @@ def results_table(episodes: pd.DataFrame) -> pd.DataFrame:
     table = pd.DataFrame(rows)
     if table.empty:
         return table
-    first_seen = {g: i for i, g in enumerate(dict.fromkeys(episodes["group"]))}
+    first_seen = {g: i for i, g in enumerate(dict.fromkeys([*GROUP_ORDER, *episodes["group"]]))}
     table["_g"] = table["ratio"] if "ratio" in table else table["group"].map(first_seen)
     table["_g"] = table["_g"].fillna(table["group"].map(first_seen))
     table["_l"] = table["randomness"].map(LEVEL_ORDER)
