@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from symco_sumo.experiments.tables import LEVEL_ORDER, load_episodes, results_table
+from symco_sumo.experiments.tables import GROUP_ORDER, LEVEL_ORDER, load_episodes, results_table
 from symco_sumo.files import atomic_write
 
 
@@ -57,7 +57,8 @@ def _groups(trials: list[dict]) -> list[str]:
     if trials and all("ratio" in t for t in trials):
         return [str(g) for g in dict.fromkeys(
             t["group"] for t in sorted(trials, key=lambda t: t["ratio"]))]
-    return list(dict.fromkeys(t["group"] for t in trials))
+    seen = list(dict.fromkeys(t["group"] for t in trials))
+    return [g for g in GROUP_ORDER if g in seen] + [g for g in seen if g not in GROUP_ORDER]
 
 
 def _label(trials: list[dict], group: str) -> str:
