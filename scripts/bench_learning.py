@@ -6,7 +6,8 @@ validation episodes), plus gradient steps/s, env steps/s and where the wall time
         --time-limit 25 --limit today=40 --out runs/bench_learning
 
 A recipe is a name from RECIPES (changes to the cpu preset). Recipes run one after another
-in this invocation, so their figures come from the same machine state; each run directory
+in this invocation (``--jobs N``: N at once, each in its own process with one torch
+thread), so their figures come from the same machine state; each run directory
 is resumable (rerun the same command to continue an interrupted one, a finished one is
 read, not rerun). Minutes to competence count training and validation wall time up to that
 check. The last table gives each recipe's median over seeds and its speed-up over the
@@ -18,6 +19,8 @@ from __future__ import annotations
 
 import argparse
 import math
+import multiprocessing as mp
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 import numpy as np
@@ -238,6 +241,19 @@ def config(recipe: str, seed: int, validate_every: int) -> TrainConfig:
     return base.with_changes(RECIPES[recipe])
 
 
+def train(recipe: str, seed: int, validate_every: int, run: str, limit_min: float, one_thread: bool) -> None:
+    """Train (or resume) one run up to its time limit; a complete run is left as it is."""
+    if one_thread:
+        import torch
+
+        torch.set_num_threads(1)
+    run = Path(run)
+    state = run_status(run) if (run / "checkpoint.pt").exists() else None
+    if state is None or state.get("status") != "complete":
+        Trainer(config(recipe, seed, validate_every), run, resume=state is not None,
+                progress=not one_thread, time_limit_s=60.0 * limit_min).run()
+
+
 def summarize(run: Path, recipe: str, seed: int) -> dict:
     log = pd.read_csv(run / "train_log.csv")
     vlog = pd.read_csv(run / "validation_log.csv") if (run / "validation_log.csv").exists() else pd.DataFrame()
@@ -283,6 +299,10 @@ def main() -> None:
     p.add_argument("--summarize-only", action="store_true",
                    help="train nothing: read the run directories in --out (finished or stopped at their limit)")
     p.add_argument("--validate-every", type=int, default=100, help="episodes between checks (default 100)")
+    p.add_argument("--jobs", type=int, default=1,
+                   help="runs trained at once, each in its own process with one torch thread (default 1: "
+                        "one after another, every core for each); on a 2-core machine --jobs 2 halves the "
+                        "wall time, and every run shares the machine the same way")
     p.add_argument("--out", required=True, help="folder of the run directories and bench.csv")
     args = p.parse_args()
     out = Path(args.out)
@@ -292,20 +312,31 @@ def main() -> None:
         if name not in limits:
             p.error(f"--limit {item}: {name!r} is not one of the --recipe names")
         limits[name] = float(minutes)
+    if args.jobs < 1:
+        p.error(f"--jobs: expected >= 1, got {args.jobs}")
+    if args.validate_every < 1:
+        p.error(f"--validate-every: expected >= 1 (competence is read from the checks), got {args.validate_every}")
+    runs = [(recipe, seed, out / f"{recipe}_s{seed}") for seed in args.seed or [0] for recipe in args.recipe]
+    for recipe, seed, _ in runs:  # a bad config is one error here, not one per process
+        config(recipe, seed, args.validate_every)
+    if not args.summarize_only:
+        jobs = [(recipe, seed, args.validate_every, str(run), limits[recipe], args.jobs > 1)
+                for recipe, seed, run in runs]
+        if args.jobs == 1:
+            for job in jobs:
+                train(*job)
+        else:  # one fresh process per run (libsumo: one simulation a process), one torch thread each
+            ctx = mp.get_context("spawn")
+            with ProcessPoolExecutor(args.jobs, mp_context=ctx, max_tasks_per_child=1) as pool:
+                for f in as_completed([pool.submit(train, *job) for job in jobs]):
+                    f.result()
     rows = []
-    for seed in args.seed or [0]:
-        for recipe in args.recipe:
-            run = out / f"{recipe}_s{seed}"
-            if args.summarize_only and not (run / "train_log.csv").exists():
-                print(f"{run}: no run, skipped", flush=True)
-                continue
-            cfg = config(recipe, seed, args.validate_every)
-            state = run_status(run) if (run / "checkpoint.pt").exists() else None
-            if not args.summarize_only and (state is None or state.get("status") != "complete"):
-                Trainer(cfg, run, resume=state is not None, progress=True,
-                        time_limit_s=60.0 * limits[recipe]).run()
-            rows.append(summarize(run, recipe, seed) | {"limit_min": limits[recipe]})
-            print(rows[-1], flush=True)
+    for recipe, seed, run in runs:
+        if not (run / "train_log.csv").exists():
+            print(f"{run}: no run, skipped", flush=True)
+            continue
+        rows.append(summarize(run, recipe, seed) | {"limit_min": limits[recipe]})
+        print(rows[-1], flush=True)
     table = pd.DataFrame(rows)
     table.to_csv(out / "bench.csv", index=False)
     print(table.to_string(index=False, float_format=lambda v: f"{v:.2f}"))

@@ -103,3 +103,21 @@ def test_the_full_cpu_budget_trains_the_benchmarked_recipe():
     bench_cfg = bench.config("sim_w05_polyak_t5_mse_r50k_v10", seed=0, validate_every=10).to_dict()
     assert grid.pop("episodes") == 600 and bench_cfg.pop("episodes") == 1_000_000
     assert grid == bench_cfg
+
+
+def test_two_runs_at_once_each_in_its_own_process(tmp_path):
+    """--jobs 2 trains two runs side by side (a few seconds each) and tables both; a
+    second invocation resumes what is there instead of starting over."""
+    import subprocess
+    import sys
+
+    cmd = [sys.executable, str(_PATH), "--recipe", "today", "--recipe", "sim_w05", "--seed", "0",
+           "--time-limit", "0.05", "--validate-every", "50", "--jobs", "2", "--out", str(tmp_path)]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    table = pd.read_csv(tmp_path / "bench.csv")
+    assert sorted(table["recipe"]) == ["sim_w05", "today"] and (table["episodes"] >= 1).all()
+    logs = {name: len(pd.read_csv(tmp_path / f"{name}_s0" / "train_log.csv")) for name in ("today", "sim_w05")}
+    r = subprocess.run([*cmd, "--summarize-only"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert {name: len(pd.read_csv(tmp_path / f"{name}_s0" / "train_log.csv")) for name in logs} == logs
