@@ -47,14 +47,15 @@ def judge_h1(r: dict[str, pd.Series]) -> tuple[str, str]:
     sc = r["HV+SC"]
     mf = {k: compare(sc, r[f"HV+{k}"], "MF %") for k in ("C", "E")}
     crash = {k: compare(sc, r[f"HV+{k}"], "C %") for k in ("C", "E")}
+    why = "HV+SC against " + ", ".join(f"HV+{k}: MF {mf[k]}, C {crash[k]}" for k in ("C", "E"))
     more_crashes = [k for k, v in crash.items() if v == "clearly higher"]
     if more_crashes:
-        return "does not hold", f"HV+SC crashes clearly more than HV+{' and HV+'.join(more_crashes)}"
+        return "does not hold", f"HV+SC crashes clearly more than HV+{' and HV+'.join(more_crashes)}; {why}"
     if all(v == "clearly lower" for v in mf.values()):
-        return "holds", "HV+SC's merge-failed rate is clearly below both, its crash rate not clearly above either"
+        return "holds", why
     if all(v in ("clearly lower", "lower within CIs") for v in mf.values()):
-        return "holds within CIs only", "; ".join(f"MF vs HV+{k}: {v}" for k, v in mf.items())
-    return "does not hold", "; ".join(f"MF vs HV+{k}: {v}" for k, v in mf.items())
+        return "holds within CIs only", why
+    return "does not hold", why
 
 
 def judge_h2(r: dict[str, pd.Series]) -> tuple[str, str]:
