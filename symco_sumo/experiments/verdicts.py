@@ -2,8 +2,8 @@
 
 - **H1** (HV mission): HV+SC fails the merge less often than HV+C and HV+E, without
   crashing more.
-- **H2** (AV mission): AV+C and AV+SC are alike, and both fail the merge less often than
-  AV+E.
+- **H2** (AV mission): AV+C and AV+SC are alike, and both do better than AV+E: lower in
+  crashes or merge failures, higher in neither.
 - **H3** (SVO sweep): too much altruism hurts: the crashed + merge-failed rate is
   lowest at a ratio λS/(λC+λE) inside the sweep, not at its largest ratio.
 
@@ -58,17 +58,28 @@ def judge_h1(r: dict[str, pd.Series]) -> tuple[str, str]:
     return "does not hold", why
 
 
+def _better(a: pd.Series, b: pd.Series) -> str:
+    """``"clearly"``: a is clearly lower than b in crashes or merge failures and clearly
+    higher in neither; ``"within CIs"``: the same on point estimates; else ``"no"``."""
+    cmp = [compare(a, b, m) for m in ("C %", "MF %")]
+    if "clearly higher" not in cmp and "clearly lower" in cmp:
+        return "clearly"
+    if not any(c.startswith("higher") or c == "clearly higher" for c in cmp) and any("lower" in c for c in cmp):
+        return "within CIs"
+    return "no"
+
+
 def judge_h2(r: dict[str, pd.Series]) -> tuple[str, str]:
     """(verdict, why) for H2 from the rows AV+C, AV+SC, AV+E of one level."""
     c, sc, e = r["AV+C"], r["AV+SC"], r["AV+E"]
-    alike = [m for m in ("MF %", "C %") if compare(c, sc, m).startswith("clearly")]
-    better = {k: compare(x, e, "MF %") for k, x in (("AV+C", c), ("AV+SC", sc))}
-    why = "; ".join(f"MF {k} vs AV+E: {v}" for k, v in better.items())
-    if alike:
-        why = f"AV+C and AV+SC differ clearly in {' and '.join(alike)}; " + why
-    if not alike and all(v == "clearly lower" for v in better.values()):
+    unlike = [m for m in ("MF %", "C %") if compare(c, sc, m).startswith("clearly")]
+    better = {k: _better(x, e) for k, x in (("AV+C", c), ("AV+SC", sc))}
+    why = "; ".join(f"{k} better than AV+E: {v}" for k, v in better.items())
+    why = (f"AV+C and AV+SC differ clearly in {' and '.join(unlike)}; " if unlike else
+           "AV+C and AV+SC alike (intervals overlap); ") + why
+    if not unlike and all(v == "clearly" for v in better.values()):
         return "holds", why
-    if not alike and all(v in ("clearly lower", "lower within CIs") for v in better.values()):
+    if not unlike and all(v in ("clearly", "within CIs") for v in better.values()):
         return "holds within CIs only", why
     return "does not hold", why
 

@@ -51,6 +51,11 @@ def test_h2_needs_c_and_sc_alike_and_both_better_than_e():
     assert v["verdict"] == "does not hold" and "differ clearly in MF %" in v["why"]
     e_best = table(row("AV+C", 3, 1), row("AV+SC", 4, 1), row("AV+E", 2, 1))
     assert by_hypothesis(e_best)[("H2", "low")]["verdict"] == "does not hold"
+    # an egoistic mission AV that merges by crashing: better means crashes count too
+    e_crashes = table(row("AV+C", 9, 25), row("AV+SC", 10, 24), row("AV+E", 10, 94))
+    assert by_hypothesis(e_crashes)[("H2", "low")]["verdict"] == "holds"
+    trade = table(row("AV+C", 30, 5), row("AV+SC", 31, 5), row("AV+E", 10, 94))  # fewer crashes, more MF
+    assert by_hypothesis(trade)[("H2", "low")]["verdict"] == "does not hold"
 
 
 def test_h3_asks_for_an_optimum_inside_the_sweep():
