@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from symco_sumo.experiments.tables import load_episodes, results_table
+from symco_sumo.experiments.tables import GROUP_ORDER, load_episodes, results_table
 from symco_sumo.files import atomic_write, read_json, write_text
 
 
@@ -46,11 +46,13 @@ def export_models(out, dest) -> list[Path]:
     episodes = load_episodes(out)
     lines = [f"# Deployed networks of `{out}`", "",
              "Each group's lowest-seed trial, half precision, with its training config "
-             "(`symco plot {out} --models {dest}` remakes this folder). Test results: crashed % / "
+             f"(`symco plot {out} --models {dest}` remakes this folder). Test results: crashed % / "
              "merge failed % of that seed's test episodes at each randomness level.", "",
              "| file | trial | train episodes | commit | test C % / MF % |", "|---|---|---|---|---|"]
     written = []
-    for group, (seed, d) in chosen.items():
+    order = [g for g in GROUP_ORDER if g in chosen] + sorted(g for g in chosen if g not in GROUP_ORDER)
+    for group in order:
+        seed, d = chosen[group]
         record = read_json(d / "DONE.json", "trial record")
         dst = dest / f"{model_name(d.name)}.pt"
         src = d / record.get("model", "model.pt")
