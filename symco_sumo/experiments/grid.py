@@ -37,6 +37,7 @@ from pathlib import Path
 from symco_sumo.agents.config import IMAGE_NETWORKS
 from symco_sumo.config import MISSIONS, SETTINGS, RewardConfig
 from symco_sumo.errors import ConfigError, SymcoError
+from symco_sumo.experiments.tables import train_seconds
 from symco_sumo.files import git_commit, read_json, write_csv, write_json
 from symco_sumo.observe.config import observation_config
 from symco_sumo.training.config import TrainConfig
@@ -280,22 +281,13 @@ def run_trial(trial: dict, progress: bool = False) -> dict:
         "evaluations": evals,
         "model": MODEL_FILE,
         "wall_s": time.time() - t0,  # this invocation's (a resumed trial's is partial)
-        "train_s": _train_seconds(d / "train"),  # summed over every invocation
+        "train_s": train_seconds(d / "train"),  # summed over every invocation
         "eval_s": eval_s,
         "commit": git_commit(),  # of the code that finished the trial
         "finished": time.strftime("%Y-%m-%dT%H:%M:%S"),
     }
     write_json(done, record)
     return {**record, "skipped": False}
-
-
-def _train_seconds(run_dir: Path) -> float | None:
-    """Training wall time summed over resumes (the trainer's timing.json), or None."""
-    timing = run_dir / "timing.json"
-    if not timing.exists():
-        return None
-    data = read_json(timing, "training timing")  # act_s and env_s are parts of collect_s
-    return float(sum(data.get(k, 0.0) for k in ("collect_s", "learn_s", "validate_s", "checkpoint_s")))
 
 
 def _deploy(cfg: TrainConfig, policy_path: Path, dst: Path) -> None:

@@ -109,6 +109,17 @@ PAPER_HOURS = 33.0  # REFERENCE §1: one 15,000-episode training run on a V100 +
 PAPER_EPISODES = 15_000
 
 
+def train_seconds(run_dir) -> float | None:
+    """Training wall time summed over resumes (the trainer's timing.json), or None."""
+    from symco_sumo.files import read_json
+
+    timing = Path(run_dir) / "timing.json"
+    if not timing.exists():
+        return None
+    data = read_json(timing, "training timing")  # act_s and env_s are parts of collect_s
+    return float(sum(data.get(k, 0.0) for k in ("collect_s", "learn_s", "validate_s", "checkpoint_s")))
+
+
 def cost_table(out) -> pd.DataFrame:
     """Wall time of every finished trial (``DONE.json``): training minutes summed over
     resumes (the trainer's ``timing.json``) and evaluation minutes over its levels."""
@@ -118,10 +129,8 @@ def cost_table(out) -> pd.DataFrame:
     for done in sorted(Path(out).glob("trials/*/DONE.json")):
         rec = read_json(done, "trial record")
         train_s = rec.get("train_s")
-        timing = done.parent / "train" / "timing.json"
-        if train_s is None and timing.exists():  # trials finished before train_s was recorded
-            t = read_json(timing, "training timing")
-            train_s = sum(t.get(k, 0.0) for k in ("collect_s", "learn_s", "validate_s", "checkpoint_s"))
+        if train_s is None:  # trials finished before train_s was recorded
+            train_s = train_seconds(done.parent / "train")
         eval_s = sum(rec["eval_s"].values()) if "eval_s" in rec else (
             rec["wall_s"] - train_s if train_s is not None else None)  # one-invocation trials
         rows.append({"trial": done.parent.name, "experiment": rec.get("experiment"), "group": str(rec.get("group")),
