@@ -37,7 +37,6 @@ from pathlib import Path
 from symco_sumo.agents.config import IMAGE_NETWORKS
 from symco_sumo.config import MISSIONS, SETTINGS, RewardConfig
 from symco_sumo.errors import ConfigError, SymcoError
-from symco_sumo.experiments.tables import train_seconds
 from symco_sumo.files import git_commit, read_json, write_csv, write_json
 from symco_sumo.observe.config import observation_config
 from symco_sumo.training.config import TrainConfig
@@ -235,6 +234,15 @@ def is_done(trial: dict) -> bool:
         return False
     evaluated = read_json(done, "trial record").get("evaluations", {})
     return set(trial["levels"]) <= set(evaluated)
+
+
+def train_seconds(run_dir) -> float | None:
+    """Training wall time summed over resumes (the trainer's timing.json), or None."""
+    timing = Path(run_dir) / "timing.json"
+    if not timing.exists():
+        return None
+    data = read_json(timing, "training timing")  # act_s and env_s are parts of collect_s
+    return float(sum(data.get(k, 0.0) for k in ("collect_s", "learn_s", "validate_s", "checkpoint_s")))
 
 
 def run_trial(trial: dict, progress: bool = False) -> dict:

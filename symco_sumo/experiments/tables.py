@@ -109,20 +109,10 @@ PAPER_HOURS = 33.0  # REFERENCE §1: one 15,000-episode training run on a V100 +
 PAPER_EPISODES = 15_000
 
 
-def train_seconds(run_dir) -> float | None:
-    """Training wall time summed over resumes (the trainer's timing.json), or None."""
-    from symco_sumo.files import read_json
-
-    timing = Path(run_dir) / "timing.json"
-    if not timing.exists():
-        return None
-    data = read_json(timing, "training timing")  # act_s and env_s are parts of collect_s
-    return float(sum(data.get(k, 0.0) for k in ("collect_s", "learn_s", "validate_s", "checkpoint_s")))
-
-
 def cost_table(out) -> pd.DataFrame:
     """Wall time of every finished trial (``DONE.json``): training minutes summed over
     resumes (the trainer's ``timing.json``) and evaluation minutes over its levels."""
+    from symco_sumo.experiments.grid import train_seconds
     from symco_sumo.files import read_json
 
     rows = []
