@@ -9,7 +9,9 @@ trials, ``fresh_process=True``: a new process per trial).
 - ``workers > 1``: a :class:`~concurrent.futures.ProcessPoolExecutor` with the ``spawn``
   start method (a forked libsumo is unsafe).
 - ``ray``: Ray tasks on ``"local"`` (start Ray here), ``"auto"`` (a running cluster) or an
-  address; :func:`start_ray` is the only place Ray is started.
+  address; :func:`start_ray` is the only place Ray is started. A local Ray runs its
+  workers at this process's priority: Ray's default (nice 15) starves a trial beside any
+  other busy process on the machine.
 
 A job is ``fn(*args)`` with a picklable top-level ``fn``; results come back in job order
 from :meth:`WorkerPool.map`, or as they finish from :meth:`WorkerPool.as_completed`.
@@ -18,6 +20,7 @@ from :meth:`WorkerPool.map`, or as they finish from :meth:`WorkerPool.as_complet
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Any
@@ -27,12 +30,17 @@ from symco_sumo.errors import ConfigError
 
 def start_ray(address: str):
     """Connect to (``"auto"``, an address) or start (``"local"``) Ray, once per process;
-    returns the ``ray`` module."""
+    returns the ``ray`` module.
+
+    A local Ray's workers keep this process's niceness (``RAY_worker_niceness=0`` unless
+    the environment sets it); a cluster's workers are the cluster's business."""
     try:
         import ray
     except ImportError:
         raise ConfigError("--ray needs Ray: pip install 'symco-sumo[ray]'") from None
     if not ray.is_initialized():
+        if address == "local":
+            os.environ.setdefault("RAY_worker_niceness", "0")  # the raylet reads it at start
         ray.init(
             address=None if address == "local" else address,
             include_dashboard=False,
