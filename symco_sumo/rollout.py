@@ -9,6 +9,11 @@ import numpy as np
 import pandas as pd
 
 from symco_sumo.metrics import METRIC_COLUMNS
+from symco_sumo.reward import TERMS
+
+# raw (unweighted) reward terms, summed over an episode's steps like mean_return
+RAW_TERMS = tuple(t for t in TERMS if t != "total")
+TERM_COLUMNS = tuple(f"return_{t}" for t in RAW_TERMS)
 
 # A policy sees the env (for its snapshot / observations) and returns {agent: action}.
 Policy = Callable[["object", dict], dict]
@@ -31,7 +36,12 @@ def run_episodes(env, policy: Policy, episodes: int, seed: int, *, randomness=No
                  progress: bool = True, desc: str = "episodes", fcd_format: str = "xml") -> pd.DataFrame:
     """``episodes`` episodes with seeds ``seed, seed + 1, …``; one metrics row each, with
     the network it ran on. ``network``: a name of the env's pool for every episode (None:
-    each episode's draw)."""
+    each episode's draw).
+
+    ``mean_return`` is the episode's reward (each step's mean over the AVs, summed);
+    :data:`TERM_COLUMNS` are the same sums of each raw reward term before the λ weights
+    (``return_sympathetic``: how well the humans near the AVs fared, whatever the AVs
+    were paid for), so a table can show why one setting beats another."""
     from tqdm.auto import tqdm
 
     from symco_sumo.fcd import convert
@@ -43,13 +53,18 @@ def run_episodes(env, policy: Policy, episodes: int, seed: int, *, randomness=No
         options = {k: v for k, v in (("randomness", randomness), ("network", network)) if v is not None} or None
         obs, _ = env.reset(seed=seed + k, options=options)
         ret = 0.0
+        terms = np.zeros(len(TERM_COLUMNS))
         while env.agents:
-            obs, rewards, _, _, _ = env.step(policy(env, obs))
+            obs, rewards, _, _, infos = env.step(policy(env, obs))
             ret += float(np.mean(list(rewards.values()))) if rewards else 0.0
+            for info in infos.values():  # an AV that left the road counts as 0, as in ``rewards``
+                if "reward_terms" in info:
+                    terms += [info["reward_terms"][t] / len(rewards) for t in RAW_TERMS]
         m = dict(env.last_metrics)
         if env.config.fcd_dir is not None:
             m["fcd_file"] = str(convert(env.flush_fcd(), fcd_format))
-        row = {"episode": k, "seed": seed + k, "network": env.network_name, **m, "mean_return": ret}
+        row = {"episode": k, "seed": seed + k, "network": env.network_name, **m, "mean_return": ret,
+               **dict(zip(TERM_COLUMNS, terms.tolist(), strict=True))}
         rows.append(row)
         merges += (not m["merge_failed"])
         crashes += m["crashed"]
@@ -111,4 +126,4 @@ def summary_markdown(summary: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-__all__ = ["METRIC_COLUMNS", "run_episodes", "scripted", "summarize", "summary_markdown"]
+__all__ = ["METRIC_COLUMNS", "TERM_COLUMNS", "run_episodes", "scripted", "summarize", "summary_markdown"]

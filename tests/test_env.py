@@ -283,3 +283,22 @@ def test_gym_episode_metrics_are_whole_when_the_learning_av_leaves_first():
         assert info["metrics"]["episode_length_s"] == pytest.approx(18.0)  # the others drove on
     finally:
         env.close()
+
+
+def test_episode_rows_carry_the_raw_reward_terms_that_make_up_the_return(make_env):
+    """``return_<term>`` are the unweighted episode sums: the λ-weighted egoistic,
+    cooperative and sympathetic sums give back ``mean_return``; the egoistic sum is its
+    parts' sum, and a sympathetic AV's humans count even when λS is 0."""
+    from symco_sumo.config import RewardConfig
+    from symco_sumo.policies import CooperativePolicy
+    from symco_sumo.rollout import TERM_COLUMNS, run_episodes, scripted
+
+    reward = RewardConfig(lambda_e=1.0, lambda_c=0.5, lambda_s=0.0)
+    env = make_env(mission="av", reward=reward)
+    df = run_episodes(env, scripted(CooperativePolicy()), 3, seed=7, progress=False)
+    assert set(TERM_COLUMNS) <= set(df.columns)
+    weighted = df["return_egoistic"] + 0.5 * df["return_cooperative"] + 0.0 * df["return_sympathetic"]
+    assert np.allclose(weighted, df["mean_return"])
+    parts = df[["return_speed", "return_collision", "return_lane_change", "return_accel_change", "return_mission"]]
+    assert np.allclose(parts.sum(axis=1), df["return_egoistic"])
+    assert (df["return_sympathetic"] > 0).all() and (df["return_cooperative"] > 0).all()

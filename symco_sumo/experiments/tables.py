@@ -6,7 +6,8 @@ confidence interval over every test episode of every seed (Wilson for the two
 proportions, normal for DT); the spread over training seeds (``C % per seed``,
 ``MF % per seed``: each seed's rate, in seed order); and the numbers of seeds and episodes.
 
-:func:`cost_table` gives the wall time of every finished trial (training and evaluation).
+:func:`terms_table` gives the mean raw reward terms of the same rows (why one setting beats
+another); :func:`cost_table` the wall time of every finished trial (training and evaluation).
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from pathlib import Path
 import pandas as pd
 
 from symco_sumo.errors import SymcoError
-from symco_sumo.rollout import mean_ci, wilson_pct
+from symco_sumo.rollout import RAW_TERMS, TERM_COLUMNS, mean_ci, wilson_pct
 
 LEVEL_ORDER = {"low": 0, "medium": 1, "high": 2}
 GROUP_TITLE = {"settings": "setting", "architectures": "network", "svo": "λS/(λC+λE)"}
@@ -70,7 +71,11 @@ def results_table(episodes: pd.DataFrame) -> pd.DataFrame:
         row["seeds"] = g["trial_seed"].nunique()
         row["episodes"] = len(g)
         rows.append(row)
-    table = pd.DataFrame(rows)
+    return _in_order(pd.DataFrame(rows), episodes)
+
+
+def _in_order(table: pd.DataFrame, episodes: pd.DataFrame) -> pd.DataFrame:
+    """Rows by experiment, then group (ratio, or :data:`GROUP_ORDER`, or first seen), then level."""
     if table.empty:
         return table
     first_seen = {g: i for i, g in enumerate(dict.fromkeys([*GROUP_ORDER, *episodes["group"]]))}
@@ -79,6 +84,46 @@ def results_table(episodes: pd.DataFrame) -> pd.DataFrame:
     table["_l"] = table["randomness"].map(LEVEL_ORDER)
     table = table.sort_values(["experiment", "_g", "_l"]).drop(columns=["_g", "_l"])
     return table.reset_index(drop=True)
+
+
+def terms_table(episodes: pd.DataFrame) -> pd.DataFrame:
+    """Mean raw reward terms (``return_<term>`` of :func:`symco_sumo.rollout.run_episodes`:
+    unweighted episode sums, mean over the AVs) per experiment × group × randomness, over
+    the test episodes that recorded them (evaluations made before the columns existed are
+    left out; ``seeds`` and ``episodes`` say what each row pools). Empty when none did."""
+    if not set(TERM_COLUMNS) <= set(episodes.columns):
+        return pd.DataFrame()
+    have = episodes.dropna(subset=list(TERM_COLUMNS))
+    rows = []
+    for (exp, group, level), g in have.groupby(["experiment", "group", "randomness"], sort=False):
+        row = {"experiment": exp, "group": group, "randomness": level}
+        if "ratio" in g and g["ratio"].notna().any():
+            row["ratio"] = float(g["ratio"].iloc[0])
+        row.update({t: float(g[c].mean()) for t, c in zip(RAW_TERMS, TERM_COLUMNS, strict=True)})
+        row["seeds"] = g["trial_seed"].nunique()
+        row["episodes"] = len(g)
+        rows.append(row)
+    return _in_order(pd.DataFrame(rows), episodes)
+
+
+def terms_markdown(terms: pd.DataFrame) -> str:
+    """One markdown table per experiment of :func:`terms_table`."""
+    parts = ["## Reward terms\n\nMean over test episodes of each raw reward term (before the λ "
+             "weights), summed over the episode's steps and averaged over the AVs "
+             "(symco_sumo/reward.py): `egoistic` = speed + collision + lane change + accel change "
+             "+ mission; `cooperative` = the allies' speed utilities and merge reward; `sympathetic` "
+             "= the humans' merge reward and speed utility over distance. An AV is paid "
+             "λE·egoistic + λC·cooperative + λS·sympathetic, but every term is measured in every "
+             "setting, so a row shows what its AVs did to the humans whatever they were paid for."]
+    for exp, t in terms.groupby("experiment", sort=False):
+        head = [GROUP_TITLE.get(exp, "group"), "randomness", *RAW_TERMS, "seeds", "episodes"]
+        lines = [f"### {exp}", "", "| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
+        for _, r in t.iterrows():
+            cells = [str(r["group"]), r["randomness"], *(f"{r[k]:.2f}" for k in RAW_TERMS),
+                     str(int(r["seeds"])), str(int(r["episodes"]))]
+            lines.append("| " + " | ".join(cells) + " |")
+        parts.append("\n".join(lines))
+    return "\n\n".join(parts) + "\n"
 
 
 def to_markdown(table: pd.DataFrame) -> str:
@@ -152,7 +197,8 @@ def cost_markdown(cost: pd.DataFrame) -> str:
 
 def write_results(out, *, echo: bool = True) -> pd.DataFrame:
     """Write ``out/results.csv`` and ``out/results.md`` (and print the markdown), the
-    hypotheses' verdicts (``verdicts.md``) and the trials' cost (``cost.csv``, ``cost.md``)."""
+    hypotheses' verdicts (``verdicts.md``), the reward terms (``terms.csv``, ``terms.md``,
+    when the evaluations recorded them) and the trials' cost (``cost.csv``, ``cost.md``)."""
     from symco_sumo.experiments.verdicts import verdicts_markdown
     from symco_sumo.files import write_csv, write_text
 
@@ -167,6 +213,10 @@ def write_results(out, *, echo: bool = True) -> pd.DataFrame:
     verdicts = verdicts_markdown(table)
     if verdicts:
         write_text(out / "verdicts.md", verdicts)
+    terms = terms_table(episodes)
+    if not terms.empty:
+        write_csv(out / "terms.csv", terms)
+        write_text(out / "terms.md", terms_markdown(terms))
     cost = cost_table(out)
     if not cost.empty and cost["total_min"].notna().all():
         write_csv(out / "cost.csv", cost)
@@ -178,4 +228,5 @@ def write_results(out, *, echo: bool = True) -> pd.DataFrame:
     return table
 
 
-__all__ = ["cost_markdown", "cost_table", "load_episodes", "results_table", "to_markdown", "write_results"]
+__all__ = ["cost_markdown", "cost_table", "load_episodes", "results_table", "terms_markdown", "terms_table",
+           "to_markdown", "write_results"]

@@ -54,6 +54,9 @@ def test_settings_end_to_end(settings_run):
     cost = pd.read_csv(out / "cost.csv")  # every finished trial's minutes, and their sum
     assert list(cost["trial"]) == ["HV_E-s0", "HV_SC-s0"] and (cost["train_min"] > 0).all()
     assert (cost["eval_min"] > 0).all() and "training episodes" in (out / "cost.md").read_text()
+    terms = pd.read_csv(out / "terms.csv")  # the raw reward terms of the same rows
+    assert list(terms["group"]) == ["HV+E", "HV+SC"] and terms["sympathetic"].notna().all()
+    assert "| HV+SC | low |" in (out / "terms.md").read_text()
     done = json.loads((out / "trials" / "HV_SC-s0" / "DONE.json").read_text())
     assert set(done["eval_s"]) == {"low"} and done["train_s"] > 0 and done["commit"]
     assert "HV+SC" in r.stdout
