@@ -46,6 +46,8 @@ def run_experiment(args) -> int:
         setting=getattr(args, "setting", "SC"),
         mission=getattr(args, "mission", "hv"),
         network=getattr(args, "network", "conv3d"),
+        scenario=args.scenario,
+        net=args.net,
     )
     if not trials:
         raise SymcoError("no trials: the filters select nothing")
@@ -101,9 +103,17 @@ def run_plot(args) -> int:
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--budget", choices=tuple(BUDGETS), default="cpu",
                    help="paper: 15,000 train / 3,000 test episodes per level (REFERENCE values); "
-                   "full-cpu: 600 / 200 with the learning recipe of docs/learning.md (simultaneous, "
-                   "half-width network, validated every 50 episodes; ~40 min a trial on one core); "
+                   "full-cpu: 600 / 200 with the time-to-competence recipe of docs/experiments.md "
+                   "(simultaneous, half-width Conv3D, 5 frames, MSE, replay 50k, screened checks every 10 "
+                   "episodes; ~25 min a trial on one core); "
                    "cpu: 300 / 100 with the cpu training preset (default); tiny: 3 / 2 (smoke test)")
+    x = p.add_mutually_exclusive_group()
+    x.add_argument("--scenario", default=None, metavar="NAME",
+                   help="the shipped scenario every trial trains and tests on (see `symco scenarios`; "
+                   "default merge_paper)")
+    x.add_argument("--net", default=None, metavar="PATH",
+                   help="or any SUMO .net.xml with an on-ramp (or a scenario .toml); read before any trial "
+                   "starts, and part of each trial's definition")
     p.add_argument("--episodes", type=positive_int, default=None, metavar="N",
                    help="training episodes per trial (overrides the budget)")
     p.add_argument("--test-episodes", dest="test_episodes", type=positive_int, default=None,

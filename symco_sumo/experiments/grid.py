@@ -78,6 +78,28 @@ def _ratio_label(r: float) -> str:
     return f"{r:g}"
 
 
+DEFAULT_SCENARIO = "merge_paper"
+
+
+def scenario_fields(scenario: str | None = None, net=None) -> dict:
+    """The trial fields that name its network: ``{}`` for the default scenario (so the
+    grids made before this option existed stay the same trials), ``{"scenario": NAME}`` or
+    ``{"net_path": PATH}``. The network is read here, before any trial starts: a missing
+    file, an unknown name or a network without an on-ramp is one error naming it."""
+    from symco_sumo.scenarios import resolve
+    from symco_sumo.sim.network import analyze_network
+
+    if scenario is not None and net is not None:
+        raise ConfigError("give --scenario or --net, not both")
+    if net is not None and not Path(net).is_file():
+        raise ConfigError(f"--net: {net}: no such file (expected a SUMO .net.xml or a scenario .toml)")
+    if net is None and scenario in (None, DEFAULT_SCENARIO):
+        return {}
+    source = resolve(scenario=scenario, net_path=net)
+    analyze_network(source.net_path, source.main_route, source.ramp_edge)  # raises ScenarioError
+    return {"scenario": scenario} if net is None else {"net_path": str(net)}
+
+
 def build_trials(
     experiment: str,
     out,
@@ -93,11 +115,15 @@ def build_trials(
     setting: str = "SC",
     mission: str = "hv",
     network: str = "conv3d",
+    scenario: str | None = None,
+    net=None,
 ) -> list[dict]:
     """The trials of one experiment, as dicts for :func:`run_trial`.
 
     ``settings`` filters the settings grid by labels such as ``HV+SC``; ``networks`` and
-    ``ratios`` choose the architectures and λS/(λC+λE) ratios.
+    ``ratios`` choose the architectures and λS/(λC+λE) ratios; ``scenario`` (a shipped
+    name) or ``net`` (a ``.net.xml`` / scenario ``.toml``) the network every trial trains
+    and tests on (default merge_paper), see :func:`scenario_fields`.
     """
     if experiment not in EXPERIMENTS:
         raise ConfigError(f"experiment: expected one of {EXPERIMENTS}, got {experiment!r}")
@@ -121,6 +147,7 @@ def build_trials(
     if mission not in MISSIONS:
         raise ConfigError(f"--mission: expected one of {MISSIONS}, got {mission!r}")
 
+    where = scenario_fields(scenario, net)
     cells: list[dict] = []  # one per group, before seeds
     if experiment == "settings":
         wanted = None
@@ -185,6 +212,7 @@ def build_trials(
                     levels=list(levels),
                     dir=str(root / name),
                     **cell,
+                    **where,
                 )
             )
     return trials
@@ -199,6 +227,10 @@ def train_config(trial: dict) -> TrainConfig:
                            reward=RewardConfig.preset(trial["setting"], **overrides))
     if "observation" in trial:
         env = env.replace(observation=observation_config(trial["observation"]))
+    if "scenario" in trial:
+        env = env.replace(scenario=trial["scenario"], net_path=None)
+    elif "net_path" in trial:
+        env = env.replace(net_path=trial["net_path"], scenario=None)
     return dataclasses.replace(
         base,
         env=env,
@@ -213,7 +245,7 @@ def train_config(trial: dict) -> TrainConfig:
 
 # keys whose change makes a finished trial a different trial
 _IDENTITY = ("experiment", "mission", "setting", "network", "observation", "seed", "train_episodes",
-             "test_episodes", "preset", "lambda_s", "recipe")
+             "test_episodes", "preset", "lambda_s", "recipe", "scenario", "net_path")
 
 
 def _check_same(trial: dict, path: Path) -> None:
@@ -368,8 +400,11 @@ def _evaluate(trial: dict, cfg: TrainConfig, policy_path: Path, level: str, d: P
         df["fcd_file"] = df["fcd_file"].map(
             lambda p: os.path.relpath(p, part) if isinstance(p, str) else p
         )
-    for k in ("group", "experiment", "mission", "setting", "network", "seed"):
-        df[k if k != "seed" else "trial_seed"] = trial[k]
+    # the trial's identity beside each row; ``network`` stays the road network the episode
+    # ran on (run_episodes), the Q-network is ``q_network``
+    for k, col in (("group", "group"), ("experiment", "experiment"), ("mission", "mission"),
+                   ("setting", "setting"), ("network", "q_network"), ("seed", "trial_seed")):
+        df[col] = trial[k]
     if "ratio" in trial:
         df["ratio"] = trial["ratio"]
     df["randomness"] = level

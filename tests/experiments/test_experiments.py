@@ -151,7 +151,7 @@ def test_help_lists_every_option():
         r = symco("experiment", sub, "--help")
         assert r.returncode == 0
         for opt in ("--budget", "--episodes", "--test-episodes", "--seeds", "--randomness-levels",
-                    "--workers", "--ray", "--out", *extra):
+                    "--workers", "--ray", "--out", "--scenario", "--net", *extra):
             assert opt in r.stdout, (sub, opt)
     r = symco("plot", "--help")
     assert r.returncode == 0 and "DIR" in r.stdout
@@ -190,6 +190,41 @@ def test_grid_definitions(tmp_path):
     assert cfg.dqn.loss == "mse" and cfg.dqn.replay_capacity == 50_000 and cfg.env.observation.history == 5
     assert cfg.validate_screen == 10
     assert cfg.env.mission == "av" and cfg.episodes == 600
+
+
+def test_another_network_is_part_of_every_trial(tmp_path):
+    """--scenario / --net: the network every trial trains and tests on, read before any
+    trial starts; the default leaves the trial definitions as they were."""
+    from symco_sumo.errors import SymcoError
+    from symco_sumo.experiments.grid import build_trials, train_config
+    from tests.conftest import NETS
+
+    default = build_trials("settings", tmp_path, settings=["HV+SC"])[0]
+    assert "scenario" not in default and "net_path" not in default
+    assert build_trials("settings", tmp_path, settings=["HV+SC"], scenario="merge_paper") == [default]
+    t = build_trials("settings", tmp_path, settings=["HV+SC"], scenario="merge_2lane")[0]
+    assert train_config(t).env.scenario == "merge_2lane"
+    t = build_trials("svo", tmp_path, ratios=[1.0], net=str(NETS["merge_curve"]))[0]
+    env = train_config(t).env
+    assert env.net_path == str(NETS["merge_curve"]) and env.scenario is None
+    with pytest.raises(SymcoError, match="merge_nowhere"):
+        build_trials("settings", tmp_path, scenario="merge_nowhere")
+    with pytest.raises(SymcoError, match="no such file"):
+        build_trials("settings", tmp_path, net=str(tmp_path / "missing.net.xml"))
+
+
+def test_a_trial_on_another_network(tmp_path):
+    r = symco("experiment", "settings", *TINY, "--settings", "HV+SC", "--scenario", "merge_2lane", "--out", tmp_path)
+    assert r.returncode == 0, r.stderr
+    rows = pd.read_csv(tmp_path / "trials" / "HV_SC-s0" / "eval_low" / "episodes.csv")
+    assert set(rows["network"]) == {"merge_2lane"} and set(rows["q_network"]) == {"conv3d"}
+    # the same folder on the default network is another trial: refused, naming the field
+    r = symco("experiment", "settings", *TINY, "--settings", "HV+SC", "--out", tmp_path)
+    assert r.returncode == 2 and "scenario" in r.stderr and "Traceback" not in r.stderr
+    not_a_merge = tmp_path / "plain.net.xml"
+    not_a_merge.write_text("<net/>")
+    r = symco("experiment", "settings", *TINY, "--net", not_a_merge, "--out", tmp_path / "x")
+    assert r.returncode == 2 and "plain.net.xml" in r.stderr and not (tmp_path / "x").exists()
 
 
 def test_a_finished_trial_needs_only_its_committed_files(settings_run, tmp_path):
