@@ -259,6 +259,23 @@ def _check_same(trial: dict, path: Path) -> None:
         )
 
 
+def _network_label(fields: dict) -> str:
+    return fields["net_path"] or fields["scenario"] or DEFAULT_SCENARIO
+
+
+def _check_same_network(trial: dict) -> None:
+    """Every trial of one folder ran on one road network: a results table that pooled two
+    would compare nothing. Refuses a trial whose network differs from any trial already
+    under its ``trials/``, naming one."""
+    mine = {k: trial.get(k) for k in ("scenario", "net_path")}
+    for path in sorted(Path(trial["dir"]).parent.glob("*/trial.json")):
+        old = read_json(path, "trial definition")
+        theirs = {k: old.get(k) for k in ("scenario", "net_path")}
+        if theirs != mine:
+            raise SymcoError(f"{path.parent}: trained on {_network_label(theirs)}, not {_network_label(mine)}: "
+                             "one folder holds the trials of one network; use another --out")
+
+
 def is_done(trial: dict) -> bool:
     """``DONE.json`` exists and covers every randomness level the trial asks for."""
     done = Path(trial["dir"]) / "DONE.json"
@@ -428,6 +445,8 @@ def run_trials(trials: list[dict], *, workers: int = 1, ray: str | None = None,
     for t in trials:  # a changed trial definition is an error before any work starts
         if (Path(t["dir"]) / "trial.json").exists():
             _check_same(t, Path(t["dir"]) / "trial.json")
+    if trials:
+        _check_same_network(trials[0])
     for t in trials:
         if is_done(t):
             results.append({**read_json(Path(t["dir"]) / "DONE.json", "trial record"), "skipped": True})

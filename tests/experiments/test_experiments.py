@@ -221,6 +221,10 @@ def test_a_trial_on_another_network(tmp_path):
     # the same folder on the default network is another trial: refused, naming the field
     r = symco("experiment", "settings", *TINY, "--settings", "HV+SC", "--out", tmp_path)
     assert r.returncode == 2 and "scenario" in r.stderr and "Traceback" not in r.stderr
+    # and so is another cell there: one folder, one network
+    r = symco("experiment", "settings", *TINY, "--settings", "HV+E", "--out", tmp_path)
+    assert r.returncode == 2 and "trained on merge_2lane, not merge_paper" in r.stderr
+    assert not (tmp_path / "trials" / "HV_E-s0").exists()
     not_a_merge = tmp_path / "plain.net.xml"
     not_a_merge.write_text("<net/>")
     r = symco("experiment", "settings", *TINY, "--net", not_a_merge, "--out", tmp_path / "x")
