@@ -210,7 +210,8 @@ def write_results(out, *, echo: bool = True) -> pd.DataFrame:
     write_csv(out / "results.csv", table)
     md = to_markdown(table)
     write_text(out / "results.md", md)
-    verdicts = verdicts_markdown(table)
+    per_seed = {int(k): results_table(g) for k, g in episodes.groupby("trial_seed")}
+    verdicts = verdicts_markdown(table, per_seed)
     if verdicts:
         write_text(out / "verdicts.md", verdicts)
     terms = terms_table(episodes)

@@ -12,6 +12,12 @@ Every comparison uses the table's 95 % intervals (over all test episodes of all 
 only the point estimates differ that way the difference is *within the intervals*.
 A hypothesis is judged at each randomness level its groups were tested at; one whose
 groups are missing from the table is left out.
+
+The pooled intervals treat every test episode as independent, but episodes of one
+training seed share one network, and seeds differ (one seed's HV+E crashed in 0 % of
+episodes, another's in 22.5 %). So each verdict is also given per training seed, from
+that seed's episodes alone (``per seed``): a pooled "holds" that one seed contradicts is a
+verdict to read with care.
 """
 
 from __future__ import annotations
@@ -99,42 +105,73 @@ def judge_h3(rows: pd.DataFrame) -> tuple[str, str]:
         f"{score.iloc[-1]:.1f}"
 
 
-def verdicts(table: pd.DataFrame) -> list[dict]:
-    """One dict per hypothesis × level: hypothesis, randomness, verdict, why, seeds, and
-    the numbers compared (``"<group> <metric>"`` cells)."""
+SETTINGS_HYPOTHESES = (("H1", ("HV+SC", "HV+C", "HV+E"), judge_h1),
+                       ("H2", ("AV+C", "AV+SC", "AV+E"), judge_h2))
+
+
+def _svo_rows(table: pd.DataFrame, level: str) -> pd.DataFrame | None:
+    svo = table[(table["experiment"] == "svo") & (table["randomness"] == level)]
+    return svo if "ratio" in svo and svo["ratio"].nunique() >= 3 else None
+
+
+def _per_seed(per_seed: dict[int, pd.DataFrame], h: str, level: str) -> str:
+    """Each seed's own verdict (``"s0 holds · s1 does not hold"``), over the seeds whose
+    episodes cover every group the hypothesis compares; ``""`` when none does."""
+    parts = []
+    for seed, t in sorted(per_seed.items()):
+        if h == "H3":
+            svo = _svo_rows(t, level)
+            if svo is not None:
+                parts.append(f"s{seed} {judge_h3(svo)[0]}")
+            continue
+        groups, judge = next((g, j) for name, g, j in SETTINGS_HYPOTHESES if name == h)
+        r = _rows(t, "settings", level)
+        if all(g in r for g in groups):
+            parts.append(f"s{seed} {judge(r)[0]}")
+    return " · ".join(parts)
+
+
+def verdicts(table: pd.DataFrame, per_seed: dict[int, pd.DataFrame] | None = None) -> list[dict]:
+    """One dict per hypothesis × level: hypothesis, randomness, verdict, why, seeds, the
+    numbers compared (``"<group> <metric>"`` cells) and, given ``per_seed`` (training seed
+    -> that seed's results table), each seed's own verdict (``per seed``)."""
     out = []
     for level in LEVELS:
         r = _rows(table, "settings", level)
-        for h, groups, judge in (("H1", ("HV+SC", "HV+C", "HV+E"), judge_h1),
-                                 ("H2", ("AV+C", "AV+SC", "AV+E"), judge_h2)):
+        for h, groups, judge in SETTINGS_HYPOTHESES:
             if all(g in r for g in groups):
                 verdict, why = judge(r)
                 cells = {f"{g} {m}": _cell(r[g], m) for g in groups for m in ("MF %", "C %")}
                 seeds = min(int(r[g]["seeds"]) for g in groups)
                 out.append({"hypothesis": h, "randomness": level, "verdict": verdict, "why": why,
                             "seeds": seeds, **cells})
-        svo = table[(table["experiment"] == "svo") & (table["randomness"] == level)]
-        if "ratio" in svo and svo["ratio"].nunique() >= 3:
+        svo = _svo_rows(table, level)
+        if svo is not None:
             verdict, why = judge_h3(svo)
             out.append({"hypothesis": "H3", "randomness": level, "verdict": verdict, "why": why,
                         "seeds": int(svo["seeds"].min()),
                         **{f"{r['ratio']:g} C+MF %": f"{r['C %'] + r['MF %']:.1f}" for _, r in svo.iterrows()}})
+    if per_seed:
+        for row in out:
+            row["per seed"] = _per_seed(per_seed, row["hypothesis"], row["randomness"])
     return out
 
 
-def verdicts_markdown(table: pd.DataFrame) -> str:
+def verdicts_markdown(table: pd.DataFrame, per_seed: dict[int, pd.DataFrame] | None = None) -> str:
     """The verdicts as markdown, one table per hypothesis; empty when none can be judged."""
-    rows = verdicts(table)
+    rows = verdicts(table, per_seed)
     if not rows:
         return ""
     parts = ["## Verdicts", "", "Intervals are 95 % over all test episodes of all seeds; "
-             "'clearly' means the intervals do not overlap (symco_sumo/experiments/verdicts.py)."]
+             "'clearly' means the intervals do not overlap (symco_sumo/experiments/verdicts.py). "
+             "`per seed`: the same rules on each training seed's episodes alone (seeds differ more "
+             "than the pooled intervals say)."]
     for h in ("H1", "H2", "H3"):
         hrows = [r for r in rows if r["hypothesis"] == h]
         if not hrows:
             continue
-        cols = [k for k in hrows[0] if k not in ("hypothesis", "randomness", "verdict", "why", "seeds")]
-        head = ["randomness", "verdict", *cols, "seeds", "why"]
+        cols = [k for k in hrows[0] if k not in ("hypothesis", "randomness", "verdict", "why", "seeds", "per seed")]
+        head = ["randomness", "verdict", *cols, "seeds", *(["per seed"] if "per seed" in hrows[0] else []), "why"]
         parts += ["", f"### {h}", "", "| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
         for r in hrows:
             parts.append("| " + " | ".join(str(r.get(k, "")) for k in head) + " |")

@@ -67,6 +67,8 @@ def test_h3_asks_for_an_optimum_inside_the_sweep():
     assert v["verdict"] == "holds" and "at λS/(λC+λE) = 1" in v["why"] and v["seeds"] == 2
     assert by_hypothesis(sweep((30, 20, 10, 8, 5)))[("H3", "low")]["verdict"] == "does not hold"
     assert by_hypothesis(sweep((5, 20, 10, 8, 6)))[("H3", "low")]["verdict"].startswith("partly")
+    (v,) = verdicts(sweep((30, 10, 5, 12, 25)), {0: sweep((30, 10, 5, 12, 25)), 1: sweep((30, 20, 10, 8, 5))})
+    assert v["per seed"] == "s0 holds · s1 does not hold"
 
 
 def test_each_level_is_judged_and_missing_groups_are_left_out():
@@ -77,3 +79,16 @@ def test_each_level_is_judged_and_missing_groups_are_left_out():
     md = verdicts_markdown(t)
     assert "### H1" in md and "### H2" not in md and md.count("| holds |") == 2
     assert verdicts_markdown(table(row("AV+C", 3, 1))) == ""
+
+
+def test_each_seed_gets_its_own_verdict():
+    """The pooled table can say "holds" while one seed's episodes alone say otherwise."""
+    pooled = table(row("HV+SC", 2, 1), row("HV+C", 20, 1), row("HV+E", 40, 0))
+    seed0 = table(row("HV+SC", 2, 1, seeds=1), row("HV+C", 20, 1, seeds=1), row("HV+E", 40, 0, seeds=1))
+    seed1 = table(row("HV+SC", 2, 15, seeds=1), row("HV+C", 20, 1, seeds=1), row("HV+E", 40, 0, seeds=1))
+    seed2 = table(row("HV+SC", 2, 1, seeds=1), row("HV+C", 20, 1, seeds=1))  # HV+E not trained yet
+    (v,) = verdicts(pooled, {0: seed0, 1: seed1, 2: seed2})
+    assert v["verdict"] == "holds" and v["per seed"] == "s0 holds · s1 does not hold"
+    md = verdicts_markdown(pooled, {0: seed0, 1: seed1})
+    assert "| per seed |" in md and "s1 does not hold" in md
+    assert "per seed" not in verdicts(pooled)[0]  # no seed tables: no column
