@@ -145,32 +145,42 @@ def guide_av_speed(df: pd.DataFrame) -> pd.DataFrame | None:
 
 
 def fig_guide_speed(trials, figdir: Path) -> list[Path]:
+    """The guide AV's speed over the first low-randomness test episodes of each group's
+    lowest seed (the first episode bold); one panel per mission vehicle when the groups
+    have both (the settings grid); the SVO sweep compares its largest and smallest ratio
+    (strongly vs weakly sympathetic)."""
     groups = [g for g in _groups(trials) if _first_seed(trials, g)]
     if trials and all("ratio" in t for t in trials) and len(groups) > 2:
         groups = [groups[-1], groups[0]]  # strongly vs weakly sympathetic
     if not groups:
         return []
+    mission = {g: _first_seed(trials, g).get("mission", "hv") for g in groups}
+    panels = list(dict.fromkeys(mission[g] for g in groups))
     plt = _plt()
-    fig, ax = plt.subplots(figsize=(7, 3.6))
+    fig, axes = plt.subplots(1, len(panels), figsize=(7 * len(panels) if len(panels) > 1 else 7, 3.6),
+                             sharey=True, squeeze=False)
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     drawn = False
-    for i, g in enumerate(groups):
-        label = _label(trials, g)
-        for j, path in enumerate(_fcd_files(_first_seed(trials, g))):
-            s = guide_av_speed(_read(path))
-            if s is None:
-                continue
-            ax.plot(s["time"] - s["time"].iloc[0], s["speed"], color=colors[i % len(colors)],
-                    alpha=0.9 if j == 0 else 0.35, lw=1.5 if j == 0 else 0.8,
-                    label=label if j == 0 else None)
-            drawn = True
+    for ax, panel in zip(axes[0], panels, strict=True):
+        for i, g in enumerate(g for g in groups if mission[g] == panel):
+            label = _label(trials, g)
+            for j, path in enumerate(_fcd_files(_first_seed(trials, g))):
+                s = guide_av_speed(_read(path))
+                if s is None:
+                    continue
+                ax.plot(s["time"] - s["time"].iloc[0], s["speed"], color=colors[i % len(colors)],
+                        alpha=0.9 if j == 0 else 0.35, lw=1.5 if j == 0 else 0.8,
+                        label=label if j == 0 else None)
+                drawn = True
+        ax.set_xlabel("time [s]")
+        ax.legend(fontsize=8)
+        if len(panels) > 1:
+            ax.set_title(f"{panel.upper()} mission vehicle", fontsize=9)
     if not drawn:
         plt.close(fig)
         return []
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("guide AV speed [m/s]")
-    ax.legend(fontsize=8)
-    ax.set_title("Speed profile of the guide AV (low randomness)")
+    axes[0, 0].set_ylabel("guide AV speed [m/s]")
+    fig.suptitle("Speed profile of the guide AV (low randomness; first test episode bold)")
     return _save(fig, figdir, "guide_speed")
 
 
