@@ -7,7 +7,8 @@ proportions, normal for DT); the spread over training seeds (``C % per seed``,
 ``MF % per seed``: each seed's rate, in seed order); and the numbers of seeds and episodes.
 
 :func:`terms_table` gives the mean raw reward terms of the same rows (why one setting beats
-another); :func:`cost_table` the wall time of every finished trial (training and evaluation).
+another); :func:`checks_table` what each trial's validation checks saw and which one it
+deployed; :func:`cost_table` the wall time of every finished trial (training and evaluation).
 """
 
 from __future__ import annotations
@@ -150,6 +151,71 @@ def to_markdown(table: pd.DataFrame) -> str:
     return "\n\n".join(parts) + "\n"
 
 
+COMPETENT = 0.05  # the learning benchmark's bar: crashed <= 5 % and merge failed <= 5 % on a full check
+
+
+def checks_table(out) -> pd.DataFrame:
+    """One row per finished trial from its committed ``train/validation_log.csv``: how many
+    validation checks it ran (``full``: not stopped by the screen), the first full check at
+    the learning benchmark's bar (crashed and merge failed <= 5 %), the check it deployed
+    (the trainer's own rule, :func:`symco_sumo.training.selection.replaces_best`, replayed
+    over the log) with its validation rates, and its test rates at low randomness, so a
+    seed that never learned shows as one. Empty when no trial has a log."""
+    from symco_sumo.files import read_json
+    from symco_sumo.training.selection import replaces_best
+
+    rows = []
+    for done in sorted(Path(out).glob("trials/*/DONE.json")):
+        log = done.parent / "train" / "validation_log.csv"
+        if not log.exists():
+            continue
+        v = pd.read_csv(log)
+        if v.empty:
+            continue
+        rec = read_json(done, "trial record")
+        screened = v["screened"].astype(bool) if "screened" in v else pd.Series(False, index=v.index)
+        full = v[~screened]
+        bar = full[(full["crashed"] <= COMPETENT) & (full["merge_failed"] <= COMPETENT)]
+        best = None
+        for r in v.assign(screened=screened).to_dict("records"):
+            r["score"] = [r["crashed"] + r["merge_failed"], -r["distance_travelled_m"]]
+            if replaces_best(r, best):
+                best = r
+        row = {"trial": done.parent.name, "group": str(rec.get("group")), "checks": len(v), "full checks": len(full),
+               "competent at episode": int(bar["episode"].iloc[0]) if len(bar) else None,
+               "deployed episode": int(best["episode"]), "deployed val C %": 100 * best["crashed"],
+               "deployed val MF %": 100 * best["merge_failed"], "deployed val episodes": int(best["episodes"])}
+        low = done.parent / "eval_low" / "episodes.csv"
+        if low.exists():
+            e = pd.read_csv(low)
+            row |= {"test low C %": 100 * e["crashed"].astype(float).mean(),
+                    "test low MF %": 100 * e["merge_failed"].astype(float).mean()}
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def checks_markdown(checks: pd.DataFrame) -> str:
+    """:func:`checks_table` as one markdown table."""
+    head = list(checks.columns)
+    lines = ["## Validation checks", "",
+             "Per trial: its validation checks (every 10 episodes; a check stops after 10 episodes "
+             "when those already fail, else plays 50), the first full check with crashed and merge "
+             f"failed ≤ {COMPETENT:.0%} (the learning benchmark's bar), the check it deployed (the "
+             "trainer's rule: the lowest crashed + merge failed rate, a full check before a screened "
+             "one) and its test rates at low randomness (200 episodes).", "",
+             "| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
+    for r in checks.to_dict("records"):
+        cells = []
+        for k in head:
+            x = r[k]
+            if isinstance(x, float):
+                cells.append("—" if math.isnan(x) else (f"{x:.0f}" if k.endswith("episode") else f"{x:.1f}"))
+            else:
+                cells.append("—" if x is None else str(x))
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 PAPER_HOURS = 33.0  # REFERENCE §1: one 15,000-episode training run on a V100 + Xeon 6126
 PAPER_EPISODES = 15_000
 
@@ -198,7 +264,8 @@ def cost_markdown(cost: pd.DataFrame) -> str:
 def write_results(out, *, echo: bool = True) -> pd.DataFrame:
     """Write ``out/results.csv`` and ``out/results.md`` (and print the markdown), the
     hypotheses' verdicts (``verdicts.md``), the reward terms (``terms.csv``, ``terms.md``,
-    when the evaluations recorded them) and the trials' cost (``cost.csv``, ``cost.md``)."""
+    when the evaluations recorded them), the validation checks (``checks.csv``,
+    ``checks.md``) and the trials' cost (``cost.csv``, ``cost.md``)."""
     from symco_sumo.experiments.verdicts import verdicts_markdown
     from symco_sumo.files import write_csv, write_text
 
@@ -218,6 +285,10 @@ def write_results(out, *, echo: bool = True) -> pd.DataFrame:
     if not terms.empty:
         write_csv(out / "terms.csv", terms)
         write_text(out / "terms.md", terms_markdown(terms))
+    checks = checks_table(out)
+    if not checks.empty:
+        write_csv(out / "checks.csv", checks)
+        write_text(out / "checks.md", checks_markdown(checks))
     cost = cost_table(out)
     if not cost.empty and cost["total_min"].notna().all():
         write_csv(out / "cost.csv", cost)
@@ -229,5 +300,5 @@ def write_results(out, *, echo: bool = True) -> pd.DataFrame:
     return table
 
 
-__all__ = ["cost_markdown", "cost_table", "load_episodes", "results_table", "terms_markdown", "terms_table",
+__all__ = ["checks_markdown", "checks_table", "cost_markdown", "cost_table", "load_episodes", "results_table", "terms_markdown", "terms_table",
            "to_markdown", "write_results"]

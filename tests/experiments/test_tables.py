@@ -43,3 +43,27 @@ def test_terms_table_pools_only_the_evaluations_that_recorded_the_terms():
     assert t.set_index("group").loc["AV+SC", "sympathetic"] == 3.0 + TERM_COLUMNS.index("return_sympathetic") + 1
     md = terms_markdown(t)
     assert "| AV+SC | low |" in md and "sympathetic" in md
+
+
+def test_checks_table_replays_the_trainers_choice_of_deployed_check(tmp_path):
+    """A full check beats any screened one, a lower crashed + merge-failed rate beats a
+    higher one; the first full check at the 5 % bar is the competent one."""
+    from symco_sumo.experiments.tables import checks_markdown, checks_table
+
+    trial = tmp_path / "trials" / "HV_SC-s0"
+    (trial / "train").mkdir(parents=True)
+    (trial / "DONE.json").write_text('{"group": "HV+SC"}')
+    pd.DataFrame({"episode": [10, 20, 30, 40, 50],
+                  "crashed": [0.0, 0.1, 0.04, 0.02, 0.0],
+                  "merge_failed": [0.1, 0.3, 0.06, 0.02, 0.0],
+                  "distance_travelled_m": [300.0] * 5,
+                  "episodes": [10, 50, 50, 50, 10],
+                  "screened": [True, False, False, False, True]}).to_csv(trial / "train" / "validation_log.csv", index=False)
+    (trial / "eval_low").mkdir()
+    episodes("HV+SC", 0, [0, 1], [0, 0]).to_csv(trial / "eval_low" / "episodes.csv", index=False)
+    (row,) = checks_table(tmp_path).to_dict("records")
+    assert row["checks"] == 5 and row["full checks"] == 3
+    assert row["competent at episode"] == 40  # episode 30 misses the bar on merge failures
+    assert row["deployed episode"] == 40  # the screened 0 / 0 at episode 50 cannot replace a full check
+    assert row["deployed val C %"] == 2.0 and row["test low C %"] == 50.0
+    assert "| HV_SC-s0 | HV+SC | 5 | 3 | 40 | 40 |" in checks_markdown(checks_table(tmp_path))
