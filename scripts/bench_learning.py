@@ -28,6 +28,7 @@ import pandas as pd
 
 from symco_sumo.files import read_json
 from symco_sumo.training import TrainConfig, Trainer, run_status
+from symco_sumo.training.selection import COMPETENT_CRASHED, COMPETENT_MERGE_FAILED
 
 MODELS = Path(__file__).resolve().parents[1] / "models"
 # recipe name -> changes to TrainConfig.preset("cpu")
@@ -228,8 +229,8 @@ RECIPES = {
                      "train_randomness": (1.0, 2.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
 }
 LEVEL = "low"  # the competence check's randomness
-CRASHED_MAX = 0.05
-MERGE_FAILED_MAX = 0.05
+CRASHED_MAX = COMPETENT_CRASHED
+MERGE_FAILED_MAX = COMPETENT_MERGE_FAILED
 # robust: a check at every level with the paper's Conv3D row as the bar (issue 13 §3)
 ROBUST_LEVELS = ("low", "medium", "high")
 ROBUST_MERGE_FAILED_MAX = 0.02

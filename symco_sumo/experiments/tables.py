@@ -151,9 +151,6 @@ def to_markdown(table: pd.DataFrame) -> str:
     return "\n\n".join(parts) + "\n"
 
 
-COMPETENT = 0.05  # the learning benchmark's bar: crashed <= 5 % and merge failed <= 5 % on a full check
-
-
 def checks_table(out) -> pd.DataFrame:
     """One row per finished trial from its committed ``train/validation_log.csv``: how many
     validation checks it ran (``full``: not stopped by the screen), the first full check at
@@ -162,7 +159,11 @@ def checks_table(out) -> pd.DataFrame:
     over the log) with its validation rates, and its test rates at low randomness, so a
     seed that never learned shows as one. Empty when no trial has a log."""
     from symco_sumo.files import read_json
-    from symco_sumo.training.selection import replaces_best
+    from symco_sumo.training.selection import (
+        COMPETENT_CRASHED,
+        COMPETENT_MERGE_FAILED,
+        replaces_best,
+    )
 
     rows = []
     for done in sorted(Path(out).glob("trials/*/DONE.json")):
@@ -175,7 +176,7 @@ def checks_table(out) -> pd.DataFrame:
         rec = read_json(done, "trial record")
         screened = v["screened"].astype(bool) if "screened" in v else pd.Series(False, index=v.index)
         full = v[~screened]
-        bar = full[(full["crashed"] <= COMPETENT) & (full["merge_failed"] <= COMPETENT)]
+        bar = full[(full["crashed"] <= COMPETENT_CRASHED) & (full["merge_failed"] <= COMPETENT_MERGE_FAILED)]
         best = None
         for r in v.assign(screened=screened).to_dict("records"):
             r["score"] = [r["crashed"] + r["merge_failed"], -r["distance_travelled_m"]]
@@ -196,11 +197,14 @@ def checks_table(out) -> pd.DataFrame:
 
 def checks_markdown(checks: pd.DataFrame) -> str:
     """:func:`checks_table` as one markdown table."""
+    from symco_sumo.training.selection import COMPETENT_CRASHED, COMPETENT_MERGE_FAILED
+
     head = list(checks.columns)
     lines = ["## Validation checks", "",
              "Per trial: its validation checks (every 10 episodes; a check stops after 10 episodes "
-             "when those already fail, else plays 50), the first full check with crashed and merge "
-             f"failed ≤ {COMPETENT:.0%} (the learning benchmark's bar), the check it deployed (the "
+             f"when those already fail, else plays 50), the first full check with crashed ≤ "
+             f"{COMPETENT_CRASHED:.0%} and merge failed ≤ {COMPETENT_MERGE_FAILED:.0%} (the learning "
+             "benchmark's bar), the check it deployed (the "
              "trainer's rule: the lowest crashed + merge failed rate, a full check before a screened "
              "one) and its test rates at low randomness (200 episodes).", "",
              "| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]

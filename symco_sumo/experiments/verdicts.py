@@ -105,32 +105,6 @@ def judge_h3(rows: pd.DataFrame) -> tuple[str, str]:
         f"{score.iloc[-1]:.1f}"
 
 
-SETTINGS_HYPOTHESES = (("H1", ("HV+SC", "HV+C", "HV+E"), judge_h1),
-                       ("H2", ("AV+C", "AV+SC", "AV+E"), judge_h2))
-
-
-def _svo_rows(table: pd.DataFrame, level: str) -> pd.DataFrame | None:
-    svo = table[(table["experiment"] == "svo") & (table["randomness"] == level)]
-    return svo if "ratio" in svo and svo["ratio"].nunique() >= 3 else None
-
-
-def _per_seed(per_seed: dict[int, pd.DataFrame], h: str, level: str) -> str:
-    """Each seed's own verdict (``"s0 holds · s1 does not hold"``), over the seeds whose
-    episodes cover every group the hypothesis compares; ``""`` when none does."""
-    parts = []
-    for seed, t in sorted(per_seed.items()):
-        if h == "H3":
-            svo = _svo_rows(t, level)
-            if svo is not None:
-                parts.append(f"s{seed} {judge_h3(svo)[0]}")
-            continue
-        groups, judge = next((g, j) for name, g, j in SETTINGS_HYPOTHESES if name == h)
-        r = _rows(t, "settings", level)
-        if all(g in r for g in groups):
-            parts.append(f"s{seed} {judge(r)[0]}")
-    return " · ".join(parts)
-
-
 def verdicts(table: pd.DataFrame, per_seed: dict[int, pd.DataFrame] | None = None) -> list[dict]:
     """One dict per hypothesis × level: hypothesis, randomness, verdict, why, seeds, the
     numbers compared (``"<group> <metric>"`` cells) and, given ``per_seed`` (training seed
@@ -138,22 +112,26 @@ def verdicts(table: pd.DataFrame, per_seed: dict[int, pd.DataFrame] | None = Non
     out = []
     for level in LEVELS:
         r = _rows(table, "settings", level)
-        for h, groups, judge in SETTINGS_HYPOTHESES:
+        for h, groups, judge in (("H1", ("HV+SC", "HV+C", "HV+E"), judge_h1),
+                                 ("H2", ("AV+C", "AV+SC", "AV+E"), judge_h2)):
             if all(g in r for g in groups):
                 verdict, why = judge(r)
                 cells = {f"{g} {m}": _cell(r[g], m) for g in groups for m in ("MF %", "C %")}
                 seeds = min(int(r[g]["seeds"]) for g in groups)
                 out.append({"hypothesis": h, "randomness": level, "verdict": verdict, "why": why,
                             "seeds": seeds, **cells})
-        svo = _svo_rows(table, level)
-        if svo is not None:
+        svo = table[(table["experiment"] == "svo") & (table["randomness"] == level)]
+        if "ratio" in svo and svo["ratio"].nunique() >= 3:
             verdict, why = judge_h3(svo)
             out.append({"hypothesis": "H3", "randomness": level, "verdict": verdict, "why": why,
                         "seeds": int(svo["seeds"].min()),
                         **{f"{r['ratio']:g} C+MF %": f"{r['C %'] + r['MF %']:.1f}" for _, r in svo.iterrows()}})
-    if per_seed:
+    if per_seed:  # each seed's own verdicts, where its episodes cover the groups compared
+        by_seed = {seed: {(v["hypothesis"], v["randomness"]): v["verdict"] for v in verdicts(t)}
+                   for seed, t in sorted(per_seed.items())}
         for row in out:
-            row["per seed"] = _per_seed(per_seed, row["hypothesis"], row["randomness"])
+            key = (row["hypothesis"], row["randomness"])
+            row["per seed"] = " · ".join(f"s{seed} {v[key]}" for seed, v in by_seed.items() if key in v)
     return out
 
 

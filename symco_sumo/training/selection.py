@@ -19,6 +19,10 @@ from symco_sumo.files import read_json
 from symco_sumo.training.config import WEIGHTS
 
 _WEIGHT_FILES = {"best": "best.pt", "latest": "policy.pt", "disseminated": "disseminated.pt"}
+# a competent network (the learning benchmark's bar, and the experiments' checks.md): a
+# full validation check with crashed <= 5 % and merge failed <= 5 %
+COMPETENT_CRASHED = 0.05
+COMPETENT_MERGE_FAILED = 0.05
 
 
 def validation_score(metrics: list[dict]) -> tuple[float, float]:
