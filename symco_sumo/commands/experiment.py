@@ -27,7 +27,7 @@ def _float_list(text: str) -> list[float]:
 
 def run_experiment(args) -> int:
     from symco_sumo.experiments.figures import make_figures
-    from symco_sumo.experiments.grid import build_trials, run_trials
+    from symco_sumo.experiments.grid import build_trials, finished_trials, reuse_trials, run_trials
     from symco_sumo.experiments.tables import write_results
 
     if args.ray and args.workers > 1:
@@ -51,7 +51,10 @@ def run_experiment(args) -> int:
     )
     if not trials:
         raise SymcoError("no trials: the filters select nothing")
+    finished = finished_trials(args.reuse)
     make_dir(args.out, "--out")
+    for trial, src in reuse_trials(trials, finished):
+        print(f"{trial['name']}: the same run as finished {src}, copied")
     results = run_trials(trials, workers=args.workers, ray=args.ray, progress=not args.quiet,
                          trial_progress=args.verbose)
     skipped = sum(bool(r.get("skipped")) for r in results)
@@ -131,6 +134,11 @@ def _common(p: argparse.ArgumentParser) -> None:
                    "(start Ray here); needs pip install 'symco-sumo[ray]'")
     p.add_argument("--out", required=True, metavar="DIR",
                    help="experiment directory: trials/, results.csv, results.md, figures/")
+    p.add_argument("--reuse", action="append", default=[], metavar="DIR",
+                   help="another experiment directory (repeatable): a trial here that is the same "
+                   "run as one finished there (same training config, seed and test episodes, e.g. the "
+                   "sweep's ratio 0.5 and the settings grid's HV+SC) is copied, relabelled, instead of "
+                   "trained again; its cost is counted once")
     add_quiet(p)
     p.add_argument("--verbose", action="store_true",
                    help="also show each trial's training/evaluation progress (workers=1)")

@@ -285,6 +285,89 @@ def is_done(trial: dict) -> bool:
     return set(trial["levels"]) <= set(evaluated)
 
 
+def _same_run(trial: dict, other: dict) -> bool:
+    """Would ``trial`` train and test exactly as the finished ``other`` did? The same
+    TrainConfig (network, reward weights, seed, recipe, road network...) and the same
+    test episodes; the experiment, the group's name and the folder may differ."""
+    return (train_config(trial).to_dict() == train_config(other).to_dict()
+            and trial["test_episodes"] == other["test_episodes"])
+
+
+def finished_trials(sources) -> list[tuple[dict, Path]]:
+    """(definition, dir) of every finished trial under the experiment folders ``sources``;
+    a folder without ``trials/`` is an error naming it."""
+    finished = []
+    for src in sources or ():
+        root = Path(src) / "trials"
+        if not root.is_dir():
+            raise SymcoError(f"--reuse {src}: not an experiment directory (no trials/)")
+        for path in sorted(root.glob("*/DONE.json")):
+            finished.append((read_json(path.parent / "trial.json", "trial definition"), path.parent))
+    return finished
+
+
+def reuse_trials(trials: list[dict], finished: list[tuple[dict, Path]]) -> list[tuple[dict, Path]]:
+    """Fill each unfinished trial with a trial of :func:`finished_trials` that is the same
+    run (:func:`_same_run`) and has evaluated every level it asks for, so a run shared by
+    two experiments is trained once: the sweep's λS = 0.5·(λC + λE) is the settings grid's
+    SC, its λS = 0 is C, and the architectures' Conv3D is HV+SC.
+
+    The copy's ``trial.json`` is this trial's definition plus ``reused_from``, its
+    ``DONE.json`` the original record (commit, minutes) relabelled, and each
+    ``episodes.csv`` row carries this trial's labels. Returns (trial, source dir) pairs."""
+    reused = []
+    for trial in trials:
+        if is_done(trial):
+            continue
+        for old, src_dir in finished:
+            if Path(src_dir).resolve() == Path(trial["dir"]).resolve():
+                continue
+            if not (_same_run(trial, old) and is_done({**old, "levels": trial["levels"], "dir": str(src_dir)})):
+                continue
+            _copy_trial(trial, old, src_dir)
+            reused.append((trial, src_dir))
+            break
+    return reused
+
+
+def _copy_trial(trial: dict, old: dict, src_dir: Path) -> None:
+    """Copy a finished trial into ``trial['dir']``, relabelled; built beside it and renamed."""
+    import pandas as pd
+
+    d = Path(trial["dir"])
+    part = d.with_name(d.name + ".reuse.part")
+    if part.exists():
+        shutil.rmtree(part)
+    # what a results folder keeps of a trial (train/'s checkpoints stay where they are)
+    shutil.copytree(src_dir, part, ignore=shutil.ignore_patterns(
+        "checkpoint.pt", "replay*", "tb", "*.part", "trial.json", "DONE.json"))
+    origin = {"dir": str(src_dir), "experiment": old["experiment"], "name": old["name"]}
+    for csv in part.glob("eval_*/episodes.csv"):
+        write_csv(csv, _label(pd.read_csv(csv), trial))
+    record = read_json(Path(src_dir) / "DONE.json", "trial record")
+    record |= {"name": trial["name"], "group": trial["group"], "experiment": trial["experiment"],
+               "evaluations": {lv: str(d / f"eval_{lv}" / "episodes.csv") for lv in record["evaluations"]},
+               "reused_from": origin}
+    write_json(part / "trial.json", {**trial, "reused_from": origin})
+    write_json(part / "DONE.json", record)
+    if d.exists():  # an unfinished start of the same run: the finished one supersedes it
+        shutil.rmtree(d)
+    os.replace(part, d)
+
+
+def _label(df, trial: dict):
+    """The trial's identity beside each test episode's row; ``network`` stays the road
+    network the episode ran on (run_episodes), the Q-network is ``q_network``."""
+    for k, col in (("group", "group"), ("experiment", "experiment"), ("mission", "mission"),
+                   ("setting", "setting"), ("network", "q_network"), ("seed", "trial_seed")):
+        df[col] = trial[k]
+    if "ratio" in trial:
+        df["ratio"] = trial["ratio"]
+    elif "ratio" in df:
+        df = df.drop(columns="ratio")
+    return df
+
+
 def train_seconds(run_dir) -> float | None:
     """Training wall time summed over resumes (the trainer's timing.json), or None."""
     timing = Path(run_dir) / "timing.json"
@@ -417,13 +500,7 @@ def _evaluate(trial: dict, cfg: TrainConfig, policy_path: Path, level: str, d: P
         df["fcd_file"] = df["fcd_file"].map(
             lambda p: os.path.relpath(p, part) if isinstance(p, str) else p
         )
-    # the trial's identity beside each row; ``network`` stays the road network the episode
-    # ran on (run_episodes), the Q-network is ``q_network``
-    for k, col in (("group", "group"), ("experiment", "experiment"), ("mission", "mission"),
-                   ("setting", "setting"), ("network", "q_network"), ("seed", "trial_seed")):
-        df[col] = trial[k]
-    if "ratio" in trial:
-        df["ratio"] = trial["ratio"]
+    df = _label(df, trial)
     df["randomness"] = level
     write_csv(part / "episodes.csv", df)
     if final.exists():

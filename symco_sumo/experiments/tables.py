@@ -242,7 +242,9 @@ def cost_table(out) -> pd.DataFrame:
                      "train_episodes": rec.get("train_episodes"),
                      "train_min": None if train_s is None else train_s / 60,
                      "eval_min": None if eval_s is None else eval_s / 60,
-                     "finished": rec.get("finished")})
+                     "finished": rec.get("finished"),
+                     # a finished run of another folder copied in (grid.reuse_trials): no new cost
+                     "reused_from": (rec.get("reused_from") or {}).get("dir")})
     table = pd.DataFrame(rows)
     if not table.empty:
         table["total_min"] = table["train_min"] + table["eval_min"]
@@ -252,14 +254,22 @@ def cost_table(out) -> pd.DataFrame:
 def cost_markdown(cost: pd.DataFrame) -> str:
     """Per-trial minutes, their sum, and the paper's cost for the same episodes."""
     lines = ["| trial | train episodes | train min | eval min | total min |", "|---|---|---|---|---|"]
-    for _, r in cost.iterrows():
-        lines.append(f"| {r['trial']} | {r['train_episodes']} | {r['train_min']:.1f} | {r['eval_min']:.1f} "
+    reused = cost["reused_from"].notna() if "reused_from" in cost else pd.Series(False, index=cost.index)
+    for (_, r), copy in zip(cost.iterrows(), reused, strict=True):
+        note = f" (run once, in {r['reused_from']})" if copy else ""
+        lines.append(f"| {r['trial']}{note} | {r['train_episodes']} | {r['train_min']:.1f} | {r['eval_min']:.1f} "
                      f"| {r['total_min']:.1f} |")
-    total_h = cost["total_min"].sum() / 60
-    episodes = cost["train_episodes"].sum()
+    own = cost[~reused]
+    total_h = own["total_min"].sum() / 60
+    episodes = own["train_episodes"].sum()
     paper_h = PAPER_HOURS * episodes / PAPER_EPISODES
-    lines += ["", f"{len(cost)} trials, {episodes} training episodes: **{total_h:.1f} h** of one core "
-              f"(mean {cost['total_min'].mean():.1f} min a trial). At the paper's {PAPER_HOURS:g} h per "
+    if reused.any():
+        lines += ["", f"{int(reused.sum())} trials are the same runs as trials of another folder and were "
+                  "copied from it; the sums below leave them out."]
+    if own.empty:
+        return "\n".join(lines) + "\n"
+    lines += ["", f"{len(own)} trials, {episodes} training episodes: **{total_h:.1f} h** of one core "
+              f"(mean {own['total_min'].mean():.1f} min a trial). At the paper's {PAPER_HOURS:g} h per "
               f"{PAPER_EPISODES:,} episodes on a V100, the same episodes would take {paper_h:.1f} h; the paper "
               f"trained {PAPER_EPISODES:,} episodes a run, {PAPER_HOURS:g} h a trial."]
     return "\n".join(lines) + "\n"

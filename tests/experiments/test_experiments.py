@@ -137,6 +137,52 @@ def test_rerun_recomputes_only_what_is_missing(settings_run, tmp_path):
     assert list(log["episode"]) == [0, 1, 2]
 
 
+def test_a_run_shared_by_two_experiments_is_trained_once(settings_run, tmp_path):
+    """The sweep's λS = 0.5·(λC + λE) is the settings grid's HV+SC: --reuse copies the
+    finished trial, relabelled, and trains only what is new."""
+    src, _ = settings_run
+    out = tmp_path / "svo"
+    r = symco("experiment", "svo", *TINY, "--ratios", "0.5,0.25", "--reuse", src, "--out", out)
+    assert r.returncode == 0, r.stderr
+    assert "svo0.5-s0: the same run as finished" in r.stdout and "1 run, 1 already done" in r.stdout
+    copy, orig = out / "trials" / "svo0.5-s0", src / "trials" / "HV_SC-s0"
+    assert json.loads((copy / "trial.json").read_text())["reused_from"]["name"] == "HV_SC-s0"
+    assert (copy / "model.pt").read_bytes() == (orig / "model.pt").read_bytes()
+    done, done0 = (json.loads((d / "DONE.json").read_text()) for d in (copy, orig))
+    assert done["train_s"] == done0["train_s"] and done["experiment"] == "svo"
+    assert done["evaluations"] == {"low": str(copy / "eval_low" / "episodes.csv")}
+    eps, eps0 = (pd.read_csv(d / "eval_low" / "episodes.csv") for d in (copy, orig))
+    assert (eps["ratio"] == 0.5).all() and (eps["experiment"] == "svo").all()
+    assert eps["crashed"].tolist() == eps0["crashed"].tolist()
+    assert not (out / "trials" / "svo0.25-s0" / "trial.json").read_text().count("reused_from")
+    table = pd.read_csv(out / "results.csv")
+    assert sorted(table["ratio"]) == [0.25, 0.5]
+    cost = (out / "cost.md").read_text()  # counted once: in the folder that trained it
+    assert "svo0.5-s0 (run once, in" in cost and "\n1 trials," in cost
+    # a rerun finds both finished and copies nothing again
+    r = symco("experiment", "svo", *TINY, "--ratios", "0.5,0.25", "--reuse", src, "--out", out)
+    assert r.returncode == 0 and "0 run, 2 already done" in r.stdout and "copied" not in r.stdout
+
+
+def test_reuse_matches_the_whole_run():
+    from symco_sumo.experiments.grid import _same_run, build_trials
+
+    sett = {t["name"]: t for t in build_trials("settings", "s", budget="tiny", seeds=2)}
+    arch = {t["name"]: t for t in build_trials("architectures", "a", budget="tiny", seeds=2)}
+    svo = {t["name"]: t for t in build_trials("svo", "v", budget="tiny", seeds=1)}
+    assert _same_run(arch["conv3d-s1"], sett["HV_SC-s1"]) and not _same_run(arch["conv3d-s1"], sett["HV_SC-s0"])
+    assert _same_run(svo["svo0-s0"], sett["HV_C-s0"]) and not _same_run(svo["svo0.25-s0"], sett["HV_SC-s0"])
+    assert not _same_run(arch["mnih2013-s0"], sett["HV_SC-s0"])
+    other = build_trials("settings", "s", budget="tiny", seeds=1, test_episodes=5)
+    assert not _same_run(other[3], sett["HV_SC-s0"])  # same training, other test episodes
+
+
+def test_reuse_of_a_folder_without_trials_is_a_clear_error(tmp_path):
+    r = symco("experiment", "svo", *TINY, "--ratios", "0.5", "--reuse", tmp_path / "nope", "--out", tmp_path / "o")
+    assert r.returncode == 2 and "--reuse" in r.stderr and "no trials/" in r.stderr
+    assert "Traceback" not in r.stderr and not (tmp_path / "o").exists()
+
+
 def test_changed_budget_is_refused(settings_run):
     out, _ = settings_run
     r = symco("experiment", "settings", *TINY, "--episodes", "5", "--settings", "HV+E", "--out", out)
