@@ -5,7 +5,8 @@
 - **H2** (AV mission): AV+C and AV+SC are alike, and both do better than AV+E: lower in
   crashes or merge failures, higher in neither.
 - **H3** (SVO sweep): too much altruism hurts: the crashed + merge-failed rate is
-  lowest at a ratio λS/(λC+λE) inside the sweep, not at its largest ratio.
+  lowest at a ratio λS/(λC+λE) inside the sweep, and that optimum is clearly better than
+  the sweep's largest ratio (lower in crashes or merge failures, higher in neither).
 
 Every comparison uses the table's 95 % intervals (over all test episodes of all seeds):
 ``a`` is *clearly* lower than ``b`` when a's upper bound is below b's lower bound; when
@@ -101,8 +102,16 @@ def judge_h3(rows: pd.DataFrame) -> tuple[str, str]:
         return "does not hold", f"{at}, the sweep's largest ratio: more altruism kept helping"
     if best["ratio"] == ratios[0]:
         return "partly: no sympathy is best", f"{at}, the sweep's smallest ratio"
-    return "holds", f"{at}, inside the sweep ({ratios[0]:g}–{ratios[-1]:g}); at the largest: " \
-        f"{score.iloc[-1]:.1f}"
+    # too much altruism must *hurt*: the optimum against the largest ratio, by intervals
+    last = rows.iloc[-1]
+    why = (f"{at}, inside the sweep ({ratios[0]:g}–{ratios[-1]:g}); at the largest: {score.iloc[-1]:.1f} "
+           f"(C {compare(best, last, 'C %')}, MF {compare(best, last, 'MF %')} at the optimum)")
+    better = _better(best, last)
+    if better == "clearly":
+        return "holds", why
+    if better == "within CIs":
+        return "holds within CIs only", why
+    return "unclear: a trade-off", why
 
 
 def verdicts(table: pd.DataFrame, per_seed: dict[int, pd.DataFrame] | None = None) -> list[dict]:

@@ -66,6 +66,11 @@ def test_h3_asks_for_an_optimum_inside_the_sweep():
     v = by_hypothesis(sweep((30, 10, 5, 12, 25)))[("H3", "low")]
     assert v["verdict"] == "holds" and "at λS/(λC+λE) = 1" in v["why"] and v["seeds"] == 2
     assert by_hypothesis(sweep((30, 20, 10, 8, 5)))[("H3", "low")]["verdict"] == "does not hold"
+    # an optimum inside the sweep that the largest ratio matches within the intervals
+    assert by_hypothesis(sweep((30, 10, 5, 12, 6)))[("H3", "low")]["verdict"] == "holds within CIs only"
+    trade = table(row("0", 30, 0, experiment="svo", ratio=0.0), row("1", 0, 5, experiment="svo", ratio=1.0),
+                  row("4", 6, 0, experiment="svo", ratio=4.0))  # fewer merge failures, more crashes
+    assert by_hypothesis(trade)[("H3", "low")]["verdict"] == "unclear: a trade-off"
     assert by_hypothesis(sweep((5, 20, 10, 8, 6)))[("H3", "low")]["verdict"].startswith("partly")
     (v,) = verdicts(sweep((30, 10, 5, 12, 25)), {0: sweep((30, 10, 5, 12, 25)), 1: sweep((30, 20, 10, 8, 5))})
     assert v["per seed"] == "s0 holds · s1 does not hold"
