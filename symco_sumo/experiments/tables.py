@@ -275,6 +275,43 @@ def cost_markdown(cost: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def reproduction_cost(dirs) -> pd.DataFrame:
+    """One row per experiment folder and a total: trials, how many were trained there
+    (the rest copied with ``--reuse``), training episodes and hours of one core of the
+    trials trained there, so a run two folders share is counted once."""
+    rows = []
+    for d in dirs:
+        cost = cost_table(d)
+        if cost.empty:
+            raise SymcoError(f"{d}: no finished trials (trials/*/DONE.json)")
+        own = cost[cost["reused_from"].isna()]
+        exp = cost["experiment"].dropna()
+        rows.append({"experiment": str(exp.iloc[0]) if len(exp) else Path(d).name, "folder": str(d),
+                     "trials": len(cost), "trained here": len(own), "training episodes": int(own["train_episodes"].sum()),
+                     "core h": own["total_min"].sum() / 60})
+    table = pd.DataFrame(rows)
+    total = {"experiment": "all", "folder": "", "trials": table["trials"].sum(),
+             "trained here": table["trained here"].sum(), "training episodes": table["training episodes"].sum(),
+             "core h": table["core h"].sum()}
+    return pd.concat([table, pd.DataFrame([total])], ignore_index=True)
+
+
+def reproduction_cost_markdown(table: pd.DataFrame, cores: int = 2) -> str:
+    """:func:`reproduction_cost` as markdown, beside the paper's cost for the same trials."""
+    lines = ["| experiment | folder | trials | trained there | training episodes | hours of one core |",
+             "|---|---|---|---|---|---|"]
+    for r in table.to_dict("records"):
+        bold = "**" if r["experiment"] == "all" else ""
+        lines.append(f"| {bold}{r['experiment']}{bold} | {r['folder']} | {r['trials']} | {r['trained here']} "
+                     f"| {r['training episodes']:,} | {bold}{r['core h']:.1f}{bold} |")
+    total = table.iloc[-1]
+    lines += ["", f"{total['trained here']} trainings of {total['trials']} trials: {total['core h']:.1f} h of one core, "
+              f"{total['core h'] / cores:.1f} h of wall time with {cores} trials at a time on a {cores}-core machine. "
+              f"The paper trained {PAPER_EPISODES:,} episodes a trial, {PAPER_HOURS:g} h each on a V100: the same "
+              f"{total['trained here']} trainings would take {PAPER_HOURS * total['trained here']:.0f} h there."]
+    return "\n".join(lines) + "\n"
+
+
 def write_results(out, *, echo: bool = True) -> pd.DataFrame:
     """Write ``out/results.csv`` and ``out/results.md`` (and print the markdown), the
     hypotheses' verdicts (``verdicts.md``), the reward terms (``terms.csv``, ``terms.md``,

@@ -12,7 +12,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from tests.conftest import run_symco
+from tests.conftest import ROOT, run_symco
 
 TINY = ("--budget", "tiny", "--seeds", "1", "--randomness-levels", "low", "--quiet")
 
@@ -162,6 +162,14 @@ def test_a_run_shared_by_two_experiments_is_trained_once(settings_run, tmp_path)
     # a rerun finds both finished and copies nothing again
     r = symco("experiment", "svo", *TINY, "--ratios", "0.5,0.25", "--reuse", src, "--out", out)
     assert r.returncode == 0 and "0 run, 2 already done" in r.stdout and "copied" not in r.stdout
+    # the whole reproduction's cost counts the shared run once
+    r = subprocess.run([sys.executable, "scripts/reproduce_paper.py", "--cost-of", src, out, "--out", tmp_path], cwd=ROOT,
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    total = pd.read_csv(tmp_path / "cost.csv").set_index("experiment")
+    assert total.loc["all", "trials"] == 4 and total.loc["all", "trained here"] == 3
+    assert total.loc["svo", "trained here"] == 1 and total.loc["settings", "trained here"] == 2
+    assert "3 trainings of 4 trials" in (tmp_path / "cost.md").read_text()
 
 
 def test_reuse_matches_the_whole_run():
