@@ -151,13 +151,17 @@ def to_markdown(table: pd.DataFrame) -> str:
     return "\n\n".join(parts) + "\n"
 
 
+TRAIN_TAIL = 100  # checks_table: the last training episodes summarised
+
+
 def checks_table(out) -> pd.DataFrame:
     """One row per finished trial from its committed ``train/validation_log.csv``: how many
     validation checks it ran (``full``: not stopped by the screen), the first full check at
     the learning benchmark's bar (crashed and merge failed <= 5 %), the check it deployed
     (the trainer's own rule, :func:`symco_sumo.training.selection.replaces_best`, replayed
-    over the log) with its validation rates, and its test rates at low randomness, so a
-    seed that never learned shows as one. Empty when no trial has a log."""
+    over the log) with its validation rates, the crashed and merged rates of its last
+    :data:`TRAIN_TAIL` training episodes (exploring, ε-greedy) and its test rates at low
+    randomness, so a seed that never learned shows as one. Empty when no trial has a log."""
     from symco_sumo.files import read_json
     from symco_sumo.training.selection import (
         COMPETENT_CRASHED,
@@ -186,6 +190,11 @@ def checks_table(out) -> pd.DataFrame:
                "competent at episode": int(bar["episode"].iloc[0]) if len(bar) else None,
                "deployed episode": int(best["episode"]), "deployed val C %": 100 * best["crashed"],
                "deployed val MF %": 100 * best["merge_failed"], "deployed val episodes": int(best["episodes"])}
+        train = done.parent / "train" / "train_log.csv"
+        if train.exists():  # what the exploring AVs did at the end of training
+            tail = pd.read_csv(train).tail(TRAIN_TAIL)
+            row |= {"train last C %": 100 * tail["crashed"].astype(float).mean(),
+                    "train last merged %": 100 * tail["merged"].astype(float).mean()}
         low = done.parent / "eval_low" / "episodes.csv"
         if low.exists():
             e = pd.read_csv(low)
@@ -206,7 +215,8 @@ def checks_markdown(checks: pd.DataFrame) -> str:
              f"{COMPETENT_CRASHED:.0%} and merge failed ≤ {COMPETENT_MERGE_FAILED:.0%} (the learning "
              "benchmark's bar), the check it deployed (the "
              "trainer's rule: the lowest crashed + merge failed rate, a full check before a screened "
-             "one) and its test rates at low randomness (200 episodes).", "",
+             f"one), what its last {TRAIN_TAIL} training episodes did (exploring: crashed, and merged "
+             "before any crash) and its test rates at low randomness (200 episodes).", "",
              "| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
     for r in checks.to_dict("records"):
         cells = []

@@ -61,7 +61,12 @@ def test_checks_table_replays_the_trainers_choice_of_deployed_check(tmp_path):
                   "screened": [True, False, False, False, True]}).to_csv(trial / "train" / "validation_log.csv", index=False)
     (trial / "eval_low").mkdir()
     episodes("HV+SC", 0, [0, 1], [0, 0]).to_csv(trial / "eval_low" / "episodes.csv", index=False)
+    # 150 training episodes: the last 100 crashed in 25 and merged in 60
+    tail = [(i < 25, i >= 40) for i in range(100)]
+    pd.DataFrame({"episode": range(150), "crashed": [True] * 50 + [c for c, _ in tail],
+                  "merged": [False] * 50 + [m for _, m in tail]}).to_csv(trial / "train" / "train_log.csv", index=False)
     (row,) = checks_table(tmp_path).to_dict("records")
+    assert row["train last C %"] == 25.0 and row["train last merged %"] == 60.0
     assert row["checks"] == 5 and row["full checks"] == 3
     assert row["competent at episode"] == 40  # episode 30 misses the bar on merge failures
     assert row["deployed episode"] == 40  # the screened 0 / 0 at episode 50 cannot replace a full check
