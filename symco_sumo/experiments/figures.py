@@ -36,8 +36,11 @@ def _save(fig, out: Path, name: str) -> list[Path]:
     paths = []
     for ext in ("png", "pdf"):
         p = out / f"{name}.{ext}"
-        atomic_write(p, lambda f, ext=ext: fig.savefig(f, dpi=120, bbox_inches="tight", format=ext),
-                     binary=True)
+        # no creation date in the PDF: the same results give the same bytes (a replot of
+        # committed results leaves git clean)
+        meta = {"CreationDate": None} if ext == "pdf" else {}
+        atomic_write(p, lambda f, ext=ext, meta=meta: fig.savefig(f, dpi=120, bbox_inches="tight", format=ext,
+                                                                 metadata=meta), binary=True)
         paths.append(p)
     _plt().close(fig)
     return paths

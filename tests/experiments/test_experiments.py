@@ -81,12 +81,14 @@ def test_architectures_and_plot(tmp_path):
     cfg = json.loads((tmp_path / "trials" / "occupancy_mlp-s0" / "train" / "config.json").read_text())
     assert cfg["config"]["dqn"]["network"] == "mlp"
     assert cfg["config"]["env"]["observation"]["kind"] == "occupancy_grid"
+    pdf = (tmp_path / "figures" / "distance.pdf").read_bytes()
     shutil.rmtree(tmp_path / "figures")
     (tmp_path / "results.csv").unlink()
     models = tmp_path / "models" / "architectures"
     r = symco("plot", tmp_path, "--quiet", "--models", models)
     assert r.returncode == 0, r.stderr
     assert {"training.png", "training.pdf", "distance.png"} <= figures(tmp_path)
+    assert (tmp_path / "figures" / "distance.pdf").read_bytes() == pdf  # the same results, the same bytes
     assert (tmp_path / "results.csv").exists()
     # each group's lowest-seed network, with a card naming its trial and test results
     assert sorted(p.name for p in models.iterdir()) == ["README.md", "conv3d_seed0.pt", "occupancy_mlp_seed0.pt"]
