@@ -167,6 +167,7 @@ def checks_table(out) -> pd.DataFrame:
         COMPETENT_CRASHED,
         COMPETENT_MERGE_FAILED,
         replaces_best,
+        validation_score,
     )
 
     rows = []
@@ -183,7 +184,7 @@ def checks_table(out) -> pd.DataFrame:
         bar = full[(full["crashed"] <= COMPETENT_CRASHED) & (full["merge_failed"] <= COMPETENT_MERGE_FAILED)]
         best = None
         for r in v.assign(screened=screened).to_dict("records"):
-            r["score"] = [r["crashed"] + r["merge_failed"], -r["distance_travelled_m"]]
+            r["score"] = list(validation_score([r]))  # a log row holds its check's means
             if replaces_best(r, best):
                 best = r
         row = {"trial": done.parent.name, "group": str(rec.get("group")), "checks": len(v), "full checks": len(full),
