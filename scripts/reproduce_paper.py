@@ -52,6 +52,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--cores", type=int, default=2, metavar="N",
                    help="trials run at once, for the wall time in cost.md (default 2)")
     args, rest = p.parse_known_args(argv)
+    if args.cores < 1:
+        p.error(f"--cores: expected a whole number of at least 1, got {args.cores}")
     out = Path(args.out)
     if args.cost_of:
         if rest:

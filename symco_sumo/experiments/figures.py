@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from symco_sumo.experiments.grid import is_done
 from symco_sumo.experiments.tables import GROUP_ORDER, LEVEL_ORDER, load_episodes, results_table
 from symco_sumo.files import atomic_write
 
@@ -187,14 +188,22 @@ def fig_guide_speed(trials, figdir: Path) -> list[Path]:
     return _save(fig, figdir, "guide_speed")
 
 
-def fig_training(trials, figdir: Path, window: int = 50) -> list[Path]:
-    logs = {}
+def training_logs(trials) -> dict[str, list[pd.DataFrame]]:
+    """group -> the train logs of its finished trials; an unfinished trial's log is left
+    out, as it would end the group's mean curve early."""
+    logs: dict[str, list[pd.DataFrame]] = {}
     for t in trials:
         p = Path(t["dir"]) / "train" / "train_log.csv"
-        if p.exists():
+        if p.exists() and is_done(t):
             df = pd.read_csv(p)
             if len(df):
                 logs.setdefault(t["group"], []).append(df)
+    return logs
+
+
+def fig_training(trials, figdir: Path, window: int = 50) -> list[Path]:
+    """Rolling return and merge rate of each group's finished trials."""
+    logs = training_logs(trials)
     if not logs:
         return []
     plt = _plt()

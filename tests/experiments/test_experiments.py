@@ -172,6 +172,21 @@ def test_a_run_shared_by_two_experiments_is_trained_once(settings_run, tmp_path)
     assert total.loc["all", "trials"] == 4 and total.loc["all", "trained here"] == 3
     assert total.loc["svo", "trained here"] == 1 and total.loc["settings", "trained here"] == 2
     assert "3 trainings of 4 trials" in (tmp_path / "cost.md").read_text()
+    r = subprocess.run([sys.executable, "scripts/reproduce_paper.py", "--cost-of", src, "--cores", "0",
+                        "--out", tmp_path / "c0"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "--cores" in r.stderr and "Traceback" not in r.stderr
+    assert not (tmp_path / "c0").exists()
+
+
+def test_training_curves_leave_out_unfinished_trials(settings_run, tmp_path):
+    from symco_sumo.experiments.figures import _trials, training_logs
+
+    src, _ = settings_run
+    out = tmp_path / "exp"
+    shutil.copytree(src, out)
+    assert sorted(training_logs(_trials(out))) == ["HV+E", "HV+SC"]
+    (out / "trials" / "HV_SC-s0" / "DONE.json").unlink()  # training or evaluating still
+    assert sorted(training_logs(_trials(out))) == ["HV+E"]
 
 
 def test_reuse_matches_the_whole_run():
