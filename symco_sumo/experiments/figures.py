@@ -34,6 +34,7 @@ def _plt():
 
 def _save(fig, out: Path, name: str) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
+    fig.tight_layout()  # side-by-side panels: no y label over its neighbour's ticks
     paths = []
     for ext in ("png", "pdf"):
         p = out / f"{name}.{ext}"

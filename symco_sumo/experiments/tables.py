@@ -115,7 +115,9 @@ def terms_markdown(terms: pd.DataFrame) -> str:
              "+ mission; `cooperative` = the allies' speed utilities and merge reward; `sympathetic` "
              "= the humans' merge reward and speed utility over distance. An AV is paid "
              "λE·egoistic + λC·cooperative + λS·sympathetic, but every term is measured in every "
-             "setting, so a row shows what its AVs did to the humans whatever they were paid for."]
+             "setting, so a row shows what its AVs did to the humans whatever they were paid for. "
+             "Test episodes evaluated before the terms were recorded are left out (a trial copied "
+             "or kept from such a run has no row here); `seeds` and `episodes` say what each row pools."]
     for exp, t in terms.groupby("experiment", sort=False):
         head = [GROUP_TITLE.get(exp, "group"), "randomness", *RAW_TERMS, "seeds", "episodes"]
         lines = [f"### {exp}", "", "| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
