@@ -84,12 +84,15 @@ def test_bad_inputs_fail_cleanly(tmp_path):
     assert not (out / "episodes.csv").exists()
 
 
-@pytest.mark.parametrize("command", [[], ["simulate"], ["scenarios"], ["render"], ["train"], ["evaluate"],
-                                     ["experiment"], ["experiment", "settings"], ["experiment", "svo"], ["plot"]])
+@pytest.mark.parametrize("command", [[], ["scenarios"], ["inspect"], ["generate"], ["simulate"], ["render"],
+                                     ["train"], ["evaluate"], ["experiment"], ["experiment", "settings"],
+                                     ["experiment", "svo"], ["experiment", "architectures"], ["plot"]])
 def test_every_help_page_renders(command):
     r = symco(*command, "--help")
     assert r.returncode == 0, r.stderr
     assert "usage: symco" in r.stdout
+    # argparse %-formats help strings but prints a description as written
+    assert "%%" not in r.stdout
 
 
 def test_help_and_usage_errors_load_no_learning_stack():

@@ -35,7 +35,7 @@ def register(sub) -> None:
         "evaluate",
         help="evaluate a checkpoint or a scripted policy; metrics with 95%% CIs",
         description="Greedy policy (or a scripted one) in every AV; writes episodes.csv, summary.csv "
-        "and summary.md (crash %%, merge-failed %%, distance travelled, with 95%% CIs).",
+        "and summary.md (crash %, merge-failed %, distance travelled, with 95 % CIs).",
     )
     src = p.add_mutually_exclusive_group()
     src.add_argument("--checkpoint", default=None, metavar="PATH",

@@ -18,7 +18,7 @@ def register(sub) -> None:
                     "the one used, acceleration lane, merge point, speed limits) and a competitiveness "
                     "table measured with scripted probes on the same seeds: idle AVs; each single AV "
                     "yielding while the others drive carefully without cooperating; the cooperative "
-                    "formation — merged %%, merge failed %%, crashed %% with 95%% CIs. The paper's "
+                    "formation — merged %, merge failed %, crashed % with 95 % CIs. The paper's "
                     "premise holds when idle and every single yield fail and the formation merges.")
     add_scenario_args(p)
     p.add_argument("--episodes", type=positive_int, default=30, metavar="N",
