@@ -26,6 +26,16 @@ from symco_sumo.policies import make_policy
 from symco_sumo.rollout import mean_ci, run_episodes, scripted, wilson_pct
 from symco_sumo.training import TrainConfig, greedy_policy, policy_file
 
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _shown(path: str) -> str:
+    """A path as the card shows it: relative to the repository when it lies inside."""
+    try:
+        return str(Path(path).resolve().relative_to(ROOT))
+    except ValueError:
+        return path
+
 
 def _row(label: str, level: str, df: pd.DataFrame) -> dict:
     c, c_lo, c_hi = wilson_pct(df["crashed"].astype(float))
@@ -107,7 +117,7 @@ def main() -> None:
         f"{cfg.dqn.network_width:g}, {cfg.updates_per_step:g} gradient step(s) per transition",
         f"- DQN extras: n-step {cfg.dqn.n_step}, target tau {cfg.dqn.target_tau:g}, dueling {cfg.dqn.dueling}, "
         f"value init {cfg.dqn.value_init}, lr {cfg.dqn.lr:g}, explorers {cfg.explorers or 'all'}"
-        + (f", warm start from `{cfg.init_from}`" if cfg.init_from else ""),
+        + (f", warm start from `{_shown(cfg.init_from)}`" if cfg.init_from else ""),
         f"- deployed network: the best validation check, episode {best.get('episode', '?')} "
         f"(crashed {100 * best.get('crashed', float('nan')):.0f} %, merge failed "
         f"{100 * best.get('merge_failed', float('nan')):.0f} % on {best.get('episodes', '?')} validation episodes)",
