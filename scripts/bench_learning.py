@@ -18,8 +18,12 @@ within its limit counts as "> limit", and a speed-up against it as "> ratio".
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import multiprocessing as mp
+import os
+import signal
+import sys
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
@@ -249,6 +253,7 @@ MERGE_FAILED_MAX = COMPETENT_MERGE_FAILED
 # robust: a check at every level with the paper's Conv3D row as the bar (issue 13 §3)
 ROBUST_LEVELS = ("low", "medium", "high")
 ROBUST_MERGE_FAILED_MAX = 0.02
+INTERRUPTED = "interrupted: every run stopped with a checkpoint; rerun the same command to resume"
 
 
 def config(recipe: str, seed: int, validate_every: int) -> TrainConfig:
@@ -257,8 +262,9 @@ def config(recipe: str, seed: int, validate_every: int) -> TrainConfig:
     return base.with_changes(RECIPES[recipe])
 
 
-def train(recipe: str, seed: int, validate_every: int, run: str, limit_min: float, one_thread: bool) -> None:
-    """Train (or resume) one run up to its time limit; a complete run is left as it is."""
+def train(recipe: str, seed: int, validate_every: int, run: str, limit_min: float, one_thread: bool) -> bool:
+    """Train (or resume) one run up to its time limit; a complete run is left as it is.
+    True when a signal (SIGINT, SIGTERM) stopped it, with a checkpoint."""
     if one_thread:
         import torch
 
@@ -266,8 +272,10 @@ def train(recipe: str, seed: int, validate_every: int, run: str, limit_min: floa
     run = Path(run)
     state = run_status(run) if (run / "checkpoint.pt").exists() else None
     if state is None or state.get("status") != "complete":
-        Trainer(config(recipe, seed, validate_every), run, resume=state is not None,
-                progress=not one_thread, time_limit_s=60.0 * limit_min).run()
+        result = Trainer(config(recipe, seed, validate_every), run, resume=state is not None,
+                         progress=not one_thread, time_limit_s=60.0 * limit_min).run()
+        return bool(result["signalled"])
+    return False
 
 
 def summarize(run: Path, recipe: str, seed: int) -> dict:
@@ -304,6 +312,7 @@ def summarize(run: Path, recipe: str, seed: int) -> dict:
 
 
 def main() -> None:
+    signal.signal(signal.SIGTERM, signal.default_int_handler)  # a kill stops as Ctrl-C does
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--recipe", action="append", choices=sorted(RECIPES), required=True,
                    help="a recipe to run (repeat to compare in one invocation)")
@@ -340,12 +349,29 @@ def main() -> None:
                 for recipe, seed, run in runs]
         if args.jobs == 1:
             for job in jobs:
-                train(*job)
+                if train(*job):
+                    print(INTERRUPTED, file=sys.stderr, flush=True)
+                    sys.exit(130)
         else:  # one fresh process per run (libsumo: one simulation a process), one torch thread each
             ctx = mp.get_context("spawn")
-            with ProcessPoolExecutor(args.jobs, mp_context=ctx, max_tasks_per_child=1) as pool:
-                for f in as_completed([pool.submit(train, *job) for job in jobs]):
-                    f.result()
+            try:
+                with ProcessPoolExecutor(args.jobs, mp_context=ctx, max_tasks_per_child=1) as pool:
+                    futures = [pool.submit(train, *job) for job in jobs]
+                    try:
+                        for f in as_completed(futures):
+                            f.result()
+                    except KeyboardInterrupt:
+                        # a SIGTERM, or a SIGINT sent to this process alone, does not reach the
+                        # runs: pass it on, so each checkpoints and stops after its episode
+                        for f in futures:
+                            f.cancel()
+                        for child in mp.active_children():
+                            with contextlib.suppress(OSError):
+                                os.kill(child.pid, signal.SIGINT)
+                        raise
+            except KeyboardInterrupt:
+                print(INTERRUPTED, file=sys.stderr, flush=True)
+                sys.exit(130)
     rows = []
     for recipe, seed, run in runs:
         if not (run / "train_log.csv").exists():

@@ -121,3 +121,33 @@ def test_two_runs_at_once_each_in_its_own_process(tmp_path):
     r = subprocess.run([*cmd, "--summarize-only"], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-2000:]
     assert {name: len(pd.read_csv(tmp_path / f"{name}_s0" / "train_log.csv")) for name in logs} == logs
+
+
+def test_sigterm_to_the_bench_stops_every_run_with_a_checkpoint(tmp_path):
+    """A kill of the bench process alone (not its process group) reaches the runs it
+    started: each stops after its episode with a checkpoint, and none trains on."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    cmd = [sys.executable, str(_PATH), "--recipe", "today", "--recipe", "sim_w05", "--seed", "0",
+           "--time-limit", "10", "--validate-every", "50", "--jobs", "2", "--out", str(tmp_path)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    logs = [tmp_path / f"{name}_s0" / "train_log.csv" for name in ("today", "sim_w05")]
+    try:
+        deadline = time.monotonic() + 240
+        while not all(log.exists() and len(log.read_text().splitlines()) > 2 for log in logs):
+            assert proc.poll() is None and time.monotonic() < deadline, "the runs did not start"
+            time.sleep(0.5)
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=240)
+    finally:
+        proc.kill()
+    assert proc.returncode == 130, err[-2000:]
+    assert "interrupted" in err
+    lengths = [len(log.read_text().splitlines()) for log in logs]
+    for log in logs:
+        assert (log.parent / "checkpoint.pt").exists()
+    time.sleep(3)
+    assert [len(log.read_text().splitlines()) for log in logs] == lengths  # nothing trains on
