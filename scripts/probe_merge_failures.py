@@ -69,6 +69,29 @@ def run(name: str, policy, env_options: dict, randomness: float, episodes: int, 
     return rows
 
 
+def markdown(df: pd.DataFrame, randomness: float, args: str) -> str:
+    """Crashed % / merge failed % per arrival slot (rows) and policy (columns)."""
+    policies = list(dict.fromkeys(df["policy"]))
+    lines = [f"Made by `python scripts/probe_merge_failures.py {args}`.", "",
+             f"Randomness {randomness:g}, seeds {df['seed'].min()}..{df['seed'].max()}; crashed % / merge failed % "
+             "by the mission vehicle's arrival slot (main-road vehicles reaching the merge point before it).", "",
+             "| arrival slot | episodes | " + " | ".join(policies) + " |",
+             "|---|---|" + "---|" * len(policies)]
+    for slot, part in df.groupby("arrival_slot"):
+        cells = []
+        for name in policies:
+            mine = part[part["policy"] == name]
+            cells.append(f"{100 * mine['crashed'].mean():.1f} / {100 * mine['merge_failed'].mean():.1f}")
+        lines.append(f"| {slot} | {len(part) // len(policies)} | " + " | ".join(cells) + " |")
+    cells = [f"{100 * df.loc[df['policy'] == n, 'crashed'].mean():.1f} / "
+             f"{100 * df.loc[df['policy'] == n, 'merge_failed'].mean():.1f}" for n in policies]
+    lines.append(f"| all | {len(df) // len(policies)} | " + " | ".join(cells) + " |")
+    failed = df.pivot(index="seed", columns="policy", values="merge_failed").all(axis=1)
+    lines += ["", f"Merge failed under every policy: {int(failed.sum())} of {len(failed)} episodes "
+                  f"({100 * failed.mean():.1f} %)."]
+    return "\n".join(lines) + "\n"
+
+
 def main() -> int:
     p = argparse.ArgumentParser(prog="python scripts/probe_merge_failures.py", description=__doc__.splitlines()[0])
     p.add_argument("--policy", action="append", default=[], metavar="NAME",
@@ -100,6 +123,7 @@ def main() -> int:
     if args.out is not None:
         args.out.parent.mkdir(parents=True, exist_ok=True)
         df.to_csv(args.out, index=False)
+        args.out.with_suffix(".md").write_text(markdown(df, randomness, " ".join(sys.argv[1:])))
     table = (df.groupby(["arrival_slot", "policy"])
              .agg(episodes=("seed", "size"), crashed_pct=("crashed", "mean"), merge_failed_pct=("merge_failed", "mean"))
              .reset_index())

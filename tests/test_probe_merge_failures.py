@@ -28,6 +28,9 @@ def test_low_randomness_mission_arrives_beside_its_slot(tmp_path):
     assert rows["arrival_slot"].isin([4, 5]).all()
     assert (rows.loc[rows["policy"] == "idle", "merge_failed"]).all()  # idle AVs never let it in
     assert "merge failed under every policy" in r.stdout
+    table = (tmp_path / "rows.md").read_text()
+    assert "| arrival slot | episodes | idle | sc_hv_simultaneous_v2 |" in table
+    assert "| all | 3 | 0.0 / 100.0 |" in table  # idle: no crash, no merge
 
 
 def test_bad_input_is_one_line(tmp_path):
