@@ -151,3 +151,22 @@ def test_sigterm_to_the_bench_stops_every_run_with_a_checkpoint(tmp_path):
         assert (log.parent / "checkpoint.pt").exists()
     time.sleep(3)
     assert [len(log.read_text().splitlines()) for log in logs] == lengths  # nothing trains on
+
+
+def test_the_documented_robust_command_is_the_fine_tune_recipe(tmp_path, monkeypatch):
+    """The README's `symco train` line for `models/sc_hv_robust_ft_v2.pt` builds the bench's
+    `robust_ft_t5_mse_lr3` config (episodes, output and how the warm start is spelled aside)."""
+    from symco_sumo.commands import build_parser
+    from symco_sumo.commands.train import config_from_args
+
+    monkeypatch.chdir(_PATH.parents[1])
+    line = ("train --preset cpu --schedule simultaneous --network-width 0.5 --target-tau 0.005 --history 5 "
+            "--loss mse --replay-capacity 50000 --init-from models/sc_hv_sim_w05_polyak_t5_v2.pt "
+            "--eps-start 0.1 --eps-end 0.02 --lr 3e-5 --train-randomness low,medium,high,high "
+            "--validate-randomness low,medium,high --validate-every 50 --validate-episodes 50 "
+            "--checkpoint-every 50 --episodes 20000 --time-limit 45 --seed 1 --out").split() + [str(tmp_path / "r")]
+    cli = config_from_args(build_parser().parse_args(line)).to_dict()
+    ref = bench.config("robust_ft_t5_mse_lr3", 1, 50).replace(episodes=20_000).to_dict()
+    assert Path(cli.pop("init_from")).resolve() == Path(ref.pop("init_from")).resolve()
+    assert cli["train_randomness"] == [1.0, 2.0, 4.0, 4.0]
+    assert cli == ref
