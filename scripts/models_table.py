@@ -156,6 +156,9 @@ def run(args, argv: list[str]) -> int:
     models = [(p.stem, *_load(p)) for p in paths]  # every model checked before any episode runs
 
     from symco_sumo.commands.evaluate import TEST_SEED
+    from symco_sumo.files import git_commit
+
+    commit = git_commit(ROOT)  # the code the episodes run on: read before a long run, not after
     from symco_sumo.config import RewardConfig
     from symco_sumo.policies import make_policy
     from symco_sumo.rollout import scripted
@@ -182,11 +185,11 @@ def run(args, argv: list[str]) -> int:
 
     import pandas as pd
 
-    from symco_sumo.files import git_commit, write_csv, write_text
+    from symco_sumo.files import write_csv, write_text
 
     command = shlex.join(["python", "scripts/models_table.py", *argv])
     csv = write_csv(out / "models_table.csv", pd.DataFrame(rows))
-    md = write_text(out / "models_table.md", _markdown(rows, command, git_commit(ROOT), args.episodes))
+    md = write_text(out / "models_table.md", _markdown(rows, command, commit, args.episodes))
     print(f"wrote {csv} and {md}")
     return 0
 
