@@ -236,6 +236,13 @@ RECIPES = {
                              "dqn": {"network_width": 0.5, "target_tau": 0.005, "eps_start": 0.1, "eps_end": 0.02,
                                      "lr": 3e-5, "loss": "mse", "replay_capacity": 50_000},
                              "train_randomness": (1.0, 2.0, 4.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
+    # "robust_ft_t5_mse_lr3" with a quarter of its training starts wider than any test level
+    # (6x): at high, most of its misses were starts spread beyond what it had trained on often
+    "robust_ft_t5_mse_lr3_w6": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_polyak_t5_v2.pt"),
+                                "observation": {"history": 5},
+                                "dqn": {"network_width": 0.5, "target_tau": 0.005, "eps_start": 0.1, "eps_end": 0.02,
+                                        "lr": 3e-5, "loss": "mse", "replay_capacity": 50_000},
+                                "train_randomness": (1.0, 2.0, 4.0, 6.0), "validate_randomness": (1.0, 2.0, 4.0)},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),
