@@ -18,10 +18,8 @@ within its limit counts as "> limit", and a speed-up against it as "> ratio".
 from __future__ import annotations
 
 import argparse
-import contextlib
 import math
 import multiprocessing as mp
-import os
 import signal
 import sys
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -31,10 +29,18 @@ import numpy as np
 import pandas as pd
 
 from symco_sumo.files import read_json
+from symco_sumo.parallel import interrupt_children
 from symco_sumo.training import TrainConfig, Trainer, run_status
 from symco_sumo.training.selection import COMPETENT_CRASHED, COMPETENT_MERGE_FAILED
 
 MODELS = Path(__file__).resolve().parents[1] / "models"
+# the t5 model fine-tuned over the three levels with the MSE recipe's loss and replay
+# (the robust_ft_t5_mse* recipes below vary its learning rate and training levels)
+_ROBUST_FT_MSE = {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_polyak_t5_v2.pt"),
+                  "observation": {"history": 5},
+                  "dqn": {"network_width": 0.5, "target_tau": 0.005, "eps_start": 0.1, "eps_end": 0.02,
+                          "lr": 1e-4, "loss": "mse", "replay_capacity": 50_000},
+                  "train_randomness": (1.0, 2.0, 4.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)}
 # recipe name -> changes to TrainConfig.preset("cpu")
 RECIPES = {
     # the cpu preset of 2026-12-15: semi-sequential, full-width conv3d, double DQN + Huber,
@@ -224,25 +230,14 @@ RECIPES = {
     # "robust_ft_t5" with the squared loss and the 50,000-transition replay of the MSE
     # recipe, half of the training episodes at high randomness: the Huber fine-tune kept
     # crashing in 8-24 % of its high-randomness checks, as a loss that fits medians would
-    "robust_ft_t5_mse": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_polyak_t5_v2.pt"),
-                         "observation": {"history": 5},
-                         "dqn": {"network_width": 0.5, "target_tau": 0.005, "eps_start": 0.1, "eps_end": 0.02,
-                                 "lr": 1e-4, "loss": "mse", "replay_capacity": 50_000},
-                         "train_randomness": (1.0, 2.0, 4.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
+    "robust_ft_t5_mse": _ROBUST_FT_MSE,
     # "robust_ft_t5_mse" at 3e-5: at 1e-4 both seeds were at their best after 200-250
     # episodes (high: 2 / 22 % and 8 / 32 %) and then crashed more at every level
-    "robust_ft_t5_mse_lr3": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_polyak_t5_v2.pt"),
-                             "observation": {"history": 5},
-                             "dqn": {"network_width": 0.5, "target_tau": 0.005, "eps_start": 0.1, "eps_end": 0.02,
-                                     "lr": 3e-5, "loss": "mse", "replay_capacity": 50_000},
-                             "train_randomness": (1.0, 2.0, 4.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
+    "robust_ft_t5_mse_lr3": _ROBUST_FT_MSE | {"dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5}},
     # "robust_ft_t5_mse_lr3" with a quarter of its training starts wider than any test level
     # (6x): at high, most of its misses were starts spread beyond what it had trained on often
-    "robust_ft_t5_mse_lr3_w6": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_polyak_t5_v2.pt"),
-                                "observation": {"history": 5},
-                                "dqn": {"network_width": 0.5, "target_tau": 0.005, "eps_start": 0.1, "eps_end": 0.02,
-                                        "lr": 3e-5, "loss": "mse", "replay_capacity": 50_000},
-                                "train_randomness": (1.0, 2.0, 4.0, 6.0), "validate_randomness": (1.0, 2.0, 4.0)},
+    "robust_ft_t5_mse_lr3_w6": _ROBUST_FT_MSE | {"dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5},
+                                                 "train_randomness": (1.0, 2.0, 4.0, 6.0)},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),
@@ -368,13 +363,9 @@ def main() -> None:
                         for f in as_completed(futures):
                             f.result()
                     except KeyboardInterrupt:
-                        # a SIGTERM, or a SIGINT sent to this process alone, does not reach the
-                        # runs: pass it on, so each checkpoints and stops after its episode
                         for f in futures:
                             f.cancel()
-                        for child in mp.active_children():
-                            with contextlib.suppress(OSError):
-                                os.kill(child.pid, signal.SIGINT)
+                        interrupt_children()  # each run checkpoints and stops after its episode
                         raise
             except KeyboardInterrupt:
                 print(INTERRUPTED, file=sys.stderr, flush=True)

@@ -8,8 +8,9 @@ the probe reads the mission vehicle's *arrival slot*: how many main-road vehicle
 merge point before it at their initial speeds (time = distance to the merge point / speed).
 The platoon is placed so that the mission meets slot ``TrafficConfig.mission_slot`` (4 on
 merge_paper); at higher randomness its start and speed spread, so it arrives beside another
-slot. The table gives crashed % and merge failed % per arrival slot and policy, and the
-episodes whose merge every policy failed. The per-episode rows go to ``--out`` (CSV).
+slot. It prints a Markdown table of crashed % and merge failed % per arrival slot and
+policy, and the episodes whose merge every policy failed; ``--out`` writes the per-episode
+rows (CSV) and the table beside them (``.md``).
 These are the figures of docs/learning.md, "Session of 2026-12-17 (night)".
 """
 
@@ -87,7 +88,7 @@ def markdown(df: pd.DataFrame, randomness: float, args: str) -> str:
              f"{100 * df.loc[df['policy'] == n, 'merge_failed'].mean():.1f}" for n in policies]
     lines.append(f"| all | {len(df) // len(policies)} | " + " | ".join(cells) + " |")
     failed = df.pivot(index="seed", columns="policy", values="merge_failed").all(axis=1)
-    lines += ["", f"Merge failed under every policy: {int(failed.sum())} of {len(failed)} episodes "
+    lines += ["", f"Episodes whose merge failed under every policy: {int(failed.sum())} of {len(failed)} "
                   f"({100 * failed.mean():.1f} %)."]
     return "\n".join(lines) + "\n"
 
@@ -120,20 +121,12 @@ def main() -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     df = pd.DataFrame(rows)
+    table = markdown(df, randomness, " ".join(sys.argv[1:]))
     if args.out is not None:
         args.out.parent.mkdir(parents=True, exist_ok=True)
         df.to_csv(args.out, index=False)
-        args.out.with_suffix(".md").write_text(markdown(df, randomness, " ".join(sys.argv[1:])))
-    table = (df.groupby(["arrival_slot", "policy"])
-             .agg(episodes=("seed", "size"), crashed_pct=("crashed", "mean"), merge_failed_pct=("merge_failed", "mean"))
-             .reset_index())
-    table[["crashed_pct", "merge_failed_pct"]] *= 100
-    print(f"randomness {randomness:g}, seeds {args.seed}..{args.seed + args.episodes - 1}")
-    print(table.pivot(index="arrival_slot", columns="policy",
-                      values=["episodes", "merge_failed_pct", "crashed_pct"]).round(1).to_string())
-    failed = df.pivot(index="seed", columns="policy", values="merge_failed").all(axis=1)
-    print(f"merge failed under every policy: {int(failed.sum())} of {len(failed)} episodes "
-          f"({100 * failed.mean():.1f} %)")
+        args.out.with_suffix(".md").write_text(table)
+    print(table, end="")
     return 0
 
 

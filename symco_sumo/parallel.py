@@ -19,13 +19,25 @@ from :meth:`WorkerPool.map`, or as they finish from :meth:`WorkerPool.as_complet
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing as mp
 import os
+import signal
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Any
 
 from symco_sumo.errors import ConfigError
+
+
+def interrupt_children() -> None:
+    """Send SIGINT to every child process of this one. A SIGTERM, or a SIGINT sent to this
+    process alone (a Ctrl-C reaches the whole process group), does not reach the spawned
+    workers; passed on, each stops as after a Ctrl-C (a trainer: after its episode, with a
+    checkpoint)."""
+    for child in mp.active_children():
+        with contextlib.suppress(OSError):
+            os.kill(child.pid, signal.SIGINT)
 
 
 def start_ray(address: str):

@@ -25,7 +25,6 @@ in a fresh spawned process or as a Ray task of a :class:`~symco_sumo.parallel.Wo
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import multiprocessing as mp
 import os
@@ -515,7 +514,7 @@ def run_trials(trials: list[dict], *, workers: int = 1, ray: str | None = None,
     In this process (``workers=1``, no Ray) an interrupted trial stops the grid."""
     from tqdm.auto import tqdm
 
-    from symco_sumo.parallel import WorkerPool
+    from symco_sumo.parallel import WorkerPool, interrupt_children
 
     results = []
     pending = []
@@ -545,11 +544,7 @@ def run_trials(trials: list[dict], *, workers: int = 1, ray: str | None = None,
             if res.get("interrupted") and pool.in_process:
                 break
     except KeyboardInterrupt:
-        # SIGTERM reached only this process (a Ctrl-C reaches the whole process group):
-        # pass it on as SIGINT, so every trial checkpoints and stops before the pool closes
-        for child in mp.active_children():
-            with contextlib.suppress(OSError):
-                os.kill(child.pid, signal.SIGINT)
+        interrupt_children()  # every trial checkpoints and stops before the pool closes
         raise
     finally:
         pool.close()
