@@ -238,6 +238,14 @@ RECIPES = {
     # (6x): at high, most of its misses were starts spread beyond what it had trained on often
     "robust_ft_t5_mse_lr3_w6": _ROBUST_FT_MSE | {"dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5},
                                                  "train_randomness": (1.0, 2.0, 4.0, 6.0)},
+    # "robust_ft_t5_mse_lr3" with demonstrations found by the merge search (symco_sumo.search):
+    # every 4th training episode is at high randomness and driven by the first of the
+    # formation and its noisy copies that merges that very episode (the formation fails
+    # 13.5 % of high episodes, the search 9 %: docs/results/learning/feasibility_high.md);
+    # the same levels as lr3, reordered so that the demonstrations fall on high
+    "robust_ft_t5_mse_lr3_search": _ROBUST_FT_MSE | {"dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5},
+                                                     "train_randomness": (4.0, 1.0, 2.0, 4.0),
+                                                     "demo_every": 4, "demo_policy": "search"},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),
@@ -309,7 +317,7 @@ def summarize(run: Path, recipe: str, seed: int) -> dict:
         row |= {"grad_steps_per_s": timing["grad_steps"] / max(timing.get("learn_s", 0.0), 1e-9),
                 "env_steps_per_s": timing["env_steps"] / max(timing.get("env_s", 0.0), 1e-9),
                 **{f"{k[:-2]}_pct": 100 * timing.get(k, 0.0) / wall
-                   for k in ("learn_s", "act_s", "env_s", "validate_s", "checkpoint_s")}}
+                   for k in ("learn_s", "act_s", "env_s", "demo_search_s", "validate_s", "checkpoint_s")}}
     return row
 
 

@@ -213,6 +213,96 @@ class SingleYieldPolicy(CarefulPolicy):
         return actions
 
 
+class PlanPolicy:
+    """One fixed cooperative plan, a member of the family the merge search tries
+    (:mod:`symco_sumo.search`): agent ``guide`` (``av_<guide>``, front to back)
+    decelerates from simulation time ``start_s`` on until the mission vehicle has merged;
+    ``behind``: which AVs behind the guide decelerate with it (``keep``: none, ``next``:
+    the one just behind, ``all``); ``ahead``: what the AVs ahead of the mission vehicle do
+    (``accelerate`` while their gap allows, as the formation does; ``idle``: hold the
+    middle speed; ``decelerate``: slow the vehicles ahead of the mission so it can pass
+    them). Every other AV holds the middle speed level, braking when its gap is short
+    (``headway_s``), as every AV does once the mission vehicle has merged. Unlike
+    :class:`CooperativePolicy`'s rear AVs, they return to the middle level after a brake.
+    """
+
+    BEHIND = ("keep", "next", "all")
+    AHEAD = ("accelerate", "idle", "decelerate")
+
+    def __init__(self, guide: int, start_s: float = 0.0, behind: str = "keep", ahead: str = "accelerate",
+                 headway_s: float = 0.5, middle_level: int = 1):
+        from symco_sumo.errors import ConfigError
+
+        if behind not in self.BEHIND:
+            raise ConfigError(f"PlanPolicy.behind: expected one of {', '.join(self.BEHIND)}, got {behind!r}")
+        if ahead not in self.AHEAD:
+            raise ConfigError(f"PlanPolicy.ahead: expected one of {', '.join(self.AHEAD)}, got {ahead!r}")
+        self.guide, self.start_s, self.behind, self.ahead = int(guide), float(start_s), behind, ahead
+        self.headway_s, self.middle_level = headway_s, middle_level
+        self.name = f"av_{self.guide}@{self.start_s:g}s,behind={behind},ahead={ahead}"
+
+    def yields(self, i: int) -> bool:
+        """Whether agent ``i`` (front to back) is one of the plan's decelerating AVs."""
+        return (i == self.guide or (self.behind == "next" and i == self.guide + 1)
+                or (self.behind == "all" and i > self.guide))
+
+    def __call__(self, snap: Snapshot, rows: list[int], levels: list[int] | None = None) -> list[int]:
+        levels = levels if levels is not None else [self.middle_level] * len(rows)
+        mission = np.flatnonzero(snap.role == MISSION)
+        s_m = float(snap.s[mission[0]]) if len(mission) else None
+        mid = self.middle_level
+        actions = []
+        for i, (r, level) in enumerate(zip(rows, levels, strict=True)):
+            gap, v_lead = leader_gap(snap, r)
+            closing = max(0.0, snap.v_s[r] - v_lead) if np.isfinite(v_lead) else 0.0
+            safe = gap > self.headway_s * snap.speed[r] + 2.0 * closing + 2.0
+            hold = ACCELERATE if level < mid and safe else (DECELERATE if level > mid or not safe else IDLE)
+            if snap.role[r] == MISSION and not snap.on_main[r]:
+                a = mission_merge_action(snap, r, safe)
+            elif s_m is None or snap.mission_merged or snap.role[r] == MISSION:
+                a = hold
+            elif self.yields(i) and snap.time_s >= self.start_s - 1e-6:
+                a = DECELERATE
+            elif snap.s[r] > s_m and self.ahead == "accelerate":
+                a = ACCELERATE if safe else DECELERATE
+            elif snap.s[r] > s_m and self.ahead == "decelerate":
+                a = DECELERATE
+            else:
+                a = hold
+            actions.append(int(a))
+        return actions
+
+
+PLAN_STARTS_S = (0.0, 1.0, 2.0, 3.0, 4.0, 6.0)  # [s] when a plan's guide may start to brake
+
+
+def plan_family(n_avs: int, starts_s: tuple[float, ...] = PLAN_STARTS_S) -> list[PlanPolicy]:
+    """Every :class:`PlanPolicy` over ``n_avs`` guides, the start times, ``behind`` and
+    ``ahead``, in the order the merge search tries them: single guides and early starts
+    first. A ``behind`` that names no AV (the last AV as guide) is left out: it repeats
+    ``keep``."""
+    return [PlanPolicy(g, t, behind, ahead)
+            for behind in PlanPolicy.BEHIND for t in starts_s for g in range(n_avs) for ahead in PlanPolicy.AHEAD
+            if behind == "keep" or g + 1 < n_avs]
+
+
+class PerturbedPolicy:
+    """``base`` with noise: each AV's action is, with probability ``epsilon``, replaced by
+    a random speed action (Accelerate, Idle or Decelerate; no lane change), from its own
+    seeded generator. The merge search's random tries around the formation."""
+
+    def __init__(self, base, epsilon: float, seed: int):
+        self.base, self.epsilon = base, float(epsilon)
+        self.rng = np.random.default_rng(seed)
+        self.name = f"{base.name}+noise{self.epsilon:g}#{seed}"
+
+    def __call__(self, snap: Snapshot, rows: list[int], levels: list[int] | None = None) -> list[int]:
+        actions = self.base(snap, rows, levels)
+        flip = self.rng.random(len(actions)) < self.epsilon
+        noise = self.rng.choice((ACCELERATE, IDLE, DECELERATE), size=len(actions))
+        return [int(n) if f else a for a, f, n in zip(actions, flip, noise, strict=True)]
+
+
 def make_policy(name: str, seed: int | None = None):
     """A scripted policy by name (``idle``, ``random``, ``cooperative``, ``careful`` or
     ``yield_K``)."""

@@ -105,6 +105,12 @@ def register(sub) -> None:
     p.add_argument("--demo-every", dest="demo_every", type=nonneg_int, default=None, metavar="K",
                    help="every K-th training episode is driven by the scripted cooperative formation and "
                         "stored as a demonstration (0 = never; default: the preset's)")
+    p.add_argument("--demo-policy", dest="demo_policy", choices=("formation", "search"), default=None,
+                   help="who drives a demonstration: the scripted formation, or 'search': the first of the "
+                        "formation, fixed plans and noisy formations that merges that very episode, found by "
+                        "replaying it (default formation)")
+    p.add_argument("--demo-search-tries", dest="demo_search_tries", type=positive_int, default=None, metavar="N",
+                   help="with --demo-policy search: candidates played at most per demonstration (default 100)")
     p.add_argument("--explorers", type=nonneg_int, default=None, metavar="K",
                    help="simultaneous schedule: K AVs explore in each training episode (rotating), the "
                         "others act greedily; every AV's transitions are stored (default 0 = all explore)")
@@ -201,7 +207,7 @@ def config_from_args(args):
                ("episodes", "schedule", "phase_episodes", "workers", "ray", "seed", "checkpoint_every",
                 "validate_every", "validate_episodes", "validate_screen", "validate_screen_rate",
                 "validate_randomness", "train_randomness",
-                "updates_per_step", "demo_every", "explorers", "safe_exploration", "crash_terminal") if getattr(args, name, None) is not None}
+                "updates_per_step", "demo_every", "demo_policy", "demo_search_tries", "explorers", "safe_exploration", "crash_terminal") if getattr(args, name, None) is not None}
     env, dqn = cfg.env, cfg.dqn
     if args.net:
         env = env.replace(net_path=args.net, scenario=None, networks=())

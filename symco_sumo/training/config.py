@@ -20,6 +20,7 @@ from symco_sumo.observe.config import VelocityMapConfig, observation_config
 
 SCHEDULES = ("semi-sequential", "simultaneous")
 CRASH_TERMINAL = ("all", "involved")  # TrainConfig.crash_terminal
+DEMO_POLICIES = ("formation", "search")  # TrainConfig.demo_policy
 # which weights file of a run directory to deploy (symco_sumo.training.selection.policy_file)
 WEIGHTS = ("auto", "best", "latest", "disseminated")
 PRESETS = ("cpu", "paper")
@@ -79,6 +80,14 @@ class TrainConfig:
     # epsilon-greedy network, and its transitions go to the replay like any other: the
     # off-policy learner sees the joint manoeuvre it would rarely stumble on
     demo_every: int = 0
+    # who drives a demonstration: "formation", the scripted cooperative formation; or
+    # "search", the first candidate of symco_sumo.search.find_merge (the formation, then
+    # fixed plans, then noisy formations, at most demo_search_tries) that merges that very
+    # episode with no crash, found by replaying it (the formation when none does). The
+    # search knows the episode's future, which a policy does not: it shows the learner a
+    # way through episodes the formation fails (scripts/probe_feasibility.py)
+    demo_policy: str = "formation"
+    demo_search_tries: int = 100
     # simultaneous schedule: how many AVs explore (epsilon-greedy) in each training episode;
     # the others act greedily, and every AV's transitions are stored. The explorers rotate:
     # episode e's are agents (e*k .. e*k + k-1) mod n. 0 = every AV explores. With four
@@ -145,6 +154,8 @@ class TrainConfig:
              and 0 <= self.validate_screen_rate <= 2, "validate_screen_rate",
              "a number in [0, 2] (crash rate + merge-failed rate)")
         need(is_int(self.demo_every) and self.demo_every >= 0, "demo_every", "an integer >= 0")
+        need(self.demo_policy in DEMO_POLICIES, "demo_policy", f"one of {DEMO_POLICIES}")
+        need(is_int(self.demo_search_tries) and self.demo_search_tries >= 1, "demo_search_tries", "an integer >= 1")
         need(is_int(self.explorers) and self.explorers >= 0, "explorers", "an integer >= 0")
         need(isinstance(self.safe_exploration, bool), "safe_exploration", "true or false")
         need(self.crash_terminal in CRASH_TERMINAL, "crash_terminal", f"one of {CRASH_TERMINAL}")
@@ -235,7 +246,7 @@ class TrainConfig:
         return tuple(sorted((episode * k + j) % n_agents for j in range(k)))
 
     def is_demo(self, episode: int) -> bool:
-        """Whether training episode ``episode`` is a demonstration by the scripted formation."""
+        """Whether training episode ``episode`` is a demonstration (by ``demo_policy``)."""
         return bool(self.demo_every) and episode % self.demo_every == 0
 
     def episode_randomness(self, episode: int) -> float:

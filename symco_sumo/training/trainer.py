@@ -279,7 +279,8 @@ class Trainer:
                                                learner, seed, cfg.episode_randomness(e), cfg.is_demo(e),
                                                cfg.episode_network(seed),
                                                cfg.episode_explorers(e, len(self.agents)),
-                                               cfg.safe_exploration, cfg.crash_terminal)))
+                                               cfg.safe_exploration, cfg.crash_terminal,
+                                               cfg.demo_policy, cfg.demo_search_tries)))
         return pool.map(play_episode, jobs)
 
     def _learn(self, agent: DQNAgent, episode: int, result: dict) -> list[float]:

@@ -49,9 +49,10 @@ class WorkerSpec:
 class EpisodeJob:
     """One episode to play. ``learner``: index of the exploring agent (semi-sequential),
     or None (every agent explores with the online weights; ``epsilon`` 0 = greedy).
-    ``randomness``: the episode's randomness level (None: the env config's). ``demo``: the
-    scripted cooperative formation drives every AV instead (a demonstration; every AV's
-    transition is returned)."""
+    ``randomness``: the episode's randomness level (None: the env config's). ``demo``: a
+    scripted driver drives every AV instead (a demonstration; every AV's transition is
+    returned): the cooperative formation, or with ``demo_policy="search"`` the first
+    candidate of :func:`symco_sumo.search.find_merge` that merges this episode."""
 
     weights: dict
     frozen_weights: dict | None
@@ -64,6 +65,8 @@ class EpisodeJob:
     explorers: tuple[int, ...] | None = None  # agents that explore (None: every learning agent)
     safe_exploration: bool = False  # random actions drawn among policies.safe_actions
     crash_terminal: str = "all"  # TrainConfig.crash_terminal: "involved" = only the AVs in the crash
+    demo_policy: str = "formation"  # TrainConfig.demo_policy
+    demo_search_tries: int = 100  # TrainConfig.demo_search_tries
 
 
 class RolloutWorker:
@@ -98,15 +101,17 @@ class RolloutWorker:
             self.frozen.load_state_dict({k: torch.as_tensor(v) for k, v in job.frozen_weights.items()})
         env = self.env
         rng = np.random.default_rng([self.spec.seed, job.seed])
-        t0 = time.perf_counter()
-        env_s = 0.0  # SUMO and the env's per-step work (reset, step); the rest is acting
         options = {k: v for k, v in (("randomness", job.randomness), ("network", job.network)) if v is not None}
         options = options or None
+        t_search = time.perf_counter()
+        demo = self._demonstrator(job, options) if job.demo else None
+        search_s = time.perf_counter() - t_search  # replaying the episode to find a demonstration
+        t0 = time.perf_counter()
+        env_s = 0.0  # SUMO and the env's per-step work (reset, step); the rest is acting
         obs, _ = env.reset(seed=job.seed, options=options)
         env_s += time.perf_counter() - t0
         obs = {a: o.reshape(self.net_shape) for a, o in obs.items()}
         agents = list(env.possible_agents)
-        demo = self._demonstrator() if job.demo else None
         transitions: list[Transition] = []
         ret = {a: 0.0 for a in agents}
         steps = 0
@@ -143,7 +148,8 @@ class RolloutWorker:
             "metrics": dict(env.last_metrics),
             "network": env.network_name,
             "steps": steps,
-            "timing": {"env_s": env_s, "act_s": time.perf_counter() - t0 - env_s},
+            "timing": {"env_s": env_s, "act_s": time.perf_counter() - t0 - env_s,
+                       **({"demo_search_s": search_s} if job.demo and job.demo_policy == "search" else {})},
             "return": float(np.mean(list(ret.values()))),
         }
 
@@ -163,12 +169,19 @@ class RolloutWorker:
         snap = env.snapshot
         return np.stack([safe_actions(snap, snap.index(a)) for a in live])
 
-    @staticmethod
-    def _demonstrator():
-        from symco_sumo.policies import make_policy
+    def _demonstrator(self, job: EpisodeJob, options: dict | None):
+        """The demonstration's driver: the formation, or the search's find for this episode
+        (the formation when no candidate merges it)."""
+        from symco_sumo.policies import CooperativePolicy
         from symco_sumo.rollout import scripted
 
-        return scripted(make_policy("cooperative"))
+        if job.demo_policy == "search":
+            from symco_sumo.search import find_merge
+
+            found, _ = find_merge(self.env, job.seed, options, max_tries=job.demo_search_tries)
+            if found is not None:
+                return scripted(found.make())
+        return scripted(CooperativePolicy())
 
     def close(self) -> None:
         self.env.close()

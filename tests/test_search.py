@@ -1,0 +1,162 @@
+"""The merge search: fixed plans, noisy formations, find_merge, search demonstrations and
+scripts/probe_feasibility.py."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from symco_sumo.policies import CooperativePolicy, PerturbedPolicy, PlanPolicy, plan_family
+from symco_sumo.sim.control import ACCELERATE, DECELERATE, IDLE
+from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
+
+ROOT = Path(__file__).resolve().parents[1]
+HIGH = 4.0
+# an episode at high randomness that the formation does not merge and the search does
+# (docs/results/learning/feasibility_high.csv)
+HARD_SEED = 10160  # the formation fails it, its third noisy copy merges it
+
+
+def _road(time_s=0.0, merged=False):
+    """Four AVs and an HV on a single file, the mission vehicle on the ramp between av_1 and
+    av_2, everyone at 25 m/s and 30 m apart (room to accelerate)."""
+    s = [200.0, 170.0, 140.0, 80.0, 50.0, 110.0]
+    role = [AV, AV, HV, AV, AV, MISSION]
+    d = [0.0] * 5 + [-4.0]
+    snap = Snapshot.from_rows(ids=["av_0", "av_1", "hv_0", "av_2", "av_3", "mission"], role=role, s=s, d=d,
+                              speed=[25.0] * 6)
+    snap.time_s = time_s
+    snap.mission_merged = merged
+    return snap, [0, 1, 3, 4]
+
+
+def test_plan_family_size_and_names():
+    family = plan_family(4)
+    # keep: 4 guides; next and all: the 3 guides with an AV behind; x 6 starts x 3 ahead
+    assert len(family) == (4 + 3 + 3) * 6 * 3 == 180
+    assert len({p.name for p in family}) == len(family)
+    assert family[0].name == "av_0@0s,behind=keep,ahead=accelerate"
+
+
+def test_plan_guide_brakes_from_its_start_and_the_others_hold():
+    snap, rows = _road(time_s=1.0)
+    early = PlanPolicy(2, start_s=3.0, behind="keep", ahead="idle")(snap, rows, [1, 1, 1, 1])
+    assert early == [IDLE, IDLE, IDLE, IDLE]  # before 3 s nobody brakes
+    snap.time_s = 3.0
+    assert PlanPolicy(2, 3.0, "keep", "idle")(snap, rows, [1, 1, 1, 1]) == [IDLE, IDLE, DECELERATE, IDLE]
+    assert PlanPolicy(2, 3.0, "all", "idle")(snap, rows, [1, 1, 1, 1]) == [IDLE, IDLE, DECELERATE, DECELERATE]
+    assert PlanPolicy(1, 3.0, "next", "accelerate")(snap, rows, [1, 1, 1, 1]) == \
+        [ACCELERATE, DECELERATE, DECELERATE, IDLE]
+    # an AV ahead of the mission vehicle decelerates under ahead=decelerate
+    assert PlanPolicy(3, 3.0, "keep", "decelerate")(snap, rows, [1, 1, 1, 1])[:2] == [DECELERATE, DECELERATE]
+    # a slowed AV that is not yielding goes back to the middle level (the formation's does not)
+    assert PlanPolicy(3, 0.0, "keep", "idle")(snap, rows, [1, 1, 0, 1])[2] == ACCELERATE
+
+
+def test_plan_after_the_merge_everyone_returns_to_the_middle_level():
+    snap, rows = _road(time_s=5.0, merged=True)
+    assert PlanPolicy(1, 0.0, "all", "decelerate")(snap, rows, [0, 2, 1, 0]) == [ACCELERATE, DECELERATE, IDLE,
+                                                                                  ACCELERATE]
+
+
+def test_plan_rejects_unknown_modes():
+    from symco_sumo.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="behind"):
+        PlanPolicy(0, behind="some")
+    with pytest.raises(ConfigError, match="ahead"):
+        PlanPolicy(0, ahead="overtake")
+
+
+def test_perturbed_policy_is_seeded_and_only_changes_speed():
+    snap, rows = _road()
+    base = CooperativePolicy()
+    plain = base(snap, rows, [1, 1, 1, 1])
+    assert PerturbedPolicy(base, 0.0, 1)(snap, rows, [1, 1, 1, 1]) == plain
+
+    def draws(seed):
+        pol = PerturbedPolicy(base, 1.0, seed)
+        return [a for _ in range(50) for a in pol(snap, rows, [1, 1, 1, 1])]
+
+    assert draws(3) == draws(3) and draws(3) != draws(4)
+    assert set(draws(3)) == {ACCELERATE, IDLE, DECELERATE}
+
+
+def test_find_merge_returns_a_candidate_that_merges_on_replay():
+    from symco_sumo.environment import parallel_env
+    from symco_sumo.search import find_merge, play
+
+    env = parallel_env(randomness=HIGH)
+    try:
+        assert play(env, CooperativePolicy(), HARD_SEED)[1]  # the formation fails it
+        found, tries = find_merge(env, HARD_SEED)
+        assert found is not None and found.name != "formation" and tries > 1
+        assert play(env, found.make(), HARD_SEED) == (False, False)  # the same episode, merged, no crash
+        none, tried = find_merge(env, HARD_SEED, max_tries=1)  # only the formation: none
+        assert none is None and tried == 1
+        easy, one = find_merge(env, 10000, {"randomness": 1.0})
+        assert easy.name == "formation" and one == 1
+    finally:
+        env.close()
+
+
+def test_search_demonstration_merges_where_the_formation_does_not():
+    """A demonstration episode with demo_policy="search" is driven by the search's find:
+    the mission vehicle merges, every AV's transition is stored and the search time is
+    reported; the formation's demonstration of the same episode fails the merge."""
+    from symco_sumo.training.config import TrainConfig
+    from symco_sumo.training.trainer import env_spaces
+    from symco_sumo.training.worker import EpisodeJob, RolloutWorker, WorkerSpec
+
+    cfg = TrainConfig.preset("cpu", schedule="simultaneous")
+    env = cfg.env.replace(observation="kinematics")
+    _, space, n = env_spaces(env)
+    worker = RolloutWorker(WorkerSpec(env.to_dict(), "mlp", tuple(space.shape), n, 0))
+    try:
+        weights = {k: v.numpy() for k, v in worker.net.state_dict().items()}
+        formation = worker.run(EpisodeJob(weights, None, 1.0, None, HARD_SEED, HIGH, demo=True))
+        assert formation["metrics"]["merge_failed"] and "demo_search_s" not in formation["timing"]
+        search = worker.run(EpisodeJob(weights, None, 1.0, None, HARD_SEED, HIGH, demo=True, demo_policy="search"))
+        assert not search["metrics"]["merge_failed"] and not search["metrics"]["crashed"]
+        assert search["timing"]["demo_search_s"] > 0
+        assert len(search["transitions"]) == 4 * search["steps"]  # every AV, every step
+        assert np.isfinite([t.reward for t in search["transitions"]]).all()
+    finally:
+        worker.close()
+
+
+def test_demo_policy_config_and_cli(tmp_path):
+    from symco_sumo.commands import build_parser
+    from symco_sumo.commands.train import config_from_args
+    from symco_sumo.errors import ConfigError
+    from symco_sumo.training.config import TrainConfig
+
+    cfg = config_from_args(build_parser().parse_args(
+        ["train", "--out", str(tmp_path / "r"), "--demo-every", "4", "--demo-policy", "search",
+         "--demo-search-tries", "30"]))
+    assert (cfg.demo_every, cfg.demo_policy, cfg.demo_search_tries) == (4, "search", 30)
+    assert TrainConfig.from_dict(cfg.to_dict()).demo_policy == "search"
+    assert TrainConfig().demo_policy == "formation"
+    with pytest.raises(ConfigError, match="demo_policy"):
+        TrainConfig(demo_policy="oracle")
+    with pytest.raises(ConfigError, match="demo_search_tries"):
+        TrainConfig(demo_search_tries=0)
+
+
+def test_probe_feasibility_script(tmp_path):
+    out = tmp_path / "feas.csv"
+    r = subprocess.run([sys.executable, "scripts/probe_feasibility.py", "--episodes", "2", "--seed", str(HARD_SEED),
+                        "--noisy-tries", "3", "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    import pandas as pd
+
+    df = pd.read_csv(out, keep_default_na=False)
+    assert df["seed"].tolist() == [HARD_SEED, HARD_SEED + 1]
+    first = df.iloc[0]
+    assert first["formation_merge_failed"] and first["solved_by"] not in ("", "formation") and first["tries"] > 1
+    assert "| all | 2 |" in out.with_suffix(".md").read_text() and "| all | 2 |" in r.stdout
+    bad = subprocess.run([sys.executable, "scripts/probe_feasibility.py", "--episodes", "0"], cwd=ROOT,
+                         capture_output=True, text=True)
+    assert bad.returncode == 2 and "--episodes" in bad.stderr
