@@ -246,6 +246,12 @@ RECIPES = {
     "robust_ft_t5_mse_lr3_search": _ROBUST_FT_MSE | {"dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5},
                                                      "train_randomness": (4.0, 1.0, 2.0, 4.0),
                                                      "demo_every": 4, "demo_policy": "search"},
+    # the same with the demonstrations searched around the network's own greedy policy
+    # (TrainConfig.demo_policy "greedy_search"): "search"'s formation demonstrations made
+    # seed 1 crash in 78-94 % of its checks from episode 50 on
+    "robust_ft_t5_mse_lr3_gsearch": _ROBUST_FT_MSE | {"dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5},
+                                                      "train_randomness": (4.0, 1.0, 2.0, 4.0),
+                                                      "demo_every": 4, "demo_policy": "greedy_search"},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),

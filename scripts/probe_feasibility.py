@@ -41,6 +41,7 @@ from symco_sumo.config import parse_randomness
 from symco_sumo.environment import parallel_env
 from symco_sumo.errors import SymcoError
 from symco_sumo.policies import CooperativePolicy
+from symco_sumo.rollout import scripted
 from symco_sumo.search import NOISY_TRIES, candidates, find_merge, play
 
 
@@ -52,12 +53,13 @@ def probe(randomness: float, episodes: int, seed: int, noisy_tries: int, env_opt
         for k in tqdm(range(episodes), desc="episodes", unit="ep", dynamic_ncols=True):
             env.reset(seed=seed + k)
             slot, dist, speed = arrival_slot(env)
-            crashed, failed = play(env, CooperativePolicy(), seed + k)
+            crashed, failed = play(env, scripted(CooperativePolicy()), seed + k)
             row = {"seed": seed + k, "arrival_slot": slot, "mission_to_merge_m": dist, "mission_speed_mps": speed,
                    "formation_crashed": crashed, "formation_merge_failed": failed, "tries": 1,
                    "solved_by": "formation" if not (crashed or failed) else ""}
             if row["solved_by"] == "":
-                found, row["tries"] = find_merge(env, seed + k, noisy_tries=noisy_tries)
+                found, row["tries"] = find_merge(env, seed + k,
+                                                 tries=candidates(len(env.possible_agents), noisy_tries))
                 row["solved_by"] = found.name if found is not None else ""
             rows.append(row)
     finally:

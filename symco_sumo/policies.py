@@ -286,6 +286,18 @@ def plan_family(n_avs: int, starts_s: tuple[float, ...] = PLAN_STARTS_S) -> list
             if behind == "keep" or g + 1 < n_avs]
 
 
+SPEED_ACTIONS = (ACCELERATE, IDLE, DECELERATE)
+
+
+def speed_noise(rng: np.random.Generator, actions: list[int], epsilon: float) -> list[int]:
+    """``actions`` with each one, with probability ``epsilon``, replaced by a random speed
+    action (Accelerate, Idle or Decelerate; never a lane change). Two draws per call, in
+    this order: the flips, then the replacements."""
+    flip = rng.random(len(actions)) < epsilon
+    noise = rng.choice(SPEED_ACTIONS, size=len(actions))
+    return [int(n) if f else int(a) for a, f, n in zip(actions, flip, noise, strict=True)]
+
+
 class PerturbedPolicy:
     """``base`` with noise: each AV's action is, with probability ``epsilon``, replaced by
     a random speed action (Accelerate, Idle or Decelerate; no lane change), from its own
@@ -297,10 +309,7 @@ class PerturbedPolicy:
         self.name = f"{base.name}+noise{self.epsilon:g}#{seed}"
 
     def __call__(self, snap: Snapshot, rows: list[int], levels: list[int] | None = None) -> list[int]:
-        actions = self.base(snap, rows, levels)
-        flip = self.rng.random(len(actions)) < self.epsilon
-        noise = self.rng.choice((ACCELERATE, IDLE, DECELERATE), size=len(actions))
-        return [int(n) if f else a for a, f, n in zip(actions, flip, noise, strict=True)]
+        return speed_noise(self.rng, self.base(snap, rows, levels), self.epsilon)
 
 
 def make_policy(name: str, seed: int | None = None):

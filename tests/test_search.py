@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from symco_sumo.policies import CooperativePolicy, PerturbedPolicy, PlanPolicy, plan_family
+from symco_sumo.rollout import scripted
 from symco_sumo.sim.control import ACCELERATE, DECELERATE, IDLE
 from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
 
@@ -90,7 +91,7 @@ def test_find_merge_returns_a_candidate_that_merges_on_replay():
 
     env = parallel_env(randomness=HIGH)
     try:
-        assert play(env, CooperativePolicy(), HARD_SEED)[1]  # the formation fails it
+        assert play(env, scripted(CooperativePolicy()), HARD_SEED)[1]  # the formation fails it
         found, tries = find_merge(env, HARD_SEED)
         assert found is not None and found.name != "formation" and tries > 1
         assert play(env, found.make(), HARD_SEED) == (False, False)  # the same episode, merged, no crash
@@ -127,6 +128,43 @@ def test_search_demonstration_merges_where_the_formation_does_not():
         worker.close()
 
 
+def test_greedy_search_demonstration_searches_around_the_network(monkeypatch):
+    """greedy_search plays the network's greedy policy and its noisy copies: with the
+    formation standing in for the greedy policy it finds the scripted search's episode
+    (the same noise draws), and when nothing merges the episode is an ordinary one."""
+    from symco_sumo.rollout import scripted as to_rollout
+    from symco_sumo.training.config import TrainConfig
+    from symco_sumo.training.trainer import env_spaces
+    from symco_sumo.training.worker import EpisodeJob, RolloutWorker, WorkerSpec
+
+    cfg = TrainConfig.preset("cpu", schedule="simultaneous")
+    env = cfg.env.replace(observation="kinematics")
+    _, space, n = env_spaces(env)
+    worker = RolloutWorker(WorkerSpec(env.to_dict(), "mlp", tuple(space.shape), n, 0))
+    try:
+        weights = {k: v.numpy() for k, v in worker.net.state_dict().items()}
+        job = dict(weights=weights, frozen_weights=None, epsilon=0.0, learner=None, seed=HARD_SEED, randomness=HIGH,
+                   demo=True)
+        scripted_find = worker.run(EpisodeJob(**job, demo_policy="search"))
+        formation = to_rollout(CooperativePolicy())
+        monkeypatch.setattr(worker, "_greedy", formation)
+        found = worker.run(EpisodeJob(**job, demo_policy="greedy_search"))
+        assert found["demonstration"] and not found["metrics"]["merge_failed"]
+        assert [t.action for t in found["transitions"]] == [t.action for t in scripted_find["transitions"]]
+        # nothing merges within one try (the formation fails this episode): an ordinary,
+        # greedy episode of the network, not a demonstration
+        monkeypatch.undo()
+        plain = worker.run(EpisodeJob(**(job | {"demo": False})))
+        none = worker.run(EpisodeJob(**job, demo_policy="greedy_search", demo_search_tries=1))
+        if none["demonstration"]:  # the random network itself merged it: then it drove
+            assert not none["metrics"]["merge_failed"]
+        else:
+            assert [t.action for t in none["transitions"]] == [t.action for t in plain["transitions"]]
+        assert none["timing"]["demo_search_s"] > 0
+    finally:
+        worker.close()
+
+
 def test_demo_policy_config_and_cli(tmp_path):
     from symco_sumo.commands import build_parser
     from symco_sumo.commands.train import config_from_args
@@ -139,6 +177,7 @@ def test_demo_policy_config_and_cli(tmp_path):
     assert (cfg.demo_every, cfg.demo_policy, cfg.demo_search_tries) == (4, "search", 30)
     assert TrainConfig.from_dict(cfg.to_dict()).demo_policy == "search"
     assert TrainConfig().demo_policy == "formation"
+    assert TrainConfig(demo_policy="greedy_search").demo_policy == "greedy_search"
     with pytest.raises(ConfigError, match="demo_policy"):
         TrainConfig(demo_policy="oracle")
     with pytest.raises(ConfigError, match="demo_search_tries"):

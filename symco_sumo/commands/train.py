@@ -105,10 +105,12 @@ def register(sub) -> None:
     p.add_argument("--demo-every", dest="demo_every", type=nonneg_int, default=None, metavar="K",
                    help="every K-th training episode is driven by the scripted cooperative formation and "
                         "stored as a demonstration (0 = never; default: the preset's)")
-    p.add_argument("--demo-policy", dest="demo_policy", choices=("formation", "search"), default=None,
-                   help="who drives a demonstration: the scripted formation, or 'search': the first of the "
-                        "formation, fixed plans and noisy formations that merges that very episode, found by "
-                        "replaying it (default formation)")
+    p.add_argument("--demo-policy", dest="demo_policy", choices=("formation", "search", "greedy_search"),
+                   default=None,
+                   help="who drives a demonstration: the scripted formation; 'search': the first of the "
+                        "formation, noisy formations and fixed plans that merges that very episode, found by "
+                        "replaying it; 'greedy_search': the first of the network's greedy policy and its noisy "
+                        "copies that merges it (default formation)")
     p.add_argument("--demo-search-tries", dest="demo_search_tries", type=positive_int, default=None, metavar="N",
                    help="with --demo-policy search: candidates played at most per demonstration (default 100)")
     p.add_argument("--explorers", type=nonneg_int, default=None, metavar="K",

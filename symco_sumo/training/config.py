@@ -20,7 +20,7 @@ from symco_sumo.observe.config import VelocityMapConfig, observation_config
 
 SCHEDULES = ("semi-sequential", "simultaneous")
 CRASH_TERMINAL = ("all", "involved")  # TrainConfig.crash_terminal
-DEMO_POLICIES = ("formation", "search")  # TrainConfig.demo_policy
+DEMO_POLICIES = ("formation", "search", "greedy_search")  # TrainConfig.demo_policy
 # which weights file of a run directory to deploy (symco_sumo.training.selection.policy_file)
 WEIGHTS = ("auto", "best", "latest", "disseminated")
 PRESETS = ("cpu", "paper")
@@ -80,12 +80,15 @@ class TrainConfig:
     # epsilon-greedy network, and its transitions go to the replay like any other: the
     # off-policy learner sees the joint manoeuvre it would rarely stumble on
     demo_every: int = 0
-    # who drives a demonstration: "formation", the scripted cooperative formation; or
+    # who drives a demonstration: "formation", the scripted cooperative formation;
     # "search", the first candidate of symco_sumo.search.find_merge (the formation, then
-    # fixed plans, then noisy formations, at most demo_search_tries) that merges that very
-    # episode with no crash, found by replaying it (the formation when none does). The
-    # search knows the episode's future, which a policy does not: it shows the learner a
-    # way through episodes the formation fails (scripts/probe_feasibility.py)
+    # noisy formations, then fixed plans, at most demo_search_tries) that merges that very
+    # episode with no crash, found by replaying it (the formation when none does);
+    # "greedy_search", the first of the network's own greedy policy and its noisy copies
+    # that merges it (an ordinary training episode when none does): a demonstration close
+    # to what the network already does. The search knows the episode's future, which a
+    # policy does not: it shows the learner a way through episodes it fails
+    # (scripts/probe_feasibility.py)
     demo_policy: str = "formation"
     demo_search_tries: int = 100
     # simultaneous schedule: how many AVs explore (epsilon-greedy) in each training episode;

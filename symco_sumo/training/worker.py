@@ -51,8 +51,10 @@ class EpisodeJob:
     or None (every agent explores with the online weights; ``epsilon`` 0 = greedy).
     ``randomness``: the episode's randomness level (None: the env config's). ``demo``: a
     scripted driver drives every AV instead (a demonstration; every AV's transition is
-    returned): the cooperative formation, or with ``demo_policy="search"`` the first
-    candidate of :func:`symco_sumo.search.find_merge` that merges this episode."""
+    returned): the cooperative formation; with ``demo_policy="search"`` the first scripted
+    candidate of :func:`symco_sumo.search.find_merge` that merges this episode (else the
+    formation); with ``"greedy_search"`` the first of the network's greedy policy and its
+    noisy copies that merges it (else an ordinary training episode)."""
 
     weights: dict
     frozen_weights: dict | None
@@ -106,6 +108,7 @@ class RolloutWorker:
         t_search = time.perf_counter()
         demo = self._demonstrator(job, options) if job.demo else None
         search_s = time.perf_counter() - t_search  # replaying the episode to find a demonstration
+        searched = job.demo and job.demo_policy != "formation"
         t0 = time.perf_counter()
         env_s = 0.0  # SUMO and the env's per-step work (reset, step); the rest is acting
         obs, _ = env.reset(seed=job.seed, options=options)
@@ -149,7 +152,8 @@ class RolloutWorker:
             "network": env.network_name,
             "steps": steps,
             "timing": {"env_s": env_s, "act_s": time.perf_counter() - t0 - env_s,
-                       **({"demo_search_s": search_s} if job.demo and job.demo_policy == "search" else {})},
+                       **({"demo_search_s": search_s} if searched else {})},
+            "demonstration": demo is not None,
             "return": float(np.mean(list(ret.values()))),
         }
 
@@ -169,19 +173,28 @@ class RolloutWorker:
         snap = env.snapshot
         return np.stack([safe_actions(snap, snap.index(a)) for a in live])
 
+    def _greedy(self, env, observations: dict) -> dict:
+        """Every live AV's greedy action under the online weights (a rollout policy)."""
+        live = list(env.agents)
+        q = self._q(self.net, np.stack([observations[a].reshape(self.net_shape) for a in live]))
+        return dict(zip(live, q.argmax(axis=1).tolist(), strict=True))
+
     def _demonstrator(self, job: EpisodeJob, options: dict | None):
-        """The demonstration's driver: the formation, or the search's find for this episode
-        (the formation when no candidate merges it)."""
+        """The demonstration's driver (a rollout policy), or None for an ordinary episode:
+        see :class:`EpisodeJob`."""
         from symco_sumo.policies import CooperativePolicy
         from symco_sumo.rollout import scripted
 
-        if job.demo_policy == "search":
-            from symco_sumo.search import find_merge
+        formation = scripted(CooperativePolicy())
+        if job.demo_policy == "formation":
+            return formation
+        from symco_sumo.search import find_merge, noisy_candidates
 
-            found, _ = find_merge(self.env, job.seed, options, max_tries=job.demo_search_tries)
-            if found is not None:
-                return scripted(found.make())
-        return scripted(CooperativePolicy())
+        tries = noisy_candidates("greedy", self._greedy) if job.demo_policy == "greedy_search" else None
+        found, _ = find_merge(self.env, job.seed, options, max_tries=job.demo_search_tries, tries=tries)
+        if found is not None:
+            return found.make()
+        return formation if job.demo_policy == "search" else None
 
     def close(self) -> None:
         self.env.close()
