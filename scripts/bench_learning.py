@@ -252,6 +252,13 @@ RECIPES = {
     "robust_ft_t5_mse_lr3_gsearch": _ROBUST_FT_MSE | {"dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5},
                                                       "train_randomness": (4.0, 1.0, 2.0, 4.0),
                                                       "demo_every": 4, "demo_policy": "greedy_search"},
+    # "robust_ft_t5_mse_lr3_search" with DQfD's large-margin loss on the demonstrations
+    # (DQNConfig.demo_margin_weight): stored as ordinary transitions they taught values
+    # only, and the learner did not take the demonstrated actions
+    "robust_ft_t5_mse_lr3_dqfd": _ROBUST_FT_MSE | {"dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5, "demo_margin_weight": 1.0,
+                                                                                 "demo_margin": 5.0},
+                                                   "train_randomness": (4.0, 1.0, 2.0, 4.0),
+                                                   "demo_every": 4, "demo_policy": "search"},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),

@@ -123,6 +123,7 @@ def test_search_demonstration_merges_where_the_formation_does_not():
         assert not search["metrics"]["merge_failed"] and not search["metrics"]["crashed"]
         assert search["timing"]["demo_search_s"] > 0
         assert len(search["transitions"]) == 4 * search["steps"]  # every AV, every step
+        assert all(t.demo for t in search["transitions"])  # flagged for the margin loss
         assert np.isfinite([t.reward for t in search["transitions"]]).all()
     finally:
         worker.close()
@@ -160,6 +161,7 @@ def test_greedy_search_demonstration_searches_around_the_network(monkeypatch):
             assert not none["metrics"]["merge_failed"]
         else:
             assert [t.action for t in none["transitions"]] == [t.action for t in plain["transitions"]]
+            assert not any(t.demo for t in none["transitions"] + plain["transitions"])
         assert none["timing"]["demo_search_s"] > 0
     finally:
         worker.close()
@@ -173,8 +175,9 @@ def test_demo_policy_config_and_cli(tmp_path):
 
     cfg = config_from_args(build_parser().parse_args(
         ["train", "--out", str(tmp_path / "r"), "--demo-every", "4", "--demo-policy", "search",
-         "--demo-search-tries", "30"]))
+         "--demo-search-tries", "30", "--demo-margin-weight", "1", "--demo-margin", "3"]))
     assert (cfg.demo_every, cfg.demo_policy, cfg.demo_search_tries) == (4, "search", 30)
+    assert (cfg.dqn.demo_margin_weight, cfg.dqn.demo_margin) == (1.0, 3.0)
     assert TrainConfig.from_dict(cfg.to_dict()).demo_policy == "search"
     assert TrainConfig().demo_policy == "formation"
     assert TrainConfig(demo_policy="greedy_search").demo_policy == "greedy_search"

@@ -89,6 +89,18 @@ class DQNConfig:
     (target + w·G) / (1 + w); with the Huber loss both pulls are capped at 1, so a weight
     of 1 only stops Q from falling below the return and a weight w > 1 lifts it to within
     1/w of it. 0 = off (the paper)."""
+    demo_margin_weight: float = 0.0
+    """Weight of DQfD's large-margin loss on demonstration transitions (Hester et al. 2018,
+    "Deep Q-learning from Demonstrations"; ``TrainConfig.demo_every``): on a stored
+    demonstration step the loss adds this times ``max_a [Q(s, a) + demo_margin·(a ≠ a_E)]
+    - Q(s, a_E)``, which is 0 once the demonstrated action ``a_E`` leads every other by
+    ``demo_margin``. Stored as ordinary transitions, demonstrations only teach values: the
+    learner's targets still come from its own maximum, and nothing makes it prefer the
+    demonstrated action (docs/learning.md, "Session of 2026-12-18"). 0 = off."""
+    demo_margin: float = 5.0
+    """The margin [Q units, i.e. discounted reward] by which the demonstrated action must
+    lead (with ``demo_margin_weight`` > 0). Q-values here are in the hundreds and the
+    greedy action of a trained network leads the next by a few units."""
     reward_scale: float = 1.0
     """Rewards are multiplied by this in the TD target (they are stored as observed): a
     common DQN device to keep Q-values near the loss's scale; 1 = the paper."""
@@ -135,6 +147,8 @@ class DQNConfig:
         need(is_num(self.gamma) and 0 <= self.gamma < 1, "gamma", "in [0, 1)")
         need(is_num(self.target_tau) and 0 <= self.target_tau <= 1, "target_tau", "in [0, 1]")
         need(is_num(self.return_bound) and self.return_bound >= 0, "return_bound", "a number >= 0")
+        need(is_num(self.demo_margin_weight) and self.demo_margin_weight >= 0, "demo_margin_weight", "a number >= 0")
+        need(is_num(self.demo_margin) and self.demo_margin > 0, "demo_margin", "a number > 0")
         for name in ("batch_size", "replay_capacity", "target_period", "eps_decay_steps", "n_step"):
             need(is_int(getattr(self, name)) and getattr(self, name) > 0, name, "an int > 0")
         need(

@@ -224,7 +224,7 @@ class DQNAgent:
     def observe_transition(self, t: Transition, stream_prefix: str = "") -> None:
         """Store a :class:`Transition` (its ``stream`` prefixed, e.g. with the episode)."""
         self.observe(t.obs, t.action, t.reward, t.next_obs, t.done,
-                     merge_distance_m=t.merge_distance_m, stream=f"{stream_prefix}{t.stream}")
+                     merge_distance_m=t.merge_distance_m, stream=f"{stream_prefix}{t.stream}", demo=t.demo)
 
     def observe(
         self,
@@ -235,13 +235,15 @@ class DQNAgent:
         done: bool,
         merge_distance_m: float = math.inf,
         stream: int | str = 0,
+        demo: bool = False,
     ) -> None:
         """Store one agent's transition (see :meth:`UniformReplay.add`) and count a step.
 
         ``done`` means *terminated* (no bootstrap); pass False on a time-limit truncation.
-        ``stream`` identifies the agent, so its history frames are stored once.
+        ``stream`` identifies the agent, so its history frames are stored once. ``demo``:
+        a demonstration's step (the margin loss applies to it, ``DQNConfig.demo_margin``).
         """
-        self.replay.add(obs, action, reward, next_obs, done, merge_distance_m, stream)
+        self.replay.add(obs, action, reward, next_obs, done, merge_distance_m, stream, demo=demo)
         self.steps += 1
 
     @property
@@ -301,7 +303,8 @@ class DQNAgent:
         actions = torch.from_numpy(batch.actions).to(dev)
         weights = torch.from_numpy(batch.weights).to(dev)
 
-        q = self.q_network(obs).gather(1, actions[:, None]).squeeze(1)
+        q_all = self.q_network(obs)
+        q = q_all.gather(1, actions[:, None]).squeeze(1)
         target = self.td_target(batch)
         td = q - target
         if cfg.loss == "mse":
@@ -316,6 +319,8 @@ class DQNAgent:
             bound = shortfall.pow(2) if cfg.loss == "mse" else F.smooth_l1_loss(
                 shortfall, torch.zeros_like(shortfall), reduction="none")
             per_sample = per_sample + cfg.return_bound * bound
+        if cfg.demo_margin_weight > 0 and batch.demos is not None and batch.demos.any():
+            per_sample = per_sample + cfg.demo_margin_weight * self._margin_loss(q_all, q, actions, batch.demos)
         loss = (weights * per_sample).mean()
 
         self.optimizer.zero_grad(set_to_none=True)
@@ -351,6 +356,17 @@ class DQNAgent:
         out["epsilon"] = self.epsilon
         out["grad_steps"] = float(self.grad_steps)
         return out
+
+    def _margin_loss(self, q_all: torch.Tensor, q: torch.Tensor, actions: torch.Tensor,
+                     demos: np.ndarray) -> torch.Tensor:
+        """DQfD's large-margin loss (Hester et al. 2018) per sample, 0 off demonstrations:
+        ``max_a [Q(s, a) + margin·(a ≠ a_E)] - Q(s, a_E)``, where ``a_E`` is the
+        demonstrated action. It is 0 once ``Q(s, a_E)`` leads every other action by the
+        margin, so the greedy policy takes the demonstrated action there."""
+        margins = torch.full_like(q_all, float(self.config.demo_margin))
+        margins.scatter_(1, actions[:, None], 0.0)
+        gap = (q_all + margins).max(dim=1).values - q
+        return gap * torch.from_numpy(demos).to(q.device, dtype=q.dtype)
 
     # ------------------------------------------------------------ checkpoints
     def state_dict(self, include_replay: bool = True) -> dict[str, Any]:

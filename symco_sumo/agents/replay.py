@@ -87,6 +87,7 @@ class Transition(NamedTuple):
         next_obs: observation after the step.
         done: the episode terminated (no bootstrap); False on a time-limit truncation.
         merge_distance_m: the agent's distance past the merge point [m] (merge-aware replay).
+        demo: the step belongs to a demonstration (``DQNConfig.demo_margin``).
     """
 
     stream: int
@@ -96,6 +97,7 @@ class Transition(NamedTuple):
     next_obs: np.ndarray
     done: bool
     merge_distance_m: float
+    demo: bool = False
 
 
 class Batch(NamedTuple):
@@ -114,6 +116,7 @@ class Batch(NamedTuple):
         indices: ``(B,)`` int64 buffer slots of the drawn transitions.
         discounts: ``(B,)`` float32, ``gamma^m`` for the m rewards summed (``gamma`` with
             ``n_step`` 1).
+        demos: ``(B,)`` bool, True where the transition belongs to a demonstration.
     """
 
     obs: np.ndarray
@@ -124,6 +127,7 @@ class Batch(NamedTuple):
     weights: np.ndarray
     indices: np.ndarray
     discounts: np.ndarray
+    demos: np.ndarray | None = None
 
 
 class _FrameStore:
@@ -236,6 +240,7 @@ class UniformReplay:
         self._rewards = np.zeros(n, dtype=np.float32)
         self._dones = np.zeros(n, dtype=bool)
         self._merge_m = np.full(n, np.inf, dtype=np.float32)
+        self._demo = np.zeros(n, dtype=bool)
         self._priority = np.zeros(n, dtype=np.float64)
         # n-step links: a slot's insertion serial, and the slot (and its serial, so that a
         # reused slot breaks the link) of the same stream's next transition
@@ -338,6 +343,7 @@ class UniformReplay:
         done: bool,
         merge_distance_m: float = math.inf,
         stream: Hashable = 0,
+        demo: bool = False,
     ) -> int:
         """Store one transition; returns its buffer slot.
 
@@ -353,6 +359,7 @@ class UniformReplay:
             stream: Key of the agent producing this transition (e.g. its id), so that the
                 history it shares with its previous transition is stored once. Use an int
                 or str for checkpoints.
+            demo: the transition belongs to a demonstration (``Batch.demos``).
         """
         o = self._quantise(obs, "obs").transpose(1, 0, 2, 3)  # (T, C, H, W) view
         n = self._quantise(next_obs, "next_obs").transpose(1, 0, 2, 3)
@@ -416,6 +423,7 @@ class UniformReplay:
         self._rewards[slot] = reward
         self._dones[slot] = bool(done)
         self._merge_m[slot] = merge_distance_m
+        self._demo[slot] = bool(demo)
         self._priority[slot] = self._priority_of(reward, merge_distance_m)
         self._pos = (slot + 1) % self.capacity
         self._size = min(self._size + 1, self.capacity)
@@ -465,6 +473,7 @@ class UniformReplay:
             weights=np.asarray(weights, dtype=np.float32),
             indices=idx,
             discounts=discounts,
+            demos=self._demo[idx].copy(),
         )
 
     def returns_to_go(self, indices: np.ndarray) -> np.ndarray:
@@ -521,6 +530,7 @@ class UniformReplay:
             "rewards": self._rewards.copy(),
             "dones": self._dones.copy(),
             "merge_m": self._merge_m.copy(),
+            "demo": self._demo.copy(),
             "priority": self._priority.copy(),
             "serial": self._serial.copy(),
             "next_slot": self._next_slot.copy(),
@@ -564,6 +574,7 @@ class UniformReplay:
         self._rewards[:] = np.asarray(state["rewards"])
         self._dones[:] = np.asarray(state["dones"])
         self._merge_m[:] = np.asarray(state["merge_m"])
+        self._demo[:] = np.asarray(state["demo"]) if "demo" in state else False  # older states: none
         self._priority[:] = np.asarray(state["priority"])
         self._pos = int(state["pos"])
         self._size = int(state["size"])

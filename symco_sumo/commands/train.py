@@ -129,6 +129,11 @@ def register(sub) -> None:
                    help="weight of a lower-bound penalty: a Q-value below the discounted return observed "
                         "after its step (in the replay) is pulled up to it (0 = off, the paper; default: "
                         "the preset's)")
+    p.add_argument("--demo-margin-weight", dest="demo_margin_weight", type=nonneg_float, default=None, metavar="W",
+                   help="weight of DQfD's large-margin loss on demonstration steps: the demonstrated action's "
+                        "Q-value is pushed to lead every other by --demo-margin (0 = off, the default)")
+    p.add_argument("--demo-margin", dest="demo_margin", type=positive_float, default=None, metavar="Q",
+                   help="the lead [Q units] the margin loss asks of a demonstrated action (default 5)")
     p.add_argument("--value-init", dest="value_init", action="store_true", default=None,
                    help="start every Q-value at the warm-up data's mean reward / (1 - gamma) (the output "
                         "bias, at the first gradient step), so that a crash's lost future counts at once")
@@ -251,7 +256,8 @@ def config_from_args(args):
     if args.reward_scale is not None:
         dqn = dqn.replace(reward_scale=args.reward_scale)
     learner = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps", "n_step", "target_tau",
-                                             "dueling", "value_init", "lr", "return_bound", "loss", "replay_capacity")
+                                             "dueling", "value_init", "lr", "return_bound", "loss", "replay_capacity",
+                                             "demo_margin_weight", "demo_margin")
                if getattr(args, k) is not None}
     if learner:
         dqn = dqn.replace(**learner)

@@ -144,7 +144,7 @@ class RolloutWorker:
                 if learns:
                     transitions.append(Transition(
                         i, obs[a], actions[a], rewards[a], nxt[a], self._terminal(job, terms[a], infos[a]),
-                        float(infos[a].get("merge_distance_m", math.inf))))
+                        float(infos[a].get("merge_distance_m", math.inf)), demo is not None))
             obs = nxt
         return {
             "transitions": transitions,

@@ -492,3 +492,37 @@ def test_return_bound_off_reads_no_returns(monkeypatch: pytest.MonkeyPatch) -> N
     agent = DQNAgent(toy_config(learning_starts=8, batch_size=4), SHAPE, N_ACTIONS, seed=0)
     run_toy(agent, 20)
     assert agent.grad_steps > 0
+
+
+def test_margin_loss_values() -> None:
+    """max_a [Q(s, a) + margin (a != a_E)] - Q(s, a_E), zero off demonstrations."""
+    agent = DQNAgent(toy_config(demo_margin=2.0, demo_margin_weight=1.0), SHAPE, N_ACTIONS, seed=0)
+    q_all = torch.tensor([[0.0, 5.0, 1.0, 0.0, 0.0], [4.0, 5.0, 1.0, 0.0, 0.0], [9.0, 5.0, 1.0, 0.0, 0.0]])
+    actions = torch.tensor([1, 1, 1])
+    q = q_all.gather(1, actions[:, None]).squeeze(1)
+    loss = agent._margin_loss(q_all, q, actions, np.array([True, True, False]))
+    assert loss.tolist() == [0.0, 1.0, 0.0]  # leads by 5 >= 2; leads by 1 < 2; not a demonstration
+
+
+def test_demo_margin_makes_the_demonstrated_action_greedy() -> None:
+    """One-step episodes from one state: action 2 earns 1, the demonstrations take action 1
+    and earn 0.5. Without the margin loss the greedy action is 2 (the larger value); with
+    it, the demonstrated action 1 leads by about the margin (or more)."""
+
+    def trained(weight: float) -> DQNAgent:
+        agent = DQNAgent(toy_config(learning_starts=32, demo_margin=1.0, demo_margin_weight=weight), SHAPE,
+                         N_ACTIONS, seed=1)
+        for i in range(300):
+            agent.observe(render(0), 2, 1.0, render(1), True, stream=f"x{i}")
+            agent.observe(render(0), 1, 0.5, render(1), True, stream=f"d{i}", demo=True)
+            agent.train_step()
+        return agent
+
+    q_plain = trained(0.0).q_values(render(0)[None])[0]
+    q_demo = trained(10.0).q_values(render(0)[None])[0]
+    assert int(q_plain.argmax()) == 2
+    assert int(q_demo.argmax()) == 1 and q_demo[1] - np.delete(q_demo, 1).max() > 0.5
+    with pytest.raises(ConfigError, match="demo_margin_weight"):
+        toy_config(demo_margin_weight=-1.0)
+    with pytest.raises(ConfigError, match="demo_margin"):
+        toy_config(demo_margin=0.0)

@@ -404,3 +404,17 @@ def test_returns_to_go_follow_each_stream_to_its_episodes_end() -> None:
     assert buf.returns_to_go(np.array([1]))[0] == pytest.approx(8 + g * 8 + g * g * 8)
     _episode(buf, "c", [5.0], True, rng)  # evicts slot 1: b's first step still sums its own
     np.testing.assert_allclose(buf.returns_to_go(np.array([3])), [8 + g * 8])
+
+
+def test_demo_flags_are_stored_sampled_and_checkpointed() -> None:
+    buf = UniformReplay(8, (1, 1, 2, 2), np.uint8, seed=0)
+    frame = np.zeros((1, 1, 2, 2), dtype=np.uint8)
+    for i in range(6):
+        buf.add(frame, 0, 0.0, frame, True, stream=i, demo=i % 3 == 0)
+    assert buf.get(np.arange(6)).demos.tolist() == [True, False, False, True, False, False]
+    copy = UniformReplay(8, (1, 1, 2, 2), np.uint8, seed=0)
+    copy.load_state_dict(buf.state_dict())
+    assert copy.get(np.arange(6)).demos.tolist() == [True, False, False, True, False, False]
+    # a state saved before demonstrations were flagged loads with none
+    copy.load_state_dict({k: v for k, v in buf.state_dict().items() if k != "demo"})
+    assert not copy.get(np.arange(6)).demos.any()
