@@ -259,6 +259,12 @@ RECIPES = {
                                                                                  "demo_margin": 5.0},
                                                    "train_randomness": (4.0, 1.0, 2.0, 4.0),
                                                    "demo_every": 4, "demo_policy": "search"},
+    # "robust_ft_t5_mse_lr3_dqfd" with the formation's own (noise-free) demonstrations: the
+    # search's finds are mostly noisy formations, whose random speed actions the margin
+    # loss would teach too ("dqfd" crashed in 46-70 % of its low-randomness checks)
+    "robust_ft_t5_mse_lr3_dqfd_formation": _ROBUST_FT_MSE | {
+        "dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5, "demo_margin_weight": 1.0, "demo_margin": 5.0},
+        "train_randomness": (4.0, 1.0, 2.0, 4.0), "demo_every": 4, "demo_policy": "formation"},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),
