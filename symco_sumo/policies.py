@@ -29,6 +29,14 @@ def leader_gap(snap: Snapshot, row: int, lane_halfwidth_m: float = 1.8) -> tuple
     return float(gap), float(snap.v_s[j])
 
 
+def gap_allows(snap: Snapshot, row: int, headway_s: float) -> bool:
+    """The formation's rule for holding or raising speed: the gap ahead is more than
+    ``headway_s`` · speed + 2 m per m/s of closing speed + 2 m (true with nobody ahead)."""
+    gap, v_lead = leader_gap(snap, row)
+    closing = max(0.0, snap.v_s[row] - v_lead) if np.isfinite(v_lead) else 0.0
+    return bool(gap > headway_s * snap.speed[row] + 2.0 * closing + 2.0)
+
+
 def keeps_distance(snap: Snapshot, row: int, headway_s: float) -> bool:
     """The careful driver's rule: the gap ahead is at least ``headway_s`` · speed + 2 m per
     m/s of closing speed + 2 m (always true with nobody ahead)."""
@@ -149,9 +157,7 @@ class CooperativePolicy:
         guide = max(behind, key=lambda r: snap.s[r]) if behind else None
         actions = []
         for r, level in zip(rows, levels, strict=True):
-            gap, v_lead = leader_gap(snap, r)
-            closing = max(0.0, snap.v_s[r] - v_lead) if np.isfinite(v_lead) else 0.0
-            safe = gap > self.headway_s * snap.speed[r] + 2.0 * closing + 2.0
+            safe = gap_allows(snap, r, self.headway_s)
             if snap.role[r] == MISSION and not snap.on_main[r]:
                 a = mission_merge_action(snap, r, safe)
             elif s_m is None or snap.mission_merged:
@@ -253,9 +259,7 @@ class PlanPolicy:
         mid = self.middle_level
         actions = []
         for i, (r, level) in enumerate(zip(rows, levels, strict=True)):
-            gap, v_lead = leader_gap(snap, r)
-            closing = max(0.0, snap.v_s[r] - v_lead) if np.isfinite(v_lead) else 0.0
-            safe = gap > self.headway_s * snap.speed[r] + 2.0 * closing + 2.0
+            safe = gap_allows(snap, r, self.headway_s)
             hold = ACCELERATE if level < mid and safe else (DECELERATE if level > mid or not safe else IDLE)
             if snap.role[r] == MISSION and not snap.on_main[r]:
                 a = mission_merge_action(snap, r, safe)
