@@ -265,6 +265,11 @@ RECIPES = {
     "robust_ft_t5_mse_lr3_dqfd_formation": _ROBUST_FT_MSE | {
         "dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5, "demo_margin_weight": 1.0, "demo_margin": 5.0},
         "train_randomness": (4.0, 1.0, 2.0, 4.0), "demo_every": 4, "demo_policy": "formation"},
+    # the shipped robust model (robust_ft_t5_mse_lr3 seed 1, episode 450) goes on with the
+    # same recipe, its training episodes now two thirds at high: more training at high
+    "robust_ft_v2_more": _ROBUST_FT_MSE | {"init_from": str(MODELS / "sc_hv_robust_ft_v2.pt"),
+                                           "dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5},
+                                           "train_randomness": (1.0, 2.0, 4.0, 4.0, 4.0, 4.0)},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),
