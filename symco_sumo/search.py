@@ -6,8 +6,8 @@ the first that merges the mission vehicle with no crash. :func:`candidates` is t
 scripted sequence: the cooperative formation, noisy copies of it
 (:class:`~symco_sumo.policies.PerturbedPolicy`), then every
 :func:`~symco_sumo.policies.plan_family` plan. (Noise before the plans: at high randomness
-on merge_paper the noisy formations merged 8 of the formation's 27 failures, the 180 plans
-1; docs/results/learning/feasibility_high.md.) :func:`noisy_candidates` is the same idea
+on merge_paper, 300 noisy formations merged 15 of the formation's 27 failures, the 180
+plans 1; docs/results/learning/feasibility_high.md.) :func:`noisy_candidates` is the same idea
 around any policy, e.g. a network's greedy one.
 
 The search knows the episode's future, so it is not a policy: it is an estimate of what
