@@ -24,7 +24,8 @@ The run directory (``--out``)::
     disseminated.pt      the last w+ handed to all allies at a phase end
     best.pt, best.json   the best network on the validation seeds, and its record
     timing.json          where the wall time went: collect (acting + env, in the workers:
-                         act_s, env_s), learn, validate, checkpoint; env and gradient steps
+                         act_s, env_s; demo_search_s replaying episodes to find
+                         demonstrations), learn, validate, checkpoint; env and gradient steps
     trainer_state.json   written last at every checkpoint: episode and status
                          (running / interrupted / complete)
     tb/                  TensorBoard scalars against environment steps

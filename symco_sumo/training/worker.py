@@ -95,7 +95,8 @@ class RolloutWorker:
 
     def run(self, job: EpisodeJob) -> dict[str, Any]:
         """Play one episode; returns the learning agents' transitions, the episode's
-        metrics, its policy steps and the agents' mean return."""
+        metrics, its policy steps, the agents' mean return, its timing and whether a
+        demonstration drove it."""
         import torch
 
         self.net.load_state_dict({k: torch.as_tensor(v) for k, v in job.weights.items()})
