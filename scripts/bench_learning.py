@@ -265,6 +265,11 @@ RECIPES = {
     "robust_ft_t5_mse_lr3_dqfd_formation": _ROBUST_FT_MSE | {
         "dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5, "demo_margin_weight": 1.0, "demo_margin": 5.0},
         "train_randomness": (4.0, 1.0, 2.0, 4.0), "demo_every": 4, "demo_policy": "formation"},
+    # "robust_ft_t5_mse_lr3_dqfd_formation" at a tenth of the margin weight: at 1 both
+    # seeds crashed in 70-72 % of their first low-randomness check
+    "robust_ft_t5_mse_lr3_dqfd01_formation": _ROBUST_FT_MSE | {
+        "dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5, "demo_margin_weight": 0.1, "demo_margin": 5.0},
+        "train_randomness": (4.0, 1.0, 2.0, 4.0), "demo_every": 4, "demo_policy": "formation"},
     # the shipped robust model (robust_ft_t5_mse_lr3 seed 1, episode 450) goes on with the
     # same recipe, its training episodes now two thirds at high: more training at high
     "robust_ft_v2_more": _ROBUST_FT_MSE | {"init_from": str(MODELS / "sc_hv_robust_ft_v2.pt"),
