@@ -33,8 +33,9 @@ from pathlib import Path
 
 import pandas as pd
 
-# scripts/ is sys.path[0] when this file is run as a script: share the arrival slot
-from probe_merge_failures import arrival_slot
+# scripts/ is sys.path[0] when this file is run as a script: share the arrival slot and
+# the report
+from probe_merge_failures import arrival_slot, report
 from tqdm.auto import tqdm
 
 from symco_sumo.config import parse_randomness
@@ -113,12 +114,7 @@ def main() -> int:
     except (SymcoError, OSError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    table = markdown(df, randomness, df.attrs["n_candidates"], " ".join(sys.argv[1:]))
-    if args.out is not None:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        df.to_csv(args.out, index=False)
-        args.out.with_suffix(".md").write_text(table)
-    print(table, end="")
+    report(df, markdown(df, randomness, df.attrs["n_candidates"], " ".join(sys.argv[1:])), args.out)
     return 0
 
 

@@ -93,6 +93,16 @@ def markdown(df: pd.DataFrame, randomness: float, args: str) -> str:
     return "\n".join(lines) + "\n"
 
 
+def report(df: pd.DataFrame, table: str, out: Path | None) -> None:
+    """Print the Markdown ``table``; with ``out``, write the rows there (CSV) and the table
+    beside them (``.md``)."""
+    if out is not None:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        df.to_csv(out, index=False)
+        out.with_suffix(".md").write_text(table)
+    print(table, end="")
+
+
 def main() -> int:
     p = argparse.ArgumentParser(prog="python scripts/probe_merge_failures.py", description=__doc__.splitlines()[0])
     p.add_argument("--policy", action="append", default=[], metavar="NAME",
@@ -121,12 +131,7 @@ def main() -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     df = pd.DataFrame(rows)
-    table = markdown(df, randomness, " ".join(sys.argv[1:]))
-    if args.out is not None:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        df.to_csv(args.out, index=False)
-        args.out.with_suffix(".md").write_text(table)
-    print(table, end="")
+    report(df, markdown(df, randomness, " ".join(sys.argv[1:])), args.out)
     return 0
 
 

@@ -37,6 +37,14 @@ def gap_allows(snap: Snapshot, row: int, headway_s: float) -> bool:
     return bool(gap > headway_s * snap.speed[row] + 2.0 * closing + 2.0)
 
 
+def toward_level(level: int, middle_level: int, safe: bool) -> int:
+    """The meta-action that moves a speed level to ``middle_level`` and holds it there,
+    braking instead whenever the gap ahead is not ``safe``."""
+    if not safe or level > middle_level:
+        return DECELERATE
+    return ACCELERATE if level < middle_level else IDLE
+
+
 def keeps_distance(snap: Snapshot, row: int, headway_s: float) -> bool:
     """The careful driver's rule: the gap ahead is at least ``headway_s`` · speed + 2 m per
     m/s of closing speed + 2 m (always true with nobody ahead)."""
@@ -161,7 +169,7 @@ class CooperativePolicy:
             if snap.role[r] == MISSION and not snap.on_main[r]:
                 a = mission_merge_action(snap, r, safe)
             elif s_m is None or snap.mission_merged:
-                a = ACCELERATE if level < self.middle_level and safe else (DECELERATE if level > self.middle_level or not safe else IDLE)
+                a = toward_level(level, self.middle_level, safe)
             elif r == guide:
                 a = DECELERATE
             elif snap.role[r] == MISSION:
@@ -191,11 +199,7 @@ class CarefulPolicy:
         safe = keeps_distance(snap, row, self.headway_s)
         if snap.role[row] == MISSION and not snap.on_main[row]:  # an autonomous mission vehicle
             return mission_merge_action(snap, row, safe)
-        if not safe:
-            return DECELERATE
-        if level < self.middle_level:
-            return ACCELERATE
-        return DECELERATE if level > self.middle_level else IDLE
+        return toward_level(level, self.middle_level, safe)
 
     def __call__(self, snap: Snapshot, rows: list[int], levels: list[int] | None = None) -> list[int]:
         levels = levels if levels is not None else [self.middle_level] * len(rows)
@@ -260,7 +264,7 @@ class PlanPolicy:
         actions = []
         for i, (r, level) in enumerate(zip(rows, levels, strict=True)):
             safe = gap_allows(snap, r, self.headway_s)
-            hold = ACCELERATE if level < mid and safe else (DECELERATE if level > mid or not safe else IDLE)
+            hold = toward_level(level, mid, safe)
             if snap.role[r] == MISSION and not snap.on_main[r]:
                 a = mission_merge_action(snap, r, safe)
             elif s_m is None or snap.mission_merged or snap.role[r] == MISSION:

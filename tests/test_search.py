@@ -103,68 +103,64 @@ def test_find_merge_returns_a_candidate_that_merges_on_replay():
         env.close()
 
 
-def test_search_demonstration_merges_where_the_formation_does_not():
-    """A demonstration episode with demo_policy="search" is driven by the search's find:
-    the mission vehicle merges, every AV's transition is stored and the search time is
-    reported; the formation's demonstration of the same episode fails the merge."""
+@pytest.fixture
+def worker():
+    """A rollout worker over the cpu preset's env with the kinematics observation and an
+    MLP (cheap), and its network's weights."""
     from symco_sumo.training.config import TrainConfig
     from symco_sumo.training.trainer import env_spaces
-    from symco_sumo.training.worker import EpisodeJob, RolloutWorker, WorkerSpec
+    from symco_sumo.training.worker import RolloutWorker, WorkerSpec
 
     cfg = TrainConfig.preset("cpu", schedule="simultaneous")
     env = cfg.env.replace(observation="kinematics")
     _, space, n = env_spaces(env)
-    worker = RolloutWorker(WorkerSpec(env.to_dict(), "mlp", tuple(space.shape), n, 0))
+    w = RolloutWorker(WorkerSpec(env.to_dict(), "mlp", tuple(space.shape), n, 0))
     try:
-        weights = {k: v.numpy() for k, v in worker.net.state_dict().items()}
-        formation = worker.run(EpisodeJob(weights, None, 1.0, None, HARD_SEED, HIGH, demo=True))
-        assert formation["metrics"]["merge_failed"] and "demo_search_s" not in formation["timing"]
-        search = worker.run(EpisodeJob(weights, None, 1.0, None, HARD_SEED, HIGH, demo=True, demo_policy="search"))
-        assert not search["metrics"]["merge_failed"] and not search["metrics"]["crashed"]
-        assert search["timing"]["demo_search_s"] > 0
-        assert len(search["transitions"]) == 4 * search["steps"]  # every AV, every step
-        assert all(t.demo for t in search["transitions"])  # flagged for the margin loss
-        assert np.isfinite([t.reward for t in search["transitions"]]).all()
+        yield w, {k: v.numpy() for k, v in w.net.state_dict().items()}
     finally:
-        worker.close()
+        w.close()
 
 
-def test_greedy_search_demonstration_searches_around_the_network(monkeypatch):
+def test_search_demonstration_merges_where_the_formation_does_not(worker):
+    """A demonstration episode with demo_policy="search" is driven by the search's find:
+    the mission vehicle merges, every AV's transition is stored and the search time is
+    reported; the formation's demonstration of the same episode fails the merge."""
+    from symco_sumo.training.worker import EpisodeJob
+
+    worker, weights = worker
+    formation = worker.run(EpisodeJob(weights, None, 1.0, None, HARD_SEED, HIGH, demo=True))
+    assert formation["metrics"]["merge_failed"] and "demo_search_s" not in formation["timing"]
+    search = worker.run(EpisodeJob(weights, None, 1.0, None, HARD_SEED, HIGH, demo=True, demo_policy="search"))
+    assert not search["metrics"]["merge_failed"] and not search["metrics"]["crashed"]
+    assert search["timing"]["demo_search_s"] > 0
+    assert len(search["transitions"]) == 4 * search["steps"]  # every AV, every step
+    assert all(t.demo for t in search["transitions"])  # flagged for the margin loss
+    assert np.isfinite([t.reward for t in search["transitions"]]).all()
+
+
+def test_greedy_search_demonstration_searches_around_the_network(worker, monkeypatch):
     """greedy_search plays the network's greedy policy and its noisy copies: with the
     formation standing in for the greedy policy it finds the scripted search's episode
     (the same noise draws), and when nothing merges the episode is an ordinary one."""
     from symco_sumo.rollout import scripted as to_rollout
-    from symco_sumo.training.config import TrainConfig
-    from symco_sumo.training.trainer import env_spaces
-    from symco_sumo.training.worker import EpisodeJob, RolloutWorker, WorkerSpec
+    from symco_sumo.training.worker import EpisodeJob
 
-    cfg = TrainConfig.preset("cpu", schedule="simultaneous")
-    env = cfg.env.replace(observation="kinematics")
-    _, space, n = env_spaces(env)
-    worker = RolloutWorker(WorkerSpec(env.to_dict(), "mlp", tuple(space.shape), n, 0))
-    try:
-        weights = {k: v.numpy() for k, v in worker.net.state_dict().items()}
-        job = dict(weights=weights, frozen_weights=None, epsilon=0.0, learner=None, seed=HARD_SEED, randomness=HIGH,
-                   demo=True)
-        scripted_find = worker.run(EpisodeJob(**job, demo_policy="search"))
-        formation = to_rollout(CooperativePolicy())
-        monkeypatch.setattr(worker, "_greedy", formation)
-        found = worker.run(EpisodeJob(**job, demo_policy="greedy_search"))
-        assert found["demonstration"] and not found["metrics"]["merge_failed"]
-        assert [t.action for t in found["transitions"]] == [t.action for t in scripted_find["transitions"]]
-        # nothing merges within one try (the formation fails this episode): an ordinary,
-        # greedy episode of the network, not a demonstration
-        monkeypatch.undo()
-        plain = worker.run(EpisodeJob(**(job | {"demo": False})))
-        none = worker.run(EpisodeJob(**job, demo_policy="greedy_search", demo_search_tries=1))
-        if none["demonstration"]:  # the random network itself merged it: then it drove
-            assert not none["metrics"]["merge_failed"]
-        else:
-            assert [t.action for t in none["transitions"]] == [t.action for t in plain["transitions"]]
-            assert not any(t.demo for t in none["transitions"] + plain["transitions"])
-        assert none["timing"]["demo_search_s"] > 0
-    finally:
-        worker.close()
+    worker, weights = worker
+    job = dict(weights=weights, frozen_weights=None, epsilon=0.0, learner=None, seed=HARD_SEED, randomness=HIGH,
+               demo=True)
+    scripted_find = worker.run(EpisodeJob(**job, demo_policy="search"))
+    formation = to_rollout(CooperativePolicy())
+    monkeypatch.setattr(worker, "_greedy", formation)
+    found = worker.run(EpisodeJob(**job, demo_policy="greedy_search"))
+    assert found["demonstration"] and not found["metrics"]["merge_failed"]
+    assert [t.action for t in found["transitions"]] == [t.action for t in scripted_find["transitions"]]
+    # one try only, and the stand-in (the formation) fails this episode: nothing found, so
+    # the episode is an ordinary, greedy one of the network, not a demonstration
+    none = worker.run(EpisodeJob(**job, demo_policy="greedy_search", demo_search_tries=1))
+    plain = worker.run(EpisodeJob(**(job | {"demo": False})))
+    assert not none["demonstration"] and none["timing"]["demo_search_s"] > 0
+    assert [t.action for t in none["transitions"]] == [t.action for t in plain["transitions"]]
+    assert not any(t.demo for t in none["transitions"] + plain["transitions"])
 
 
 def test_demo_policy_config_and_cli(tmp_path):
