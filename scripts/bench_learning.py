@@ -275,6 +275,12 @@ RECIPES = {
     "robust_ft_v2_more": _ROBUST_FT_MSE | {"init_from": str(MODELS / "sc_hv_robust_ft_v2.pt"),
                                            "dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5},
                                            "train_randomness": (1.0, 2.0, 4.0, 4.0, 4.0, 4.0)},
+    # "robust_ft_t5_mse_lr3" with the VelocityMap's speed channel (every vehicle's own
+    # speed, the ego's included): the paper's map shows speeds relative to the ego only, so
+    # the network cannot tell a stopped merger or its own lowest level; the warm start has
+    # zero weight on the new channel (DQNAgent.warm_start)
+    "robust_ft_t5_mse_lr3_speed": _ROBUST_FT_MSE | {"dqn": _ROBUST_FT_MSE["dqn"] | {"lr": 3e-5},
+                                                    "observation": {"history": 5, "speed_channel": True}},
     # a curriculum in two runs: the low-randomness model of "sim_w05" (shipped) goes on
     # learning over the three levels, exploring at 0.1 -> 0.02
     "robust_ft": {"schedule": "simultaneous", "init_from": str(MODELS / "sc_hv_sim_w05_v2.pt"),

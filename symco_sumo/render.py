@@ -26,9 +26,11 @@ import numpy as np
 
 from symco_sumo.errors import ConfigError
 from symco_sumo.files import atomic_write
+from symco_sumo.observe.velocity_map import channel_names
 from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
 
-CHANNEL_TITLES = ("layout", "AVs", "HVs", "mission", "attention")
+CHANNEL_TITLES = {"layout": "layout", "av": "AVs", "hv": "HVs", "mission": "mission", "attention": "attention",
+                  "speed": "speed (own)"}
 ROLE_COLOURS = {HV: "#1f77b4", AV: "#2ca02c", MISSION: "#ff7f0e"}  # top view
 # Composite VelocityMap: one RGB colour per channel (layout is grey, drawn first).
 MAP_COLOURS = np.array([
@@ -67,14 +69,16 @@ def _unit(frame: np.ndarray) -> np.ndarray:
     return frame.astype(np.float32, copy=False)
 
 
-def composite(frame: np.ndarray, min_brightness: float = COMPOSITE_MIN_BRIGHTNESS) -> np.ndarray:
+def composite(frame: np.ndarray, min_brightness: float = COMPOSITE_MIN_BRIGHTNESS,
+              speed_channel: bool = False) -> np.ndarray:
     """A ``(C, H, W)`` frame in [0, 1] as one RGB image ``(H, W, 3)``: per pixel the
     brightest of the channels' colours, scaled by ``b + (1 - b) * Z`` where a vehicle
     channel has value Z > 0 (``b = min_brightness``), so that a vehicle whose relative
-    speed drives Z to the floor still shows."""
+    speed drives Z to the floor still shows. The speed channel (the last, when
+    ``speed_channel``) repeats the vehicles and is left out."""
     f = _unit(frame)
     rgb = f[0, :, :, None] * MAP_COLOURS[0]
-    for c in range(1, f.shape[0]):
+    for c in range(1, f.shape[0] - int(speed_channel)):
         z = f[c]
         shown = np.where(z > 0, min_brightness + (1.0 - min_brightness) * z, 0.0)
         np.maximum(rgb, shown[:, :, None] * MAP_COLOURS[c], out=rgb)
@@ -134,11 +138,12 @@ class EpisodeRenderer:
         extent = (d0 - d_ego, d1 - d_ego, s0 - s_ego, s1 - s_ego)
         panel_w = max(1.3, 7.0 * w / h)
         fig, axes = plt.subplots(1, c, figsize=(c * panel_w + 0.8, 7.8), sharey=True, squeeze=False)
+        names = channel_names(self.cfg)
         for k, ax in enumerate(axes[0]):
             im = ax.imshow(frame[k], origin="lower", cmap="gray", vmin=0.0, vmax=1.0,
                            extent=extent, interpolation="nearest", aspect="auto")
             ax.invert_xaxis()  # d grows to the left of the driving direction
-            ax.set_title(CHANNEL_TITLES[k], fontsize=10)
+            ax.set_title(CHANNEL_TITLES[names[k]], fontsize=10)
             ax.set_xlabel("d - d_ego [m]", fontsize=8)
             ax.tick_params(labelsize=7)
         axes[0][0].set_ylabel("s - s_ego [m]  (driving up)", fontsize=8)
@@ -217,7 +222,7 @@ class EpisodeRenderer:
                    fontsize=7, ncol=3, frameon=False, borderaxespad=0.2)
 
         if frame is not None and row is not None:
-            rgb = composite(frame)  # (H, W, 3): rows along s, columns along d
+            rgb = composite(frame, speed_channel=self.cfg.speed_channel)  # (H, W, 3): rows along s, columns along d
             bottom.imshow(np.transpose(rgb, (1, 0, 2)), origin="lower", extent=(s0, s1, d0, d1),
                           interpolation="nearest", aspect="auto")
             bottom.set_xlim(s0, s1)

@@ -116,6 +116,35 @@ def _tree_to_numpy(x: Any) -> Any:
     return x
 
 
+def _added_channels(theirs: tuple[int, ...], mine: tuple[int, ...]) -> int | None:
+    """Channels ``mine`` adds to ``theirs`` (0: the same shape); None when the shapes
+    differ in anything but a larger first (channel) axis."""
+    if len(theirs) != len(mine) or not mine or theirs[1:] != mine[1:] or theirs[0] > mine[0]:
+        return None
+    return mine[0] - theirs[0]
+
+
+def _pad_input_channels(saved: dict[str, torch.Tensor], fresh: dict[str, torch.Tensor], old_c: int,
+                        new_c: int, where: str) -> dict[str, torch.Tensor]:
+    """``saved`` weights fitted to a network whose input has ``new_c`` channels, not
+    ``old_c``: a tensor that differs from ``fresh``'s only in its input axis (1), in the
+    ratio of the channel counts (a Conv3d's ``C``, or a Conv2d's ``C * T`` with frames
+    folded in), gets zeros for the added channels, which come last."""
+    out = dict(saved)
+    for key, mine in fresh.items():
+        theirs = saved.get(key)
+        if theirs is None or theirs.shape == mine.shape:
+            continue
+        if (theirs.dim() < 2 or theirs.shape[:1] != mine.shape[:1] or theirs.shape[2:] != mine.shape[2:]
+                or theirs.shape[1] * new_c != mine.shape[1] * old_c):
+            raise CheckpointError(f"{where}: weights {key} of shape {tuple(theirs.shape)} do not fit this "
+                                  f"network's {tuple(mine.shape)}")
+        pad = torch.zeros_like(mine)
+        pad[:, : theirs.shape[1]] = theirs
+        out[key] = pad
+    return out
+
+
 class DQNAgent:
     """Deep Q-learning with a target network and (uniform or merge-aware) replay.
 
@@ -432,9 +461,14 @@ class DQNAgent:
         the optimizer, counters, exploration schedule and replay stay those of a new agent.
         Its other hyper-parameters may differ, the network must not.
 
+        One difference of observation is allowed: more channels than the saved network
+        had (e.g. the VelocityMap's speed channel, added last). The first layer's weights
+        for the added channels start at zero, so the warm-started network acts exactly as
+        the saved one until learning gives them weight.
+
         Raises:
-            CheckpointError: ``state`` holds another network, width, observation shape or
-                action count (``where`` names the file).
+            CheckpointError: ``state`` holds another network, width, observation shape
+                (beyond added channels) or action count (``where`` names the file).
         """
         saved = state.get("config") or {}
         for key, default in (("network", None), ("network_width", 1.0), ("dueling", False)):
@@ -442,12 +476,16 @@ class DQNAgent:
             if theirs != mine:
                 raise CheckpointError(f"{where}: holds a network with {key} {theirs!r}; this run trains "
                                       f"{key} {mine!r} (match --network, --network-width, --dueling)")
-        if tuple(state.get("obs_shape", ())) != self.obs_shape or state.get("n_actions") != self.n_actions:
+        theirs = tuple(state.get("obs_shape", ()))
+        added = _added_channels(theirs, self.obs_shape)
+        if added is None or state.get("n_actions") != self.n_actions:
             raise CheckpointError(
-                f"{where}: made for observations {tuple(state.get('obs_shape', ()))} / "
+                f"{where}: made for observations {theirs} / "
                 f"{state.get('n_actions')} actions; this run's are {self.obs_shape} / {self.n_actions} "
-                "(same observation preset and frames needed)")
+                "(same observation preset and frames needed; only channels may be added)")
         q = {k: (v.float() if v.is_floating_point() else v) for k, v in state["q"].items()}
+        if added:
+            q = _pad_input_channels(q, self.q_network.state_dict(), theirs[0], self.obs_shape[0], where)
         self.q_network.load_state_dict(q)
         self.target_network.load_state_dict(q)
         self.warm_started = True

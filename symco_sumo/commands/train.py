@@ -47,6 +47,10 @@ def register(sub) -> None:
     p.add_argument("--history", type=positive_int, default=None, metavar="T",
                    help="frames stacked in each observation (VelocityMap or occupancy grid; default: the "
                         "preset's, 10 for VelocityMaps); 5 makes the Conv3D's gradient step ~3x cheaper")
+    p.add_argument("--speed-channel", dest="speed_channel", action="store_true", default=None,
+                   help="add a VelocityMap channel with every vehicle's own speed, the ego's included "
+                        "(not in the paper, whose pixels are speeds relative to the ego); a --init-from "
+                        "network without it starts with zero weight on it")
     p.add_argument("--setting", type=str.upper, choices=tuple(SETTINGS), default=None,
                    help="reward setting (default SC)")
     p.add_argument("--mission", choices=MISSIONS, default=None, help="mission vehicle (default hv)")
@@ -247,6 +251,11 @@ def config_from_args(args):
             raise ConfigError(f"--history: the {env.observation.kind} observation stacks no frames "
                               f"(use velocity_map or occupancy_grid)")
         env = env.replace(observation=dataclasses.replace(env.observation, history=args.history))
+    if args.speed_channel:
+        if env.observation.kind != "velocity_map":
+            raise ConfigError(f"--speed-channel: the {env.observation.kind} observation has no channels "
+                              f"(use velocity_map)")
+        env = env.replace(observation=dataclasses.replace(env.observation, speed_channel=True))
     if args.network:
         dqn = dqn.replace(network=args.network)
     if args.device:

@@ -57,12 +57,14 @@ from symco_sumo.observe.velocity_map import (
     CHANNEL_NAMES,
     VelocityMapRasterizer,
     _as_masks,
+    channel_names,
     velocity_value,
 )
 from symco_sumo.snapshot import AV, HV, MISSION, RoadGeometry, Snapshot
 
 __all__ = [
     "CHANNEL_NAMES",
+    "channel_names",
     "KINEMATICS_FEATURES",
     "OCCUPANCY_FEATURES",
     "FrameStack",

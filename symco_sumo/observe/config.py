@@ -66,7 +66,7 @@ def _pixels(name: str, extent_m: float, resolution: float) -> int:
 
 @dataclass(frozen=True)
 class VelocityMapConfig:
-    """The VelocityMap of the paper: layout, AV, HV, mission [, attention] channels.
+    """The VelocityMap of the paper: layout, AV, HV, mission [, attention] [, speed] channels.
 
     Pixel value of a vehicle (paper, VelocityMap equation)::
 
@@ -82,6 +82,12 @@ class VelocityMapConfig:
       the AV target speeds (15–35 m/s). Z(5 m/s) ≈ 0.46, Z(10 m/s) ≈ 0.23.
 
     ``value_map="linear"`` uses ``Z = clip(1 - |v| / linear_range_mps, 0, 1)`` instead.
+
+    Every value above is relative to the ego, so the paper's map never shows how fast
+    anyone drives, the ego included. ``speed_channel=True`` (not in the paper) adds one
+    channel, last, where every drawn vehicle, the ego too, has its own longitudinal
+    Frenet speed ``clip(v_s / speed_range_mps, vehicle_floor, 1)``: 30 m/s is 0.75 at
+    the default 40 m/s, and a stopped vehicle keeps the floor, so it does not vanish.
 
     A vehicle 20 m/s faster than the ego would get Z = 0 and vanish from the image, so
     values drawn in the vehicle channels are raised to ``vehicle_floor`` (default 1/255:
@@ -99,6 +105,8 @@ class VelocityMapConfig:
         behind_fraction: share of the length behind the ego's centre (paper: 30 %).
         attention_channel: add the ego-attention channel (the ego is then drawn there
             only, not in the AV channel). The paper's final model drops it.
+        speed_channel: add the absolute-speed channel (not in the paper).
+        speed_range_mps: the speed drawn as 1 in the speed channel [m/s].
         alpha: log-map scale [s/m].
         beta: log-map gain [-].
         v0_mps: relative speed below which Z = 1 [m/s].
@@ -116,6 +124,8 @@ class VelocityMapConfig:
     resolution_px_per_m: float = 2.0
     behind_fraction: float = 0.3
     attention_channel: bool = False
+    speed_channel: bool = False
+    speed_range_mps: float = 40.0
     alpha: float = DEFAULT_ALPHA
     beta: float = DEFAULT_BETA
     v0_mps: float = DEFAULT_V0_MPS
@@ -139,6 +149,9 @@ class VelocityMapConfig:
             raise ConfigError(
                 f"attention_channel must be a bool, actual value: {self.attention_channel!r}"
             )
+        if not isinstance(self.speed_channel, bool):
+            raise ConfigError(f"speed_channel must be a bool, actual value: {self.speed_channel!r}")
+        _check_positive("speed_range_mps", self.speed_range_mps)
         _check_positive("alpha", self.alpha)
         _check_non_negative("beta", self.beta)
         _check_non_negative("v0_mps", self.v0_mps)
@@ -172,8 +185,8 @@ class VelocityMapConfig:
 
     @property
     def n_channels(self) -> int:
-        """C: layout, AVs, HVs, mission, and attention when enabled."""
-        return 5 if self.attention_channel else 4
+        """C: layout, AVs, HVs, mission, then attention and speed when enabled."""
+        return 4 + int(self.attention_channel) + int(self.speed_channel)
 
     @property
     def frame_shape(self) -> tuple[int, int, int]:

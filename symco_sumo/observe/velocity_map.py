@@ -7,7 +7,8 @@ Frame geometry, in the Frenet frame of the main reference line (see
   columns across it (column index grows with ``d``, i.e. from the right edge to the
   left edge). ``plt.imshow(frame[c].T, origin="lower")`` shows the road driving to the
   right with the ramp below it;
-* channels, in order: layout, AVs, HVs, mission, and attention when enabled;
+* channels, in order: layout, AVs, HVs, mission, then attention and speed when enabled
+  (:func:`channel_names`);
 * pixels lie on one global grid of pitch ``1 / resolution``: pixel ``k`` along ``s``
   covers ``[k, k + 1) / resolution`` metres. A frame is a window of that grid placed so
   that ``behind_px`` rows lie behind the ego's centre and the ego's ``d`` sits in the
@@ -28,7 +29,9 @@ Frame geometry, in the Frenet frame of the main reference line (see
 * the ego is always drawn (an agent knows where it is): in the attention channel when
   enabled, otherwise in the AV channel, with value 1 (its relative speed is 0). An ego
   that is the mission vehicle is drawn in the mission channel too, so that it can tell.
-  Other mission vehicles appear in the mission channel only.
+  Other mission vehicles appear in the mission channel only;
+* the speed channel, when enabled, draws every vehicle of the other channels, the ego
+  included, with its own speed ``clip(v_s / speed_range_mps, vehicle_floor, 1)``.
 """
 
 from __future__ import annotations
@@ -46,7 +49,8 @@ AV_CHANNEL = 1
 HV_CHANNEL = 2
 MISSION_CHANNEL = 3
 ATTENTION_CHANNEL = 4
-CHANNEL_NAMES = ("layout", "av", "hv", "mission", "attention")
+CHANNEL_NAMES = ("layout", "av", "hv", "mission", "attention")  # without the speed channel
+SPEED_CHANNEL_NAME = "speed"
 
 # Role (Snapshot.role) -> channel of a vehicle that is not the ego.
 _ROLE_CHANNEL = np.zeros(max(HV, AV, MISSION) + 1, dtype=np.intp)
@@ -57,6 +61,17 @@ _ROLE_CHANNEL[MISSION] = MISSION_CHANNEL
 # Pixels of canvas kept around the road on every side beyond one frame extent, so that
 # a frame around any ego on the road is a plain slice of the canvas.
 _CANVAS_PAD_PX = 2
+
+
+def channel_names(config: VelocityMapConfig) -> tuple[str, ...]:
+    """The names of a frame's channels, in order.
+
+    Example:
+        >>> channel_names(VelocityMapConfig(speed_channel=True))
+        ('layout', 'av', 'hv', 'mission', 'speed')
+    """
+    names = CHANNEL_NAMES[: 5 if config.attention_channel else 4]
+    return names + ((SPEED_CHANNEL_NAME,) if config.speed_channel else ())
 
 
 def velocity_value(rel_speed: np.ndarray | float, config: VelocityMapConfig) -> np.ndarray:
@@ -143,6 +158,7 @@ class VelocityMapRasterizer:
         self._behind = config.behind_px
         self._half_w = self._w / 2.0
         self._self_channel = ATTENTION_CHANNEL if config.attention_channel else AV_CHANNEL
+        self._speed_channel = config.n_channels - 1 if config.speed_channel else None
         self._frame_shape = config.frame_shape
         # Frame origin = ego position (in px) minus this, per axis (s, d).
         self._origin_offset = np.array([[self._behind], [self._half_w]], dtype=np.float64)
@@ -332,6 +348,8 @@ class VelocityMapRasterizer:
         value[ar, egos] = 1.0
 
         a_idx, j_idx = np.nonzero(draw)
+        if self._speed_channel is not None:
+            self._draw_speeds(snap, out, a_idx, j_idx, lo, hi)
         boxes = zip(
             a_idx.tolist(),
             channel[a_idx, j_idx].tolist(),
@@ -353,3 +371,16 @@ class VelocityMapRasterizer:
             for a in np.nonzero(mission_ego)[0].tolist():
                 j = int(egos[a])
                 out[a, MISSION_CHANNEL, lo[0, a, j] : hi[0, a, j], lo[1, a, j] : hi[1, a, j]] = 1.0
+
+    def _draw_speeds(self, snap: Snapshot, out: np.ndarray, a_idx: np.ndarray, j_idx: np.ndarray,
+                     lo: np.ndarray, hi: np.ndarray) -> None:
+        """The speed channel: the drawn vehicles (egos ``a_idx``, rows ``j_idx``) again,
+        each with its own speed over ``speed_range_mps``, raised to the vehicle floor."""
+        speed = np.minimum(np.maximum(snap.v_s / self.config.speed_range_mps, self.config.vehicle_floor), 1.0)
+        c = self._speed_channel
+        for a, j, i0, i1, k0, k1 in zip(
+            a_idx.tolist(), j_idx.tolist(), lo[0, a_idx, j_idx].tolist(), hi[0, a_idx, j_idx].tolist(),
+            lo[1, a_idx, j_idx].tolist(), hi[1, a_idx, j_idx].tolist(), strict=True,
+        ):
+            view = out[a, c, i0:i1, k0:k1]
+            np.maximum(view, speed[j], out=view)
