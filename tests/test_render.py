@@ -60,3 +60,30 @@ def test_render_a_shipped_model(tmp_path):
     assert r.returncode == 2 and "Traceback" not in r.stderr and "leave --preset out" in r.stderr
     r = symco("render", "--checkpoint", tmp_path / "none.pt", "--out", tmp_path / "y", "--quiet")
     assert r.returncode != 0 and "Traceback" not in r.stderr and "none.pt" in r.stderr
+
+
+def test_speed_channel_pictures(tmp_path):
+    """With the speed channel, the channel PNG has one more panel, titled, and the
+    composite map leaves the speed channel out (it repeats the vehicles)."""
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from symco_sumo.observe import VelocityMapConfig, VelocityMapRasterizer
+    from symco_sumo.render import EpisodeRenderer, composite
+    from symco_sumo.snapshot import AV, LaneStrip, RoadGeometry, Snapshot
+
+    frame = np.random.default_rng(0).random((5, 64, 16)).astype(np.float32)
+    np.testing.assert_array_equal(composite(frame, speed_channel=True), composite(frame[:4]))
+    assert not np.array_equal(composite(frame), composite(frame[:4]))
+    lane = LaneStrip("main_0", np.array([0.0, 1000.0]), np.zeros(2), 4.0, True)
+    road = RoadGeometry((lane,), 0.0, 1000.0, 300.0, 400.0, 4.0)
+    raster = VelocityMapRasterizer(VelocityMapConfig.cpu(speed_channel=True), road)
+    snap = Snapshot.from_rows(ids=["a"], s=[100.0], role=[AV], speed=[25.0])
+    widths = []
+    for cfg in (VelocityMapConfig.cpu(), raster.config):
+        r = VelocityMapRasterizer(cfg, road)
+        png = EpisodeRenderer(SimpleNamespace(road=road), r, dpi=30).channels_png(
+            r.render(snap, 0), snap, 0, "speed", tmp_path / f"{cfg.n_channels}.png")
+        widths.append(iio.imread(png).shape[1])
+    assert widths[1] > widths[0]  # one panel more

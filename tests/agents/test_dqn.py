@@ -526,3 +526,26 @@ def test_demo_margin_makes_the_demonstrated_action_greedy() -> None:
         toy_config(demo_margin_weight=-1.0)
     with pytest.raises(ConfigError, match="demo_margin"):
         toy_config(demo_margin=0.0)
+
+
+@pytest.mark.parametrize("network", ["conv3d", "mnih2013"])
+def test_warm_start_onto_added_channels_acts_as_the_saved_network(network: str) -> None:
+    """A network for one more input channel (the speed channel) warm-starts from one
+    without it: the added channel's first-layer weights are zero, so its Q-values equal
+    the saved network's whatever the new channel holds; any other change of observation
+    is refused."""
+    from symco_sumo.errors import CheckpointError
+
+    old, new = (2, 2, 16, 16), (3, 2, 16, 16)
+    saved = DQNAgent(toy_config(network=network), old, N_ACTIONS, seed=0)
+    warm = DQNAgent(toy_config(network=network), new, N_ACTIONS, seed=1)
+    warm.warm_start(saved.deployable_state(half=False), where="saved.pt")
+    x = torch.rand(4, *old)
+    extra = torch.rand(4, 1, *old[1:])
+    with torch.no_grad():
+        np.testing.assert_allclose(warm.q_network(torch.cat([x, extra], 1)).numpy(),
+                                   saved.q_network(x).numpy(), rtol=1e-5, atol=1e-6)
+        assert torch.equal(warm.target_network(torch.cat([x, extra], 1)), warm.q_network(torch.cat([x, extra], 1)))
+    for shape in ((1, 2, 16, 16), (3, 3, 16, 16), (2, 2, 16, 8)):
+        with pytest.raises(CheckpointError, match="saved.pt.*only channels may be added"):
+            DQNAgent(toy_config(network=network), shape, N_ACTIONS).warm_start(saved.deployable_state(), "saved.pt")

@@ -191,6 +191,32 @@ def test_attention_channel_holds_the_ego_only():
     np.testing.assert_array_equal(plain[AV_CHANNEL, 149:159, 30:34], 1.0)
 
 
+@pytest.mark.parametrize("attention", [False, True])
+def test_speed_channel_draws_every_vehicles_own_speed_last(attention):
+    """The speed channel comes last (after attention), draws the ego and every visible
+    vehicle with v_s / speed_range_mps (a stopped one at the floor, a fast one at 1), and
+    leaves the other channels as they are without it."""
+    cfg = VelocityMapConfig.paper(attention_channel=attention, speed_channel=True)
+    from symco_sumo.observe import channel_names
+
+    names = channel_names(cfg)
+    assert names[-1] == "speed" and len(names) == cfg.n_channels == 5 + int(attention)
+    raster = VelocityMapRasterizer(cfg, make_straight_road())
+    s = snap(ids=["ego", "hv", "m", "hidden", "fast"], s=[100.0, 120.0, 80.0, 60.0, 140.0],
+             role=[AV, HV, MISSION, HV, HV], v_s=[30.0, 0.0, 10.0, 20.0, 50.0])
+    frame = raster.render(s, 0, np.array([True, True, True, False, True]))
+    speed = frame[-1]
+    expected = np.zeros((512, 64), np.float32)
+    expected[149:159, 30:34] = 30.0 / 40.0  # the ego
+    expected[189:199, 30:34] = 1.0 / 255.0  # stopped: the floor
+    expected[109:119, 30:34] = 10.0 / 40.0  # the mission vehicle
+    expected[229:239, 30:34] = 1.0  # faster than the range
+    np.testing.assert_allclose(speed, expected, rtol=1e-6)
+    plain = VelocityMapRasterizer(VelocityMapConfig.paper(attention_channel=attention), make_straight_road())
+    np.testing.assert_array_equal(frame[:-1], plain.render(s, 0, np.array([True, True, True, False, True])))
+    assert channel_names(VelocityMapConfig()) == ("layout", "av", "hv", "mission")
+
+
 def test_mission_ego_marks_itself_in_the_mission_channel(paper_raster):
     s = snap(ids=["m", "hv"], s=[100.0, 120.0], role=[MISSION, HV])
     frame = paper_raster.render(s, 0)
@@ -327,6 +353,7 @@ def test_presets():
     assert VelocityMapConfig.paper().stack_shape == (4, 10, 512, 64)
     assert VelocityMapConfig.cpu().frame_shape == (4, 64, 16)
     assert VelocityMapConfig.paper(attention_channel=True).frame_shape == (5, 512, 64)
+    assert VelocityMapConfig.cpu(attention_channel=True, speed_channel=True).stack_shape == (6, 10, 64, 16)
 
 
 @pytest.mark.parametrize(
@@ -340,6 +367,8 @@ def test_presets():
         ({"history": 0}, "0"),
         ({"alpha": 0.0}, "0.0"),
         ({"vehicle_floor": 0.0}, "0.0"),
+        ({"speed_channel": 1}, "speed_channel"),
+        ({"speed_range_mps": 0.0}, "speed_range_mps"),
     ],
 )
 def test_config_errors_state_the_value(kwargs, fragment):
