@@ -66,6 +66,11 @@ class DQNConfig:
     """Linear decay length [transitions observed] (authors' code: 20,000)."""
     learning_starts: int = 640
     """Transitions in the replay before the first gradient step (authors' code: 640)."""
+    lr_warmup_steps: int = 0
+    """Gradient steps over which the learning rate rises linearly from ``lr / n`` to
+    ``lr`` (step k of n uses ``lr * k / n``); 0 = the full rate from the first step (the
+    paper). A fresh Adam moves every weight by about ``lr`` per step whatever its gradient,
+    so a warm start's first steps on a nearly empty replay can undo what it knew."""
     loss: str = "mse"
     """TD loss: "mse" (authors' code) or "huber" (smooth L1, delta 1)."""
     double_dqn: bool = False
@@ -149,6 +154,7 @@ class DQNConfig:
         need(is_num(self.return_bound) and self.return_bound >= 0, "return_bound", "a number >= 0")
         need(is_num(self.demo_margin_weight) and self.demo_margin_weight >= 0, "demo_margin_weight", "a number >= 0")
         need(is_num(self.demo_margin) and self.demo_margin > 0, "demo_margin", "a number > 0")
+        need(is_int(self.lr_warmup_steps) and self.lr_warmup_steps >= 0, "lr_warmup_steps", "an int >= 0")
         for name in ("batch_size", "replay_capacity", "target_period", "eps_decay_steps", "n_step"):
             need(is_int(getattr(self, name)) and getattr(self, name) > 0, name, "an int > 0")
         need(

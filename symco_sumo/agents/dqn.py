@@ -360,6 +360,9 @@ class DQNAgent:
             torch.nn.utils.clip_grad_value_(params, cfg.grad_clip)
         elif cfg.grad_clip_mode == "norm":
             torch.nn.utils.clip_grad_norm_(params, cfg.grad_clip)
+        if cfg.lr_warmup_steps:
+            for group in self.optimizer.param_groups:
+                group["lr"] = cfg.lr * min(1.0, (self.grad_steps + 1) / cfg.lr_warmup_steps)
         self.optimizer.step()
         self.grad_steps += 1
         if cfg.target_tau > 0:

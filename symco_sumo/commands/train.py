@@ -169,6 +169,13 @@ def register(sub) -> None:
                         "replay stores each frame once, ~4 KB at the cpu preset)")
     p.add_argument("--lr", type=positive_float, default=None, metavar="LR",
                    help="Adam learning rate (default: the preset's, 0.0005 as the paper)")
+    p.add_argument("--lr-warmup-steps", dest="lr_warmup_steps", type=nonneg_int, default=None, metavar="N",
+                   help="raise the learning rate linearly to --lr over the first N gradient steps (default 0: "
+                        "the full rate at once); with --init-from, keeps a fresh optimizer's first steps "
+                        "from undoing the warm start")
+    p.add_argument("--learning-starts", dest="learning_starts", type=nonneg_int, default=None, metavar="N",
+                   help="transitions stored before the first gradient step (default: the preset's, cpu 200, "
+                        "paper 640; at most --replay-capacity)")
     p.add_argument("--eps-start", dest="eps_start", type=unit_float, default=None, metavar="E",
                    help="exploration rate at the first transition (default: the preset's, 1.0)")
     p.add_argument("--eps-end", dest="eps_end", type=unit_float, default=None, metavar="E",
@@ -266,7 +273,7 @@ def config_from_args(args):
         dqn = dqn.replace(reward_scale=args.reward_scale)
     learner = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps", "n_step", "target_tau",
                                              "dueling", "value_init", "lr", "return_bound", "loss", "replay_capacity",
-                                             "demo_margin_weight", "demo_margin")
+                                             "demo_margin_weight", "demo_margin", "lr_warmup_steps", "learning_starts")
                if getattr(args, k) is not None}
     if learner:
         dqn = dqn.replace(**learner)
