@@ -106,6 +106,7 @@ def test_paper_preset_values() -> None:
         ({"lr": float("nan")}, "DQNConfig.lr: expected > 0, got nan"),
         ({"learning_starts": 20_000}, "learning_starts: expected <= replay_capacity"),
         ({"double_dqn": 1}, "DQNConfig.double_dqn: expected a bool, got 1"),
+        ({"lr_warmup_steps": -1}, "DQNConfig.lr_warmup_steps: expected an int >= 0, got -1"),
     ],
 )
 def test_bad_config_rejected(changes: dict, message: str) -> None:
@@ -210,6 +211,30 @@ def test_train_step_waits_for_learning_starts() -> None:
     stats = agent.train_step()
     assert set(stats) >= {"loss", "q_mean", "q_max", "target_mean", "td_abs_mean", "grad_norm"}
     assert stats["grad_steps"] == 1 and all(np.isfinite(list(stats.values())))
+
+
+def test_lr_warmup_rises_linearly_to_the_learning_rate_and_resumes(tmp_path: Path) -> None:
+    """lr_warmup_steps 4: gradient steps 1..4 use lr/4, 2lr/4, 3lr/4, lr, then lr; a
+    resumed agent goes on from its step count; without warm-up every step uses lr."""
+    def fill(agent: DQNAgent) -> DQNAgent:
+        for i in range(8):
+            agent.observe(render(i % 2), i % 3, float(i % 2), render(1 - i % 2), False)
+        return agent
+
+    agent = fill(DQNAgent(toy_config(learning_starts=8, batch_size=8, lr_warmup_steps=4), SHAPE, 3))
+    used = []
+    for _ in range(3):
+        agent.train_step()
+        used.append(agent.optimizer.param_groups[0]["lr"])
+    agent.save(tmp_path / "a.pt")
+    resumed = DQNAgent.load(tmp_path / "a.pt")
+    for _ in range(3):
+        resumed.train_step()
+        used.append(resumed.optimizer.param_groups[0]["lr"])
+    assert used == pytest.approx([1e-3 * k / 4 for k in (1, 2, 3, 4, 4, 4)])
+    plain = fill(DQNAgent(toy_config(learning_starts=8, batch_size=8), SHAPE, 3))
+    plain.train_step()
+    assert plain.optimizer.param_groups[0]["lr"] == 1e-3
 
 
 def test_target_network_period() -> None:

@@ -332,12 +332,15 @@ def test_train_cli_takes_the_recipe_options(tmp_path):
         "train", "--out", str(tmp_path / "r"), "--updates-per-step", "0.25", "--network-width", "0.5",
         "--train-randomness", "low,medium,high", "--validate-randomness", "low,high", "--n-step", "3",
         "--target-tau", "0.005", "--dueling", "--schedule", "simultaneous", "--explorers", "1", "--value-init",
-        "--lr", "1e-4"])
+        "--lr", "1e-4", "--lr-warmup-steps", "500", "--learning-starts", "1000"])
     cfg = config_from_args(args)
+    assert cfg.dqn.lr_warmup_steps == 500 and cfg.dqn.learning_starts == 1000
     assert cfg.updates_per_step == 0.25 and cfg.dqn.network_width == 0.5
     assert cfg.explorers == 1 and cfg.dqn.value_init and cfg.dqn.lr == 1e-4
     assert cfg.dqn.n_step == 3 and cfg.dqn.target_tau == 0.005 and cfg.dqn.dueling
     assert cfg.train_randomness == (1.0, 2.0, 4.0) and cfg.validate_randomness == (1.0, 4.0)
+    r = symco("train", "--out", tmp_path / "bad_ls", "--learning-starts", "9999")
+    assert r.returncode == 2 and "learning_starts" in r.stderr and "5000" in r.stderr
     r = symco("train", "--out", tmp_path / "bad", "--train-randomness", "low,wild")
     assert r.returncode == 2 and "Traceback" not in r.stderr and "wild" in r.stderr
     cfg = config_from_args(build_parser().parse_args(["train", "--out", str(tmp_path / "h"), "--history", "5"]))
