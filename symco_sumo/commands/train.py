@@ -51,6 +51,10 @@ def register(sub) -> None:
                    help="add a VelocityMap channel with every vehicle's own speed, the ego's included "
                         "(not in the paper, whose pixels are speeds relative to the ego); a --init-from "
                         "network without it starts with zero weight on it")
+    p.add_argument("--ramp-layout-value", dest="ramp_layout_value", type=unit_float, default=None, metavar="X",
+                   help="VelocityMap layout value of the ramp and acceleration lane, in (0, 1] (default 1: "
+                        "every lane alike, as in the paper); below 1, one main lane beside its acceleration "
+                        "lane no longer looks like two")
     p.add_argument("--setting", type=str.upper, choices=tuple(SETTINGS), default=None,
                    help="reward setting (default SC)")
     p.add_argument("--mission", choices=MISSIONS, default=None, help="mission vehicle (default hv)")
@@ -258,11 +262,14 @@ def config_from_args(args):
             raise ConfigError(f"--history: the {env.observation.kind} observation stacks no frames "
                               f"(use velocity_map or occupancy_grid)")
         env = env.replace(observation=dataclasses.replace(env.observation, history=args.history))
-    if args.speed_channel:
+    for flag, field, value in (("--speed-channel", "speed_channel", args.speed_channel),
+                               ("--ramp-layout-value", "ramp_layout_value", args.ramp_layout_value)):
+        if value is None:
+            continue
         if env.observation.kind != "velocity_map":
-            raise ConfigError(f"--speed-channel: the {env.observation.kind} observation has no channels "
+            raise ConfigError(f"{flag}: the {env.observation.kind} observation has no VelocityMap channels "
                               f"(use velocity_map)")
-        env = env.replace(observation=dataclasses.replace(env.observation, speed_channel=True))
+        env = env.replace(observation=dataclasses.replace(env.observation, **{field: value}))
     if args.network:
         dqn = dqn.replace(network=args.network)
     if args.device:

@@ -107,6 +107,9 @@ class VelocityMapConfig:
             only, not in the AV channel). The paper's final model drops it.
         speed_channel: add the absolute-speed channel (not in the paper).
         speed_range_mps: the speed drawn as 1 in the speed channel [m/s].
+        ramp_layout_value: layout value of the lanes that are not the main road's (the
+            ramp, the acceleration lane) [-]; 1 = every lane alike (the paper). Below 1,
+            one main lane beside its acceleration lane no longer looks like two main lanes.
         alpha: log-map scale [s/m].
         beta: log-map gain [-].
         v0_mps: relative speed below which Z = 1 [m/s].
@@ -126,6 +129,7 @@ class VelocityMapConfig:
     attention_channel: bool = False
     speed_channel: bool = False
     speed_range_mps: float = 40.0
+    ramp_layout_value: float = 1.0
     alpha: float = DEFAULT_ALPHA
     beta: float = DEFAULT_BETA
     v0_mps: float = DEFAULT_V0_MPS
@@ -152,6 +156,10 @@ class VelocityMapConfig:
         if not isinstance(self.speed_channel, bool):
             raise ConfigError(f"speed_channel must be a bool, actual value: {self.speed_channel!r}")
         _check_positive("speed_range_mps", self.speed_range_mps)
+        if not (isinstance(self.ramp_layout_value, numbers.Real) and 0.0 < self.ramp_layout_value <= 1.0):
+            raise ConfigError(
+                f"ramp_layout_value must lie in (0, 1], actual value: {self.ramp_layout_value!r}"
+            )
         _check_positive("alpha", self.alpha)
         _check_non_negative("beta", self.beta)
         _check_non_negative("v0_mps", self.v0_mps)

@@ -26,6 +26,8 @@ Frame geometry, in the Frenet frame of the main reference line (see
   speed relative to the ego, raised to ``config.vehicle_floor``; overlapping vehicles in
   one channel keep the maximum. Vehicles partly outside the frame are clipped, vehicles
   wholly outside are dropped, vehicles whose visibility flag is False are not drawn;
+* the layout is 1 on the main road's lanes and ``ramp_layout_value`` (1 by default, as
+  in the paper) on the ramp and the acceleration lane;
 * the ego is always drawn (an agent knows where it is): in the attention channel when
   enabled, otherwise in the AV channel, with value 1 (its relative speed is 0). An ego
   that is the mission vehicle is drawn in the mission channel too, so that it can tell.
@@ -201,15 +203,16 @@ class VelocityMapRasterizer:
         col_end = int(np.ceil(d_hi * res)) + self._w + _CANVAS_PAD_PX
         canvas = np.zeros((row_end - self._row0, col_end - self._col0), dtype=np.float32)
         cols = np.arange(canvas.shape[1], dtype=np.int64)
-        for _, (rows, d_centre, half) in lanes:
+        for lane, (rows, d_centre, half) in lanes:
             c_start, c_stop = _centre_rule(
                 (d_centre - half) * res, (d_centre + half) * res, d_centre * res
             )
             inside = (cols >= (c_start - self._col0)[:, None]) & (
                 cols < (c_stop - self._col0)[:, None]
             )
+            value = 1.0 if lane.is_main else self.config.ramp_layout_value
             block = canvas[rows - self._row0]
-            canvas[rows - self._row0] = np.maximum(block, inside)
+            canvas[rows - self._row0] = np.maximum(block, inside * np.float32(value))
         self._canvas = canvas
 
     @property
