@@ -18,7 +18,7 @@ from symco_sumo.observe.velocity_map import (
     LAYOUT_CHANNEL,
     MISSION_CHANNEL,
 )
-from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
+from symco_sumo.snapshot import AV, HV, MISSION, RoadGeometry, Snapshot
 
 PAPER = VelocityMapConfig.paper()
 BETA = 1.0 / math.log(20.0)
@@ -446,3 +446,21 @@ def test_hidden_vehicles_change_nothing(state):
         role=[snapshot.role[ego]],
     )
     np.testing.assert_array_equal(alone, SMALL_RASTER.render(solo, 0))
+
+
+def test_ramp_layout_value_dims_the_lanes_off_the_main_road():
+    """ramp_layout_value 0.5: the ramp's pixels are 0.5, the main lane's stay 1 (also
+    where the two touch); the default draws every lane at 1, as the paper."""
+    road = make_ramp_road()
+    dim = VelocityMapRasterizer(VelocityMapConfig.paper(ramp_layout_value=0.5), road).layout_canvas
+    plain = VelocityMapRasterizer(PAPER, road).layout_canvas
+    main_only = RoadGeometry(tuple(lane for lane in road.lanes if lane.is_main), road.s_min, road.s_max,
+                             road.merge_s, road.merge_end_s, road.main_lane_width_m)
+    main = VelocityMapRasterizer(PAPER, main_only).layout_canvas
+    assert set(np.unique(plain)) == {0.0, 1.0} and set(np.unique(dim)) == {0.0, 0.5, 1.0}
+    # every main-lane pixel stays 1, where the ramp touches it too; the rest of the ramp is 0.5
+    assert np.count_nonzero(dim == 1.0) == np.count_nonzero(main) > 0
+    assert np.count_nonzero(dim == 0.5) == np.count_nonzero(plain) - np.count_nonzero(main) > 0
+    np.testing.assert_array_equal(dim > 0, plain > 0)  # the same road, dimmer off the main lanes
+    with pytest.raises(ValueError, match="ramp_layout_value"):
+        VelocityMapConfig(ramp_layout_value=0.0)

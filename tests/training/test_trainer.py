@@ -347,8 +347,12 @@ def test_train_cli_takes_the_recipe_options(tmp_path):
     assert cfg.env.observation.stack_shape == (4, 5, 64, 16)
     r = symco("train", "--out", tmp_path / "bad_h", "--observation", "kinematics", "--history", "5")
     assert r.returncode == 2 and "--history" in r.stderr and not (tmp_path / "bad_h").exists()
-    cfg = config_from_args(build_parser().parse_args(["train", "--out", str(tmp_path / "v"), "--speed-channel"]))
+    cfg = config_from_args(build_parser().parse_args(["train", "--out", str(tmp_path / "v"), "--speed-channel",
+                                                      "--ramp-layout-value", "0.5"]))
     assert cfg.env.observation.speed_channel and cfg.env.observation.stack_shape == (5, 10, 64, 16)
+    assert cfg.env.observation.ramp_layout_value == 0.5
+    r = symco("train", "--out", tmp_path / "bad_r", "--ramp-layout-value", "0")
+    assert r.returncode == 2 and "ramp_layout_value" in r.stderr and "Traceback" not in r.stderr
     r = symco("train", "--out", tmp_path / "bad_v", "--observation", "kinematics", "--speed-channel")
     assert r.returncode == 2 and "--speed-channel" in r.stderr and not (tmp_path / "bad_v").exists()
 
