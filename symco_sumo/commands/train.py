@@ -175,8 +175,8 @@ def register(sub) -> None:
                    help="Adam learning rate (default: the preset's, 0.0005 as the paper)")
     p.add_argument("--lr-warmup-steps", dest="lr_warmup_steps", type=nonneg_int, default=None, metavar="N",
                    help="raise the learning rate linearly to --lr over the first N gradient steps (default 0: "
-                        "the full rate at once); with --init-from, keeps a fresh optimizer's first steps "
-                        "from undoing the warm start")
+                        "the full rate at once); meant for --init-from, where a fresh Adam's first steps "
+                        "move every weight by about --lr")
     p.add_argument("--learning-starts", dest="learning_starts", type=nonneg_int, default=None, metavar="N",
                    help="transitions stored before the first gradient step (default: the preset's, cpu 200, "
                         "paper 640; at most --replay-capacity)")
