@@ -29,12 +29,19 @@ def leader_gap(snap: Snapshot, row: int, lane_halfwidth_m: float = 1.8) -> tuple
     return float(gap), float(snap.v_s[j])
 
 
-def gap_allows(snap: Snapshot, row: int, headway_s: float) -> bool:
-    """The formation's rule for holding or raising speed: the gap ahead is more than
-    ``headway_s`` · speed + 2 m per m/s of closing speed + 2 m (true with nobody ahead)."""
+def _gap_and_need(snap: Snapshot, row: int, headway_s: float) -> tuple[float, float]:
+    """The gap ahead of ``row`` [m] (inf with nobody ahead) and the gap the formation and
+    the careful driver ask for: ``headway_s`` · speed + 2 m per m/s of closing speed + 2 m."""
     gap, v_lead = leader_gap(snap, row)
     closing = max(0.0, snap.v_s[row] - v_lead) if np.isfinite(v_lead) else 0.0
-    return bool(gap > headway_s * snap.speed[row] + 2.0 * closing + 2.0)
+    return gap, headway_s * snap.speed[row] + 2.0 * closing + 2.0
+
+
+def gap_allows(snap: Snapshot, row: int, headway_s: float) -> bool:
+    """The formation's rule for holding or raising speed: the gap ahead is more than
+    :func:`_gap_and_need`'s (true with nobody ahead)."""
+    gap, need = _gap_and_need(snap, row, headway_s)
+    return bool(gap > need)
 
 
 def toward_level(level: int, middle_level: int, safe: bool) -> int:
@@ -46,11 +53,10 @@ def toward_level(level: int, middle_level: int, safe: bool) -> int:
 
 
 def keeps_distance(snap: Snapshot, row: int, headway_s: float) -> bool:
-    """The careful driver's rule: the gap ahead is at least ``headway_s`` · speed + 2 m per
-    m/s of closing speed + 2 m (always true with nobody ahead)."""
-    gap, v_lead = leader_gap(snap, row)
-    closing = max(0.0, snap.v_s[row] - v_lead) if np.isfinite(v_lead) else 0.0
-    return bool(gap >= headway_s * snap.speed[row] + 2.0 * closing + 2.0)
+    """The careful driver's rule: the gap ahead is at least :func:`_gap_and_need`'s
+    (always true with nobody ahead)."""
+    gap, need = _gap_and_need(snap, row, headway_s)
+    return bool(gap >= need)
 
 
 def lane_gaps(snap: Snapshot, row: int, offset_m: float) -> tuple[float, float, float, float]:
