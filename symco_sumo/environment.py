@@ -16,6 +16,13 @@ it is truncated after ``episode_s``. At the episode's end every agent's ``info``
 ``info["metrics"]``, the episode's metrics row (:mod:`symco_sumo.metrics`); the key
 ``"episode"`` is left to Gymnasium's ``RecordEpisodeStatistics`` and SB3's ``Monitor``.
 
+Action masks: after ``reset`` and every ``step``, each live agent's ``info["action_mask"]``
+(int8 ``(5,)``, PettingZoo's convention) marks the meta-actions that would change something
+(:func:`symco_sumo.policies.action_masks`): a lane change towards no usable lane, or a speed
+step past the first or last level, is 0. The actions stay legal; a learner may use the mask
+(``DQNConfig.action_mask``) or ignore it. :meth:`MergeGymEnv.action_masks` gives the
+same for sb3-contrib's ``MaskablePPO``.
+
 Networks: ``EnvConfig.networks`` names a pool (:func:`symco_sumo.scenarios.expand_networks`);
 each reset then draws one network from the episode's seed (:func:`draw_network`), or takes
 ``options={"network": NAME}``. Every network is analysed once, and observed in its own
@@ -49,7 +56,7 @@ from symco_sumo.config import EnvConfig, RewardConfig, TrafficConfig, observatio
 from symco_sumo.errors import ConfigError
 from symco_sumo.metrics import EpisodeMetrics
 from symco_sumo.observe import make_observer
-from symco_sumo.policies import make_policy
+from symco_sumo.policies import action_masks, make_policy
 from symco_sumo.reward import compute_rewards, visibility
 from symco_sumo.scenarios import draw_network, network_source, resolve
 from symco_sumo.sim.control import ACTION_NAMES, N_ACTIONS
@@ -334,8 +341,23 @@ class MergeParallelEnv(ParallelEnv):
         masks = visibility(snap, rows, cfg.perception_range_m, cfg.v2v)
         obs = self.observer.reset(snap, rows, masks)
         observations = {a: obs[r] for a, r in zip(self.agents, rows, strict=True)}
-        infos = {a: {"seed": seed, "network": self.network_name} for a in self.agents}
+        allowed = self._masks(snap, rows)
+        infos = {a: {"seed": seed, "network": self.network_name, "action_mask": m}
+                 for a, m in zip(self.agents, allowed, strict=True)}
         return observations, infos
+
+    def _masks(self, snap: Snapshot, rows: list[int]) -> np.ndarray:
+        """int8 ``(len(rows), N_ACTIONS)``: the rows' action masks (module docstring)."""
+        return action_masks(snap, rows, len(self.config.speed_levels_mps)).astype(np.int8)
+
+    def action_masks(self) -> dict[str, np.ndarray]:
+        """Every live agent's action mask now, bool ``(N_ACTIONS,)`` (the
+        ``info["action_mask"]`` of the last reset or step)."""
+        if not self.agents:
+            return {}
+        snap = self.snapshot
+        masks = action_masks(snap, [snap.index(a) for a in self.agents], len(self.config.speed_levels_mps))
+        return dict(zip(self.agents, masks, strict=True))
 
     def step(self, actions: dict):
         if not self.agents:
@@ -358,16 +380,17 @@ class MergeParallelEnv(ParallelEnv):
         masks = visibility(snap, rows, cfg.perception_range_m, cfg.v2v)
         terms = compute_rewards(snap, rows, masks, cfg.reward)
         obs_rows = self.observer.observe(snap, rows, masks) if rows else {}
+        allowed = self._masks(snap, rows)
 
         observations, rewards, terminations, truncations, infos = {}, {}, {}, {}, {}
-        for a, r, t in zip(live, rows, terms, strict=True):
+        for a, r, t, m in zip(live, rows, terms, allowed, strict=True):
             observations[a] = obs_rows[r]
             rewards[a] = float(t["total"])
             terminations[a] = crashed
             truncations[a] = truncated and not crashed
             infos[a] = {"reward_terms": t, "target_speed_mps": float(snap.target_speed_mps[r]),
                         "merge_distance_m": float(snap.s[r] - self.network.merge_s),
-                        "collided": bool(snap.collided[r])}
+                        "collided": bool(snap.collided[r]), "action_mask": m}
         # agents whose vehicle left the network (reached the end of the road)
         for a in self.agents:
             if a not in live:
@@ -508,6 +531,11 @@ class MergeGymEnv(gym.Env):
                 info = dict(info) | {"metrics": env.last_metrics}
             return obs[self.agent], rewards[self.agent], terminated, truncated, info
         return self._last_obs, 0.0, True, False, {}
+
+    def action_masks(self) -> np.ndarray:
+        """The learning AV's action mask now, bool ``(N_ACTIONS,)`` (all True once it has
+        left): the method sb3-contrib's ``MaskablePPO`` calls."""
+        return self.parallel.action_masks().get(self.agent, np.ones(N_ACTIONS, dtype=bool))
 
     def _others_actions(self, others: list[str]) -> dict:
         """The other agents' actions from ``other_policy``, read off the snapshot."""

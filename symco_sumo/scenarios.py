@@ -163,17 +163,46 @@ def expand_networks(specs, generated_dir: Path | str = GENERATED_DIR) -> tuple[s
     return tuple(out)
 
 
+def expand_weighted(specs, weights, generated_dir: Path | str = GENERATED_DIR
+                    ) -> tuple[tuple[str, ...], tuple[float, ...]]:
+    """:func:`expand_networks` with one draw weight per item (``--network-weights``): each
+    network an item names gets the item's weight. Returns the pool and its weights."""
+    specs, weights = list(specs), list(weights)
+    if len(weights) != len(specs):
+        raise ScenarioError(f"network weights: expected one per --networks item ({len(specs)}), "
+                            f"got {len(weights)}")
+    pool: list[str] = []
+    out: list[float] = []
+    for item, w in zip(specs, weights, strict=True):
+        if not (isinstance(w, (int, float)) and 0 < w < float("inf")):
+            raise ScenarioError(f"network weights: {item!r}: expected a finite number > 0, got {w!r}")
+        for net in expand_networks([item], generated_dir):
+            if net in pool:
+                raise ScenarioError(f"networks: {net} is named by two items; with --network-weights "
+                                    "each network takes one weight")
+            pool.append(net)
+            out.append(float(w))
+    return tuple(pool), tuple(out)
+
+
 # the stream of an episode seed that draws its network from a pool (apart from the traffic's)
 NETWORK_STREAM = 0x6E6574
 
 
-def draw_network(seed: int, n: int) -> int:
-    """Index of the network that episode ``seed`` plays in a pool of ``n``."""
+def draw_network(seed: int, n: int, weights=None) -> int:
+    """Index of the network that episode ``seed`` plays in a pool of ``n``: uniform, or in
+    proportion to ``weights`` (one number > 0 per network)."""
     if n == 1:
         return 0
     import numpy as np
 
-    return int(np.random.default_rng([NETWORK_STREAM, int(seed)]).integers(n))
+    rng = np.random.default_rng([NETWORK_STREAM, int(seed)])
+    if weights is None:
+        return int(rng.integers(n))
+    p = np.asarray(weights, dtype=float)
+    if p.shape != (n,) or not (np.isfinite(p).all() and (p > 0).all()):
+        raise ValueError(f"weights: expected {n} finite numbers > 0, got {list(weights)}")
+    return int(rng.choice(n, p=p / p.sum()))
 
 
 def network_source(entry: str) -> ScenarioSource:

@@ -79,6 +79,10 @@ class Snapshot:
     speed_level: np.ndarray  # int8: index into speed_levels_mps of a controlled vehicle, -1 else
     target_speed_mps: np.ndarray  # [m/s] a controlled vehicle's target speed, NaN else
     lane_changed: np.ndarray  # bool: its last meta-action requested a lane change
+    # bool: a controlled vehicle's LANE_LEFT / LANE_RIGHT now would change lanes (a lane
+    # there that does not end, not inside a junction: sim/control.py's rule); False else
+    can_change_left: np.ndarray
+    can_change_right: np.ndarray
     mission_merged: bool = False  # the mission vehicle drives on a main lane past merge_s
     mission_present: bool = True  # the mission vehicle is in the simulation
     extras: dict = field(default_factory=dict)
@@ -146,6 +150,8 @@ class Snapshot:
             speed_level=col("speed_level", -1, np.int8),
             target_speed_mps=col("target_speed_mps", np.nan),
             lane_changed=col("lane_changed", False, bool),
+            can_change_left=col("can_change_left", False, bool),
+            can_change_right=col("can_change_right", False, bool),
             mission_merged=bool(columns.pop("mission_merged", False)),
             mission_present=bool(columns.pop("mission_present", True)),
         )

@@ -41,6 +41,11 @@ class DQNConfig:
     every layer, about a third of the Conv3D's cost per gradient step at the cpu preset)."""
     dueling: bool = False
     """A dueling head (value + advantages) on the network's features; False = the paper's."""
+    action_mask: bool = False
+    """Use the env's action masks (``info["action_mask"]``): a meta-action that would change
+    nothing (a lane change towards no usable lane, a speed step past the last level) is
+    never chosen, greedily or at random, and is left out of the TD target's max over the
+    next state's actions. False = the paper's (every action always open)."""
     lr: float = 5e-4
     """Adam learning rate (paper: 0.0005)."""
     gamma: float = 0.95
@@ -178,6 +183,7 @@ class DQNConfig:
         need(self.loss in LOSSES, "loss", f"one of {LOSSES}")
         need(isinstance(self.double_dqn, bool), "double_dqn", "a bool")
         need(isinstance(self.dueling, bool), "dueling", "a bool")
+        need(isinstance(self.action_mask, bool), "action_mask", "a bool")
         need(isinstance(self.value_init, bool), "value_init", "a bool")
         need(is_num(self.grad_clip) and self.grad_clip > 0, "grad_clip", "> 0")
         need(is_num(self.reward_scale) and 0 < self.reward_scale < math.inf, "reward_scale", "a finite number > 0")

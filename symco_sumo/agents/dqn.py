@@ -36,7 +36,7 @@ import torch.nn.functional as F
 
 from symco_sumo.agents.config import DQNConfig, epsilon_at
 from symco_sumo.agents.networks import QNetwork, as_input, make_network
-from symco_sumo.agents.replay import Batch, MergeAwareReplay, Transition, UniformReplay
+from symco_sumo.agents.replay import Batch, MergeAwareReplay, Transition, UniformReplay, bits_mask
 from symco_sumo.errors import CheckpointError, ConfigError
 
 _FORMAT = 1  # checkpoint layout version
@@ -54,9 +54,10 @@ def epsilon_greedy(
     ``rng.random()`` and, below ``epsilon``, a uniform action ``rng.integers(0, n)``; every
     other row takes its argmax. ``allowed`` (bool ``(B, n_actions)``, optional) narrows a
     row's random action to its allowed ones, ``rng.integers(0, count)`` among them (safe
-    exploration); a row with none allowed draws from all. The greedy action is never
-    masked. The draws depend only on ``rng``'s state and the rows that explore, so an
-    episode played with one seed is the same in any process.
+    exploration, or the env's action mask); a row with none allowed draws from all.
+    ``allowed`` leaves the argmax alone: to mask it too, pass :func:`masked_q` values.
+    The draws depend only on ``rng``'s state and the rows that explore, so an episode
+    played with one seed is the same in any process.
     """
     q_values = np.asarray(q_values)
     actions = q_values.argmax(axis=1).astype(np.int64)
@@ -69,6 +70,14 @@ def epsilon_greedy(
             else:
                 actions[i] = int(rng.integers(0, n))
     return actions
+
+
+def masked_q(q_values: np.ndarray, allowed: np.ndarray | None) -> np.ndarray:
+    """Q-values with the closed actions (``allowed`` False) at -inf, so that no argmax picks
+    one; ``allowed`` None: unchanged."""
+    if allowed is None:
+        return q_values
+    return np.where(np.asarray(allowed, dtype=bool), q_values, -np.inf)
 
 
 def resolve_device(name: str) -> torch.device:
@@ -230,12 +239,15 @@ class DQNAgent:
         """``(B, n_actions)`` float32 Q-values of the online network."""
         return self.q_network(_as_obs_tensor(obs, self.device)).float().cpu().numpy()
 
-    def act(self, obs: np.ndarray | torch.Tensor, greedy: bool = False) -> np.ndarray:
+    def act(self, obs: np.ndarray | torch.Tensor, greedy: bool = False,
+            mask: np.ndarray | None = None) -> np.ndarray:
         """Epsilon-greedy (or greedy) actions for a batch, one row per agent.
 
         Args:
             obs: ``(B, C, T, H, W)`` observations (uint8 or float in [0, 1]).
             greedy: Ignore epsilon (evaluation).
+            mask: bool ``(B, n_actions)``, the actions open to each row (the env's
+                ``info["action_mask"]``); used with ``DQNConfig.action_mask`` only.
 
         Returns:
             ``(B,)`` int64 actions; each row explores independently with prob. epsilon.
@@ -245,15 +257,17 @@ class DQNAgent:
                 f"expected a batch (B, *{self.obs_shape}); actual shape: {tuple(obs.shape)} "
                 "(add a leading axis for a single observation)"
             )
+        q = self.q_values(obs)
+        allowed = mask if self.config.action_mask else None
         if greedy:
-            return self.q_values(obs).argmax(axis=1).astype(np.int64)
-        return epsilon_greedy(self.q_values(obs), self.epsilon, self._rng)
+            return masked_q(q, allowed).argmax(axis=1).astype(np.int64)
+        return epsilon_greedy(masked_q(q, allowed), self.epsilon, self._rng, allowed=allowed)
 
     # --------------------------------------------------------------- learning
     def observe_transition(self, t: Transition, stream_prefix: str = "") -> None:
         """Store a :class:`Transition` (its ``stream`` prefixed, e.g. with the episode)."""
-        self.observe(t.obs, t.action, t.reward, t.next_obs, t.done,
-                     merge_distance_m=t.merge_distance_m, stream=f"{stream_prefix}{t.stream}", demo=t.demo)
+        self.observe(t.obs, t.action, t.reward, t.next_obs, t.done, merge_distance_m=t.merge_distance_m,
+                     stream=f"{stream_prefix}{t.stream}", demo=t.demo, next_mask=t.next_mask)
 
     def observe(
         self,
@@ -265,14 +279,18 @@ class DQNAgent:
         merge_distance_m: float = math.inf,
         stream: int | str = 0,
         demo: bool = False,
+        next_mask: np.ndarray | None = None,
     ) -> None:
         """Store one agent's transition (see :meth:`UniformReplay.add`) and count a step.
 
         ``done`` means *terminated* (no bootstrap); pass False on a time-limit truncation.
         ``stream`` identifies the agent, so its history frames are stored once. ``demo``:
         a demonstration's step (the margin loss applies to it, ``DQNConfig.demo_margin``).
+        ``next_mask``: the actions open in ``next_obs`` (the TD target's max is over these
+        with ``DQNConfig.action_mask``; None: all).
         """
-        self.replay.add(obs, action, reward, next_obs, done, merge_distance_m, stream, demo=demo)
+        self.replay.add(obs, action, reward, next_obs, done, merge_distance_m, stream, demo=demo,
+                        next_mask=next_mask)
         self.steps += 1
 
     @property
@@ -294,7 +312,9 @@ class DQNAgent:
     def td_target(self, batch: Batch) -> torch.Tensor:
         """Each transition's TD target ``r·reward_scale + gamma^m (1 - done) Q-(s', a*)``
         (no gradient): ``a*`` is the online network's argmax with double DQN, else the
-        target network's; ``gamma^m`` is the batch's own discount with n-step returns."""
+        target network's; ``gamma^m`` is the batch's own discount with n-step returns. With
+        ``DQNConfig.action_mask`` both the argmax and the max run over the actions open in
+        ``s'`` (``Batch.next_masks``)."""
         cfg, dev = self.config, self.device
         # converted once: the target and (double DQN) the online network both read it
         next_obs = as_input(torch.from_numpy(batch.next_obs).to(dev, non_blocking=True))
@@ -302,10 +322,18 @@ class DQNAgent:
         if cfg.reward_scale != 1.0:
             rewards = rewards * cfg.reward_scale
         dones = torch.from_numpy(batch.dones).to(dev)
+        closed = None
+        if cfg.action_mask and batch.next_masks is not None:
+            closed = torch.from_numpy(~bits_mask(batch.next_masks, self.n_actions)).to(dev)
         with torch.no_grad():
             next_q_target = self.target_network(next_obs)
+            if closed is not None:
+                next_q_target = next_q_target.masked_fill(closed, -math.inf)
             if cfg.double_dqn:
-                best = self.q_network(next_obs).argmax(dim=1, keepdim=True)
+                online = self.q_network(next_obs)
+                if closed is not None:
+                    online = online.masked_fill(closed, -math.inf)
+                best = online.argmax(dim=1, keepdim=True)
                 next_q = next_q_target.gather(1, best).squeeze(1)
             else:
                 next_q = next_q_target.max(dim=1).values

@@ -65,9 +65,26 @@ ObsShape = tuple[int, int, int, int]
 
 # Per-transition metadata [B]: two rows of frame indices (int32) + action (int64) +
 # reward (float32) + done (bool) + merge distance (float32) + priority (float64) + the
-# n-step links (serial, next slot, next serial: int64 each).
+# n-step links (serial, next slot, next serial: int64 each) + the next state's action mask
+# (uint8 bits).
 _META_BYTES_PER_T = 2 * 4  # two int32 indices per history frame
-_META_BYTES_FIXED = 8 + 4 + 1 + 4 + 8 + 3 * 8
+_META_BYTES_FIXED = 8 + 4 + 1 + 4 + 8 + 3 * 8 + 1
+ALL_ACTIONS = 0xFF  # a next-state mask with every action open (bit k: action k)
+
+
+def mask_bits(mask) -> int:
+    """A bool action mask (at most 8 actions) as the replay's uint8 bits; None: all open."""
+    if mask is None:
+        return ALL_ACTIONS
+    mask = np.asarray(mask, dtype=bool).reshape(-1)
+    if len(mask) > 8:
+        raise ValueError(f"an action mask has at most 8 actions, actual length: {len(mask)}")
+    return int(np.packbits(mask, bitorder="little")[0]) | (ALL_ACTIONS << len(mask) & ALL_ACTIONS)
+
+
+def bits_mask(bits: np.ndarray, n_actions: int) -> np.ndarray:
+    """``(B,)`` uint8 bits -> bool ``(B, n_actions)`` masks."""
+    return ((np.asarray(bits, dtype=np.uint8)[:, None] >> np.arange(n_actions, dtype=np.uint8)) & 1).astype(bool)
 # Streams whose last transition was not terminal keep a cursor (T frame references) and a
 # link to that transition. A stream that ends by truncation never says so, so only the
 # most recent MAX_STREAMS streams are kept: an older one that goes on costs a full stack
@@ -88,6 +105,8 @@ class Transition(NamedTuple):
         done: the episode terminated (no bootstrap); False on a time-limit truncation.
         merge_distance_m: the agent's distance past the merge point [m] (merge-aware replay).
         demo: the step belongs to a demonstration (``DQNConfig.demo_margin``).
+        next_mask: bool ``(n_actions,)``, the actions open in ``next_obs``
+            (``info["action_mask"]``); None: all (``DQNConfig.action_mask``).
     """
 
     stream: int
@@ -98,6 +117,7 @@ class Transition(NamedTuple):
     done: bool
     merge_distance_m: float
     demo: bool = False
+    next_mask: np.ndarray | None = None
 
 
 class Batch(NamedTuple):
@@ -117,6 +137,8 @@ class Batch(NamedTuple):
         discounts: ``(B,)`` float32, ``gamma^m`` for the m rewards summed (``gamma`` with
             ``n_step`` 1).
         demos: ``(B,)`` bool, True where the transition belongs to a demonstration.
+        next_masks: ``(B,)`` uint8, the actions open in ``next_obs`` as bits (bit k:
+            action k; :func:`bits_mask` unpacks them); 255 where none was stored.
     """
 
     obs: np.ndarray
@@ -128,6 +150,7 @@ class Batch(NamedTuple):
     indices: np.ndarray
     discounts: np.ndarray
     demos: np.ndarray | None = None
+    next_masks: np.ndarray | None = None
 
 
 class _FrameStore:
@@ -241,6 +264,7 @@ class UniformReplay:
         self._dones = np.zeros(n, dtype=bool)
         self._merge_m = np.full(n, np.inf, dtype=np.float32)
         self._demo = np.zeros(n, dtype=bool)
+        self._next_mask = np.full(n, ALL_ACTIONS, dtype=np.uint8)
         self._priority = np.zeros(n, dtype=np.float64)
         # n-step links: a slot's insertion serial, and the slot (and its serial, so that a
         # reused slot breaks the link) of the same stream's next transition
@@ -282,6 +306,7 @@ class UniformReplay:
             self._rewards,
             self._dones,
             self._merge_m,
+            self._next_mask,
             self._priority,
             self._serial,
             self._next_slot,
@@ -344,6 +369,7 @@ class UniformReplay:
         merge_distance_m: float = math.inf,
         stream: Hashable = 0,
         demo: bool = False,
+        next_mask: np.ndarray | None = None,
     ) -> int:
         """Store one transition; returns its buffer slot.
 
@@ -360,6 +386,8 @@ class UniformReplay:
                 history it shares with its previous transition is stored once. Use an int
                 or str for checkpoints.
             demo: the transition belongs to a demonstration (``Batch.demos``).
+            next_mask: bool, the actions open in ``next_obs`` (``Batch.next_masks``);
+                None: every action.
         """
         o = self._quantise(obs, "obs").transpose(1, 0, 2, 3)  # (T, C, H, W) view
         n = self._quantise(next_obs, "next_obs").transpose(1, 0, 2, 3)
@@ -424,6 +452,7 @@ class UniformReplay:
         self._dones[slot] = bool(done)
         self._merge_m[slot] = merge_distance_m
         self._demo[slot] = bool(demo)
+        self._next_mask[slot] = mask_bits(next_mask)
         self._priority[slot] = self._priority_of(reward, merge_distance_m)
         self._pos = (slot + 1) % self.capacity
         self._size = min(self._size + 1, self.capacity)
@@ -474,6 +503,7 @@ class UniformReplay:
             indices=idx,
             discounts=discounts,
             demos=self._demo[idx].copy(),
+            next_masks=self._next_mask[last].copy(),  # the state the target bootstraps from
         )
 
     def returns_to_go(self, indices: np.ndarray) -> np.ndarray:
@@ -531,6 +561,7 @@ class UniformReplay:
             "dones": self._dones.copy(),
             "merge_m": self._merge_m.copy(),
             "demo": self._demo.copy(),
+            "next_mask": self._next_mask.copy(),
             "priority": self._priority.copy(),
             "serial": self._serial.copy(),
             "next_slot": self._next_slot.copy(),
@@ -575,6 +606,7 @@ class UniformReplay:
         self._dones[:] = np.asarray(state["dones"])
         self._merge_m[:] = np.asarray(state["merge_m"])
         self._demo[:] = np.asarray(state["demo"]) if "demo" in state else False  # older states: none
+        self._next_mask[:] = np.asarray(state["next_mask"]) if "next_mask" in state else ALL_ACTIONS
         self._priority[:] = np.asarray(state["priority"])
         self._pos = int(state["pos"])
         self._size = int(state["size"])

@@ -68,6 +68,10 @@ def register(sub) -> None:
                         "names, .net.xml or scenario.toml files, folders (a `symco generate` folder gives "
                         "its qualified networks; any other folder every .net.xml in it and its "
                         "subfolders) or gen:A-B (the generator's seeds A..B, built once, unchecked)")
+    p.add_argument("--network-weights", dest="network_weights", nargs="+", type=positive_float, default=None,
+                   metavar="W", help="with --networks: one draw weight per item, in order (every network "
+                                     "an item names takes its weight; 3 1 draws the first item's networks "
+                                     "three times as often); default: every network alike")
     p.add_argument("--validate-networks", dest="validate_networks", nargs="+", default=None, metavar="NET",
                    help="validation checks play these networks instead (the same forms as --networks; "
                         "none of them may be a training network); default: the training networks")
@@ -157,6 +161,11 @@ def register(sub) -> None:
     p.add_argument("--dueling", action="store_true", default=None,
                    help="a dueling head: the hidden layer feeds a state value and per-action advantages "
                         "(Wang et al. 2016) instead of the Q-values directly")
+    p.add_argument("--action-mask", dest="action_mask", action="store_true", default=None,
+                   help="act and learn among the env's open actions only (info['action_mask']): a lane "
+                        "change towards no usable lane or a speed step past the last level is never "
+                        "chosen and is left out of the TD target's max (default: every action open, "
+                        "the paper's)")
     p.add_argument("--target-tau", dest="target_tau", type=unit_float, default=None, metavar="TAU",
                    help="Polyak target updates: after every gradient step the target network moves TAU "
                         "of the way to the online one (default 0 = a hard copy every 200 steps, the paper)")
@@ -231,6 +240,8 @@ def config_from_args(args):
                 "validate_randomness", "train_randomness",
                 "updates_per_step", "demo_every", "demo_policy", "demo_search_tries", "explorers", "safe_exploration", "crash_terminal") if getattr(args, name, None) is not None}
     env, dqn = cfg.env, cfg.dqn
+    if args.network_weights and not args.networks:
+        raise ConfigError("--network-weights: expected --networks too (one weight per --networks item)")
     if args.net:
         env = env.replace(net_path=args.net, scenario=None, networks=())
     elif args.scenario:
@@ -238,8 +249,14 @@ def config_from_args(args):
     elif args.networks:
         from symco_sumo.scenarios import expand_networks
 
-        env = env.replace(networks=expand_networks(args.networks, args.generated_dir), scenario=None,
-                          net_path=None)
+        if args.network_weights:
+            from symco_sumo.scenarios import expand_weighted
+
+            pool, changes["network_weights"] = expand_weighted(args.networks, args.network_weights,
+                                                               args.generated_dir)
+        else:
+            pool = expand_networks(args.networks, args.generated_dir)
+        env = env.replace(networks=pool, scenario=None, net_path=None)
     if args.validate_networks:
         from symco_sumo.scenarios import expand_networks
 
@@ -280,7 +297,8 @@ def config_from_args(args):
         dqn = dqn.replace(reward_scale=args.reward_scale)
     learner = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps", "n_step", "target_tau",
                                              "dueling", "value_init", "lr", "return_bound", "loss", "replay_capacity",
-                                             "demo_margin_weight", "demo_margin", "lr_warmup_steps", "learning_starts")
+                                             "demo_margin_weight", "demo_margin", "lr_warmup_steps", "learning_starts",
+                                             "action_mask")
                if getattr(args, k) is not None}
     if learner:
         dqn = dqn.replace(**learner)

@@ -235,14 +235,18 @@ class SumoBackend:
     def take_control(self, vid: str, speed_mps: float) -> None:
         """Hand vehicle ``vid`` to the meta-actions (SUMO's safety checks off for it), at
         the speed level nearest ``speed_mps``; the current snapshot's control columns
-        (``speed_level``, ``target_speed_mps``) are updated to say so."""
-        self.controller.take_control(self.conn, vid, speed_mps)
+        (``speed_level``, ``target_speed_mps``, ``can_change_left`` / ``_right``) are updated
+        to say so."""
+        ctl = self.controller
+        ctl.take_control(self.conn, vid, speed_mps)
         snap = self._last_snapshot
         if snap is not None and vid in snap.ids:
             row = snap.ids.index(vid)
-            level = self.controller.states[vid].level
+            level = ctl.states[vid].level
             snap.speed_level[row] = level
-            snap.target_speed_mps[row] = self.controller.speed_levels_mps[level]
+            snap.target_speed_mps[row] = ctl.speed_levels_mps[level]
+            left, right = ctl.lane_targets(self.conn, self.conn.vehicle.getLaneID(vid))
+            snap.can_change_left[row], snap.can_change_right[row] = left is not None, right is not None
 
     def apply(self, actions: dict[str, int]) -> None:
         """Send one meta-action per controlled vehicle (``0 .. N_ACTIONS-1``)."""
@@ -371,6 +375,11 @@ class SumoBackend:
         speed_level = np.fromiter((states[v].level if v in states else -1 for v in ids), np.int8, n)
         target = np.append(np.asarray(levels_mps, float), math.nan)[speed_level]  # index -1: NaN
         changed = np.fromiter((v in states and states[v].last_changed for v in ids), bool, n)
+        can_left, can_right = np.zeros(n, bool), np.zeros(n, bool)
+        for row, vid in enumerate(ids):
+            if vid in states:
+                left, right = self.controller.lane_targets(self.conn, lanes[row])
+                can_left[row], can_right[row] = left is not None, right is not None
         if ids != self._static_ids:  # vehicles came or went: rebuild the static columns
             vtype = self._vtype
             for vid in ids:
@@ -403,6 +412,7 @@ class SumoBackend:
             length=length.copy(), width=width.copy(), on_main=on_main, lane_index=lane_index,
             collided=collided, odometer_m=np.array(odometer, float).reshape(n), prev_accel=prev_accel,
             speed_level=speed_level, target_speed_mps=target, lane_changed=changed,
+            can_change_left=can_left, can_change_right=can_right,
             mission_merged=merged, mission_present=mission_present,
         )
         self._last_snapshot = snap

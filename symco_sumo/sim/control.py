@@ -15,7 +15,9 @@ driver keeps, and on an 80 km/h road the 25 m/s level would run the AVs into the
 SUMO's ``changeLane`` with lane-change mode 0 (no autonomous changes, others not
 respected when following the request), so an AV can cut in unsafely. A change towards a
 lane that does not exist, or into a lane that ends (the acceleration lane), is no
-change: the AV stays where it is, without error.
+change: the AV stays where it is, without error. The same rule
+(:func:`lane_change_target`) fills the snapshot's ``can_change_left`` /
+``can_change_right`` columns, from which the envs' action masks are made.
 """
 
 from __future__ import annotations
@@ -32,6 +34,20 @@ AV_SPEED_MODE = 6
 # Lane-change mode 0: no strategic / cooperative / speed-gain / keep-right changes of
 # SUMO's own, and TraCI requests carried out without respecting others' safe gaps.
 AV_LANE_CHANGE_MODE = 0
+
+
+def lane_change_target(lane_id: str, lane_count: int, dead_end_lanes: frozenset[str],
+                       action: int) -> int | None:
+    """The lane index a ``LANE_LEFT`` / ``LANE_RIGHT`` request from ``lane_id`` goes to,
+    or None when it is no change: inside a junction (``:`` lanes), past the edge's
+    ``lane_count`` lanes, or into a lane that ends (``dead_end_lanes``)."""
+    if not lane_id or lane_id.startswith(":"):
+        return None
+    edge, _, index = lane_id.rpartition("_")  # SUMO lane ids are <edge>_<index>
+    target = int(index) + (1 if action == LANE_LEFT else -1)
+    if not 0 <= target < lane_count or f"{edge}_{target}" in dead_end_lanes:
+        return None
+    return target
 
 
 @dataclass
@@ -57,6 +73,9 @@ class Controller:
     dead_end_lanes: frozenset[str]
     hold_s: float = 1.0  # [s] how long SUMO keeps a lane-change request
     states: dict[str, AVState] = field(default_factory=dict)
+    # lane id -> the lane indices a change left / right goes to (None: no change); the
+    # network's, so fixed for the controller's life
+    _targets: dict[str, tuple[int | None, int | None]] = field(default_factory=dict, repr=False)
 
     def take_control(self, conn, vid: str, speed_mps: float) -> None:
         """Switch off SUMO's safety checks for ``vid`` and hold its current speed level."""
@@ -94,17 +113,21 @@ class Controller:
             raise ValueError(f"action: expected an integer in 0..4, got {action}")
         self._send(conn, vid, st)  # a new level, or a new lane's limit
 
+    def lane_targets(self, conn, lane_id: str) -> tuple[int | None, int | None]:
+        """Where a change left, and one right, from ``lane_id`` goes (a lane index), or
+        None for no change (:func:`lane_change_target`); read from SUMO once per lane."""
+        targets = self._targets.get(lane_id)
+        if targets is None:
+            count = 0 if not lane_id or lane_id.startswith(":") else \
+                conn.edge.getLaneNumber(lane_id.rpartition("_")[0])
+            targets = self._targets[lane_id] = tuple(
+                lane_change_target(lane_id, count, self.dead_end_lanes, a) for a in (LANE_LEFT, LANE_RIGHT))
+        return targets
+
     def _change_lane(self, conn, vid: str, st: AVState, action: int) -> None:
         """Request a change one lane left or right, when there is a lane to go to."""
-        lane_id = conn.vehicle.getLaneID(vid)
-        if not lane_id or lane_id.startswith(":"):
-            return  # inside a junction: no lane to change to
-        edge = conn.vehicle.getRoadID(vid)
-        index = conn.vehicle.getLaneIndex(vid)
-        target = index + (1 if action == LANE_LEFT else -1)
-        if not 0 <= target < conn.edge.getLaneNumber(edge):
-            return
-        if f"{edge}_{target}" in self.dead_end_lanes:
+        target = self.lane_targets(conn, conn.vehicle.getLaneID(vid))[0 if action == LANE_LEFT else 1]
+        if target is None:
             return
         conn.vehicle.changeLane(vid, target, self.hold_s)
         st.lane_changes += 1

@@ -135,6 +135,10 @@ class TrainConfig:
     # entries, none of them a training network): check episode i plays validate_networks
     # [i % len]. Empty: the training networks (a pool's checks cycle over it the same way)
     validate_networks: tuple[str, ...] = ()
+    # how often training episodes draw each training network: one weight > 0 per entry of
+    # train_networks, in its order (a network of weight 3 is drawn three times as often as
+    # one of weight 1). Empty: every network alike
+    network_weights: tuple[float, ...] = ()
     # warm start: a new run's network starts from this weights file (a checkpoint, best.pt
     # or a deployed models/*.pt of the same network, width and observation shape); the
     # optimizer, exploration schedule and replay start fresh. None: random initialisation
@@ -181,6 +185,11 @@ class TrainConfig:
              and all(isinstance(n, str) and n for n in self.validate_networks),
              "validate_networks", "a list of network names or paths")
         object.__setattr__(self, "validate_networks", tuple(self.validate_networks))
+        weights = self.network_weights
+        need(not isinstance(weights, (str, int, float)) and all(
+            not isinstance(w, bool) and isinstance(w, (int, float)) and 0 < w < math.inf for w in weights),
+            "network_weights", "a list of finite numbers > 0, one per training network")
+        object.__setattr__(self, "network_weights", tuple(float(w) for w in weights))
         need(self.schedule in SCHEDULES, "schedule", f"one of {SCHEDULES}")
         need(self.init_from is None or (isinstance(self.init_from, str) and self.init_from != ""),
              "init_from", "a weights file path or None")
@@ -192,6 +201,9 @@ class TrainConfig:
             if clash:
                 raise ConfigError(f"TrainConfig.validate_networks: the training network's {clash[0]} override "
                                   "cannot travel with a pool; put it in a scenario.toml beside the .net.xml")
+        if self.network_weights and len(self.network_weights) != len(self.train_networks):
+            raise ConfigError(f"TrainConfig.network_weights: expected one weight per training network "
+                              f"({len(self.train_networks)}), got {len(self.network_weights)}")
         kind = self.env.observation.kind
         image = self.dqn.network in IMAGE_NETWORKS
         if image != (kind == "velocity_map"):
@@ -284,7 +296,7 @@ class TrainConfig:
         nets = self.train_networks
         if len(nets) == 1 and not self.validate_networks:
             return None
-        return nets[draw_network(seed, len(nets))]
+        return nets[draw_network(seed, len(nets), self.network_weights or None)]
 
     def validation_network(self, i: int) -> str | None:
         """The network of validation episode ``i`` of a check (None: the env's one)."""
@@ -296,6 +308,7 @@ class TrainConfig:
     def to_dict(self) -> dict:
         d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
         d["validate_networks"] = list(self.validate_networks)
+        d["network_weights"] = list(self.network_weights)
         d["env"] = self.env.to_dict()
         d["train_randomness"] = list(self.train_randomness)
         d["validate_randomness"] = list(self.validate_randomness)

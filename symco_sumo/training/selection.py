@@ -91,6 +91,10 @@ def greedy_policy(agent_or_path, device: str | None = None):
     def act(env, observations: dict[str, Any]) -> dict:
         live = list(env.agents)
         batch = np.stack([observations[a].reshape(shape) for a in live])
-        return dict(zip(live, agent.act(batch, greedy=True).tolist(), strict=True))
+        mask = None
+        if agent.config.action_mask:  # a network trained on masks acts on them
+            masks = env.action_masks()
+            mask = np.stack([masks[a] for a in live])
+        return dict(zip(live, agent.act(batch, greedy=True, mask=mask).tolist(), strict=True))
 
     return act, agent

@@ -139,7 +139,8 @@ class Trainer:
                                   "needs networks apart from the training ones")
         self.spec_pooled = bool(config.worker_env.networks)
         self.spec = WorkerSpec(config.worker_env.to_dict(), config.dqn.network, self.obs_shape,
-                               self.n_actions, config.seed, float(config.dqn.network_width), config.dqn.dueling)
+                               self.n_actions, config.seed, float(config.dqn.network_width), config.dqn.dueling,
+                               config.dqn.action_mask)
 
     # ------------------------------------------------------------------ the loop
     def run(self) -> dict:

@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from symco_sumo.agents.dqn import epsilon_greedy
+from symco_sumo.agents.dqn import epsilon_greedy, masked_q
 from symco_sumo.agents.networks import make_network, stack_shape
 from symco_sumo.agents.replay import Transition
 
@@ -38,11 +38,12 @@ class WorkerSpec:
     seed: int  # the run seed
     network_width: float = 1.0  # DQNConfig.network_width
     dueling: bool = False  # DQNConfig.dueling
+    action_mask: bool = False  # DQNConfig.action_mask: act among the env's open actions only
 
     @property
     def key(self) -> str:
         return json.dumps([self.env, self.network, list(self.obs_shape), self.n_actions, self.seed,
-                           self.network_width, self.dueling], sort_keys=True, default=str)
+                           self.network_width, self.dueling, self.action_mask], sort_keys=True, default=str)
 
 
 @dataclass(frozen=True)
@@ -112,7 +113,7 @@ class RolloutWorker:
         searched = job.demo and job.demo_policy != "formation"
         t0 = time.perf_counter()
         env_s = 0.0  # SUMO and the env's per-step work (reset, step); the rest is acting
-        obs, _ = env.reset(seed=job.seed, options=options)
+        obs, infos = env.reset(seed=job.seed, options=options)
         env_s += time.perf_counter() - t0
         obs = {a: o.reshape(self.net_shape) for a, o in obs.items()}
         agents = list(env.possible_agents)
@@ -134,6 +135,13 @@ class RolloutWorker:
                     q = np.where(np.array(learning)[:, None], q, self._q(self.frozen, batch))
                 explore = learning if job.explorers is None else [i in job.explorers for i in index]
                 allowed = self._safe_masks(env, live) if job.safe_exploration and job.epsilon > 0 else None
+                if self.spec.action_mask:
+                    open_ = np.stack([infos[a]["action_mask"] for a in live]).astype(bool)
+                    q = masked_q(q, open_)
+                    if allowed is not None:  # safe and open; a row with no safe open action: open
+                        allowed = np.where((open_ & allowed).any(axis=1, keepdims=True), open_ & allowed, open_)
+                    else:
+                        allowed = open_
                 chosen = epsilon_greedy(q, job.epsilon, rng, explore=explore, allowed=allowed)
             actions = dict(zip(live, chosen.tolist(), strict=True))
             t_env = time.perf_counter()
@@ -145,7 +153,8 @@ class RolloutWorker:
                 if learns:
                     transitions.append(Transition(
                         i, obs[a], actions[a], rewards[a], nxt[a], self._terminal(job, terms[a], infos[a]),
-                        float(infos[a].get("merge_distance_m", math.inf)), demo is not None))
+                        float(infos[a].get("merge_distance_m", math.inf)), demo is not None,
+                        infos[a].get("action_mask")))
             obs = nxt
         return {
             "transitions": transitions,
@@ -178,6 +187,9 @@ class RolloutWorker:
         """Every live AV's greedy action under the online weights (a rollout policy)."""
         live = list(env.agents)
         q = self._q(self.net, np.stack([observations[a].reshape(self.net_shape) for a in live]))
+        if self.spec.action_mask:
+            masks = env.action_masks()
+            q = masked_q(q, np.stack([masks[a] for a in live]))
         return dict(zip(live, q.argmax(axis=1).tolist(), strict=True))
 
     def _demonstrator(self, job: EpisodeJob, options: dict | None):
