@@ -574,3 +574,37 @@ def test_warm_start_onto_added_channels_acts_as_the_saved_network(network: str) 
     for shape in ((1, 2, 16, 16), (3, 3, 16, 16), (2, 2, 16, 8)):
         with pytest.raises(CheckpointError, match="saved.pt.*only channels may be added"):
             DQNAgent(toy_config(network=network), shape, N_ACTIONS).warm_start(saved.deployable_state(), "saved.pt")
+
+
+# --------------------------------------------------------------------------- action masks
+def test_masked_acting_never_picks_a_closed_action() -> None:
+    agent = DQNAgent(toy_config(action_mask=True, eps_start=1.0, eps_end=1.0), SHAPE, N_ACTIONS, seed=0)
+    obs = np.stack([render(0), render(1)] * 50)
+    mask = np.zeros((100, N_ACTIONS), bool)
+    mask[:, 1] = True  # one open action: every draw, greedy or random, must take it
+    mask[::2, 2] = True
+    for greedy in (True, False):
+        actions = agent.act(obs, greedy=greedy, mask=mask)
+        assert mask[np.arange(100), actions].all()
+    random = agent.act(obs, mask=mask)
+    assert set(random[::2].tolist()) == {1, 2}  # ε = 1: the random draws cover the open actions
+    # without DQNConfig.action_mask the mask is ignored: the plain greedy choice
+    plain = DQNAgent(toy_config(), SHAPE, N_ACTIONS, seed=0)
+    np.testing.assert_array_equal(plain.act(obs, greedy=True, mask=mask), plain.q_values(obs).argmax(1))
+
+
+@pytest.mark.parametrize("double_dqn", [False, True])
+def test_masked_td_target_bootstraps_from_the_best_open_action(double_dqn: bool) -> None:
+    """The TD target's max over s' runs over the actions open there (Batch.next_masks)."""
+    masked = DQNAgent(toy_config(action_mask=True, double_dqn=double_dqn, batch_size=4, learning_starts=4),
+                      SHAPE, N_ACTIONS, seed=3)
+    for t in range(4):
+        masked.observe(render(t % 2), 0, 1.0, render(1 - t % 2), False, next_mask=np.array([False, True, False]))
+    batch = masked.replay.sample(4)
+    q_next = masked.target_network(torch.from_numpy(batch.next_obs).float() / 255).detach()
+    np.testing.assert_allclose(masked.td_target(batch).numpy(), 1.0 + 0.5 * q_next[:, 1].numpy(), rtol=1e-6)
+    # the same batch unmasked bootstraps from the max over all actions
+    plain = DQNAgent(toy_config(double_dqn=False), SHAPE, N_ACTIONS, seed=3)
+    plain.target_network.load_state_dict(masked.target_network.state_dict())
+    np.testing.assert_allclose(plain.td_target(batch).numpy(), 1.0 + 0.5 * q_next.max(1).values.numpy(),
+                               rtol=1e-6)

@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from symco_sumo.agents.replay import Batch, MergeAwareReplay, UniformReplay
+from symco_sumo.agents.replay import ALL_ACTIONS, Batch, MergeAwareReplay, UniformReplay, bits_mask, mask_bits
 from symco_sumo.errors import ConfigError
 
 
@@ -418,3 +418,37 @@ def test_demo_flags_are_stored_sampled_and_checkpointed() -> None:
     # a state saved before demonstrations were flagged loads with none
     copy.load_state_dict({k: v for k, v in buf.state_dict().items() if k != "demo"})
     assert not copy.get(np.arange(6)).demos.any()
+
+
+@given(st.lists(st.booleans(), min_size=1, max_size=8))
+def test_mask_bits_round_trip(mask: list[bool]) -> None:
+    bits = mask_bits(np.array(mask))
+    assert 0 <= bits <= 255
+    assert bits_mask(np.array([bits]), len(mask))[0].tolist() == mask
+    assert (bits == ALL_ACTIONS) == all(mask)
+
+
+def test_next_masks_follow_the_bootstrap_state_and_are_checkpointed() -> None:
+    """A transition's next mask is the one of the state its target bootstraps from: with
+    n = 2, the mask stored with the next step's transition; none given: every action."""
+    buf = UniformReplay(8, (1, 1, 2, 2), np.uint8, seed=0, n_step=2)
+    rng = np.random.default_rng(0)
+    s = _Stream(rng, buf.obs_shape)
+    obs = [s.reset()]
+    masks = [np.array([1, 1, 0, 1, 1], bool), np.array([0, 1, 1, 1, 0], bool), None]
+    for m in masks:
+        obs.append(s.step())
+        buf.add(obs[-2], 1, 1.0, obs[-1], False, stream="a", next_mask=m)
+    got = bits_mask(buf.get(np.arange(3)).next_masks, 5)
+    assert got.tolist() == [masks[1].tolist(), [True] * 5, [True] * 5]
+    one = UniformReplay(8, (1, 1, 2, 2), np.uint8, seed=0)
+    one.add(obs[0], 1, 1.0, obs[1], False, next_mask=masks[0])
+    assert bits_mask(one.get(np.array([0])).next_masks, 5)[0].tolist() == masks[0].tolist()
+    copy = UniformReplay(8, (1, 1, 2, 2), np.uint8, seed=0, n_step=2)
+    copy.load_state_dict(buf.state_dict())
+    np.testing.assert_array_equal(copy.get(np.arange(3)).next_masks, buf.get(np.arange(3)).next_masks)
+    # a state saved before masks were stored loads with every action open
+    copy.load_state_dict({k: v for k, v in buf.state_dict().items() if k != "next_mask"})
+    assert (copy.get(np.arange(3)).next_masks == ALL_ACTIONS).all()
+    with pytest.raises(ValueError, match="at most 8"):
+        mask_bits(np.ones(9, bool))
