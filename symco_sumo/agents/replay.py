@@ -23,11 +23,11 @@ lies in [-1, 1]) need ``quantize=False``: frames are then kept in the float ``ob
 and sampled as such.
 
 Bytes per transition at the paper's size (4 x 64 x 512 frames, T = 10): one new frame of
-131,072 B, plus 2*T int32 indices, action, reward, done, merge distance, priority and
-the n-step links (129 B) and a 4 B reference count per frame, plus each episode's first
-frame amortised over the episode (a reset that pads the history with copies of its first frame costs one
-frame). Measured with 4 interleaved agents and 18-step episodes
-(``scripts/bench_agents.py``): 1.056 frames and 138,487 B per transition, against
+131,072 B, plus 2*T int32 indices, action, reward, done, merge distance, priority, the
+n-step links and the next state's action mask (130 B) and a 4 B reference count per frame,
+plus each episode's first frame amortised over the episode (a reset that pads the history
+with copies of its first frame costs one frame). Measured with 4 interleaved agents and 18-step episodes
+(``scripts/bench_agents.py``): 1.056 frames and 138,488 B per transition, against
 2,621,440 B for two full ``uint8`` stacks (x18.9): the paper's 10,000-transition buffer
 needs ~1.3 GiB instead of ~24 GiB.
 
