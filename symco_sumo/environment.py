@@ -348,7 +348,7 @@ class MergeParallelEnv(ParallelEnv):
 
     def _masks(self, snap: Snapshot, rows: list[int]) -> np.ndarray:
         """int8 ``(len(rows), N_ACTIONS)``: the rows' action masks (module docstring)."""
-        return action_masks(snap, rows, len(self.config.speed_levels_mps)).astype(np.int8)
+        return action_masks(snap, rows).astype(np.int8)
 
     def action_masks(self) -> dict[str, np.ndarray]:
         """Every live agent's action mask now, bool ``(N_ACTIONS,)`` (the
@@ -356,7 +356,7 @@ class MergeParallelEnv(ParallelEnv):
         if not self.agents:
             return {}
         snap = self.snapshot
-        masks = action_masks(snap, [snap.index(a) for a in self.agents], len(self.config.speed_levels_mps))
+        masks = action_masks(snap, [snap.index(a) for a in self.agents])
         return dict(zip(self.agents, masks, strict=True))
 
     def step(self, actions: dict):

@@ -97,7 +97,7 @@ def mission_merge_action(snap: Snapshot, row: int, safe: bool) -> int:
     return LANE_LEFT if ok_ahead and ok_behind else (IDLE if safe else DECELERATE)
 
 
-def action_masks(snap: Snapshot, rows, n_levels: int) -> np.ndarray:
+def action_masks(snap: Snapshot, rows) -> np.ndarray:
     """Which meta-actions would change something for each controlled vehicle ``rows``:
     bool ``(len(rows), N_ACTIONS)``, the envs' ``info["action_mask"]``.
 
@@ -105,16 +105,16 @@ def action_masks(snap: Snapshot, rows, n_levels: int) -> np.ndarray:
     * LANE_LEFT / LANE_RIGHT: when the request would be carried out
       (``snap.can_change_left`` / ``can_change_right``: sim/control.py's rule; no lane
       there, a lane that ends, or a junction make it a no-op).
-    * ACCELERATE / DECELERATE: below the top / above the bottom of the ``n_levels``
-      speed levels (as highway-env's ``get_available_actions``).
+    * ACCELERATE: below the top level under the lane's limit (``speed_level_top``);
+      DECELERATE: above the bottom level (as highway-env's ``get_available_actions``).
     """
     rows = np.asarray(rows, dtype=np.int64)
-    level = snap.speed_level[rows]
+    level, top = snap.speed_level[rows], snap.speed_level_top[rows]
     mask = np.ones((len(rows), N_ACTIONS), dtype=bool)
     mask[:, LANE_LEFT] = snap.can_change_left[rows]
     mask[:, LANE_RIGHT] = snap.can_change_right[rows]
-    mask[:, ACCELERATE] = level < n_levels - 1
-    mask[:, DECELERATE] = level > 0
+    mask[:, ACCELERATE] = level < top
+    mask[:, DECELERATE] = np.minimum(level, top) > 0  # a level past the top counts as the top
     return mask
 
 

@@ -83,6 +83,9 @@ class Snapshot:
     # there that does not end, not inside a junction: sim/control.py's rule); False else
     can_change_left: np.ndarray
     can_change_right: np.ndarray
+    # int8: the highest speed level a controlled vehicle's Accelerate reaches under its
+    # lane's limit (Controller.top_level); -1 else
+    speed_level_top: np.ndarray
     mission_merged: bool = False  # the mission vehicle drives on a main lane past merge_s
     mission_present: bool = True  # the mission vehicle is in the simulation
     extras: dict = field(default_factory=dict)
@@ -152,6 +155,7 @@ class Snapshot:
             lane_changed=col("lane_changed", False, bool),
             can_change_left=col("can_change_left", False, bool),
             can_change_right=col("can_change_right", False, bool),
+            speed_level_top=col("speed_level_top", 2, np.int8),
             mission_merged=bool(columns.pop("mission_merged", False)),
             mission_present=bool(columns.pop("mission_present", True)),
         )

@@ -28,16 +28,45 @@ def test_lane_change_target_rule(lane, count, action, want):
 
 
 def test_masks_from_the_snapshot_columns_and_speed_levels():
-    snap = Snapshot.from_rows(ids=["a", "b", "c"], role=[AV] * 3, speed_level=[0, 1, 2],
-                              can_change_left=[True, False, False], can_change_right=[False, True, False])
-    got = action_masks(snap, [0, 1, 2], n_levels=3)
-    assert got.dtype == bool and got.shape == (3, N_ACTIONS)
+    snap = Snapshot.from_rows(ids=["a", "b", "c", "d"], role=[AV] * 4, speed_level=[0, 1, 2, 2],
+                              speed_level_top=[2, 2, 2, 1],
+                              can_change_left=[True, False, False, False],
+                              can_change_right=[False, True, False, False])
+    got = action_masks(snap, [0, 1, 2, 3])
+    assert got.dtype == bool and got.shape == (4, N_ACTIONS)
     assert got[:, IDLE].all()
-    assert got[:, LANE_LEFT].tolist() == [True, False, False]
-    assert got[:, LANE_RIGHT].tolist() == [False, True, False]
-    assert got[:, ACCELERATE].tolist() == [True, True, False]  # the top level cannot go up
-    assert got[:, DECELERATE].tolist() == [False, True, True]  # nor the bottom one down
-    assert action_masks(snap, [2, 0], n_levels=4)[:, ACCELERATE].tolist() == [True, True]
+    assert got[:, LANE_LEFT].tolist() == [True, False, False, False]
+    assert got[:, LANE_RIGHT].tolist() == [False, True, False, False]
+    assert got[:, ACCELERATE].tolist() == [True, True, False, False]  # the top level cannot go up
+    assert got[:, DECELERATE].tolist() == [False, True, True, True]  # nor the bottom one down
+    assert action_masks(snap, [3, 0])[:, ACCELERATE].tolist() == [False, True]
+
+
+def test_the_top_level_is_the_first_at_or_above_the_limit():
+    from symco_sumo.sim.control import Controller
+
+    ctl = Controller((15.0, 25.0, 35.0), frozenset())
+    assert [ctl.top_level(v) for v in (80 / 3.6, 25.0, 27.8, 35.0, 40.0, 10.0)] == [1, 1, 2, 2, 2, 0]
+
+
+def test_on_an_80_kmh_road_a_step_up_from_25_mps_is_closed_and_one_down_slows(tmp_path, make_env):
+    """Generator seed 13 (80 km/h): the AVs start at the 25 m/s level, which drives the
+    22.2 m/s limit; Accelerate is closed there and changes nothing, Decelerate slows to
+    15 m/s at once (before the top level, a Decelerate from the 35 m/s level did nothing)."""
+    from symco_sumo.scenarios import expand_networks
+
+    (net,) = expand_networks(["gen:13"], generated_dir=tmp_path)
+    env = make_env(networks=(net,))
+    _, infos = env.reset(seed=10000)
+    assert all(i["action_mask"][ACCELERATE] == 0 for i in infos.values())
+    snap = env.snapshot
+    assert (snap.speed_level_top[[snap.index(a) for a in env.agents]] == 1).all()
+    _, _, _, _, infos = env.step({a: ACCELERATE for a in env.agents})
+    snap = env.snapshot
+    assert (snap.speed_level[[snap.index(a) for a in env.agents]] == 1).all()
+    env.step({a: DECELERATE for a in env.agents})
+    snap = env.snapshot
+    assert (snap.target_speed_mps[[snap.index(a) for a in env.agents]] == 15.0).all()
 
 
 @pytest.mark.parametrize("scenario", ["merge_paper", "merge_2lane"])

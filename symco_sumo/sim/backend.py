@@ -235,8 +235,8 @@ class SumoBackend:
     def take_control(self, vid: str, speed_mps: float) -> None:
         """Hand vehicle ``vid`` to the meta-actions (SUMO's safety checks off for it), at
         the speed level nearest ``speed_mps``; the current snapshot's control columns
-        (``speed_level``, ``target_speed_mps``, ``can_change_left`` / ``_right``) are updated
-        to say so."""
+        (``speed_level``, ``target_speed_mps``, ``can_change_left`` / ``_right``,
+        ``speed_level_top``) are updated to say so."""
         ctl = self.controller
         ctl.take_control(self.conn, vid, speed_mps)
         snap = self._last_snapshot
@@ -245,8 +245,15 @@ class SumoBackend:
             level = ctl.states[vid].level
             snap.speed_level[row] = level
             snap.target_speed_mps[row] = ctl.speed_levels_mps[level]
-            left, right = ctl.lane_targets(self.conn, self.conn.vehicle.getLaneID(vid))
-            snap.can_change_left[row], snap.can_change_right[row] = left is not None, right is not None
+            snap.can_change_left[row], snap.can_change_right[row], snap.speed_level_top[row] = \
+                self._options(vid, self.conn.vehicle.getLaneID(vid))
+
+    def _options(self, vid: str, lane_id: str) -> tuple[bool, bool, int]:
+        """What a controlled vehicle's meta-actions can do now: a change left, a change
+        right (sim/control.py's rule) and the top speed level under its lane's limit."""
+        ctl = self.controller
+        left, right = ctl.lane_targets(self.conn, lane_id)
+        return left is not None, right is not None, ctl.top_level(self.conn.vehicle.getAllowedSpeed(vid))
 
     def apply(self, actions: dict[str, int]) -> None:
         """Send one meta-action per controlled vehicle (``0 .. N_ACTIONS-1``)."""
@@ -376,10 +383,10 @@ class SumoBackend:
         target = np.append(np.asarray(levels_mps, float), math.nan)[speed_level]  # index -1: NaN
         changed = np.fromiter((v in states and states[v].last_changed for v in ids), bool, n)
         can_left, can_right = np.zeros(n, bool), np.zeros(n, bool)
+        top = np.full(n, -1, np.int8)
         for row, vid in enumerate(ids):
             if vid in states:
-                left, right = self.controller.lane_targets(self.conn, lanes[row])
-                can_left[row], can_right[row] = left is not None, right is not None
+                can_left[row], can_right[row], top[row] = self._options(vid, lanes[row])
         if ids != self._static_ids:  # vehicles came or went: rebuild the static columns
             vtype = self._vtype
             for vid in ids:
@@ -412,7 +419,7 @@ class SumoBackend:
             length=length.copy(), width=width.copy(), on_main=on_main, lane_index=lane_index,
             collided=collided, odometer_m=np.array(odometer, float).reshape(n), prev_accel=prev_accel,
             speed_level=speed_level, target_speed_mps=target, lane_changed=changed,
-            can_change_left=can_left, can_change_right=can_right,
+            can_change_left=can_left, can_change_right=can_right, speed_level_top=top,
             mission_merged=merged, mission_present=mission_present,
         )
         self._last_snapshot = snap

@@ -5,7 +5,8 @@ The five meta-actions of the paper (REFERENCE §1) are, in this order::
     0 LANE_LEFT   1 IDLE   2 LANE_RIGHT   3 ACCELERATE   4 DECELERATE
 
 Accelerate / decelerate move the AV's *target speed* one level in
-``speed_levels_mps`` (default 15 / 25 / 35 m/s, the authors' target-speed set); SUMO
+``speed_levels_mps`` (default 15 / 25 / 35 m/s, the authors' target-speed set), up to the
+first level at or above the lane's limit (:meth:`Controller.top_level`); SUMO
 then reaches it with the vType's acceleration limits (speed mode 6: max accel and max
 decel respected, **safe-speed check off**, so an AV can rear-end). The speed sent is the
 level's, capped at the AV's lane speed limit (``vehicle.getAllowedSpeed``, refreshed every
@@ -82,7 +83,7 @@ class Controller:
         conn.vehicle.setSpeedMode(vid, AV_SPEED_MODE)
         conn.vehicle.setLaneChangeMode(vid, AV_LANE_CHANGE_MODE)
         level = min(range(len(self.speed_levels_mps)), key=lambda i: abs(self.speed_levels_mps[i] - speed_mps))
-        self.states[vid] = AVState(level)
+        self.states[vid] = AVState(min(level, self.top_level(conn.vehicle.getAllowedSpeed(vid))))
         self._send(conn, vid, self.states[vid])
 
     def _send(self, conn, vid: str, st: AVState) -> None:
@@ -92,6 +93,13 @@ class Controller:
             conn.vehicle.setSpeed(vid, speed)
             st.sent_mps = speed
 
+    def top_level(self, limit_mps: float) -> int:
+        """The highest speed level worth stepping up to under a speed limit of
+        ``limit_mps``: the first level at or above it (every level past that one would
+        drive the limit too), else the last."""
+        levels = self.speed_levels_mps
+        return next((i for i, v in enumerate(levels) if v >= limit_mps), len(levels) - 1)
+
     def reset(self) -> None:
         self.states.clear()
 
@@ -99,14 +107,22 @@ class Controller:
         return self.speed_levels_mps[self.states[vid].level]
 
     def apply(self, conn, vid: str, action: int) -> None:
-        """Send one meta-action of AV ``vid`` to SUMO."""
+        """Send one meta-action of AV ``vid`` to SUMO.
+
+        A speed step goes one level up or down, never past the lane limit's level
+        (:meth:`top_level`): on an 80 km/h road the 25 and 35 m/s levels both drive
+        22.2 m/s, so there 25 m/s is the top, and one Decelerate from it always slows down.
+        """
         st = self.states[vid]
         st.last_changed = False
         action = int(action)
         if action in (ACCELERATE, DECELERATE):
-            new = st.level + (1 if action == ACCELERATE else -1)
-            if 0 <= new < len(self.speed_levels_mps) and new != st.level:
-                st.level = new
+            top = self.top_level(conn.vehicle.getAllowedSpeed(vid))
+            st.level = min(st.level, top)  # a lower limit ahead: the same speed, one level
+            if action == ACCELERATE and st.level < top:
+                st.level += 1
+            elif action == DECELERATE and st.level > 0:
+                st.level -= 1
         elif action in (LANE_LEFT, LANE_RIGHT):
             self._change_lane(conn, vid, st, action)
         elif action != IDLE:
