@@ -254,3 +254,22 @@ def test_ppo_on_subproc_vec_env(sb3, tmp_path):
 @pytest.mark.filterwarnings("ignore:.*render_mode")
 def test_make_accepts_render_mode(gym_env):
     gym_env(observation="kinematics", render_mode="rgb_array")
+
+
+def test_maskable_ppo_reads_the_envs_action_masks(sb3, gym_env):
+    """sb3-contrib's MaskablePPO finds MergeGymEnv.action_masks() through gymnasium.make's
+    wrappers, learns, and predicts only open actions (on merge_paper no lane change is)."""
+    contrib = pytest.importorskip("sb3_contrib")
+    from sb3_contrib.common.maskable.utils import get_action_masks
+
+    env = gym_env(observation="kinematics")
+    model = contrib.MaskablePPO("MlpPolicy", env, n_steps=64, batch_size=32, n_epochs=1, device="cpu", seed=0)
+    model.learn(total_timesteps=64)
+    assert model.num_timesteps == 64
+    obs, info = env.reset(seed=0)
+    masks = get_action_masks(model.get_env())[0]
+    np.testing.assert_array_equal(masks, info["action_mask"].astype(bool))
+    assert not masks[0] and not masks[2]  # LANE_LEFT, LANE_RIGHT
+    for _ in range(20):
+        action, _ = model.predict(obs, action_masks=masks, deterministic=False)
+        assert masks[int(action)]
