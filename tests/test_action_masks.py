@@ -7,7 +7,15 @@ import numpy as np
 import pytest
 
 from symco_sumo.policies import action_masks
-from symco_sumo.sim.control import ACCELERATE, DECELERATE, IDLE, LANE_LEFT, LANE_RIGHT, N_ACTIONS, lane_change_target
+from symco_sumo.sim.control import (
+    ACCELERATE,
+    DECELERATE,
+    IDLE,
+    LANE_LEFT,
+    LANE_RIGHT,
+    N_ACTIONS,
+    lane_change_target,
+)
 from symco_sumo.snapshot import AV, Snapshot
 
 DEAD = frozenset({"m1_0"})  # an acceleration lane that ends

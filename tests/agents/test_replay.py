@@ -9,7 +9,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from symco_sumo.agents.replay import ALL_ACTIONS, Batch, MergeAwareReplay, UniformReplay, bits_mask, mask_bits
+from symco_sumo.agents.replay import (
+    ALL_ACTIONS,
+    Batch,
+    MergeAwareReplay,
+    UniformReplay,
+    bits_mask,
+    mask_bits,
+)
 from symco_sumo.errors import ConfigError
 
 
