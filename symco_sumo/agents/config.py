@@ -76,6 +76,12 @@ class DQNConfig:
     ``lr`` (step k of n uses ``lr * k / n``); 0 = the full rate from the first step (the
     paper). A fresh Adam moves every weight by about ``lr`` per step whatever its gradient,
     so a warm start's first steps on a nearly empty replay can undo what it knew."""
+    lr_end: float | None = None
+    """With ``lr_decay_steps``: the learning rate falls linearly from ``lr`` at gradient
+    step 0 to ``lr_end`` at step ``lr_decay_steps`` and stays there (times the warm-up's
+    factor while it lasts). None = a constant ``lr`` (the paper)."""
+    lr_decay_steps: int = 0
+    """Gradient steps of the linear decay to ``lr_end`` (0 = none; both or neither)."""
     loss: str = "mse"
     """TD loss: "mse" (authors' code) or "huber" (smooth L1, delta 1)."""
     double_dqn: bool = False
@@ -160,6 +166,11 @@ class DQNConfig:
         need(is_num(self.demo_margin_weight) and self.demo_margin_weight >= 0, "demo_margin_weight", "a number >= 0")
         need(is_num(self.demo_margin) and self.demo_margin > 0, "demo_margin", "a number > 0")
         need(is_int(self.lr_warmup_steps) and self.lr_warmup_steps >= 0, "lr_warmup_steps", "an int >= 0")
+        need(is_int(self.lr_decay_steps) and self.lr_decay_steps >= 0, "lr_decay_steps", "an int >= 0")
+        need(self.lr_end is None or (is_num(self.lr_end) and 0 < self.lr_end < math.inf), "lr_end",
+             "a finite number > 0 or None")
+        need((self.lr_end is None) == (self.lr_decay_steps == 0), "lr_decay_steps",
+             "> 0 exactly when lr_end is set (a decay needs both)")
         for name in ("batch_size", "replay_capacity", "target_period", "eps_decay_steps", "n_step"):
             need(is_int(getattr(self, name)) and getattr(self, name) > 0, name, "an int > 0")
         need(

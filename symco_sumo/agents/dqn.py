@@ -72,6 +72,17 @@ def epsilon_greedy(
     return actions
 
 
+def lr_at(config: DQNConfig, step: int) -> float:
+    """The learning rate of gradient step ``step`` (0-based): ``lr``, decayed linearly to
+    ``lr_end`` over ``lr_decay_steps``, times the warm-up's ``min(1, (step + 1) / n)``."""
+    lr = config.lr
+    if config.lr_decay_steps:
+        lr += min(1.0, step / config.lr_decay_steps) * (config.lr_end - config.lr)
+    if config.lr_warmup_steps:
+        lr *= min(1.0, (step + 1) / config.lr_warmup_steps)
+    return lr
+
+
 def masked_q(q_values: np.ndarray, allowed: np.ndarray | None) -> np.ndarray:
     """Q-values with the closed actions (``allowed`` False) at -inf, so that no argmax picks
     one; ``allowed`` None: unchanged."""
@@ -388,9 +399,9 @@ class DQNAgent:
             torch.nn.utils.clip_grad_value_(params, cfg.grad_clip)
         elif cfg.grad_clip_mode == "norm":
             torch.nn.utils.clip_grad_norm_(params, cfg.grad_clip)
-        if cfg.lr_warmup_steps:
+        if cfg.lr_warmup_steps or cfg.lr_decay_steps:
             for group in self.optimizer.param_groups:
-                group["lr"] = cfg.lr * min(1.0, (self.grad_steps + 1) / cfg.lr_warmup_steps)
+                group["lr"] = lr_at(cfg, self.grad_steps)
         self.optimizer.step()
         self.grad_steps += 1
         if cfg.target_tau > 0:

@@ -186,6 +186,11 @@ def register(sub) -> None:
                    help="raise the learning rate linearly to --lr over the first N gradient steps (default 0: "
                         "the full rate at once); meant for --init-from, where a fresh Adam's first steps "
                         "move every weight by about --lr")
+    p.add_argument("--lr-end", dest="lr_end", type=positive_float, default=None, metavar="LR",
+                   help="with --lr-decay-steps: the learning rate falls linearly from --lr to LR over that "
+                        "many gradient steps, then stays at LR (default: a constant --lr)")
+    p.add_argument("--lr-decay-steps", dest="lr_decay_steps", type=nonneg_int, default=None, metavar="N",
+                   help="gradient steps of the decay to --lr-end (both or neither)")
     p.add_argument("--learning-starts", dest="learning_starts", type=nonneg_int, default=None, metavar="N",
                    help="transitions stored before the first gradient step (default: the preset's, cpu 200, "
                         "paper 640; at most --replay-capacity)")
@@ -297,7 +302,7 @@ def config_from_args(args):
         dqn = dqn.replace(reward_scale=args.reward_scale)
     learner = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps", "n_step", "target_tau",
                                              "dueling", "value_init", "lr", "return_bound", "loss", "replay_capacity",
-                                             "demo_margin_weight", "demo_margin", "lr_warmup_steps", "learning_starts",
+                                             "demo_margin_weight", "demo_margin", "lr_warmup_steps", "learning_starts", "lr_end", "lr_decay_steps",
                                              "action_mask")
                if getattr(args, k) is not None}
     if learner:

@@ -608,3 +608,34 @@ def test_masked_td_target_bootstraps_from_the_best_open_action(double_dqn: bool)
     plain.target_network.load_state_dict(masked.target_network.state_dict())
     np.testing.assert_allclose(plain.td_target(batch).numpy(), 1.0 + 0.5 * q_next.max(1).values.numpy(),
                                rtol=1e-6)
+
+
+def test_lr_decays_linearly_to_lr_end_and_resumes(tmp_path: Path) -> None:
+    """lr 1e-3 to 1e-4 over 4 steps: steps 0..4 use 1e-3, 7.75e-4, 5.5e-4, 3.25e-4, 1e-4,
+    then 1e-4; a resumed agent goes on from its step count; with a warm-up both apply."""
+    from symco_sumo.agents.dqn import lr_at
+
+    cfg = toy_config(learning_starts=8, batch_size=8, lr_end=1e-4, lr_decay_steps=4)
+    want = [1e-3, 7.75e-4, 5.5e-4, 3.25e-4, 1e-4, 1e-4]
+    assert [lr_at(cfg, k) for k in range(6)] == pytest.approx(want)
+    agent = DQNAgent(cfg, SHAPE, 3)
+    for i in range(8):
+        agent.observe(render(i % 2), i % 3, float(i % 2), render(1 - i % 2), False)
+    used = []
+    for _ in range(3):
+        agent.train_step()
+        used.append(agent.optimizer.param_groups[0]["lr"])
+    agent.save(tmp_path / "a.pt")
+    resumed = DQNAgent.load(tmp_path / "a.pt")
+    for _ in range(3):
+        resumed.train_step()
+        used.append(resumed.optimizer.param_groups[0]["lr"])
+    assert used == pytest.approx(want)
+    both = cfg.replace(lr_warmup_steps=2)
+    assert lr_at(both, 0) == pytest.approx(0.5e-3) and lr_at(both, 1) == pytest.approx(7.75e-4)
+    with pytest.raises(ConfigError, match="lr_decay_steps"):
+        toy_config(lr_end=1e-4)
+    with pytest.raises(ConfigError, match="lr_decay_steps"):
+        toy_config(lr_decay_steps=10)
+    with pytest.raises(ConfigError, match="lr_end"):
+        toy_config(lr_end=-1.0, lr_decay_steps=10)

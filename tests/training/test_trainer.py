@@ -332,9 +332,13 @@ def test_train_cli_takes_the_recipe_options(tmp_path):
         "train", "--out", str(tmp_path / "r"), "--updates-per-step", "0.25", "--network-width", "0.5",
         "--train-randomness", "low,medium,high", "--validate-randomness", "low,high", "--n-step", "3",
         "--target-tau", "0.005", "--dueling", "--schedule", "simultaneous", "--explorers", "1", "--value-init",
-        "--lr", "1e-4", "--lr-warmup-steps", "500", "--learning-starts", "1000"])
+        "--lr", "1e-4", "--lr-warmup-steps", "500", "--learning-starts", "1000", "--lr-end", "1e-5",
+        "--lr-decay-steps", "20000"])
     cfg = config_from_args(args)
     assert cfg.dqn.lr_warmup_steps == 500 and cfg.dqn.learning_starts == 1000
+    assert cfg.dqn.lr_end == 1e-5 and cfg.dqn.lr_decay_steps == 20000
+    r = symco("train", "--out", tmp_path / "bad_lr", "--lr-end", "1e-5")
+    assert r.returncode == 2 and "lr_decay_steps" in r.stderr and not (tmp_path / "bad_lr").exists()
     assert cfg.updates_per_step == 0.25 and cfg.dqn.network_width == 0.5
     assert cfg.explorers == 1 and cfg.dqn.value_init and cfg.dqn.lr == 1e-4
     assert cfg.dqn.n_step == 3 and cfg.dqn.target_tau == 0.005 and cfg.dqn.dueling
