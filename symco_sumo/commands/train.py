@@ -89,6 +89,10 @@ def register(sub) -> None:
     p.add_argument("--ray", default=None, metavar="auto|ADDRESS|local",
                    help="run rollout workers as Ray tasks on a cluster (pip install 'symco-sumo[ray]')")
     p.add_argument("--seed", type=nonneg_int, default=None, metavar="S", help="run seed (default 0)")
+    p.add_argument("--keep-every", dest="keep_every", type=nonneg_int, default=None, metavar="N",
+                   help="also keep the network of every checkpoint at a multiple of N episodes, as "
+                        "OUT/policies/policy_<episode>.pt (N a multiple of --checkpoint-every; default 0: "
+                        "only the latest and the best); `symco evaluate --checkpoint` takes such a file")
     p.add_argument("--checkpoint-every", dest="checkpoint_every", type=positive_int, default=None, metavar="N",
                    help="episodes between checkpoints")
     p.add_argument("--collision-reward", dest="collision_reward", type=float, default=None, metavar="R",
@@ -240,7 +244,7 @@ def config_from_args(args):
     else:
         cfg = TrainConfig.preset(args.preset)
     changes = {name: getattr(args, name) for name in
-               ("episodes", "schedule", "phase_episodes", "workers", "ray", "seed", "checkpoint_every",
+               ("episodes", "schedule", "phase_episodes", "workers", "ray", "seed", "checkpoint_every", "keep_every",
                 "validate_every", "validate_episodes", "validate_screen", "validate_screen_rate",
                 "validate_randomness", "train_randomness",
                 "updates_per_step", "demo_every", "demo_policy", "demo_search_tries", "explorers", "safe_exploration", "crash_terminal") if getattr(args, name, None) is not None}

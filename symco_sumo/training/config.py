@@ -72,6 +72,11 @@ class TrainConfig:
     workers: int = 1  # rollout processes (or Ray actors with `ray`)
     ray: str | None = None  # "auto", "local" or a cluster address
     checkpoint_every: int = 50  # [episodes]
+    # [episodes] also keep the network of every checkpoint whose episode is a multiple of
+    # this, as policies/policy_<episode>.pt (a multiple of checkpoint_every; 0 = none): the
+    # checkpoint and policy.pt are replaced, and a run that peaks on its training networks
+    # between validation checks on others would otherwise lose that network
+    keep_every: int = 0
     # gradient steps per stored transition; a fraction spreads them out (0.25: one step per
     # four transitions, i.e. one per policy step with 4 AVs in the simultaneous schedule)
     updates_per_step: float = 1
@@ -155,6 +160,8 @@ class TrainConfig:
         for name in ("episodes", "phase_episodes", "checkpoint_every", "workers", "validate_episodes"):
             need(is_int(getattr(self, name)) and getattr(self, name) >= 1, name, "an integer >= 1")
         need(is_int(self.validate_every) and self.validate_every >= 0, "validate_every", "an integer >= 0")
+        need(is_int(self.keep_every) and self.keep_every >= 0 and self.keep_every % self.checkpoint_every == 0,
+             "keep_every", f"0 or a multiple of checkpoint_every ({self.checkpoint_every})")
         need(is_int(self.validate_screen) and 0 <= self.validate_screen,
              "validate_screen", "an integer >= 0 (0 = every check plays all its episodes)")
         need(not isinstance(self.validate_screen_rate, bool) and isinstance(self.validate_screen_rate, (int, float))

@@ -23,6 +23,7 @@ The run directory (``--out``)::
     policy.pt            the learner's current w+ (no replay)
     disseminated.pt      the last w+ handed to all allies at a phase end
     best.pt, best.json   the best network on the validation seeds, and its record
+    policies/            with keep_every: policy_<episode>.pt, the network of those checkpoints
     timing.json          where the wall time went: collect (acting + env, in the workers:
                          act_s, env_s; demo_search_s replaying episodes to find
                          demonstrations), learn, validate, checkpoint; env and gradient steps
@@ -211,6 +212,7 @@ class Trainer:
             with contextlib.suppress(FileNotFoundError):
                 (self.run_dir / name).unlink()
         shutil.rmtree(self.run_dir / "tb", ignore_errors=True)
+        shutil.rmtree(self.run_dir / "policies", ignore_errors=True)
 
     def _restore(self):
         """``(agent, episode, frozen w-, best record)`` of a new run or the checkpoint."""
@@ -382,6 +384,11 @@ class Trainer:
         w-, best record), then the status file: each replaced atomically."""
         self._env_steps = env_steps
         atomic_write(self.run_dir / "policy.pt", lambda f: agent.save(f, include_replay=False), binary=True)
+        keep = self.config.keep_every
+        if keep and episode % keep == 0 and episode > 0:
+            (self.run_dir / "policies").mkdir(exist_ok=True)
+            atomic_write(self.run_dir / "policies" / f"policy_{episode:06d}.pt",
+                         lambda f: agent.save(f, include_replay=False), binary=True)
         # the last disseminated w+ (= the allies' w-): what semi-sequential training deploys
         deployed = agent.state_dict(include_replay=False)
         deployed["q"] = frozen

@@ -496,3 +496,35 @@ def test_explorers_explore_while_the_other_avs_act_greedily(tmp_path):
             assert not all(greedy)  # random at epsilon 1 (5 actions, ~18 steps)
         else:
             assert all(greedy), i
+
+
+def test_keep_every_keeps_the_network_of_those_checkpoints(tmp_path):
+    """keep_every 2 with a checkpoint every episode: policies/policy_000002.pt and _000004.pt,
+    each the network policy.pt held at that checkpoint (the last equals policy.pt); a fresh
+    start in a directory without a checkpoint clears them with the other run files; a
+    keep_every that is no multiple of checkpoint_every is refused."""
+    import torch
+
+    from symco_sumo.agents.dqn import DQNAgent, DQNConfig
+    from symco_sumo.errors import ConfigError
+    from symco_sumo.training import Trainer
+    from symco_sumo.training.config import TrainConfig
+
+    dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu", network="mlp")
+    env = TrainConfig.preset("cpu").env.replace(observation="kinematics")
+    cfg = TrainConfig.preset("cpu", episodes=4, checkpoint_every=1, keep_every=2, validate_every=0,
+                             schedule="simultaneous", dqn=dqn, env=env)
+    out = tmp_path / "run"
+    Trainer(cfg, out, progress=False).run()
+    kept = sorted(p.name for p in (out / "policies").iterdir())
+    assert kept == ["policy_000002.pt", "policy_000004.pt"]
+    last, latest = DQNAgent.load(out / "policies" / kept[-1]), DQNAgent.load(out / "policy.pt")
+    first = DQNAgent.load(out / "policies" / kept[0])
+    a, b, c = (x.q_network.state_dict() for x in (last, latest, first))
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    assert not all(torch.equal(a[k], c[k]) for k in a)  # gradient steps between episodes 2 and 4
+    (out / "checkpoint.pt").unlink()  # as if no start had checkpointed: a fresh start clears the run files
+    Trainer(cfg.replace(keep_every=0), out, progress=False).run()
+    assert not (out / "policies").exists()
+    with pytest.raises(ConfigError, match="keep_every"):
+        TrainConfig.preset("cpu", checkpoint_every=50, keep_every=75)
