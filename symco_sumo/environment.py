@@ -19,7 +19,7 @@ it is truncated after ``episode_s``. At the episode's end every agent's ``info``
 Action masks: after ``reset`` and every ``step``, each live agent's ``info["action_mask"]``
 (int8 ``(5,)``, PettingZoo's convention) marks the meta-actions that would change something
 (:func:`symco_sumo.policies.action_masks`): a lane change towards no usable lane, or a speed
-step past the first or last level, is 0. The actions stay legal; a learner may use the mask
+step past the bottom level or the top one under the lane's limit, is 0. The actions stay legal; a learner may use the mask
 (``DQNConfig.action_mask``) or ignore it. :meth:`MergeGymEnv.action_masks` gives the
 same for sb3-contrib's ``MaskablePPO``.
 
