@@ -18,7 +18,7 @@ from symco_sumo.commands.common import (
     print_summary,
     remove_partial_fcd,
 )
-from symco_sumo.errors import SymcoError
+from symco_sumo.errors import CheckpointError, SymcoError
 from symco_sumo.policies import POLICIES
 from symco_sumo.training.config import WEIGHTS
 
@@ -65,13 +65,16 @@ def register(sub) -> None:
 
 def checkpoint_train_config(ckpt: Path):
     """The training config a checkpoint was made with: the one a shipped model carries
-    (``models/*.pt``), else its run's config.json, else the default training config."""
+    (``models/*.pt``), else its run's config.json (beside it, or one folder up for a kept
+    ``policies/policy_<episode>.pt``), else the default training config."""
     from symco_sumo.agents.dqn import read_checkpoint
     from symco_sumo.files import read_json
     from symco_sumo.training import TrainConfig
 
     embedded = read_checkpoint(ckpt).get("train_config")
     run_cfg = ckpt.parent / "config.json"
+    if ckpt.parent.name == "policies" and not run_cfg.exists():
+        run_cfg = ckpt.parent.parent / "config.json"
     if embedded is not None:
         return TrainConfig.from_dict(embedded)
     if run_cfg.exists():
@@ -140,6 +143,19 @@ def per_network_markdown(table) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _check_shapes(env, agent, ckpt: Path) -> None:
+    """A network that observes another shape than the env gives is refused, naming the file
+    (say a weights file copied away from the run whose config.json says how it observed)."""
+    from symco_sumo.agents.networks import stack_shape
+
+    env_shape = stack_shape(env.observation_space(env.possible_agents[0]).shape)
+    if tuple(env_shape) != tuple(agent.obs_shape):
+        env.close()
+        raise CheckpointError(f"{ckpt}: its network observes {tuple(agent.obs_shape)}, the evaluation env "
+                              f"gives {tuple(env_shape)}; the file carries no training config and no run "
+                              "config.json is beside it (keep it in its run directory, or in its policies/)")
+
+
 def run(args) -> int:
     from symco_sumo.config import randomness_name
     from symco_sumo.environment import MergeParallelEnv
@@ -159,7 +175,7 @@ def run(args) -> int:
         opts["observation"] = trained["observation"]
         if args.setting is None:
             opts["reward"] = trained["reward"]
-        policy, _ = greedy_policy(ckpt, device=args.device)
+        policy, agent = greedy_policy(ckpt, device=args.device)
         name = f"checkpoint {ckpt}" + (f" ({WEIGHT_NOTES[ckpt.name]})" if ckpt.name in WEIGHT_NOTES else "")
         state = run_status(ckpt.parent) if Path(args.checkpoint).is_dir() else None
         if state is not None and state.get("status", "complete") != "complete":
@@ -172,6 +188,8 @@ def run(args) -> int:
         policy = scripted(make_policy(args.policy, seed=args.seed))
         name = f"policy {args.policy}"
     env = MergeParallelEnv(fcd_dir=fcd_dir, **opts)
+    if trained is not None:
+        _check_shapes(env, agent, ckpt)
     pool = opts["networks"] or (None,)
     files = ["episodes.csv", "summary.csv", "summary.md"] + (["networks.csv", "networks.md"] if opts["networks"] else [])
     try:

@@ -528,3 +528,24 @@ def test_keep_every_keeps_the_network_of_those_checkpoints(tmp_path):
     assert not (out / "policies").exists()
     with pytest.raises(ConfigError, match="keep_every"):
         TrainConfig.preset("cpu", checkpoint_every=50, keep_every=75)
+
+
+def test_evaluate_reads_a_kept_policys_run_config_and_refuses_a_stray_file(tmp_path):
+    """`symco evaluate` on OUT/policies/policy_<episode>.pt observes as the run did (its
+    config.json one folder up: here kinematics, where the default is a VelocityMap); the same
+    file copied out of the run is a one-line error naming it and both shapes."""
+    import shutil
+
+    out = tmp_path / "run"
+    r = symco("train", "--observation", "kinematics", "--schedule", "simultaneous", "--episodes", "2",
+              "--checkpoint-every", "1", "--keep-every", "2", "--validate-every", "0", "--quiet", "--out", out)
+    assert r.returncode == 0, r.stderr
+    kept = out / "policies" / "policy_000002.pt"
+    r = symco("evaluate", "--checkpoint", kept, "--episodes", "2", "--quiet", "--out", tmp_path / "ev")
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "ev" / "summary.csv").exists()
+    stray = tmp_path / "stray.pt"
+    shutil.copy(kept, stray)
+    r = symco("evaluate", "--checkpoint", stray, "--episodes", "2", "--quiet", "--out", tmp_path / "ev2")
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert str(stray) in r.stderr and "observes" in r.stderr and not (tmp_path / "ev2").exists()
