@@ -83,12 +83,14 @@ class Controller:
         conn.vehicle.setSpeedMode(vid, AV_SPEED_MODE)
         conn.vehicle.setLaneChangeMode(vid, AV_LANE_CHANGE_MODE)
         level = min(range(len(self.speed_levels_mps)), key=lambda i: abs(self.speed_levels_mps[i] - speed_mps))
-        self.states[vid] = AVState(min(level, self.top_level(conn.vehicle.getAllowedSpeed(vid))))
-        self._send(conn, vid, self.states[vid])
+        limit = conn.vehicle.getAllowedSpeed(vid)
+        self.states[vid] = AVState(min(level, self.top_level(limit)))
+        self._send(conn, vid, self.states[vid], limit)
 
-    def _send(self, conn, vid: str, st: AVState) -> None:
-        """Command the level's speed, capped at the lane's speed limit (sent when it changes)."""
-        speed = min(self.speed_levels_mps[st.level], conn.vehicle.getAllowedSpeed(vid))
+    def _send(self, conn, vid: str, st: AVState, limit_mps: float) -> None:
+        """Command the level's speed, capped at the lane's speed limit ``limit_mps`` (sent
+        when it changes)."""
+        speed = min(self.speed_levels_mps[st.level], limit_mps)
         if speed != st.sent_mps:
             conn.vehicle.setSpeed(vid, speed)
             st.sent_mps = speed
@@ -116,8 +118,9 @@ class Controller:
         st = self.states[vid]
         st.last_changed = False
         action = int(action)
+        limit = conn.vehicle.getAllowedSpeed(vid)  # read once: the step and the speed sent
         if action in (ACCELERATE, DECELERATE):
-            top = self.top_level(conn.vehicle.getAllowedSpeed(vid))
+            top = self.top_level(limit)
             st.level = min(st.level, top)  # a lower limit ahead: the same speed, one level
             if action == ACCELERATE and st.level < top:
                 st.level += 1
@@ -127,7 +130,7 @@ class Controller:
             self._change_lane(conn, vid, st, action)
         elif action != IDLE:
             raise ValueError(f"action: expected an integer in 0..4, got {action}")
-        self._send(conn, vid, st)  # a new level, or a new lane's limit
+        self._send(conn, vid, st, limit)  # a new level, or a new lane's limit
 
     def lane_targets(self, conn, lane_id: str) -> tuple[int | None, int | None]:
         """Where a change left, and one right, from ``lane_id`` goes (a lane index), or
