@@ -213,15 +213,16 @@ def test_train_step_waits_for_learning_starts() -> None:
     assert stats["grad_steps"] == 1 and all(np.isfinite(list(stats.values())))
 
 
-def test_lr_warmup_rises_linearly_to_the_learning_rate_and_resumes(tmp_path: Path) -> None:
-    """lr_warmup_steps 4: gradient steps 1..4 use lr/4, 2lr/4, 3lr/4, lr, then lr; a
-    resumed agent goes on from its step count; without warm-up every step uses lr."""
-    def fill(agent: DQNAgent) -> DQNAgent:
-        for i in range(8):
-            agent.observe(render(i % 2), i % 3, float(i % 2), render(1 - i % 2), False)
-        return agent
+def _filled(agent: DQNAgent) -> DQNAgent:
+    """``agent`` with 8 toy transitions stored (enough for a batch of 8)."""
+    for i in range(8):
+        agent.observe(render(i % 2), i % 3, float(i % 2), render(1 - i % 2), False)
+    return agent
 
-    agent = fill(DQNAgent(toy_config(learning_starts=8, batch_size=8, lr_warmup_steps=4), SHAPE, 3))
+
+def _lrs_across_a_resume(cfg: DQNConfig, tmp_path: Path) -> list[float]:
+    """The learning rates of 3 gradient steps, a save and load, and 3 more steps."""
+    agent = _filled(DQNAgent(cfg, SHAPE, 3))
     used = []
     for _ in range(3):
         agent.train_step()
@@ -231,8 +232,15 @@ def test_lr_warmup_rises_linearly_to_the_learning_rate_and_resumes(tmp_path: Pat
     for _ in range(3):
         resumed.train_step()
         used.append(resumed.optimizer.param_groups[0]["lr"])
+    return used
+
+
+def test_lr_warmup_rises_linearly_to_the_learning_rate_and_resumes(tmp_path: Path) -> None:
+    """lr_warmup_steps 4: gradient steps 1..4 use lr/4, 2lr/4, 3lr/4, lr, then lr; a
+    resumed agent goes on from its step count; without warm-up every step uses lr."""
+    used = _lrs_across_a_resume(toy_config(learning_starts=8, batch_size=8, lr_warmup_steps=4), tmp_path)
     assert used == pytest.approx([1e-3 * k / 4 for k in (1, 2, 3, 4, 4, 4)])
-    plain = fill(DQNAgent(toy_config(learning_starts=8, batch_size=8), SHAPE, 3))
+    plain = _filled(DQNAgent(toy_config(learning_starts=8, batch_size=8), SHAPE, 3))
     plain.train_step()
     assert plain.optimizer.param_groups[0]["lr"] == 1e-3
 
@@ -618,19 +626,7 @@ def test_lr_decays_linearly_to_lr_end_and_resumes(tmp_path: Path) -> None:
     cfg = toy_config(learning_starts=8, batch_size=8, lr_end=1e-4, lr_decay_steps=4)
     want = [1e-3, 7.75e-4, 5.5e-4, 3.25e-4, 1e-4, 1e-4]
     assert [lr_at(cfg, k) for k in range(6)] == pytest.approx(want)
-    agent = DQNAgent(cfg, SHAPE, 3)
-    for i in range(8):
-        agent.observe(render(i % 2), i % 3, float(i % 2), render(1 - i % 2), False)
-    used = []
-    for _ in range(3):
-        agent.train_step()
-        used.append(agent.optimizer.param_groups[0]["lr"])
-    agent.save(tmp_path / "a.pt")
-    resumed = DQNAgent.load(tmp_path / "a.pt")
-    for _ in range(3):
-        resumed.train_step()
-        used.append(resumed.optimizer.param_groups[0]["lr"])
-    assert used == pytest.approx(want)
+    assert _lrs_across_a_resume(cfg, tmp_path) == pytest.approx(want)
     both = cfg.replace(lr_warmup_steps=2)
     assert lr_at(both, 0) == pytest.approx(0.5e-3) and lr_at(both, 1) == pytest.approx(7.75e-4)
     with pytest.raises(ConfigError, match="lr_decay_steps"):
