@@ -200,6 +200,11 @@ class EnvConfig:
     speed_levels_mps: tuple[float, ...] = (15.0, 25.0, 35.0)
     perception_range_m: float = 100.0
     v2v: bool = True
+    # the safety shield (symco_sumo/shield.py): an AV's request that would leave it unable
+    # to brake behind its leader (or a lane change, its new follower behind it) is replaced
+    # before it reaches SUMO; shield_margin_m [m]: the gap it keeps when matching speeds
+    shield: bool = False
+    shield_margin_m: float = 2.0
     reward: RewardConfig = field(default_factory=RewardConfig)
     # what each agent observes: a VelocityMapConfig, OccupancyGridConfig or KinematicsConfig
     # (symco_sumo.observe.config); a kind name gives that kind's default, for VelocityMaps
@@ -232,6 +237,9 @@ class EnvConfig:
         object.__setattr__(self, "randomness", parse_randomness(self.randomness))
         for f in ("episode_s", "policy_period_s", "step_length_s", "perception_range_m", "fcd_period_s"):
             _check(name, f, getattr(self, f), positive=True)
+        if not isinstance(self.shield, bool):
+            raise ConfigError(f"{name}.shield: expected true or false, got {self.shield!r}")
+        _check(name, "shield_margin_m", self.shield_margin_m, nonneg=True)
         ratio = self.policy_period_s / self.step_length_s
         if abs(ratio - round(ratio)) > 1e-6:
             raise ConfigError(

@@ -59,7 +59,7 @@ from symco_sumo.observe import make_observer
 from symco_sumo.policies import action_masks, make_policy
 from symco_sumo.reward import compute_rewards, visibility
 from symco_sumo.scenarios import draw_network, network_source, resolve
-from symco_sumo.sim.control import ACTION_NAMES, N_ACTIONS
+from symco_sumo.sim.control import ACTION_NAMES, N_ACTIONS, check_action
 from symco_sumo.sim.network import analyze_network
 from symco_sumo.snapshot import AV, Snapshot
 
@@ -359,6 +359,19 @@ class MergeParallelEnv(ParallelEnv):
         masks = action_masks(snap, [snap.index(a) for a in self.agents])
         return dict(zip(self.agents, masks, strict=True))
 
+    def _shielded(self, requested: dict) -> tuple[dict, dict]:
+        """The actions the safety shield lets reach SUMO (:mod:`symco_sumo.shield`), and
+        per agent whether its request was replaced; judged on the current snapshot."""
+        from symco_sumo.shield import safe_requests, shield_actions
+
+        cfg, snap = self.config, self.snapshot
+        agents = list(requested)
+        safe = safe_requests(snap, [snap.index(a) for a in agents], cfg.speed_levels_mps,
+                             cfg.policy_period_s, cfg.shield_margin_m)
+        applied, replaced = shield_actions([check_action(a, requested[a]) for a in agents], safe)
+        return (dict(zip(agents, applied.tolist(), strict=True)),
+                dict(zip(agents, replaced.tolist(), strict=True)))
+
     def step(self, actions: dict):
         if not self.agents:
             raise RuntimeError("step() called with no live agents; call reset() first")
@@ -366,7 +379,9 @@ class MergeParallelEnv(ParallelEnv):
         missing = [a for a in self.agents if a not in actions]
         if missing:
             raise ValueError(f"actions: missing an action for agent {missing[0]!r}")
-        self.backend.apply({a: actions[a] for a in self.agents})
+        requested = {a: actions[a] for a in self.agents}
+        applied, shielded = self._shielded(requested) if cfg.shield else (requested, None)
+        self.backend.apply(applied)
         hit = self.backend.advance(cfg.substeps)
         snap = self.backend.snapshot()
         self.snapshot = snap
@@ -391,6 +406,8 @@ class MergeParallelEnv(ParallelEnv):
             infos[a] = {"reward_terms": t, "target_speed_mps": float(snap.target_speed_mps[r]),
                         "merge_distance_m": float(snap.s[r] - self.network.merge_s),
                         "collided": bool(snap.collided[r]), "action_mask": m}
+            if shielded is not None:
+                infos[a] |= {"shielded": shielded[a], "applied_action": applied[a]}
         # agents whose vehicle left the network (reached the end of the road)
         for a in self.agents:
             if a not in live:

@@ -71,6 +71,8 @@ class Snapshot:
     accel: np.ndarray  # [m/s^2] SUMO's current acceleration
     length: np.ndarray  # [m]
     width: np.ndarray  # [m]
+    max_accel_mps2: np.ndarray  # [m/s^2] its vType's accel (what speed mode 6 keeps to)
+    max_decel_mps2: np.ndarray  # [m/s^2] its vType's decel
     on_main: np.ndarray  # bool: on a main-road lane downstream of the merge point
     lane_index: np.ndarray  # int16: SUMO lane index (0 = rightmost)
     collided: np.ndarray  # bool: involved in a collision since the previous snapshot
@@ -116,7 +118,7 @@ class Snapshot:
 
         Meant for tests and hand-made states: ``Snapshot.from_rows(ids=["a"], s=[10.0],
         role=[AV], ...)``. ``x``/``y`` default to ``s``/``d`` (a straight road), lengths
-        to 5 m and widths to 1.8 m; no vehicle is controlled (``speed_level`` -1).
+        to 5 m and widths to 1.8 m, accel / decel to 3 / 5 m/s² (routes/vtypes.add.xml's); no vehicle is controlled (``speed_level`` -1).
         """
         ids = tuple(columns.pop("ids"))
         n = len(ids)
@@ -145,6 +147,8 @@ class Snapshot:
             accel=col("accel", 0.0),
             length=col("length", 5.0),
             width=col("width", 1.8),
+            max_accel_mps2=col("max_accel_mps2", 3.0),
+            max_decel_mps2=col("max_decel_mps2", 5.0),
             on_main=col("on_main", True, bool),
             lane_index=col("lane_index", 0, np.int16),
             collided=col("collided", False, bool),

@@ -86,8 +86,10 @@ def edge_list(text: str) -> tuple[str, ...]:
 
 
 # ---------------------------------------------------------------------- shared options
-def add_scenario_args(p: argparse.ArgumentParser, networks_help: str | None = None) -> None:
-    """The scenario options; ``networks_help`` adds ``--networks`` (a pool) with that help."""
+def add_scenario_args(p: argparse.ArgumentParser, networks_help: str | None = None,
+                      shield_note: str = "default off") -> None:
+    """The scenario options; ``networks_help`` adds ``--networks`` (a pool) with that help,
+    ``shield_note`` ends ``--shield``'s help (what its default is)."""
     g = p.add_argument_group("scenario")
     x = g.add_mutually_exclusive_group()
     x.add_argument("--scenario", default=None, metavar="NAME",
@@ -123,6 +125,27 @@ def add_scenario_args(p: argparse.ArgumentParser, networks_help: str | None = No
     g.add_argument("--backend", choices=BACKENDS, default="libsumo",
                    help="libsumo (in-process, fast; default) or traci (socket; needed for --gui)")
     g.add_argument("--gui", action="store_true", help="run sumo-gui (needs --backend traci and a display)")
+    add_shield_args(g, shield_note)
+
+
+def add_shield_args(g, default_note: str = "default off") -> None:
+    """``--shield`` / ``--no-shield`` and ``--shield-margin-m`` (EnvConfig.shield, shield_margin_m)."""
+    g.add_argument("--shield", action=argparse.BooleanOptionalAction, default=None,
+                   help="the safety shield: an AV request that would leave it unable to brake behind its "
+                        "leader (or, for a lane change, its new follower unable to brake behind it) is "
+                        f"replaced by Idle or Decelerate before it reaches SUMO (docs/scenario.md); {default_note}")
+    g.add_argument("--shield-margin-m", dest="shield_margin_m", type=nonneg_float, default=None, metavar="M",
+                   help="gap in metres the shield keeps once speeds are matched (default 2)")
+
+
+def shield_options(args, default: dict | None = None) -> dict:
+    """The EnvConfig shield fields of a command line, over ``default`` (e.g. a checkpoint's)."""
+    out = dict(default or {})
+    if args.shield is not None:
+        out["shield"] = args.shield
+    if args.shield_margin_m is not None:
+        out["shield_margin_m"] = args.shield_margin_m
+    return out
 
 
 def add_reward_args(p: argparse.ArgumentParser) -> None:
@@ -171,6 +194,7 @@ def env_options(args) -> dict:
         episode_s=args.episode_seconds,
         backend=args.backend,
         gui=args.gui,
+        **shield_options(args),
     )
     if getattr(args, "setting", None) is not None:
         opts["reward"] = RewardConfig.preset(args.setting, **overrides)

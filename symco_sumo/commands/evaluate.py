@@ -17,6 +17,7 @@ from symco_sumo.commands.common import (
     prepare_out,
     print_summary,
     remove_partial_fcd,
+    shield_options,
 )
 from symco_sumo.errors import CheckpointError, SymcoError
 from symco_sumo.policies import POLICIES
@@ -44,7 +45,8 @@ def register(sub) -> None:
     add_scenario_args(p, networks_help=(
         "evaluate on each of these networks in turn, --episodes each on the same seeds (shipped names, "
         ".net.xml or scenario.toml files, folders, gen:A-B; see `symco train --help`); writes networks.csv "
-        "and networks.md, one row per network with its role for a checkpoint: train, validate or held out"))
+        "and networks.md, one row per network with its role for a checkpoint: train, validate or held out"),
+        shield_note="default: as the checkpoint was trained (off for a scripted policy)")
     add_reward_args(p)
     p.set_defaults(setting=None)
     p.add_argument("--weights", choices=WEIGHTS, default="auto",
@@ -84,9 +86,10 @@ def checkpoint_train_config(ckpt: Path):
 
 
 def checkpoint_env(ckpt: Path) -> dict:
-    """The observation and reward a checkpoint was trained with (EnvConfig fields)."""
-    train = checkpoint_train_config(ckpt)
-    return {"observation": train.env.observation, "reward": train.env.reward}
+    """The observation, reward and shield a checkpoint was trained with (EnvConfig fields)."""
+    env = checkpoint_train_config(ckpt).env
+    return {"observation": env.observation, "reward": env.reward, "shield": env.shield,
+            "shield_margin_m": env.shield_margin_m}
 
 
 def checkpoint_networks(ckpt: Path) -> dict:
@@ -175,6 +178,7 @@ def run(args) -> int:
         opts["observation"] = trained["observation"]
         if args.setting is None:
             opts["reward"] = trained["reward"]
+        opts |= shield_options(args, {k: trained[k] for k in ("shield", "shield_margin_m")})
         policy, agent = greedy_policy(ckpt, device=args.device)
         name = f"checkpoint {ckpt}" + (f" ({WEIGHT_NOTES[ckpt.name]})" if ckpt.name in WEIGHT_NOTES else "")
         state = run_status(ckpt.parent) if Path(args.checkpoint).is_dir() else None
@@ -213,7 +217,8 @@ def run(args) -> int:
         write_text(out / "networks.md", per_network_markdown(table))
         print(per_network_markdown(table))
     print_summary(summary, f"{args.episodes} episodes, {name}, mission={args.mission}, "
-                           f"randomness={randomness_name(opts['randomness'])}")
+                           f"randomness={randomness_name(opts['randomness'])}"
+                           + (f", shield on (margin {env.config.shield_margin_m:g} m)" if env.config.shield else ""))
     print("crashed %: episodes with any collision; merge failed %: the mission vehicle never reached a "
           "main lane, or crashed within 3 s of it; 95 % Wilson / normal intervals over episodes")
     print(f"wrote {out / 'episodes.csv'}, summary.csv and summary.md")

@@ -15,6 +15,7 @@ from symco_sumo.commands.common import (
     nonneg_int,
     positive_float,
     positive_int,
+    shield_options,
 )
 from symco_sumo.errors import SymcoError
 from symco_sumo.observe.config import VELOCITY_MAP_PRESETS, observation_config
@@ -47,7 +48,7 @@ def register(sub) -> None:
                     "channels at chosen steps (DIR/velocity_map_<agent>_step<k>.png), an animation "
                     "of the road beside one agent's VelocityMap (DIR/episode.gif) and its middle "
                     "frame (DIR/preview.png).")
-    add_scenario_args(p)
+    add_scenario_args(p, shield_note="default: as the checkpoint was trained (off for a scripted policy)")
     src = p.add_mutually_exclusive_group()
     src.add_argument("--policy", choices=POLICIES, default=None,
                      help="scripted policy of every AV; default cooperative")
@@ -93,7 +94,9 @@ def run(args) -> int:
         from symco_sumo.training import greedy_policy, policy_file
 
         ckpt = policy_file(args.checkpoint)
-        observation = checkpoint_env(ckpt)["observation"]
+        trained = checkpoint_env(ckpt)
+        observation = trained["observation"]
+        opts |= shield_options(args, {k: trained[k] for k in ("shield", "shield_margin_m")})
         if observation.kind != "velocity_map":
             raise SymcoError(f"--checkpoint {args.checkpoint}: render draws VelocityMaps; this network "
                              f"observes {observation.kind} (use symco simulate --fcd for its trajectories)")

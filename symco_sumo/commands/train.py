@@ -11,11 +11,13 @@ from symco_sumo.commands import EXIT_INTERRUPTED
 from symco_sumo.commands.common import (
     DEVICES,
     add_quiet,
+    add_shield_args,
     nonneg_float,
     nonneg_int,
     positive_float,
     positive_int,
     randomness_levels,
+    shield_options,
     unit_float,
 )
 from symco_sumo.config import MISSIONS, SETTINGS, RewardConfig
@@ -136,6 +138,8 @@ def register(sub) -> None:
                    help="an exploring AV draws its random action among the actions that are safe in its "
                         "situation (no Accelerate, Idle or lane change into a short gap); the greedy action, "
                         "validation and evaluation stay unmasked (default: uniform over all five)")
+    add_shield_args(p, "in training, validation and the run's checkpoints, which symco evaluate and render "
+                       "then use by default; default off")
     p.add_argument("--crash-terminal", dest="crash_terminal", choices=("all", "involved"), default=None,
                    help="which AVs a crash is terminal for in the replay: all (the paper: the episode "
                         "ends, no AV's value goes on) or involved (only the AVs in the crash; for the "
@@ -272,6 +276,7 @@ def config_from_args(args):
         changes["validate_networks"] = expand_networks(args.validate_networks, args.generated_dir)
     if args.mission:
         env = env.replace(mission=args.mission)
+    env = env.replace(**shield_options(args))
     if args.setting:
         keep = {k: v for k, v in dataclasses.asdict(env.reward).items() if not k.startswith("lambda_")}
         env = env.replace(reward=RewardConfig.preset(args.setting, **keep))

@@ -36,7 +36,7 @@ from pathlib import Path
 import numpy as np
 
 from symco_sumo.errors import SimulationError
-from symco_sumo.sim.control import N_ACTIONS, Controller
+from symco_sumo.sim.control import Controller, check_action
 from symco_sumo.sim.network import NetworkInfo
 from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
 
@@ -259,9 +259,7 @@ class SumoBackend:
         """Send one meta-action per controlled vehicle (``0 .. N_ACTIONS-1``)."""
         conn = self.conn
         for vid, a in actions.items():
-            if not (np.isscalar(a) and float(a) == int(a) and 0 <= int(a) < N_ACTIONS):
-                raise ValueError(f"actions[{vid!r}]: expected an integer in 0..{N_ACTIONS - 1}, got {a!r}")
-            self.controller.apply(conn, vid, int(a))
+            self.controller.apply(conn, vid, check_action(vid, a))
 
     # ------------------------------------------------------------------ stepping
     def advance(self, substeps: int) -> set[str]:
@@ -357,7 +355,8 @@ class SumoBackend:
         info = self._type_cache.get(vtype)
         if info is None:
             vt = self.conn.vehicletype
-            info = self._type_cache[vtype] = (_role(vtype), vt.getLength(vtype), vt.getWidth(vtype))
+            info = self._type_cache[vtype] = (_role(vtype), vt.getLength(vtype), vt.getWidth(vtype),
+                                              vt.getAccel(vtype), vt.getDecel(vtype))
         return info
 
     def snapshot(self) -> Snapshot:
@@ -395,11 +394,13 @@ class SumoBackend:
             static = [self._type_info(vtype[vid]) for vid in ids]
             self._static_cols = (np.array([s[0] for s in static], np.int8).reshape(n),
                                  np.array([s[1] for s in static], float).reshape(n),
-                                 np.array([s[2] for s in static], float).reshape(n))
+                                 np.array([s[2] for s in static], float).reshape(n),
+                                 np.array([s[3] for s in static], float).reshape(n),
+                                 np.array([s[4] for s in static], float).reshape(n))
             self._static_ids = ids
             mission_rows = np.flatnonzero(self._static_cols[0] == MISSION)
             self._mission_row = int(mission_rows[0]) if len(mission_rows) else None
-        role, length, width = self._static_cols
+        role, length, width, max_accel, max_decel = self._static_cols
         # SUMO: position = front bumper; angle in degrees, 0 = north, clockwise.
         heading_world = np.radians(90.0 - angle)
         cx = pos[:, 0] - 0.5 * length * np.cos(heading_world)
@@ -416,7 +417,8 @@ class SumoBackend:
         snap = Snapshot(
             time_s=now, ids=ids, role=role, x=cx, y=cy, s=s, d=d, speed=speed,
             v_s=speed * np.cos(rel), v_d=speed * np.sin(rel), heading=rel, accel=accel,
-            length=length.copy(), width=width.copy(), on_main=on_main, lane_index=lane_index,
+            length=length.copy(), width=width.copy(),
+            max_accel_mps2=max_accel.copy(), max_decel_mps2=max_decel.copy(), on_main=on_main, lane_index=lane_index,
             collided=collided, odometer_m=np.array(odometer, float).reshape(n), prev_accel=prev_accel,
             speed_level=speed_level, target_speed_mps=target, lane_changed=changed,
             can_change_left=can_left, can_change_right=can_right, speed_level_top=top,

@@ -25,6 +25,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numpy as np
+
 LANE_LEFT, IDLE, LANE_RIGHT, ACCELERATE, DECELERATE = range(5)
 ACTION_NAMES = ("lane_left", "idle", "lane_right", "accelerate", "decelerate")
 N_ACTIONS = 5
@@ -35,6 +37,14 @@ AV_SPEED_MODE = 6
 # Lane-change mode 0: no strategic / cooperative / speed-gain / keep-right changes of
 # SUMO's own, and TraCI requests carried out without respecting others' safe gaps.
 AV_LANE_CHANGE_MODE = 0
+
+
+def check_action(vid: str, action) -> int:
+    """``action`` as an int, or a ValueError naming ``vid`` when it is not one of the
+    meta-actions ``0 .. N_ACTIONS-1``."""
+    if not (np.isscalar(action) and float(action) == int(action) and 0 <= int(action) < N_ACTIONS):
+        raise ValueError(f"actions[{vid!r}]: expected an integer in 0..{N_ACTIONS - 1}, got {action!r}")
+    return int(action)
 
 
 def lane_change_target(lane_id: str, lane_count: int, dead_end_lanes: frozenset[str],
