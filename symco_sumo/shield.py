@@ -55,16 +55,22 @@ def approach(v: float, goal: float, accel: float, decel: float, period_s: float)
     return x + v1 * (period_s - t), v1
 
 
-def _neighbour(snap: Snapshot, row: int, offset_m: float, ahead: bool) -> int | None:
-    """The nearest vehicle ahead (or behind) of ``row`` in the lane ``offset_m`` to its
-    left (0: its own), by Frenet ``s``; None when there is none."""
-    lane = np.abs(snap.d - (snap.d[row] + offset_m)) < SAME_LANE_M
-    lane[row] = False
-    side = lane & ((snap.s > snap.s[row]) if ahead else (snap.s <= snap.s[row]))
-    if not side.any():
-        return None
-    rows = np.flatnonzero(side)
-    return int(rows[np.argmin(snap.s[rows])] if ahead else rows[np.argmax(snap.s[rows])])
+def _neighbours(snap: Snapshot, rows: np.ndarray) -> dict[tuple[float, bool], list[int | None]]:
+    """For each of ``rows``: the nearest vehicle ahead in its own lane, and ahead and
+    behind (overlapping included) in the lanes ``LANE_OFFSET_M`` to its left and right, by
+    Frenet ``s``; keyed ``(offset_m, ahead)``, None where there is none."""
+    ds = snap.s[None, :] - snap.s[rows, None]
+    dd = snap.d[None, :] - snap.d[rows, None]
+    dd[np.arange(len(rows)), rows] = np.inf  # never one's own neighbour
+    out = {}
+    for offset, ahead in ((0.0, True), (LANE_OFFSET_M, True), (LANE_OFFSET_M, False),
+                          (-LANE_OFFSET_M, True), (-LANE_OFFSET_M, False)):
+        key = np.where((np.abs(dd - offset) < SAME_LANE_M) & ((ds > 0) if ahead else (ds <= 0)),
+                       ds if ahead else -ds, np.inf)
+        nearest = key.argmin(axis=1)
+        found = np.isfinite(key.min(axis=1))
+        out[offset, ahead] = [int(j) if f else None for j, f in zip(nearest.tolist(), found.tolist(), strict=True)]
+    return out
 
 
 def _gap(snap: Snapshot, back: int, front: int) -> float:
@@ -101,25 +107,29 @@ def safe_requests(snap: Snapshot, rows, levels_mps, period_s: float, margin_m: f
     bool ``(len(rows), N_ACTIONS)``; DECELERATE is always True. ``levels_mps``: the
     controller's speed levels; ``period_s``: the policy period."""
     levels = np.asarray(levels_mps, float)
+    rows = np.asarray(rows, dtype=np.int64)
     out = np.zeros((len(rows), N_ACTIONS), dtype=bool)
     out[:, DECELERATE] = True
-    for k, row in enumerate(np.asarray(rows, dtype=np.int64)):
+    if not len(rows):
+        return out
+    near = _neighbours(snap, rows)
+    own = near[0.0, True]
+    sides = {LANE_LEFT: (snap.can_change_left, near[LANE_OFFSET_M, True], near[LANE_OFFSET_M, False]),
+             LANE_RIGHT: (snap.can_change_right, near[-LANE_OFFSET_M, True], near[-LANE_OFFSET_M, False])}
+    for k, row in enumerate(rows):
         v = max(0.0, float(snap.v_s[row]))
         accel, decel = float(snap.max_accel_mps2[row]), float(snap.max_decel_mps2[row])
-        level = int(min(snap.speed_level[row], snap.speed_level_top[row]))
-        leader = _neighbour(snap, row, 0.0, ahead=True)
-        for action in (IDLE, ACCELERATE, LANE_LEFT, LANE_RIGHT):
-            goal_level = min(level + 1, int(snap.speed_level_top[row])) if action == ACCELERATE else level
-            x1, v1 = approach(v, float(levels[max(goal_level, 0)]), accel, decel, period_s)
-            ok = _behind_ok(snap, row, leader, x1, v1, period_s, margin_m)
-            if ok and action in (LANE_LEFT, LANE_RIGHT):
-                can = snap.can_change_left[row] if action == LANE_LEFT else snap.can_change_right[row]
-                if can:  # a change that is carried out: the target lane's leader and follower too
-                    offset = LANE_OFFSET_M if action == LANE_LEFT else -LANE_OFFSET_M
-                    ok = (_behind_ok(snap, row, _neighbour(snap, row, offset, ahead=True), x1, v1, period_s, margin_m)
-                          and _follower_ok(snap, row, _neighbour(snap, row, offset, ahead=False), x1, v1,
-                                           period_s, margin_m))
-            out[k, action] = ok
+        top = int(snap.speed_level_top[row])
+        level = max(0, min(int(snap.speed_level[row]), top))
+        hold = approach(v, float(levels[level]), accel, decel, period_s)
+        idle = out[k, IDLE] = _behind_ok(snap, row, own[k], *hold, period_s, margin_m)
+        up = approach(v, float(levels[min(level + 1, top)]), accel, decel, period_s)
+        out[k, ACCELERATE] = _behind_ok(snap, row, own[k], *up, period_s, margin_m)
+        for action, (can, leaders, followers) in sides.items():
+            # a change that is carried out needs the target lane's leader and follower too
+            out[k, action] = idle and (not can[row] or (
+                _behind_ok(snap, row, leaders[k], *hold, period_s, margin_m)
+                and _follower_ok(snap, row, followers[k], *hold, period_s, margin_m)))
     return out
 
 
