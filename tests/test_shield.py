@@ -196,9 +196,9 @@ def test_the_env_reports_shielded_actions_only_with_the_shield_on(make_env):
 def test_cli_flags_reach_the_train_config_and_evaluate_follows_the_checkpoint(tmp_path):
     import argparse
 
+    from symco_sumo.commands import build_parser
     from symco_sumo.commands.common import shield_options
     from symco_sumo.commands.train import config_from_args
-    from symco_sumo.commands import build_parser
 
     parser = build_parser()
     args = parser.parse_args(["train", "--shield", "--shield-margin-m", "3", "--out", str(tmp_path / "r")])
