@@ -210,3 +210,17 @@ def test_cli_flags_reach_the_train_config_and_evaluate_follows_the_checkpoint(tm
     assert shield_options(ns(shield=None, shield_margin_m=None), trained) == trained
     assert shield_options(ns(shield=False, shield_margin_m=None), trained) == {"shield": False, "shield_margin_m": 3.0}
     assert shield_options(ns(shield=None, shield_margin_m=1.0), None) == {"shield_margin_m": 1.0}
+
+
+def test_gymnasium_env_takes_the_shield_too():
+    import gymnasium as gym
+
+    import symco_sumo  # noqa: F401  (registers symco_sumo/Merge-v0)
+
+    env = gym.make("symco_sumo/Merge-v0", observation="kinematics", shield=True)
+    try:
+        env.reset(seed=0)
+        _, _, _, _, info = env.step(ACCELERATE)
+        assert "shielded" in info and "applied_action" in info
+    finally:
+        env.close()
