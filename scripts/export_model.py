@@ -118,6 +118,9 @@ def main() -> None:
         f"- DQN extras: n-step {cfg.dqn.n_step}, target tau {cfg.dqn.target_tau:g}, dueling {cfg.dqn.dueling}, "
         f"value init {cfg.dqn.value_init}, lr {cfg.dqn.lr:g}, explorers {cfg.explorers or 'all'}"
         + (f", warm start from `{_shown(cfg.init_from)}`" if cfg.init_from else ""),
+        *([f"- safety shield on (`--shield`, margin {cfg.env.shield_margin_m:g} m; docs/scenario.md): in training, "
+           "validation and every test below, the scripted rows too; `symco evaluate` and `render` use it by default, "
+           "`--no-shield` turns it off"] if cfg.env.shield else []),
         f"- deployed network: the best validation check, episode {best.get('episode', '?')} "
         f"(crashed {100 * best.get('crashed', float('nan')):.0f} %, merge failed "
         f"{100 * best.get('merge_failed', float('nan')):.0f} % on {best.get('episodes', '?')} validation episodes)",
