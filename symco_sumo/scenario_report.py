@@ -98,6 +98,7 @@ def scenario_report(config: EnvConfig, episodes: int = 30, seed: int = 0, progre
         "geometry": geometry,
         "probes": table.to_dict(orient="records"),
         "premise": premise_verdict(table),
+        "shield": config.shield,
     }
 
 
@@ -112,7 +113,9 @@ def report_markdown(report: dict) -> str:
              f"{report['episodes']} episodes per probe (seeds {report['first_seed']}–"
              f"{report['first_seed'] + report['episodes'] - 1}), {report['mission'].upper()} mission, "
              f"{report['randomness']} randomness; platoon `{report['traffic']['platoon']}`, mission slot "
-             f"{report['traffic']['mission_slot']}, offset {report['traffic']['mission_offset_m']:g} m.", "",
+             f"{report['traffic']['mission_slot']}, offset {report['traffic']['mission_offset_m']:g} m"
+             + ("; every probe's AVs drive through the safety shield (`--shield`)." if report.get("shield") else "."),
+             "",
              "## Geometry", "",
              f"- network: `{g['net']}`, reference line {g['length_m']} m, {g['main_lanes']} main lane(s)",
              "- main road: " + ", ".join(f"`{e['edge']}` ({e['lanes']} lanes, {e['length_m']} m, "

@@ -68,3 +68,5 @@ def test_the_report_lists_every_on_ramp_and_says_which_is_used(tmp_path):
               "probes": [], "premise": {"checks": {}, "premise_met": False}}
     md = report_markdown(report)
     assert "`a_ramp` (2 lanes" in md and md.count("— the default") == 1
+    assert "safety shield" not in md
+    assert "drive through the safety shield" in report_markdown(report | {"shield": True})
