@@ -47,6 +47,14 @@ def premise(net: str) -> str:
     return "qualified" if json.loads(q.read_text()).get("qualified") else "rejected"
 
 
+def _count(value) -> str:
+    """A per-episode mean for the table ('' where the shield was off)."""
+    try:
+        return f"{float(value):.1f}"
+    except (TypeError, ValueError):
+        return ""
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--checkpoint", action="append", required=True,
@@ -105,7 +113,8 @@ def main() -> None:
                          "episodes": len(df), "crashed_pct": crashed,
                          "crashed_ci_low": c_lo, "crashed_ci_high": c_hi, "merge_failed_pct": failed,
                          "merge_failed_ci_low": f_lo, "merge_failed_ci_high": f_hi,
-                         "distance_travelled_m": dist})
+                         "distance_travelled_m": dist,
+                         "shield_replaced_per_episode": df["shield_replaced"].mean() if "shield_replaced" in df else ""})
             write_csv(csv, pd.DataFrame(rows))
             print(f"{Path(net).name:22s} {label:36s} shield {on:3s} crashed {crashed:5.1f} %  merge failed {failed:5.1f} %",
                   flush=True)
@@ -114,14 +123,15 @@ def main() -> None:
     lines = [f"Policies {names} on each network, {args.episodes} episodes each (seeds "
              f"{args.seed}–{args.seed + args.episodes - 1}), {args.randomness} randomness, HV mission. "
              "Role: what the policy's training run did with the network; shield: the safety shield "
-             "(docs/scenario.md) on or off.", "",
-             "| network | premise | policy | shield | role | crashed % [95 % CI] | merge failed % [95 % CI] | distance m |",
-             "|---|---|---|---|---|---|---|---|"]
+             "(docs/scenario.md) on or off; replaced: the requests it replaced per episode.", "",
+             "| network | premise | policy | shield | role | crashed % [95 % CI] | merge failed % [95 % CI] | distance m "
+             "| replaced |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in table.to_dict("records"):
         lines.append(f"| {Path(str(r['network'])).name.removesuffix('.net.xml')} | {r['premise']} | {r['policy']} | {r['shield']} | "
                      f"{r['role']} | {r['crashed_pct']:.1f} [{r['crashed_ci_low']:.1f}, {r['crashed_ci_high']:.1f}] | "
                      f"{r['merge_failed_pct']:.1f} [{r['merge_failed_ci_low']:.1f}, {r['merge_failed_ci_high']:.1f}] | "
-                     f"{r['distance_travelled_m']:.0f} |")
+                     f"{r['distance_travelled_m']:.0f} | {_count(r.get('shield_replaced_per_episode', ''))} |")
     write_text(out / "cross_scenario.md", "\n".join(lines) + "\n")
     print(f"wrote {csv} and cross_scenario.md")
 

@@ -187,6 +187,9 @@ class MergeParallelEnv(ParallelEnv):
     (its distance past the merge point, negative before it) and ``collided`` (whether its
     own vehicle was in a collision this step); an agent whose vehicle left the network gets
     ``{"left_network": True}``, and every info of the last step carries ``metrics``.
+    With the safety shield on (``EnvConfig.shield``) each info also has ``shielded`` and
+    ``applied_action`` (:mod:`symco_sumo.shield`), and the metrics ``shield_replaced``: the
+    requests it replaced in the episode.
     """
 
     metadata = {"name": "symco_merge_v0", "render_modes": list(RENDER_MODES), "render_fps": 1,
@@ -334,6 +337,7 @@ class MergeParallelEnv(ParallelEnv):
                 self.backend.take_control(vid, float(snap.speed[row]))
         self.snapshot = snap
         self.step_count = 0
+        self.shield_replaced = 0  # requests the safety shield replaced this episode
         self.metrics = EpisodeMetrics(start_time_s=snap.time_s)
         self.metrics.update(snap)
         self.last_metrics = None
@@ -381,6 +385,8 @@ class MergeParallelEnv(ParallelEnv):
             raise ValueError(f"actions: missing an action for agent {missing[0]!r}")
         requested = {a: actions[a] for a in self.agents}
         applied, shielded = self._shielded(requested) if cfg.shield else (requested, None)
+        if shielded is not None:
+            self.shield_replaced += sum(shielded.values())
         self.backend.apply(applied)
         hit = self.backend.advance(cfg.substeps)
         snap = self.backend.snapshot()
@@ -422,6 +428,8 @@ class MergeParallelEnv(ParallelEnv):
         if done:
             self._episode_ended = True
             self.last_metrics = self.metrics.result()
+            if cfg.shield:  # how much the episode leant on the shield
+                self.last_metrics["shield_replaced"] = self.shield_replaced
             for a in infos:
                 infos[a]["metrics"] = self.last_metrics
             self.agents = []

@@ -152,6 +152,8 @@ def _episodes(env, policy, seeds):
                 if "applied_action" in info:
                     replaced += info["shielded"]
                     assert info["shielded"] == (info["applied_action"] != actions[a])
+        assert env.last_metrics.get("shield_replaced", 0) == replaced
+        assert ("shield_replaced" in env.last_metrics) == env.config.shield
         out.append((env.last_metrics["crashed"], replaced))
     return out
 
