@@ -9,7 +9,10 @@ and step with the episodes' crashed and merged shares, then, for each episode, o
 per policy step with one letter per AV in the agents' order (L lane left, I idle,
 R lane right, A accelerate, D decelerate) and the step of any collision. A lane change
 towards no usable lane is counted as chosen, though SUMO is left as it is
-(``symco_sumo/sim/control.py``). ``--out`` writes one row per agent and step (CSV).
+(``symco_sumo/sim/control.py``). A network trained with the safety shield plays with it
+(docs/scenario.md): a request the shield replaced shows as the lower-case letter of the
+action driven instead (``i`` idle, ``d`` decelerate), and the shares are of the requests.
+``--out`` writes one row per agent and step (CSV; ``action`` requested, ``applied`` driven).
 These are the action shares of docs/generator.md, "Why the 1-lane roads fail inside a pool".
 """
 
@@ -38,7 +41,8 @@ def probe(checkpoint: str, networks: list[str], episodes: int, seed: int, random
     trained = checkpoint_env(ckpt)
     pool = expand_networks(networks)
     env = MergeParallelEnv(networks=pool, randomness=randomness, observation=trained["observation"],
-                           reward=trained["reward"])
+                           reward=trained["reward"], shield=trained["shield"],
+                           shield_margin_m=trained["shield_margin_m"])  # as the network was trained
     policy, _ = greedy_policy(ckpt)
     rows = []
     try:
@@ -48,12 +52,14 @@ def probe(checkpoint: str, networks: list[str], episodes: int, seed: int, random
                 start, step = len(rows), 0
                 while env.agents:
                     actions = policy(env, obs)
-                    obs, *_ = env.step(actions)
+                    obs, _, _, _, infos = env.step(actions)
                     snap = env.snapshot
                     collided = [snap.ids[i] for i in np.flatnonzero(snap.collided)]
                     for agent in sorted(actions):
                         rows.append({"network": net, "episode": k, "seed": seed + k, "step": step, "agent": agent,
-                                     "action": int(actions[agent]), "collided": " ".join(collided)})
+                                     "action": int(actions[agent]),
+                                     "applied": int(infos.get(agent, {}).get("applied_action", actions[agent])),
+                                     "collided": " ".join(collided)})
                     step += 1
                 m = env.last_metrics
                 for row in rows[start:]:
@@ -73,6 +79,9 @@ def report(rows: list[dict]) -> str:
         counts = Counter(r["action"] for r in part)
         ends = {r["episode"]: (r["crashed"], r["merged"]) for r in part}
         shares = ", ".join(f"{ACTION_NAMES[a]} {100 * counts[a] / len(part):.0f} %" for a in sorted(counts))
+        replaced = sum(r["applied"] != r["action"] for r in part)
+        if replaced:
+            shares += f"; the shield replaced {100 * replaced / len(part):.0f} % of them"
         crashed = 100 * np.mean([c for c, _ in ends.values()])
         merged = 100 * np.mean([m for _, m in ends.values()])
         lines.append(f"{net}: {len(ends)} episodes, crashed {crashed:.0f} %, merged {merged:.0f} %; {shares}")
@@ -81,7 +90,8 @@ def report(rows: list[dict]) -> str:
             steps: dict[int, str] = {}
             crash = ""
             for r in episode:
-                steps[r["step"]] = steps.get(r["step"], "") + LETTERS[r["action"]]
+                letter = LETTERS[r["action"]] if r["applied"] == r["action"] else LETTERS[r["applied"]].lower()
+                steps[r["step"]] = steps.get(r["step"], "") + letter
             for r in episode:
                 if r["collided"] and f"step {r['step']}:" not in crash:
                     crash += f"  [step {r['step']}: {r['collided']} collided]"
