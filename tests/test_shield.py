@@ -226,3 +226,15 @@ def test_gymnasium_env_takes_the_shield_too():
         assert "shielded" in info and "applied_action" in info
     finally:
         env.close()
+
+
+def test_simulate_and_evaluate_say_when_the_shield_is_on(tmp_path):
+    from tests.conftest import run_symco
+
+    for cmd in ("simulate", "evaluate"):
+        res = run_symco(cmd, "--policy", "idle", "--shield", "--episodes", "1", "--quiet",
+                        "--out", str(tmp_path / cmd))
+        assert res.returncode == 0, res.stderr
+        assert "shield on (margin 2 m)" in res.stdout
+        res = run_symco(cmd, "--policy", "idle", "--episodes", "1", "--quiet", "--out", str(tmp_path / f"{cmd}_off"))
+        assert res.returncode == 0 and "shield on" not in res.stdout

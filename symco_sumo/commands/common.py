@@ -138,6 +138,11 @@ def add_shield_args(g, default_note: str = "default off") -> None:
                    help="gap in metres the shield keeps once speeds are matched (default 2)")
 
 
+def shield_note(config) -> str:
+    """``", shield on (margin M m)"`` for a summary line when the env's shield is on, else ''."""
+    return f", shield on (margin {config.shield_margin_m:g} m)" if config.shield else ""
+
+
 def shield_options(args, default: dict | None = None) -> dict:
     """The EnvConfig shield fields of a command line, over ``default`` (e.g. a checkpoint's)."""
     out = dict(default or {})

@@ -17,6 +17,7 @@ from symco_sumo.commands.common import (
     prepare_out,
     print_summary,
     remove_partial_fcd,
+    shield_note,
     shield_options,
 )
 from symco_sumo.errors import CheckpointError, SymcoError
@@ -218,7 +219,7 @@ def run(args) -> int:
         print(per_network_markdown(table))
     print_summary(summary, f"{args.episodes} episodes, {name}, mission={args.mission}, "
                            f"randomness={randomness_name(opts['randomness'])}"
-                           + (f", shield on (margin {env.config.shield_margin_m:g} m)" if env.config.shield else ""))
+                           + shield_note(env.config))
     print("crashed %: episodes with any collision; merge failed %: the mission vehicle never reached a "
           "main lane, or crashed within 3 s of it; 95 % Wilson / normal intervals over episodes")
     print(f"wrote {out / 'episodes.csv'}, summary.csv and summary.md")

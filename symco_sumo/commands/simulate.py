@@ -14,6 +14,7 @@ from symco_sumo.commands.common import (
     prepare_out,
     print_summary,
     remove_partial_fcd,
+    shield_note,
 )
 from symco_sumo.policies import POLICIES
 
@@ -60,6 +61,7 @@ def run(args) -> int:
                                      "episodes": args.episodes, "env": env.config.to_dict()})
     write_csv(out / "episodes.csv", df)
     print_summary(summary, f"{args.episodes} episodes on {env.network.net_path.name}, policy={args.policy}, "
-                           f"mission={args.mission}, randomness={randomness_name(opts['randomness'])}")
+                           f"mission={args.mission}, randomness={randomness_name(opts['randomness'])}"
+                           + shield_note(env.config))
     print(f"wrote {out / 'episodes.csv'}" + (f" and FCD in {fcd_dir}" if fcd_dir else ""))
     return 0
