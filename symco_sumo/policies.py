@@ -17,7 +17,16 @@ from symco_sumo.snapshot import MISSION, Snapshot
 POLICIES = ("idle", "random", "cooperative", "careful")  # plus yield_K (K = an AV's index)
 
 
-def leader_gap(snap: Snapshot, row: int, lane_halfwidth_m: float = 1.8) -> tuple[float, float]:
+SAME_LANE_M = 1.8  # [m] |Δd| under which two vehicles count as sharing a lane
+LANE_OFFSET_M = 4.0  # [m] where a neighbouring lane's centre is looked for, left (+) or right (-)
+
+
+def bumper_gap(snap: Snapshot, back: int, front: int) -> float:
+    """Bumper-to-bumper gap [m] from ``back``'s front to ``front``'s rear, along ``s``."""
+    return float(snap.s[front] - snap.s[back] - 0.5 * (snap.length[front] + snap.length[back]))
+
+
+def leader_gap(snap: Snapshot, row: int, lane_halfwidth_m: float = SAME_LANE_M) -> tuple[float, float]:
     """Bumper-to-bumper gap [m] to the nearest vehicle ahead in the same lane, and its
     Frenet speed; ``(inf, inf)`` when nobody is ahead."""
     same = np.abs(snap.d - snap.d[row]) < lane_halfwidth_m
@@ -25,8 +34,7 @@ def leader_gap(snap: Snapshot, row: int, lane_halfwidth_m: float = 1.8) -> tuple
     if not ahead.any():
         return float("inf"), float("inf")
     j = np.flatnonzero(ahead)[np.argmin(snap.s[ahead])]
-    gap = snap.s[j] - snap.s[row] - 0.5 * (snap.length[j] + snap.length[row])
-    return float(gap), float(snap.v_s[j])
+    return bumper_gap(snap, row, j), float(snap.v_s[j])
 
 
 def _gap_and_need(snap: Snapshot, row: int, headway_s: float) -> tuple[float, float]:
@@ -63,17 +71,17 @@ def lane_gaps(snap: Snapshot, row: int, offset_m: float) -> tuple[float, float, 
     """Gaps [m] ahead and behind ``row`` in the lane ``offset_m`` to its left, with the
     Frenet speeds of that leader and follower (inf when there is none)."""
     target = snap.d[row] + offset_m
-    lane = np.abs(snap.d - target) < 1.8
+    lane = np.abs(snap.d - target) < SAME_LANE_M
     lane[row] = False
     ahead = lane & (snap.s >= snap.s[row])
     behind = lane & (snap.s < snap.s[row])
     gap_a = gap_b = v_a = v_b = float("inf")
     if ahead.any():
         j = np.flatnonzero(ahead)[np.argmin(snap.s[ahead])]
-        gap_a, v_a = snap.s[j] - snap.s[row] - 0.5 * (snap.length[j] + snap.length[row]), snap.v_s[j]
+        gap_a, v_a = bumper_gap(snap, row, j), snap.v_s[j]
     if behind.any():
         j = np.flatnonzero(behind)[np.argmax(snap.s[behind])]
-        gap_b, v_b = snap.s[row] - snap.s[j] - 0.5 * (snap.length[j] + snap.length[row]), snap.v_s[j]
+        gap_b, v_b = bumper_gap(snap, j, row), snap.v_s[j]
     return float(gap_a), float(gap_b), float(v_a), float(v_b)
 
 
@@ -91,7 +99,7 @@ def mission_merge_action(snap: Snapshot, row: int, safe: bool) -> int:
     """An autonomous mission vehicle on the ramp: change left as soon as the gaps in the
     main lane are safe (0.5 s headway plus a closing-speed term each way), else hold
     (or brake when its own gap ahead is not ``safe``)."""
-    gap_a, gap_b, v_a, v_b = lane_gaps(snap, row, 4.0)
+    gap_a, gap_b, v_a, v_b = lane_gaps(snap, row, LANE_OFFSET_M)
     v = snap.v_s[row]
     ok_ahead, ok_behind = _lane_room(gap_a, gap_b, v, v_a, v_b, 0.5)
     return LANE_LEFT if ok_ahead and ok_behind else (IDLE if safe else DECELERATE)
@@ -137,7 +145,7 @@ def safe_actions(snap: Snapshot, row: int, headway_s: float = 1.0) -> np.ndarray
     mask = np.zeros(N_ACTIONS, dtype=bool)
     mask[DECELERATE] = True
     mask[IDLE] = mask[ACCELERATE] = keep
-    for action, offset in ((LANE_LEFT, 4.0), (LANE_RIGHT, -4.0)):
+    for action, offset in ((LANE_LEFT, LANE_OFFSET_M), (LANE_RIGHT, -LANE_OFFSET_M)):
         gap_a, gap_b, v_a, v_b = lane_gaps(snap, row, offset)
         ok_ahead, ok_behind = _lane_room(gap_a, gap_b, v, v_a, v_b, headway_s)
         mask[action] = keep and ok_ahead and ok_behind

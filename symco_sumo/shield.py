@@ -31,11 +31,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from symco_sumo.policies import LANE_OFFSET_M, SAME_LANE_M, bumper_gap
 from symco_sumo.sim.control import ACCELERATE, DECELERATE, IDLE, LANE_LEFT, LANE_RIGHT, N_ACTIONS
 from symco_sumo.snapshot import Snapshot
-
-SAME_LANE_M = 1.8  # [m] |Δd| under which two vehicles share a lane (policies.leader_gap's)
-LANE_OFFSET_M = 4.0  # [m] where a neighbouring lane's centre is looked for (policies.lane_gaps')
 
 
 def travel(v: float, a: float, period_s: float) -> tuple[float, float]:
@@ -73,11 +71,6 @@ def _neighbours(snap: Snapshot, rows: np.ndarray) -> dict[tuple[float, bool], li
     return out
 
 
-def _gap(snap: Snapshot, back: int, front: int) -> float:
-    """Bumper-to-bumper gap [m] from ``back``'s front to ``front``'s rear."""
-    return float(snap.s[front] - snap.s[back] - 0.5 * (snap.length[front] + snap.length[back]))
-
-
 def _behind_ok(snap: Snapshot, row: int, leader: int | None, x1: float, v1: float,
                period_s: float, margin_m: float) -> bool:
     """Whether ``row``, driving ``x1`` to speed ``v1`` over the period, can still brake
@@ -86,7 +79,7 @@ def _behind_ok(snap: Snapshot, row: int, leader: int | None, x1: float, v1: floa
         return True
     x_l, v_l1 = travel(float(snap.v_s[leader]), min(0.0, float(snap.accel[leader])), period_s)
     need = margin_m + max(0.0, v1 * v1 - v_l1 * v_l1) / (2.0 * float(snap.max_decel_mps2[row]))
-    gap = _gap(snap, row, leader)
+    gap = bumper_gap(snap, row, leader)
     return gap >= margin_m and gap + x_l - x1 >= need
 
 
@@ -98,7 +91,7 @@ def _follower_ok(snap: Snapshot, row: int, follower: int | None, x1: float, v1: 
         return True
     v_f = float(snap.v_s[follower])
     need = margin_m + max(0.0, v_f * v_f - v1 * v1) / (2.0 * float(snap.max_decel_mps2[follower]))
-    gap = _gap(snap, follower, row)
+    gap = bumper_gap(snap, follower, row)
     return gap >= margin_m and gap + x1 - v_f * period_s >= need
 
 

@@ -212,6 +212,7 @@ def test_cli_flags_reach_the_train_config_and_evaluate_follows_the_checkpoint(tm
     assert shield_options(ns(shield=None, shield_margin_m=None), trained) == trained
     assert shield_options(ns(shield=False, shield_margin_m=None), trained) == {"shield": False, "shield_margin_m": 3.0}
     assert shield_options(ns(shield=None, shield_margin_m=1.0), None) == {"shield_margin_m": 1.0}
+    assert shield_options(ns(shield=None, shield_margin_m=None), trained | {"observation": "x"}) == trained
 
 
 def test_gymnasium_env_takes_the_shield_too():

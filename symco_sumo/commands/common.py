@@ -144,8 +144,9 @@ def shield_note(config) -> str:
 
 
 def shield_options(args, default: dict | None = None) -> dict:
-    """The EnvConfig shield fields of a command line, over ``default`` (e.g. a checkpoint's)."""
-    out = dict(default or {})
+    """The EnvConfig shield fields of a command line, over those of ``default`` (e.g. a
+    checkpoint's :func:`~symco_sumo.commands.evaluate.checkpoint_env`; other keys ignored)."""
+    out = {k: default[k] for k in ("shield", "shield_margin_m") if default and k in default}
     if args.shield is not None:
         out["shield"] = args.shield
     if args.shield_margin_m is not None:

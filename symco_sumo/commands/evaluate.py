@@ -179,7 +179,7 @@ def run(args) -> int:
         opts["observation"] = trained["observation"]
         if args.setting is None:
             opts["reward"] = trained["reward"]
-        opts |= shield_options(args, {k: trained[k] for k in ("shield", "shield_margin_m")})
+        opts |= shield_options(args, trained)
         policy, agent = greedy_policy(ckpt, device=args.device)
         name = f"checkpoint {ckpt}" + (f" ({WEIGHT_NOTES[ckpt.name]})" if ckpt.name in WEIGHT_NOTES else "")
         state = run_status(ckpt.parent) if Path(args.checkpoint).is_dir() else None

@@ -96,7 +96,7 @@ def run(args) -> int:
         ckpt = policy_file(args.checkpoint)
         trained = checkpoint_env(ckpt)
         observation = trained["observation"]
-        opts |= shield_options(args, {k: trained[k] for k in ("shield", "shield_margin_m")})
+        opts |= shield_options(args, trained)
         if observation.kind != "velocity_map":
             raise SymcoError(f"--checkpoint {args.checkpoint}: render draws VelocityMaps; this network "
                              f"observes {observation.kind} (use symco simulate --fcd for its trajectories)")
