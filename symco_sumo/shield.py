@@ -10,7 +10,8 @@ For a learner the shielded env is one more MDP: an action's effect is the replac
 The rule, for AV ``i`` and meta-action ``a`` over one policy period ``T``:
 
 * ``v_goal``: the target speed after ``a`` (one level up or down for a speed step, never
-  past ``speed_level_top``; the current level otherwise);
+  past ``speed_level_top``; the current level otherwise), capped at the lane's
+  ``speed_limit_mps`` as the controller caps what it sends;
 * ``v1``, ``x1``: the AV's speed and distance after ``T``, moving towards ``v_goal`` at
   its vType's ``max_accel_mps2`` / ``max_decel_mps2`` (what SUMO's speed mode 6 keeps);
 * every leader ``L`` it must stay behind (its own lane's; for a lane change the target
@@ -112,11 +113,11 @@ def safe_requests(snap: Snapshot, rows, levels_mps, period_s: float, margin_m: f
     for k, row in enumerate(rows):
         v = max(0.0, float(snap.v_s[row]))
         accel, decel = float(snap.max_accel_mps2[row]), float(snap.max_decel_mps2[row])
-        top = int(snap.speed_level_top[row])
+        top, limit = int(snap.speed_level_top[row]), float(snap.speed_limit_mps[row])
         level = max(0, min(int(snap.speed_level[row]), top))
-        hold = approach(v, float(levels[level]), accel, decel, period_s)
+        hold = approach(v, min(float(levels[level]), limit), accel, decel, period_s)
         idle = out[k, IDLE] = _behind_ok(snap, row, own[k], *hold, period_s, margin_m)
-        up = approach(v, float(levels[min(level + 1, top)]), accel, decel, period_s)
+        up = approach(v, min(float(levels[min(level + 1, top)]), limit), accel, decel, period_s)
         out[k, ACCELERATE] = _behind_ok(snap, row, own[k], *up, period_s, margin_m)
         for action, (can, leaders, followers) in sides.items():
             # a change that is carried out needs the target lane's leader and follower too

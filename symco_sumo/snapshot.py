@@ -79,7 +79,9 @@ class Snapshot:
     odometer_m: np.ndarray  # [m] distance driven since departure (SUMO's odometer)
     prev_accel: np.ndarray  # [m/s^2] acceleration at the previous snapshot (own value if new)
     speed_level: np.ndarray  # int8: index into speed_levels_mps of a controlled vehicle, -1 else
-    target_speed_mps: np.ndarray  # [m/s] a controlled vehicle's target speed, NaN else
+    # [m/s] a controlled vehicle's target speed: its level's, capped at its lane's limit
+    # (what SUMO is told to drive, sim/control.py); NaN else
+    target_speed_mps: np.ndarray
     lane_changed: np.ndarray  # bool: its last meta-action requested a lane change
     # bool: a controlled vehicle's LANE_LEFT / LANE_RIGHT now would change lanes (a lane
     # there that does not end, not inside a junction: sim/control.py's rule); False else
@@ -88,6 +90,7 @@ class Snapshot:
     # int8: the highest speed level a controlled vehicle's Accelerate reaches under its
     # lane's limit (Controller.top_level); -1 else
     speed_level_top: np.ndarray
+    speed_limit_mps: np.ndarray  # [m/s] a controlled vehicle's lane speed limit (SUMO's allowed speed); NaN else
     mission_merged: bool = False  # the mission vehicle drives on a main lane past merge_s
     mission_present: bool = True  # the mission vehicle is in the simulation
     extras: dict = field(default_factory=dict)
@@ -118,7 +121,9 @@ class Snapshot:
 
         Meant for tests and hand-made states: ``Snapshot.from_rows(ids=["a"], s=[10.0],
         role=[AV], ...)``. ``x``/``y`` default to ``s``/``d`` (a straight road), lengths
-        to 5 m and widths to 1.8 m, accel / decel to 3 / 5 m/s² (routes/vtypes.add.xml's); no vehicle is controlled (``speed_level`` -1).
+        to 5 m and widths to 1.8 m, accel / decel to 3 / 5 m/s² (routes/vtypes.add.xml's);
+        no vehicle is controlled (``speed_level`` -1) and no lane has a limit
+        (``speed_limit_mps`` inf).
         """
         ids = tuple(columns.pop("ids"))
         n = len(ids)
@@ -160,6 +165,7 @@ class Snapshot:
             can_change_left=col("can_change_left", False, bool),
             can_change_right=col("can_change_right", False, bool),
             speed_level_top=col("speed_level_top", 2, np.int8),
+            speed_limit_mps=col("speed_limit_mps", np.inf),
             mission_merged=bool(columns.pop("mission_merged", False)),
             mission_present=bool(columns.pop("mission_present", True)),
         )

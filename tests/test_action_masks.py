@@ -68,7 +68,11 @@ def test_on_an_80_kmh_road_a_step_up_from_25_mps_is_closed_and_one_down_slows(tm
     _, infos = env.reset(seed=10000)
     assert all(i["action_mask"][ACCELERATE] == 0 for i in infos.values())
     snap = env.snapshot
-    assert (snap.speed_level_top[[snap.index(a) for a in env.agents]] == 1).all()
+    rows = [snap.index(a) for a in env.agents]
+    assert (snap.speed_level_top[rows] == 1).all()
+    # the snapshot says what SUMO is told: the 25 m/s level capped at the 22.2 m/s limit
+    assert np.allclose(snap.speed_limit_mps[rows], 80 / 3.6, atol=0.01) and np.isnan(np.delete(snap.speed_limit_mps, rows)).all()
+    assert np.allclose(snap.target_speed_mps[rows], 80 / 3.6, atol=0.01)
     _, _, _, _, infos = env.step({a: ACCELERATE for a in env.agents})
     snap = env.snapshot
     assert (snap.speed_level[[snap.index(a) for a in env.agents]] == 1).all()

@@ -107,6 +107,15 @@ def test_the_margin_and_the_vtype_limits_count():
     assert safe_requests(strong, [0], LEVELS, 1.0)[0, IDLE]
 
 
+def test_the_lane_limit_caps_the_level_speed():
+    # 80 km/h: the 25 m/s level drives 22.2 m/s, so holding 12 m behind a 22.2 m/s car is
+    # safe; taken at 25 m/s it would close the gap to ~9 m and need (25² - 22.2²) / 10 + 2
+    follow = _road(("av", 0.0, 0.0, 22.2), ("hv", 17.0, 0.0, 22.2))
+    capped = Snapshot.from_rows(**{**_columns(follow), "speed_limit_mps": [80 / 3.6, np.nan]})
+    assert not safe_requests(follow, [0], LEVELS, 1.0)[0, IDLE]  # no limit: 25 m/s
+    assert safe_requests(capped, [0], LEVELS, 1.0)[0, IDLE]
+
+
 def test_unsafe_requests_become_idle_or_decelerate():
     safe = np.array([[True, True, True, True, True],      # all safe: unchanged
                      [False, True, False, False, True],   # only idle and decelerate

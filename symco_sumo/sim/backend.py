@@ -244,16 +244,18 @@ class SumoBackend:
             row = snap.ids.index(vid)
             level = ctl.states[vid].level
             snap.speed_level[row] = level
-            snap.target_speed_mps[row] = ctl.speed_levels_mps[level]
-            snap.can_change_left[row], snap.can_change_right[row], snap.speed_level_top[row] = \
-                self._options(vid, self.conn.vehicle.getLaneID(vid))
+            (snap.can_change_left[row], snap.can_change_right[row], snap.speed_level_top[row],
+             snap.speed_limit_mps[row]) = self._options(vid, self.conn.vehicle.getLaneID(vid))
+            snap.target_speed_mps[row] = min(ctl.speed_levels_mps[level], snap.speed_limit_mps[row])
 
-    def _options(self, vid: str, lane_id: str) -> tuple[bool, bool, int]:
+    def _options(self, vid: str, lane_id: str) -> tuple[bool, bool, int, float]:
         """What a controlled vehicle's meta-actions can do now: a change left, a change
-        right (sim/control.py's rule) and the top speed level under its lane's limit."""
+        right (sim/control.py's rule), the top speed level under its lane's limit, and
+        that limit [m/s]."""
         ctl = self.controller
         left, right = ctl.lane_targets(self.conn, lane_id)
-        return left is not None, right is not None, ctl.top_level(self.conn.vehicle.getAllowedSpeed(vid))
+        limit = self.conn.vehicle.getAllowedSpeed(vid)
+        return left is not None, right is not None, ctl.top_level(limit), limit
 
     def apply(self, actions: dict[str, int]) -> None:
         """Send one meta-action per controlled vehicle (``0 .. N_ACTIONS-1``)."""
@@ -379,13 +381,15 @@ class SumoBackend:
         states = self.controller.states
         levels_mps = self.controller.speed_levels_mps
         speed_level = np.fromiter((states[v].level if v in states else -1 for v in ids), np.int8, n)
-        target = np.append(np.asarray(levels_mps, float), math.nan)[speed_level]  # index -1: NaN
         changed = np.fromiter((v in states and states[v].last_changed for v in ids), bool, n)
         can_left, can_right = np.zeros(n, bool), np.zeros(n, bool)
         top = np.full(n, -1, np.int8)
+        limit = np.full(n, math.nan)
         for row, vid in enumerate(ids):
             if vid in states:
-                can_left[row], can_right[row], top[row] = self._options(vid, lanes[row])
+                can_left[row], can_right[row], top[row], limit[row] = self._options(vid, lanes[row])
+        # the level's speed, capped at the lane's limit (what Controller._send drives); index -1: NaN
+        target = np.fmin(np.append(np.asarray(levels_mps, float), math.nan)[speed_level], limit)
         if ids != self._static_ids:  # vehicles came or went: rebuild the static columns
             vtype = self._vtype
             for vid in ids:
@@ -422,6 +426,7 @@ class SumoBackend:
             collided=collided, odometer_m=np.array(odometer, float).reshape(n), prev_accel=prev_accel,
             speed_level=speed_level, target_speed_mps=target, lane_changed=changed,
             can_change_left=can_left, can_change_right=can_right, speed_level_top=top,
+            speed_limit_mps=limit,
             mission_merged=merged, mission_present=mission_present,
         )
         self._last_snapshot = snap
