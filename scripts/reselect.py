@@ -1,0 +1,155 @@
+"""Re-select a run's deployed network on a wider validation set than its in-run checks.
+
+A run's ``best.pt`` is the best of its in-run validation checks (a few networks, tens of
+episodes). When those checks cannot tell its networks apart, this script takes the run's
+``--top`` checks by the same score, replays each kept network (``policies/``, a run with
+``--keep-every``) on more networks and episodes, and names the best by the same rule
+(crash rate + merge-failed rate over all its episodes, then the longer distance):
+
+    python scripts/reselect.py --run runs/fix_s0 \\
+        --networks gen:10-12 gen:18-20 gen:22 gen:24-26 --episodes 20 --top 6 --out DIR
+
+The episodes use seeds ``--seed + i`` (default 600,000: apart from training seeds, the
+in-run validation seeds from 500,000 and the test seeds from 10,000), the same on every
+network and for every candidate. None of ``--networks`` may be one the run trained on,
+and a test network should not be among them either: choosing on it would choose on the
+test set. Each network plays with the shield, observation and reward the run trained with.
+
+Writes OUT/reselect.csv (one row per candidate and network, rewritten after every row; a
+rerun with the same OUT skips the rows it holds) and OUT/reselect.md (one row per
+candidate, the winner first).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from symco_sumo.commands.evaluate import checkpoint_env, checkpoint_networks
+from symco_sumo.environment import MergeParallelEnv
+from symco_sumo.errors import SymcoError
+from symco_sumo.files import write_csv, write_text
+from symco_sumo.rollout import run_episodes
+from symco_sumo.scenarios import expand_networks, same_network
+from symco_sumo.training import greedy_policy
+from symco_sumo.training.selection import validation_score
+
+RESELECT_SEED = 600_000
+
+
+def short(net: str) -> str:
+    """A network's name for the table: ``gen_18`` for ``runs/generated/gen_18/gen_18.net.xml``."""
+    return Path(net).name.removesuffix(".net.xml")
+
+
+def candidates(run: Path, top: int) -> list[tuple[int, Path, dict]]:
+    """The run's ``top`` validation checks by its own score whose network was kept:
+    ``(episode, weights file, check record)``, best first."""
+    log_path = run / "validation_log.csv"
+    if not log_path.is_file():
+        raise SymcoError(f"--run {run}: no validation_log.csv (a run trained with --validate-every)")
+    log = pd.read_csv(log_path)
+    if log.empty:
+        raise SymcoError(f"--run {run}: validation_log.csv has no checks yet")
+    log["key"] = [validation_score([r]) for r in log.to_dict("records")]
+    out = []
+    for rec in sorted(log.to_dict("records"), key=lambda r: (r["key"], r["episode"])):
+        path = run / "policies" / f"policy_{int(rec['episode']):06d}.pt"
+        if path.is_file():
+            out.append((int(rec["episode"]), path, rec))
+        if len(out) == top:
+            break
+    if not out:
+        raise SymcoError(f"--run {run}: none of its checked networks was kept under policies/ "
+                         "(train with --keep-every a multiple of --validate-every)")
+    return out
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--run", required=True, type=Path, help="a run directory with validation_log.csv and policies/")
+    p.add_argument("--networks", nargs="+", required=True, metavar="NET",
+                   help="the selection networks, the forms of `symco train --networks`; none of the run's training networks")
+    p.add_argument("--episodes", type=int, default=20, help="episodes per network and candidate (default 20)")
+    p.add_argument("--top", type=int, default=6, help="how many of the run's best checks to replay (default 6)")
+    p.add_argument("--seed", type=int, default=RESELECT_SEED, help=f"first episode seed (default {RESELECT_SEED:,})")
+    p.add_argument("--randomness", default="low", help="low, medium, high or a number (default low)")
+    p.add_argument("--out", required=True, type=Path, help="directory for reselect.csv and reselect.md")
+    args = p.parse_args()
+    try:
+        run(args)
+    except SymcoError as e:
+        sys.exit(f"error: {e}")
+
+
+def run(args) -> None:
+    if args.episodes < 1 or args.top < 1:
+        raise SymcoError(f"--episodes and --top: expected positive integers, got {args.episodes} and {args.top}")
+    picks = candidates(args.run, args.top)
+    pool = expand_networks(args.networks)
+    trained = checkpoint_env(picks[0][1]) | checkpoint_networks(picks[0][1])
+    for net in pool:
+        clash = next((t for t in trained["train_networks"] if same_network(net, t)), None)
+        if clash is not None:
+            raise SymcoError(f"--networks: {net} is one of the run's training networks ({clash})")
+    csv = args.out / "reselect.csv"
+    done = pd.read_csv(csv) if csv.exists() else pd.DataFrame(columns=["episode", "network"])
+    have = set(zip(done["episode"].astype(int), done["network"], strict=True))
+    rows = done.to_dict("records")
+    env = MergeParallelEnv(networks=pool, randomness=args.randomness, observation=trained["observation"],
+                           reward=trained["reward"], shield=trained["shield"],
+                           shield_margin_m=trained["shield_margin_m"])
+    try:
+        for episode, path, rec in picks:
+            policy, _ = greedy_policy(path, device="cpu")
+            for net in pool:
+                if (episode, net) in have:
+                    continue
+                df = run_episodes(env, policy, args.episodes, args.seed, randomness=args.randomness, network=net,
+                                  desc=f"episode {episode} on {short(net)}")
+                rows.append({"episode": episode, "weights": str(path), "network": net, "episodes": len(df),
+                             "crashed": df["crashed"].mean(), "merge_failed": df["merge_failed"].mean(),
+                             "distance_travelled_m": df["distance_travelled_m"].mean(),
+                             "run_check_crashed": rec["crashed"], "run_check_merge_failed": rec["merge_failed"]})
+                write_csv(csv, pd.DataFrame(rows), index=False)
+    finally:
+        env.close()
+    write_text(args.out / "reselect.md", table(pd.DataFrame(rows), args))
+    print(f"wrote {csv} and {args.out / 'reselect.md'}")
+
+
+def table(df: pd.DataFrame, args) -> str:
+    """One row per candidate, by the selection rule, the winner first."""
+    rows = []
+    for episode, part in df.groupby("episode"):
+        n = part["episodes"]  # every network weighs its episodes
+        metrics = {c: float((part[c] * n).sum() / n.sum()) for c in ("crashed", "merge_failed", "distance_travelled_m")}
+        rows.append({"episode": int(episode), "weights": part["weights"].iloc[0], **metrics,
+                     "worst_merge_failed": float(part["merge_failed"].max()),
+                     "worst_network": short(part.loc[part["merge_failed"].idxmax(), "network"]),
+                     "run_check": f"{100 * part['run_check_crashed'].iloc[0]:.1f} / "
+                                  f"{100 * part['run_check_merge_failed'].iloc[0]:.1f}",
+                     "key": validation_score([metrics])})
+    rows.sort(key=lambda r: (r["key"], r["episode"]))
+    nets = ", ".join(sorted({short(n) for n in df["network"]}))
+    lines = [f"Re-selection of `{args.run}`: its {len(rows)} best kept checks replayed on {nets}, "
+             f"{int(df['episodes'].iloc[0])} episodes each (seeds {args.seed:,}..), randomness {args.randomness}. "
+             "Rule: crash rate + merge-failed rate over all episodes, then the longer distance "
+             "(the in-run rule, training/selection.py). Command: `python scripts/reselect.py "
+             f"--run {args.run} --networks {' '.join(args.networks)} --episodes {args.episodes} "
+             f"--top {args.top} --seed {args.seed} --out {args.out}`.", "",
+             "| rank | episode | weights | crashed % | merge failed % | worst network (merge failed %) "
+             "| distance m | run's own check (crashed / merge failed %) |",
+             "|---|---|---|---|---|---|---|---|"]
+    for k, r in enumerate(rows, 1):
+        lines.append(f"| {k} | {r['episode']} | `{r['weights']}` | {100 * r['crashed']:.1f} | "
+                     f"{100 * r['merge_failed']:.1f} | {r['worst_network']} ({100 * r['worst_merge_failed']:.0f}) | "
+                     f"{r['distance_travelled_m']:.0f} | {r['run_check']} |")
+    return "\n".join(lines) + "\n"
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,59 @@
+"""`scripts/reselect.py` in a subprocess: a run's best checks replayed on other networks,
+ranked by the in-run rule; resumable; bad input is one line."""
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[1]
+SCRIPT = ROOT / "scripts" / "reselect.py"
+MODEL = ROOT / "models" / "sc_hv_sim_w05_polyak_v2.pt"  # trained on merge_paper alone
+
+
+def reselect(*args):
+    return subprocess.run([sys.executable, str(SCRIPT), *map(str, args)], capture_output=True, text=True,
+                          timeout=300, cwd=ROOT)
+
+
+def _run(tmp_path):
+    """A run directory as `symco train --keep-every 50` leaves one: three checks, two kept."""
+    run = tmp_path / "run"
+    (run / "policies").mkdir(parents=True)
+    for episode in (50, 150):
+        shutil.copy(MODEL, run / "policies" / f"policy_{episode:06d}.pt")
+    pd.DataFrame({"episode": [50, 100, 150], "crashed": [0.0, 0.0, 0.1], "merge_failed": [0.3, 0.1, 0.0],
+                  "distance_travelled_m": [300.0, 300.0, 300.0], "episodes": [10, 10, 10],
+                  "networks": ["x"] * 3}).to_csv(run / "validation_log.csv", index=False)
+    return run
+
+
+def test_the_best_kept_checks_are_replayed_and_ranked(tmp_path):
+    run, out = _run(tmp_path), tmp_path / "out"
+    r = reselect("--run", run, "--networks", "merge_2lane", "merge_curve", "--episodes", 1, "--top", 2, "--out", out)
+    assert r.returncode == 0, r.stderr
+    rows = pd.read_csv(out / "reselect.csv")
+    # episode 100 scored best in the run but was not kept; 150 (0.1) then 50 (0.3)
+    assert list(rows["episode"]) == [150, 150, 50, 50]
+    assert list(rows["network"]) == ["merge_2lane", "merge_curve"] * 2
+    assert set(rows["episodes"]) == {1}
+    table = (out / "reselect.md").read_text()
+    # the same weights on the same seeds: a tie, which the earlier episode wins
+    assert table.index("| 1 | 50 |") < table.index("| 2 | 150 |")
+    assert "| 1 | 50 | " in table and "10.0 / 0.0 |" in table  # the run's own check of episode 150
+    # a rerun finds every row done and plays nothing
+    r = reselect("--run", run, "--networks", "merge_2lane", "merge_curve", "--episodes", 1, "--top", 2, "--out", out)
+    assert r.returncode == 0 and "episode 150 on" not in r.stderr, r.stderr
+    assert len(pd.read_csv(out / "reselect.csv")) == 4
+
+
+def test_bad_input_is_one_line_and_writes_nothing(tmp_path):
+    run, out = _run(tmp_path), tmp_path / "out"
+    for args, needle in (((run, "merge_paper"), "is one of the run's training networks"),
+                         ((tmp_path, "merge_2lane"), "no validation_log.csv"),
+                         ((run, "nowhere"), "nowhere")):
+        r = reselect("--run", args[0], "--networks", args[1], "--episodes", 1, "--out", out)
+        assert r.returncode != 0 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
+        assert not out.exists()
