@@ -4,7 +4,9 @@ A run's ``best.pt`` is the best of its in-run validation checks (a few networks,
 episodes). When those checks cannot tell its networks apart, this script takes the run's
 ``--top`` checks by the same score, replays each kept network (``policies/``, a run with
 ``--keep-every``) on more networks and episodes, and names the best by the same rule
-(crash rate + merge-failed rate over all its episodes, then the longer distance):
+(crash rate + merge-failed rate over all its episodes, then the longer distance).
+``--candidates`` adds checked episodes chosen on other grounds, e.g. where the training
+episodes merged best (training data, not test data):
 
     python scripts/reselect.py --run runs/fix_s0 \\
         --networks gen:10-12 gen:18-20 gen:22 gen:24-26 --episodes 20 --top 6 --out DIR
@@ -45,9 +47,10 @@ def short(net: str) -> str:
     return Path(net).name.removesuffix(".net.xml")
 
 
-def candidates(run: Path, top: int) -> list[tuple[int, Path, dict]]:
-    """The run's ``top`` validation checks by its own score whose network was kept:
-    ``(episode, weights file, check record)``, best first."""
+def candidates(run: Path, top: int, extra: tuple[int, ...] = ()) -> list[tuple[int, Path, dict]]:
+    """The run's ``top`` validation checks by its own score whose network was kept, then
+    the checks of episodes ``extra`` (each must be kept): ``(episode, weights file, check
+    record)``."""
     log_path = run / "validation_log.csv"
     if not log_path.is_file():
         raise SymcoError(f"--run {run}: no validation_log.csv (a run trained with --validate-every)")
@@ -55,13 +58,20 @@ def candidates(run: Path, top: int) -> list[tuple[int, Path, dict]]:
     if log.empty:
         raise SymcoError(f"--run {run}: validation_log.csv has no checks yet")
     log["key"] = [validation_score([r]) for r in log.to_dict("records")]
+    kept = lambda episode: run / "policies" / f"policy_{int(episode):06d}.pt"  # noqa: E731
     out = []
     for rec in sorted(log.to_dict("records"), key=lambda r: (r["key"], r["episode"])):
-        path = run / "policies" / f"policy_{int(rec['episode']):06d}.pt"
-        if path.is_file():
-            out.append((int(rec["episode"]), path, rec))
         if len(out) == top:
             break
+        if kept(rec["episode"]).is_file():
+            out.append((int(rec["episode"]), kept(rec["episode"]), rec))
+    records = {int(r["episode"]): r for r in log.to_dict("records")}
+    for episode in extra:
+        if episode not in records or not kept(episode).is_file():
+            raise SymcoError(f"--candidates {episode}: the run has no check of that episode with its network "
+                             f"kept ({kept(episode)})")
+        if episode not in [e for e, _, _ in out]:
+            out.append((episode, kept(episode), records[episode]))
     if not out:
         raise SymcoError(f"--run {run}: none of its checked networks was kept under policies/ "
                          "(train with --keep-every a multiple of --validate-every)")
@@ -75,6 +85,8 @@ def main() -> None:
                    help="the selection networks, the forms of `symco train --networks`; none of the run's training networks")
     p.add_argument("--episodes", type=int, default=20, help="episodes per network and candidate (default 20)")
     p.add_argument("--top", type=int, default=6, help="how many of the run's best checks to replay (default 6)")
+    p.add_argument("--candidates", type=int, nargs="+", default=(), metavar="EPISODE",
+                   help="replay these checked episodes too (say, the peak of the training episodes' merges)")
     p.add_argument("--seed", type=int, default=RESELECT_SEED, help=f"first episode seed (default {RESELECT_SEED:,})")
     p.add_argument("--randomness", default="low", help="low, medium, high or a number (default low)")
     p.add_argument("--out", required=True, type=Path, help="directory for reselect.csv and reselect.md")
@@ -88,7 +100,7 @@ def main() -> None:
 def run(args) -> None:
     if args.episodes < 1 or args.top < 1:
         raise SymcoError(f"--episodes and --top: expected positive integers, got {args.episodes} and {args.top}")
-    picks = candidates(args.run, args.top)
+    picks = candidates(args.run, args.top, tuple(args.candidates))
     pool = expand_networks(args.networks)
     trained = checkpoint_env(picks[0][1]) | checkpoint_networks(picks[0][1])
     for net in pool:
@@ -135,12 +147,16 @@ def table(df: pd.DataFrame, args) -> str:
                      "key": validation_score([metrics])})
     rows.sort(key=lambda r: (r["key"], r["episode"]))
     nets = ", ".join(sorted({short(n) for n in df["network"]}))
-    lines = [f"Re-selection of `{args.run}`: its {len(rows)} best kept checks replayed on {nets}, "
+    picked = f"its {args.top} best kept checks" + (f" and episodes {', '.join(map(str, args.candidates))}"
+                                                    if args.candidates else "")
+    lines = [f"Re-selection of `{args.run}`: {picked} ({len(rows)} networks) replayed on {nets}, "
              f"{int(df['episodes'].iloc[0])} episodes each (seeds {args.seed:,}..), randomness {args.randomness}. "
              "Rule: crash rate + merge-failed rate over all episodes, then the longer distance "
              "(the in-run rule, training/selection.py). Command: `python scripts/reselect.py "
              f"--run {args.run} --networks {' '.join(args.networks)} --episodes {args.episodes} "
-             f"--top {args.top} --seed {args.seed} --out {args.out}`.", "",
+             f"--top {args.top}"
+             f"{(' --candidates ' + ' '.join(map(str, args.candidates))) if args.candidates else ''} "
+             f"--seed {args.seed} --out {args.out}`.", "",
              "| rank | episode | weights | crashed % | merge failed % | worst network (merge failed %) "
              "| distance m | run's own check (crashed / merge failed %) |",
              "|---|---|---|---|---|---|---|---|"]

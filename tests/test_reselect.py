@@ -49,11 +49,21 @@ def test_the_best_kept_checks_are_replayed_and_ranked(tmp_path):
     assert len(pd.read_csv(out / "reselect.csv")) == 4
 
 
+def test_candidates_add_episodes_beyond_the_top_checks(tmp_path):
+    run, out = _run(tmp_path), tmp_path / "out"
+    r = reselect("--run", run, "--networks", "merge_2lane", "--episodes", 1, "--top", 1, "--candidates", 50,
+                 "--out", out)
+    assert r.returncode == 0, r.stderr
+    assert list(pd.read_csv(out / "reselect.csv")["episode"]) == [150, 50]
+    assert "its 1 best kept checks and episodes 50 (2 networks)" in (out / "reselect.md").read_text()
+
+
 def test_bad_input_is_one_line_and_writes_nothing(tmp_path):
     run, out = _run(tmp_path), tmp_path / "out"
     for args, needle in (((run, "merge_paper"), "is one of the run's training networks"),
                          ((tmp_path, "merge_2lane"), "no validation_log.csv"),
-                         ((run, "nowhere"), "nowhere")):
-        r = reselect("--run", args[0], "--networks", args[1], "--episodes", 1, "--out", out)
+                         ((run, "nowhere"), "nowhere"),
+                         ((run, "merge_2lane", "--candidates", 100), "--candidates 100: the run has no check")):
+        r = reselect("--run", args[0], "--networks", *args[1:], "--episodes", 1, "--out", out)
         assert r.returncode != 0 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
         assert not out.exists()
