@@ -14,6 +14,7 @@ with ``symco evaluate --checkpoint models/NAME.pt --episodes 200 --randomness LE
 from __future__ import annotations
 
 import argparse
+import re
 from pathlib import Path
 
 import pandas as pd
@@ -25,6 +26,7 @@ from symco_sumo.files import read_json, write_csv, write_text, write_torch
 from symco_sumo.policies import make_policy
 from symco_sumo.rollout import mean_ci, run_episodes, scripted, wilson_pct
 from symco_sumo.training import TrainConfig, greedy_policy, policy_file
+from symco_sumo.training.config import WEIGHTS
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -49,7 +51,11 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("run", help="a training run directory")
     p.add_argument("--name", required=True, help="model name: models/NAME.pt and models/NAME.md")
-    p.add_argument("--weights", default="auto", help="which weights of the run (default auto = best.pt)")
+    p.add_argument("--weights", default="auto",
+                   help="which weights of the run: auto (= best.pt), best, latest, disseminated, or a file of the "
+                        "run such as policies/policy_000650.pt (a network kept by --keep-every)")
+    p.add_argument("--selection", metavar="MD", default=None,
+                   help="the re-selection table (scripts/reselect.py's reselect.md) that chose --weights, for the card")
     p.add_argument("--command", required=True, help="the command that trained the run (for the card)")
     p.add_argument("--commit", required=True, help="the commit the run was trained on (for the card)")
     p.add_argument("--episodes", type=int, default=200, help="test episodes per randomness level")
@@ -63,7 +69,8 @@ def main() -> None:
     args = p.parse_args()
 
     run = Path(args.run)
-    src = policy_file(run, args.weights)
+    kept = run / args.weights
+    src = kept if args.weights not in WEIGHTS and kept.is_file() else policy_file(run, args.weights)
     manifest = read_json(run / "config.json", "run config")
     cfg = TrainConfig.from_dict(manifest["config"])
     agent = DQNAgent.load(src, device="cpu")
@@ -121,9 +128,7 @@ def main() -> None:
         *([f"- safety shield on (`--shield`, margin {cfg.env.shield_margin_m:g} m; docs/scenario.md): in training, "
            "validation and every test below, the scripted rows too; `symco evaluate` and `render` use it by default, "
            "`--no-shield` turns it off"] if cfg.env.shield else []),
-        f"- deployed network: the best validation check, episode {best.get('episode', '?')} "
-        f"(crashed {100 * best.get('crashed', float('nan')):.0f} %, merge failed "
-        f"{100 * best.get('merge_failed', float('nan')):.0f} % on {best.get('episodes', '?')} validation episodes)",
+        _deployed(src, best, vlog, args.selection),
         "", "## Test (seeds 10000.., never trained or selected on)", "",
         *(["On the pool of training networks (each episode's network drawn from its seed, as in training; "
            "`symco evaluate --networks` plays each network on its own instead, as in the per-network table).", ""]
@@ -135,6 +140,9 @@ def main() -> None:
         lines.append(f"| {row['policy']} | {row['randomness']} | {row['crashed_pct']:.1f} [{row['crashed_ci_low']:.1f}, "
                      f"{row['crashed_ci_high']:.1f}] | {row['merge_failed_pct']:.1f} [{row['merge_failed_ci_low']:.1f}, "
                      f"{row['merge_failed_ci_high']:.1f}] | {row['distance_travelled_m']:.0f} |")
+    if args.selection:
+        lines += ["", "## Selection", "", f"From `{args.selection}` (scripts/reselect.py).", "",
+                  Path(args.selection).read_text(encoding="utf-8").strip()]
     if args.networks_table:
         lines += ["", "## Test per network", "", f"From `{args.networks_table}` (scripts/cross_scenario.py).", "",
                   Path(args.networks_table).read_text(encoding="utf-8").strip()]
@@ -151,6 +159,22 @@ def main() -> None:
                          f"{v['distance_travelled_m']:.0f} |{cells}")
     write_text(Path(args.models) / f"{args.name}.md", "\n".join(lines) + "\n")
     print(f"wrote {model} and {Path(args.models) / f'{args.name}.md'}")
+
+
+def _deployed(src: Path, best: dict, vlog: pd.DataFrame, selection: str | None) -> str:
+    """The card's line on which network of the run is shipped, and why."""
+    kept = re.fullmatch(r"policy_(\d+)\.pt", src.name)
+    if not kept:
+        return (f"- deployed network: the best validation check, episode {best.get('episode', '?')} "
+                f"(crashed {100 * best.get('crashed', float('nan')):.0f} %, merge failed "
+                f"{100 * best.get('merge_failed', float('nan')):.0f} % on {best.get('episodes', '?')} validation episodes)")
+    episode = int(kept.group(1))
+    check = vlog[vlog["episode"] == episode] if not vlog.empty else vlog
+    own = (f"; its own validation check: crashed {100 * check['crashed'].iloc[0]:.0f} %, merge failed "
+           f"{100 * check['merge_failed'].iloc[0]:.0f} % on {int(check['episodes'].iloc[0])} episodes" if len(check) else "")
+    why = (f", chosen by re-selection on more networks (`{selection}`, the Selection section below)" if selection
+           else "")
+    return f"- deployed network: the network of episode {episode:,} (`{src.parent.name}/{src.name}`){why}{own}"
 
 
 if __name__ == "__main__":

@@ -15,3 +15,17 @@ def test_card_names_warm_start_relative_to_the_repository(tmp_path):
     assert export_model._shown("models/a.pt") == "models/a.pt"
     outside = str(tmp_path / "b.pt")
     assert export_model._shown(outside) == outside
+
+
+def test_card_says_which_network_is_deployed_and_why():
+    import pandas as pd
+
+    best = {"episode": 1150, "crashed": 0.0, "merge_failed": 0.267, "episodes": 30}
+    vlog = pd.DataFrame({"episode": [650, 1150], "crashed": [0.0, 0.0], "merge_failed": [0.4, 0.267],
+                         "episodes": [30, 30]})
+    line = export_model._deployed(Path("runs/r/best.pt"), best, vlog, None)
+    assert "the best validation check, episode 1150" in line and "merge failed 27 %" in line
+    line = export_model._deployed(Path("runs/r/policies/policy_000650.pt"), best, vlog, "docs/rs.md")
+    assert "the network of episode 650 (`policies/policy_000650.pt`)" in line
+    assert "chosen by re-selection on more networks (`docs/rs.md`" in line and "merge failed 40 % on 30" in line
+    assert "re-selection" not in export_model._deployed(Path("runs/r/policies/policy_000650.pt"), best, vlog, None)
