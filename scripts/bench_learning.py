@@ -420,6 +420,8 @@ def main() -> None:
             continue
         rows.append(summarize(run, recipe, seed) | {"limit_min": limits[recipe]})
         print(rows[-1], flush=True)
+    if not rows:
+        sys.exit(f"error: no run in {out} has a train log yet (nothing to table; a longer --time-limit trains more)")
     table = pd.DataFrame(rows)
     table.to_csv(out / "bench.csv", index=False)
     print(table.to_string(index=False, float_format=lambda v: f"{v:.2f}"))

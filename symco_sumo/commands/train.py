@@ -213,7 +213,8 @@ def register(sub) -> None:
     p.add_argument("--out", required=True, metavar="DIR", help="run directory, e.g. runs/sc_hv")
     p.add_argument("--resume", action="store_true", help="continue the run in --out from its last checkpoint")
     p.add_argument("--time-limit", dest="time_limit", type=positive_float, default=None, metavar="MIN",
-                   help="stop after MIN minutes of wall time, with a checkpoint (resume with --resume)")
+                   help="stop after MIN minutes of wall time (counted once the simulations are set up), "
+                        "with a checkpoint (resume with --resume)")
     add_quiet(p)
     p.set_defaults(func=run)
 

@@ -106,7 +106,9 @@ class Trainer:
         time_limit_s: float | None = None,
     ):
         """``time_limit_s``: stop (with a checkpoint, as on SIGTERM) once this much wall time
-        has passed in this invocation; ``--resume`` continues from there."""
+        has passed in this invocation's training loop (counted once the workers and their
+        simulations are set up, so any positive limit trains at least one batch);
+        ``--resume`` continues from there."""
         self.config = config
         self.time_limit_s = time_limit_s
         self.run_dir = Path(run_dir)
@@ -152,9 +154,9 @@ class Trainer:
         try:
             agent, episode, frozen, best = self._restore()
             env_steps = self._env_steps
-            t0 = time.perf_counter()
             with self._signals(), self._workers() as pool, self._board() as board, \
                     self._progress(episode) as bar:
+                t0 = time.perf_counter()  # the time limit counts from here, the simulations set up
                 while episode < self.config.episodes and not self._should_stop(t0):
                     with self._timed("collect_s"):
                         batch = self._collect(pool, agent, frozen, episode)
