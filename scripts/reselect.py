@@ -13,9 +13,10 @@ episodes merged best (training data, not test data):
 
 The episodes use seeds ``--seed + i`` (default 600,000: apart from training seeds, the
 in-run validation seeds from 500,000 and the test seeds from 10,000), the same on every
-network and for every candidate. None of ``--networks`` may be one the run trained on,
-and a test network should not be among them either: choosing on it would choose on the
-test set. Each network plays with the shield, observation and reward the run trained with.
+network and for every candidate. None of ``--networks`` may be one the run trained on
+unless ``--with-training-networks`` (on these seeds they are training data the run never
+played), and a held-out test network should not be among them: choosing on it would
+choose on the test set. Each network plays with the shield, observation and reward the run trained with.
 
 Writes OUT/reselect.csv (one row per candidate and network, rewritten after every row; a
 rerun with the same OUT skips the rows it holds) and OUT/reselect.md (one row per
@@ -87,6 +88,9 @@ def main() -> None:
     p.add_argument("--top", type=int, default=6, help="how many of the run's best checks to replay (default 6)")
     p.add_argument("--candidates", type=int, nargs="+", default=(), metavar="EPISODE",
                    help="replay these checked episodes too (say, the peak of the training episodes' merges)")
+    p.add_argument("--with-training-networks", action="store_true",
+                   help="allow the run's training networks among --networks (training data, on seeds it never "
+                        "trained on): a network that forgot one of them shows it")
     p.add_argument("--seed", type=int, default=RESELECT_SEED, help=f"first episode seed (default {RESELECT_SEED:,})")
     p.add_argument("--randomness", default="low", help="low, medium, high or a number (default low)")
     p.add_argument("--out", required=True, type=Path, help="directory for reselect.csv and reselect.md")
@@ -105,7 +109,7 @@ def run(args) -> None:
     trained = checkpoint_env(picks[0][1]) | checkpoint_networks(picks[0][1])
     for net in pool:
         clash = next((t for t in trained["train_networks"] if same_network(net, t)), None)
-        if clash is not None:
+        if clash is not None and not args.with_training_networks:
             raise SymcoError(f"--networks: {net} is one of the run's training networks ({clash})")
     csv = args.out / "reselect.csv"
     done = pd.read_csv(csv) if csv.exists() else pd.DataFrame(columns=["episode", "network"])
@@ -155,7 +159,8 @@ def table(df: pd.DataFrame, args) -> str:
              "(the in-run rule, training/selection.py). Command: `python scripts/reselect.py "
              f"--run {args.run} --networks {' '.join(args.networks)} --episodes {args.episodes} "
              f"--top {args.top}"
-             f"{(' --candidates ' + ' '.join(map(str, args.candidates))) if args.candidates else ''} "
+             f"{(' --candidates ' + ' '.join(map(str, args.candidates))) if args.candidates else ''}"
+             f"{' --with-training-networks' if args.with_training_networks else ''} "
              f"--seed {args.seed} --out {args.out}`.", "",
              "| rank | episode | weights | crashed % | merge failed % | worst network (merge failed %) "
              "| distance m | run's own check (crashed / merge failed %) |",

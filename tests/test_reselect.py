@@ -56,6 +56,12 @@ def test_candidates_add_episodes_beyond_the_top_checks(tmp_path):
     assert r.returncode == 0, r.stderr
     assert list(pd.read_csv(out / "reselect.csv")["episode"]) == [150, 50]
     assert "its 1 best kept checks and episodes 50 (2 networks)" in (out / "reselect.md").read_text()
+    # training networks are refused unless asked for; then they join the same table
+    r = reselect("--run", run, "--networks", "merge_2lane", "merge_paper", "--episodes", 1, "--top", 1,
+                 "--candidates", 50, "--with-training-networks", "--out", out)
+    assert r.returncode == 0, r.stderr
+    assert sorted(pd.read_csv(out / "reselect.csv")["network"]) == ["merge_2lane"] * 2 + ["merge_paper"] * 2
+    assert "--with-training-networks" in (out / "reselect.md").read_text()
 
 
 def test_bad_input_is_one_line_and_writes_nothing(tmp_path):
