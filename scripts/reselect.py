@@ -59,7 +59,10 @@ def candidates(run: Path, top: int, extra: tuple[int, ...] = ()) -> list[tuple[i
     if log.empty:
         raise SymcoError(f"--run {run}: validation_log.csv has no checks yet")
     log["key"] = [validation_score([r]) for r in log.to_dict("records")]
-    kept = lambda episode: run / "policies" / f"policy_{int(episode):06d}.pt"  # noqa: E731
+
+    def kept(episode) -> Path:  # where --keep-every saved the network of that episode
+        return run / "policies" / f"policy_{int(episode):06d}.pt"
+
     out = []
     for rec in sorted(log.to_dict("records"), key=lambda r: (r["key"], r["episode"])):
         if len(out) == top:

@@ -73,3 +73,29 @@ def test_bad_input_is_one_line_and_writes_nothing(tmp_path):
         r = reselect("--run", args[0], "--networks", *args[1:], "--episodes", 1, "--out", out)
         assert r.returncode != 0 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
         assert not out.exists()
+
+
+def test_the_table_ranks_by_the_in_run_rule():
+    """The pooled crash + merge-failed rate decides, whatever the episode order; a tie goes
+    to the longer distance."""
+    import argparse
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("reselect", SCRIPT)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    row = dict(weights="w", episodes=10, run_check_crashed=0.0, run_check_merge_failed=0.0)
+    df = pd.DataFrame([
+        {**row, "episode": 50, "network": "a", "crashed": 0.0, "merge_failed": 0.4, "distance_travelled_m": 300.0},
+        {**row, "episode": 50, "network": "b", "crashed": 0.0, "merge_failed": 0.0, "distance_travelled_m": 300.0},
+        {**row, "episode": 900, "network": "a", "crashed": 0.1, "merge_failed": 0.0, "distance_travelled_m": 300.0},
+        {**row, "episode": 900, "network": "b", "crashed": 0.0, "merge_failed": 0.0, "distance_travelled_m": 300.0},
+        {**row, "episode": 450, "network": "a", "crashed": 0.0, "merge_failed": 0.1, "distance_travelled_m": 320.0},
+        {**row, "episode": 450, "network": "b", "crashed": 0.0, "merge_failed": 0.0, "distance_travelled_m": 320.0},
+    ])
+    args = argparse.Namespace(run="r", top=3, candidates=(), networks=["a", "b"], episodes=10, seed=600_000,
+                              randomness="low", with_training_networks=False, out="o")
+    text = mod.table(df, args)
+    # 900 and 450 both score 0.05; 450 drove further. 50 scores 0.2.
+    assert text.index("| 1 | 450 |") < text.index("| 2 | 900 |") < text.index("| 3 | 50 |")
+    assert "| 3 | 50 | `w` | 0.0 | 20.0 | a (40) |" in text

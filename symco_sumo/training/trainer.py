@@ -107,7 +107,7 @@ class Trainer:
     ):
         """``time_limit_s``: stop (with a checkpoint, as on SIGTERM) once this much wall time
         has passed in this invocation's training loop (counted once the workers and their
-        simulations are set up, so any positive limit trains at least one batch);
+        simulations are set up, so a limit shorter than the setup still trains a first batch);
         ``--resume`` continues from there."""
         self.config = config
         self.time_limit_s = time_limit_s

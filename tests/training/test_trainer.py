@@ -188,6 +188,17 @@ def test_time_limit_stops_with_a_checkpoint_and_resumes(tmp_path):
     assert list(pd.read_csv(tmp_path / "run" / "train_log.csv")["episode"]) == [0, 1]
 
 
+def test_a_positive_time_limit_counts_from_the_training_loop(tmp_path):
+    """Setting up the simulations takes longer than 50 ms (SUMO, the network); the limit
+    starts after it, so a 50 ms limit still trains the first episode (counted from the
+    start of ``run`` it trained none)."""
+    from symco_sumo.training import Trainer
+
+    cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=1, validate_every=0)
+    result = Trainer(cfg, tmp_path / "run", progress=False, time_limit_s=0.05).run()
+    assert result["interrupted"] and result["episodes"] == 1
+
+
 @pytest.mark.parametrize("observation", ["velocity_map", "occupancy_grid", "kinematics"])
 def test_each_observation_kind_trains(tmp_path, observation):
     """`symco train --observation KIND` trains 3 episodes; the network fits the observation
