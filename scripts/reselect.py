@@ -6,7 +6,11 @@ episodes). When those checks cannot tell its networks apart, this script takes t
 ``--keep-every``) on more networks and episodes, and names the best by the same rule
 (crash rate + merge-failed rate over all its episodes, then the longer distance).
 ``--candidates`` adds checked episodes chosen on other grounds, e.g. where the training
-episodes merged best (training data, not test data):
+episodes merged best (training data, not test data). ``--rule targets`` ranks instead by
+how far each network is over issue 15's targets (crashed 5 %, merge failed 10 %), averaged
+over the networks: failures under a network's target count for nothing, so a candidate is
+not paid for being perfect on the roads it already holds while it misses another, and the
+targets hold per network:
 
     python scripts/reselect.py --run runs/fix_s0 \\
         --networks gen:10-12 gen:18-20 gen:22 gen:24-26 --episodes 20 --top 6 --out DIR
@@ -41,6 +45,8 @@ from symco_sumo.training import greedy_policy
 from symco_sumo.training.selection import validation_score
 
 RESELECT_SEED = 600_000
+TARGETS = {"crashed": 0.05, "merge_failed": 0.10}  # issue 15, part 3: each network at most these
+RULES = ("pooled", "targets")
 
 
 def short(net: str) -> str:
@@ -94,6 +100,10 @@ def main() -> None:
     p.add_argument("--with-training-networks", action="store_true",
                    help="allow the run's training networks among --networks (training data, on seeds it never "
                         "trained on): a network that forgot one of them shows it")
+    p.add_argument("--rule", choices=RULES, default="pooled",
+                   help="pooled: crash rate + merge-failed rate over all episodes, then the longer distance (the "
+                        "in-run rule; default); targets: the mean over networks of each one's excess over crashed "
+                        f"{TARGETS['crashed']:.0%} and merge failed {TARGETS['merge_failed']:.0%}, then as pooled")
     p.add_argument("--seed", type=int, default=RESELECT_SEED, help=f"first episode seed (default {RESELECT_SEED:,})")
     p.add_argument("--randomness", default="low", help="low, medium, high or a number (default low)")
     p.add_argument("--out", required=True, type=Path, help="directory for reselect.csv and reselect.md")
@@ -140,37 +150,56 @@ def run(args) -> None:
     print(f"wrote {csv} and {args.out / 'reselect.md'}")
 
 
+RULE_TEXT = {
+    "pooled": "Rule: crash rate + merge-failed rate over all episodes, then the longer distance "
+              "(the in-run rule, training/selection.py).",
+    "targets": "Rule (`--rule targets`): the mean over networks of each network's excess over crashed "
+               f"{TARGETS['crashed']:.0%} and merge failed {TARGETS['merge_failed']:.0%} (issue 15's targets), "
+               "then crash rate + merge-failed rate over all episodes, then the longer distance.",
+}
+
+
+def target_excess(part: pd.DataFrame) -> pd.Series:
+    """Per network (row), how far its crash and merge-failed rates are over :data:`TARGETS`."""
+    return sum((part[c] - limit).clip(lower=0.0) for c, limit in TARGETS.items())
+
+
 def table(df: pd.DataFrame, args) -> str:
     """One row per candidate, by the selection rule, the winner first."""
+    rule = args.rule
     rows = []
     for episode, part in df.groupby("episode"):
         n = part["episodes"]  # every network weighs its episodes
         metrics = {c: float((part[c] * n).sum() / n.sum()) for c in ("crashed", "merge_failed", "distance_travelled_m")}
+        excess = target_excess(part)
+        pooled = validation_score([metrics])
         rows.append({"episode": int(episode), "weights": part["weights"].iloc[0], **metrics,
                      "worst_merge_failed": float(part["merge_failed"].max()),
                      "worst_network": short(part.loc[part["merge_failed"].idxmax(), "network"]),
+                     "within": int((excess == 0).sum()), "excess": float(excess.mean()),
                      "run_check": f"{100 * part['run_check_crashed'].iloc[0]:.1f} / "
                                   f"{100 * part['run_check_merge_failed'].iloc[0]:.1f}",
-                     "key": validation_score([metrics])})
+                     "key": ((round(float(excess.mean()), 12), *pooled) if rule == "targets" else pooled)})
     rows.sort(key=lambda r: (r["key"], r["episode"]))
     nets = ", ".join(sorted({short(n) for n in df["network"]}))
     picked = f"its {args.top} best kept checks" + (f" and episodes {', '.join(map(str, args.candidates))}"
                                                     if args.candidates else "")
     lines = [f"Re-selection of `{args.run}`: {picked} ({len(rows)} networks) replayed on {nets}, "
              f"{int(df['episodes'].iloc[0])} episodes each (seeds {args.seed:,}..), randomness {args.randomness}. "
-             "Rule: crash rate + merge-failed rate over all episodes, then the longer distance "
-             "(the in-run rule, training/selection.py). Command: `python scripts/reselect.py "
+             + RULE_TEXT[rule] + " Command: `python scripts/reselect.py "
              f"--run {args.run} --networks {' '.join(args.networks)} --episodes {args.episodes} "
              f"--top {args.top}"
              f"{(' --candidates ' + ' '.join(map(str, args.candidates))) if args.candidates else ''}"
              f"{' --with-training-networks' if args.with_training_networks else ''} "
-             f"--seed {args.seed} --out {args.out}`.", "",
+             f"{' --rule targets' if rule == 'targets' else ''} --seed {args.seed} --out {args.out}`.", "",
              "| rank | episode | weights | crashed % | merge failed % | worst network (merge failed %) "
+             f"| networks within targets (of {df['network'].nunique()}) | mean excess over targets (points) "
              "| distance m | run's own check (crashed / merge failed %) |",
-             "|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for k, r in enumerate(rows, 1):
         lines.append(f"| {k} | {r['episode']} | `{r['weights']}` | {100 * r['crashed']:.1f} | "
                      f"{100 * r['merge_failed']:.1f} | {r['worst_network']} ({100 * r['worst_merge_failed']:.0f}) | "
+                     f"{r['within']} | {100 * r['excess']:.1f} | "
                      f"{r['distance_travelled_m']:.0f} | {r['run_check']} |")
     return "\n".join(lines) + "\n"
 

@@ -75,15 +75,26 @@ def test_bad_input_is_one_line_and_writes_nothing(tmp_path):
         assert not out.exists()
 
 
-def test_the_table_ranks_by_the_in_run_rule():
-    """The pooled crash + merge-failed rate decides, whatever the episode order; a tie goes
-    to the longer distance."""
-    import argparse
+def _module():
     import importlib.util
 
     spec = importlib.util.spec_from_file_location("reselect", SCRIPT)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
+    return mod
+
+
+def _args(rule):
+    import argparse
+
+    return argparse.Namespace(run="r", top=3, candidates=(), networks=["a", "b"], episodes=10, seed=600_000,
+                              randomness="low", with_training_networks=False, out="o", rule=rule)
+
+
+def test_the_table_ranks_by_the_in_run_rule():
+    """The pooled crash + merge-failed rate decides, whatever the episode order; a tie goes
+    to the longer distance."""
+    mod = _module()
     row = dict(weights="w", episodes=10, run_check_crashed=0.0, run_check_merge_failed=0.0)
     df = pd.DataFrame([
         {**row, "episode": 50, "network": "a", "crashed": 0.0, "merge_failed": 0.4, "distance_travelled_m": 300.0},
@@ -93,9 +104,37 @@ def test_the_table_ranks_by_the_in_run_rule():
         {**row, "episode": 450, "network": "a", "crashed": 0.0, "merge_failed": 0.1, "distance_travelled_m": 320.0},
         {**row, "episode": 450, "network": "b", "crashed": 0.0, "merge_failed": 0.0, "distance_travelled_m": 320.0},
     ])
-    args = argparse.Namespace(run="r", top=3, candidates=(), networks=["a", "b"], episodes=10, seed=600_000,
-                              randomness="low", with_training_networks=False, out="o")
-    text = mod.table(df, args)
+    text = mod.table(df, _args("pooled"))
     # 900 and 450 both score 0.05; 450 drove further. 50 scores 0.2.
     assert text.index("| 1 | 450 |") < text.index("| 2 | 900 |") < text.index("| 3 | 50 |")
-    assert "| 3 | 50 | `w` | 0.0 | 20.0 | a (40) |" in text
+    # 50: network a is 30 points over the 10 % target, b within: 1 of 2 within, 15 points on average
+    assert "| 3 | 50 | `w` | 0.0 | 20.0 | a (40) | 1 | 15.0 |" in text
+    assert "the in-run rule" in text and "--rule" not in text
+
+
+def test_the_targets_rule_ranks_by_the_excess_over_each_networks_targets():
+    """Failures under a network's target count for nothing: the candidate perfect on one
+    road and far over on the other loses to the one a little over on both, which the
+    pooled rule ranks the other way; within the targets, the pooled rule breaks the tie."""
+    mod = _module()
+    row = dict(weights="w", episodes=10, run_check_crashed=0.0, run_check_merge_failed=0.0,
+               distance_travelled_m=300.0, crashed=0.0)
+    df = pd.DataFrame([
+        {**row, "episode": 50, "network": "a", "merge_failed": 0.0},   # pooled 0.25; excess (0 + 0.4) / 2
+        {**row, "episode": 50, "network": "b", "merge_failed": 0.5},
+        {**row, "episode": 100, "network": "a", "merge_failed": 0.1},  # pooled 0.26; excess (0 + 0.32) / 2
+        {**row, "episode": 100, "network": "b", "merge_failed": 0.42},
+        {**row, "episode": 150, "network": "a", "merge_failed": 0.1},  # pooled 0.10; excess 0 (both within)
+        {**row, "episode": 150, "network": "b", "merge_failed": 0.1},
+        {**row, "episode": 200, "network": "a", "merge_failed": 0.0},  # pooled 0.05; excess 0, wins the tie
+        {**row, "episode": 200, "network": "b", "merge_failed": 0.1},
+        {**row, "episode": 250, "network": "a", "merge_failed": 0.0, "crashed": 0.2},  # excess 0.15 / 2
+        {**row, "episode": 250, "network": "b", "merge_failed": 0.0},
+    ])
+    pooled, targets = mod.table(df, _args("pooled")), mod.table(df, _args("targets"))
+    assert pooled.index("| 50 |") < pooled.index("| 100 |")
+    order = [targets.index(f"| {e} |") for e in (200, 150, 250, 100, 50)]
+    assert order == sorted(order), targets
+    assert "| 3 | 250 | `w` | 10.0 | 0.0 | a (0) | 1 | 7.5 |" in targets
+    assert "| 4 | 100 | `w` | 0.0 | 26.0 | b (42) | 1 | 16.0 |" in targets
+    assert "--rule targets" in targets and "issue 15's targets" in targets
