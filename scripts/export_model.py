@@ -19,7 +19,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from symco_sumo.agents.dqn import DQNAgent
+from symco_sumo.agents.dqn import DQNAgent, read_checkpoint
 from symco_sumo.commands.evaluate import TEST_SEED
 from symco_sumo.environment import MergeParallelEnv
 from symco_sumo.files import read_json, write_csv, write_text, write_torch
@@ -74,8 +74,10 @@ def main() -> None:
     manifest = read_json(run / "config.json", "run config")
     cfg = TrainConfig.from_dict(manifest["config"])
     agent = DQNAgent.load(src, device="cpu")
+    members = read_checkpoint(src).get("members")  # an ensemble (scripts/make_ensemble.py)
     state = agent.deployable_state(half=True) | {
-        "train_config": manifest["config"], "source": {"run": str(run), "file": src.name, "commit": args.commit}}
+        "train_config": manifest["config"], "source": {"run": str(run), "file": src.name, "commit": args.commit}} | (
+        {"members": members, "combine": agent.config.ensemble_combine} if members else {})
     model = write_torch(Path(args.models) / f"{args.name}.pt", state)
 
     policy, _ = greedy_policy(model, device="cpu")
@@ -128,6 +130,7 @@ def main() -> None:
         *([f"- safety shield on (`--shield`, margin {cfg.env.shield_margin_m:g} m; docs/scenario.md): in training, "
            "validation and every test below, the scripted rows too; `symco evaluate` and `render` use it by default, "
            "`--no-shield` turns it off"] if cfg.env.shield else []),
+        _ensemble(members, agent.config.ensemble_combine, args.selection) if members else
         _deployed(src, best, vlog, args.selection),
         "", "## Test (seeds 10000.., never trained or selected on)", "",
         *(["On the pool of training networks (each episode's network drawn from its seed, as in training; "
@@ -175,6 +178,14 @@ def _deployed(src: Path, best: dict, vlog: pd.DataFrame, selection: str | None) 
     why = (f", chosen by re-selection on more networks (`{selection}`, the Selection section below)" if selection
            else "")
     return f"- deployed network: the network of episode {episode:,} (`{src.parent.name}/{src.name}`){why}{own}"
+
+
+def _ensemble(members: list[dict], combine: str, selection: str | None) -> str:
+    """The card's line on an ensemble's members (``scripts/make_ensemble.py``)."""
+    listed = "; ".join(f"`{_shown(m['file'])}` (trained over {len(m['train_networks'])} networks)" for m in members)
+    why = f", chosen by re-selection (`{selection}`, the Selection section below)" if selection else ""
+    return (f"- deployed network: an ensemble of {len(members)} networks acting on their {combine} Q-values "
+            f"(symco_sumo/agents/ensemble.py){why}: {listed}. The training lines above are its first member's")
 
 
 if __name__ == "__main__":

@@ -25,11 +25,17 @@ choose on the test set. Each network plays with the shield, observation and rewa
 Writes OUT/reselect.csv (one row per candidate and network, rewritten after every row; a
 rerun with the same OUT skips the rows it holds) and OUT/reselect.md (one row per
 candidate, the winner first).
+
+``--combine DIR [DIR ...]`` plays nothing: it ranks the candidates of earlier OUT folders
+(one per run, say) together by ``--rule``, so that the choice across runs is one command.
+Each candidate must have been replayed on the same networks with the same episode count;
+the folders' own reselect.md say with which seeds.
 """
 
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from pathlib import Path
 
@@ -88,11 +94,27 @@ def candidates(run: Path, top: int, extra: tuple[int, ...] = ()) -> list[tuple[i
     return out
 
 
+def file_episode(weights: Path) -> int:
+    """The episode a kept network's file names (``policy_000650.pt``: 650); -1 for any other file."""
+    kept = re.fullmatch(r"policy_(\d+)\.pt", weights.name)
+    if not weights.is_file():
+        raise SymcoError(f"--weights {weights}: no such file")
+    return int(kept.group(1)) if kept else -1
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--run", required=True, type=Path, help="a run directory with validation_log.csv and policies/")
-    p.add_argument("--networks", nargs="+", required=True, metavar="NET",
-                   help="the selection networks, the forms of `symco train --networks`; none of the run's training networks")
+    which = p.add_mutually_exclusive_group(required=True)
+    which.add_argument("--run", type=Path, help="a run directory with validation_log.csv and policies/")
+    which.add_argument("--weights", type=Path, nargs="+", metavar="FILE",
+                       help="instead of a run's checks: replay these weights files (say, an ensemble made by "
+                            "scripts/make_ensemble.py, or shipped models), each one candidate")
+    which.add_argument("--combine", type=Path, nargs="+", metavar="DIR",
+                       help="instead of replaying: rank together the candidates of these earlier --out folders "
+                            "(say, one per run) by --rule; each must hold every network of the others")
+    p.add_argument("--networks", nargs="+", metavar="NET",
+                   help="with --run (required): the selection networks, the forms of `symco train --networks`; "
+                        "none of the run's training networks")
     p.add_argument("--episodes", type=int, default=20, help="episodes per network and candidate (default 20)")
     p.add_argument("--top", type=int, default=6, help="how many of the run's best checks to replay (default 6)")
     p.add_argument("--candidates", type=int, nargs="+", default=(), metavar="EPISODE",
@@ -109,24 +131,33 @@ def main() -> None:
     p.add_argument("--out", required=True, type=Path, help="directory for reselect.csv and reselect.md")
     args = p.parse_args()
     try:
-        run(args)
+        combine(args) if args.combine else run(args)
     except SymcoError as e:
         sys.exit(f"error: {e}")
 
 
 def run(args) -> None:
+    if not args.networks:
+        raise SymcoError("--networks: required with --run (the selection networks)")
     if args.episodes < 1 or args.top < 1:
         raise SymcoError(f"--episodes and --top: expected positive integers, got {args.episodes} and {args.top}")
-    picks = candidates(args.run, args.top, tuple(args.candidates))
+    picks = (candidates(args.run, args.top, tuple(args.candidates)) if args.run is not None
+             else [(file_episode(w), w, {"crashed": float("nan"), "merge_failed": float("nan")}) for w in args.weights])
     pool = expand_networks(args.networks)
-    trained = checkpoint_env(picks[0][1]) | checkpoint_networks(picks[0][1])
+    trained = checkpoint_env(picks[0][1])
+    for _, path, _ in picks[1:]:
+        if args.run is None and checkpoint_env(path) != trained:
+            raise SymcoError(f"--weights {path}: trained with another observation, reward or shield than "
+                             f"{picks[0][1]}; replay them apart")
+    train_networks = [t for _, path, _ in (picks if args.run is None else picks[:1])
+                      for t in checkpoint_networks(path)["train_networks"]]
     for net in pool:
-        clash = next((t for t in trained["train_networks"] if same_network(net, t)), None)
+        clash = next((t for t in train_networks if same_network(net, t)), None)
         if clash is not None and not args.with_training_networks:
             raise SymcoError(f"--networks: {net} is one of the run's training networks ({clash})")
     csv = args.out / "reselect.csv"
-    done = pd.read_csv(csv) if csv.exists() else pd.DataFrame(columns=["episode", "network"])
-    have = set(zip(done["episode"].astype(int), done["network"], strict=True))
+    done = pd.read_csv(csv) if csv.exists() else pd.DataFrame(columns=["weights", "network"])
+    have = set(zip(done["weights"].astype(str), done["network"], strict=True))
     rows = done.to_dict("records")
     env = MergeParallelEnv(networks=pool, randomness=args.randomness, observation=trained["observation"],
                            reward=trained["reward"], shield=trained["shield"],
@@ -135,10 +166,10 @@ def run(args) -> None:
         for episode, path, rec in picks:
             policy, _ = greedy_policy(path, device="cpu")
             for net in pool:
-                if (episode, net) in have:
+                if (str(path), net) in have:
                     continue
                 df = run_episodes(env, policy, args.episodes, args.seed, randomness=args.randomness, network=net,
-                                  desc=f"episode {episode} on {short(net)}")
+                                  desc=f"{path.parent.name}/{path.name} on {short(net)}")
                 rows.append({"episode": episode, "weights": str(path), "network": net, "episodes": len(df),
                              "crashed": df["crashed"].mean(), "merge_failed": df["merge_failed"].mean(),
                              "distance_travelled_m": df["distance_travelled_m"].mean(),
@@ -164,44 +195,95 @@ def target_excess(part: pd.DataFrame) -> pd.Series:
     return sum((part[c] - limit).clip(lower=0.0) for c, limit in TARGETS.items())
 
 
-def table(df: pd.DataFrame, args) -> str:
-    """One row per candidate, by the selection rule, the winner first."""
-    rule = args.rule
+def ranked(df: pd.DataFrame, rule: str) -> list[dict]:
+    """One record per candidate (weights file) of a reselect.csv table, by ``rule``, the
+    winner first; a tie goes to the earlier episode."""
     rows = []
-    for episode, part in df.groupby("episode"):
+    for weights, part in df.groupby("weights", sort=False):
         n = part["episodes"]  # every network weighs its episodes
         metrics = {c: float((part[c] * n).sum() / n.sum()) for c in ("crashed", "merge_failed", "distance_travelled_m")}
         excess = target_excess(part)
         pooled = validation_score([metrics])
-        rows.append({"episode": int(episode), "weights": part["weights"].iloc[0], **metrics,
+        rows.append({"episode": int(part["episode"].iloc[0]), "weights": weights, **metrics,
                      "worst_merge_failed": float(part["merge_failed"].max()),
                      "worst_network": short(part.loc[part["merge_failed"].idxmax(), "network"]),
                      "within": int((excess == 0).sum()), "excess": float(excess.mean()),
-                     "run_check": f"{100 * part['run_check_crashed'].iloc[0]:.1f} / "
-                                  f"{100 * part['run_check_merge_failed'].iloc[0]:.1f}",
+                     "run_check": ("—" if pd.isna(part["run_check_crashed"].iloc[0]) else
+                                   f"{100 * part['run_check_crashed'].iloc[0]:.1f} / "
+                                   f"{100 * part['run_check_merge_failed'].iloc[0]:.1f}"),
                      "key": ((round(float(excess.mean()), 12), *pooled) if rule == "targets" else pooled)})
-    rows.sort(key=lambda r: (r["key"], r["episode"]))
-    nets = ", ".join(sorted({short(n) for n in df["network"]}))
-    picked = f"its {args.top} best kept checks" + (f" and episodes {', '.join(map(str, args.candidates))}"
-                                                    if args.candidates else "")
-    lines = [f"Re-selection of `{args.run}`: {picked} ({len(rows)} networks) replayed on {nets}, "
-             f"{int(df['episodes'].iloc[0])} episodes each (seeds {args.seed:,}..), randomness {args.randomness}. "
-             + RULE_TEXT[rule] + " Command: `python scripts/reselect.py "
-             f"--run {args.run} --networks {' '.join(args.networks)} --episodes {args.episodes} "
-             f"--top {args.top}"
-             f"{(' --candidates ' + ' '.join(map(str, args.candidates))) if args.candidates else ''}"
-             f"{' --with-training-networks' if args.with_training_networks else ''} "
-             f"{' --rule targets' if rule == 'targets' else ''} --seed {args.seed} --out {args.out}`.", "",
+    rows.sort(key=lambda r: (r["key"], r["episode"], r["weights"]))
+    return rows
+
+
+def markdown(df: pd.DataFrame, rule: str, header: str) -> str:
+    """``header``, then one table row per candidate of ``df``, ranked by ``rule``."""
+    lines = [header, "",
              "| rank | episode | weights | crashed % | merge failed % | worst network (merge failed %) "
              f"| networks within targets (of {df['network'].nunique()}) | mean excess over targets (points) "
              "| distance m | run's own check (crashed / merge failed %) |",
              "|---|---|---|---|---|---|---|---|---|---|"]
-    for k, r in enumerate(rows, 1):
-        lines.append(f"| {k} | {r['episode']} | `{r['weights']}` | {100 * r['crashed']:.1f} | "
+    for k, r in enumerate(ranked(df, rule), 1):
+        lines.append(f"| {k} | {r['episode'] if r['episode'] >= 0 else '—'} | `{r['weights']}` | {100 * r['crashed']:.1f} | "
                      f"{100 * r['merge_failed']:.1f} | {r['worst_network']} ({100 * r['worst_merge_failed']:.0f}) | "
                      f"{r['within']} | {100 * r['excess']:.1f} | "
                      f"{r['distance_travelled_m']:.0f} | {r['run_check']} |")
     return "\n".join(lines) + "\n"
+
+
+def _nets(df: pd.DataFrame) -> str:
+    return ", ".join(sorted({short(n) for n in df["network"]}))
+
+
+def table(df: pd.DataFrame, args) -> str:
+    """The table of one run's re-selection, its command in the header."""
+    if args.run is None:
+        header = (f"Re-selection of {', '.join(f'`{w}`' for w in args.weights)} on {_nets(df)}, "
+                  f"{int(df['episodes'].iloc[0])} episodes each (seeds {args.seed:,}..), randomness {args.randomness}. "
+                  f"{RULE_TEXT[args.rule]} Command: `python scripts/reselect.py --weights "
+                  f"{' '.join(map(str, args.weights))} --networks {' '.join(args.networks)} --episodes {args.episodes}"
+                  f"{' --with-training-networks' if args.with_training_networks else ''}"
+                  f"{' --rule targets' if args.rule == 'targets' else ''} --seed {args.seed} --out {args.out}`.")
+        return markdown(df, args.rule, header)
+    picked = f"its {args.top} best kept checks" + (f" and episodes {', '.join(map(str, args.candidates))}"
+                                                    if args.candidates else "")
+    flags = "".join([f" --candidates {' '.join(map(str, args.candidates))}" if args.candidates else "",
+                     " --with-training-networks" if args.with_training_networks else "",
+                     " --rule targets" if args.rule == "targets" else ""])
+    header = (f"Re-selection of `{args.run}`: {picked} ({df['weights'].nunique()} networks) replayed on "
+              f"{_nets(df)}, {int(df['episodes'].iloc[0])} episodes each (seeds {args.seed:,}..), randomness "
+              f"{args.randomness}. {RULE_TEXT[args.rule]} Command: `python scripts/reselect.py --run {args.run} "
+              f"--networks {' '.join(args.networks)} --episodes {args.episodes} --top {args.top}{flags} "
+              f"--seed {args.seed} --out {args.out}`.")
+    return markdown(df, args.rule, header)
+
+
+def combine(args) -> None:
+    """Rank the candidates of several reselect.py folders together (say, one per run) by one
+    rule; each must have replayed every network of the others, with one episode count."""
+    parts = []
+    for folder in args.combine:
+        if not (folder / "reselect.csv").is_file():
+            raise SymcoError(f"--combine {folder}: no reselect.csv (a folder that reselect.py --out wrote)")
+        parts.append(pd.read_csv(folder / "reselect.csv"))
+    df = pd.concat(parts, ignore_index=True).drop_duplicates(["weights", "network"])
+    nets = set(df["network"])
+    for weights, part in df.groupby("weights"):
+        if missing := nets - set(part["network"]):
+            raise SymcoError(f"--combine: {weights} was not replayed on {', '.join(sorted(map(short, missing)))} "
+                             "(rerun its reselect.py with those --networks and the same --out)")
+    if df["episodes"].nunique() > 1:
+        raise SymcoError(f"--combine: the folders played different episode counts per network "
+                         f"({sorted(df['episodes'].unique())}); rerun them with one --episodes")
+    sources = " ".join(map(str, args.combine))
+    header = (f"Re-selection across {', '.join(f'`{f}`' for f in args.combine)}: {df['weights'].nunique()} "
+              f"candidates (each folder's reselect.md gives the command that replayed them) on {_nets(df)}, "
+              f"{int(df['episodes'].iloc[0])} episodes each. {RULE_TEXT[args.rule]} Command: `python "
+              f"scripts/reselect.py --combine {sources}{' --rule targets' if args.rule == 'targets' else ''} "
+              f"--out {args.out}`.")
+    write_csv(args.out / "reselect.csv", df, index=False)
+    write_text(args.out / "reselect.md", markdown(df, args.rule, header))
+    print(f"wrote {args.out / 'reselect.csv'} and {args.out / 'reselect.md'}")
 
 
 if __name__ == "__main__":

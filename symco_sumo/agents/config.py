@@ -23,6 +23,7 @@ LOSSES = ("mse", "huber")
 CLIP_MODES = ("value", "norm", "none")
 REPLAYS = ("uniform", "merge_aware")
 DEVICES = ("auto", "cpu", "cuda")
+ENSEMBLE_COMBINES = ("normalized", "mean")
 
 
 @dataclass(frozen=True)
@@ -141,6 +142,13 @@ class DQNConfig:
     """Priority floor, keeps every transition drawable."""
     device: str = "auto"
     """One of "auto" (CUDA when available), "cpu" or "cuda"."""
+    ensemble: int = 1
+    """Members of a deployed ensemble (``symco_sumo.agents.ensemble``, made by
+    ``scripts/make_ensemble.py``): several trained networks acting on their combined
+    Q-values. 1 = one network, the only value that trains."""
+    ensemble_combine: str = "normalized"
+    """How an ensemble combines its members' Q-values: ``normalized`` (each member's
+    standardised over the actions, then averaged) or ``mean`` (averaged as they are)."""
 
     def __post_init__(self) -> None:
         def need(ok: bool, name: str, rule: str) -> None:
@@ -208,6 +216,8 @@ class DQNConfig:
         need(is_num(self.merge_scale_m) and self.merge_scale_m > 0, "merge_scale_m", "> 0")
         need(is_num(self.merge_eps) and self.merge_eps > 0, "merge_eps", "> 0")
         need(self.device in DEVICES, "device", f"one of {DEVICES}")
+        need(is_int(self.ensemble) and self.ensemble >= 1, "ensemble", "an int >= 1")
+        need(self.ensemble_combine in ENSEMBLE_COMBINES, "ensemble_combine", f"one of {ENSEMBLE_COMBINES}")
 
     @classmethod
     def paper(cls) -> DQNConfig:

@@ -35,6 +35,7 @@ import torch
 import torch.nn.functional as F
 
 from symco_sumo.agents.config import DQNConfig, epsilon_at
+from symco_sumo.agents.ensemble import QEnsemble
 from symco_sumo.agents.networks import QNetwork, as_input, make_network
 from symco_sumo.agents.replay import Batch, MergeAwareReplay, Transition, UniformReplay, bits_mask
 from symco_sumo.errors import CheckpointError, ConfigError
@@ -201,8 +202,9 @@ class DQNAgent:
         # A private torch RNG: building an agent neither depends on nor disturbs global state.
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(torch_seed)
-            q = make_network(config.network, self.obs_shape, self.n_actions, width=float(config.network_width),
-                             dueling=config.dueling)
+            nets = [make_network(config.network, self.obs_shape, self.n_actions, width=float(config.network_width),
+                                 dueling=config.dueling) for _ in range(config.ensemble)]
+        q = nets[0] if config.ensemble == 1 else QEnsemble(nets, config.ensemble_combine)
         self.q_network: QNetwork = q.to(self.device)
         self.target_network: QNetwork = copy.deepcopy(self.q_network).requires_grad_(False)
         self.optimizer = torch.optim.Adam(self.q_network.parameters(), lr=config.lr)
@@ -360,6 +362,8 @@ class DQNAgent:
             ``q_mean``, ``q_max``, ``target_mean``, ``td_abs_mean``, ``grad_norm`` (before
             clipping), ``epsilon`` and ``grad_steps``.
         """
+        if self.config.ensemble > 1:
+            raise ConfigError(f"an ensemble of {self.config.ensemble} networks acts but does not train")
         if not self.ready:
             return {}
         cfg = self.config
@@ -513,6 +517,9 @@ class DQNAgent:
                 (beyond added channels) or action count (``where`` names the file).
         """
         saved = state.get("config") or {}
+        if int(saved.get("ensemble", 1)) > 1:
+            raise CheckpointError(f"{where}: an ensemble of {saved['ensemble']} networks acts but does not train; "
+                                  "warm-start from one of its members")
         for key, default in (("network", None), ("network_width", 1.0), ("dueling", False)):
             theirs, mine = saved.get(key, default), getattr(self.config, key)
             if theirs != mine:

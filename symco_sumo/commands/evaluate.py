@@ -94,7 +94,14 @@ def checkpoint_env(ckpt: Path) -> dict:
 
 
 def checkpoint_networks(ckpt: Path) -> dict:
-    """The networks a checkpoint's run trained (``train``) and validated (``validate``) on."""
+    """The networks a checkpoint's run trained (``train``) and validated (``validate``) on;
+    for an ensemble (``scripts/make_ensemble.py``), those of any of its members."""
+    from symco_sumo.agents.dqn import read_checkpoint
+
+    members = read_checkpoint(ckpt).get("members")
+    if members:
+        return {key: tuple(dict.fromkeys(n for m in members for n in m[key]))
+                for key in ("train_networks", "validate_networks")}
     train = checkpoint_train_config(ckpt)
     return {"train_networks": train.train_networks, "validate_networks": train.validate_networks}
 

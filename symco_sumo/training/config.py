@@ -203,6 +203,9 @@ class TrainConfig:
         need(is_int(self.seed) and self.seed >= 0, "seed", "an integer >= 0")
         need(isinstance(self.env, EnvConfig), "env", "an EnvConfig")
         need(isinstance(self.dqn, DQNConfig), "dqn", "a DQNConfig")
+        if self.dqn.ensemble != 1:
+            raise ConfigError(f"TrainConfig.dqn.ensemble: expected 1, got {self.dqn.ensemble} (an ensemble, "
+                              "scripts/make_ensemble.py, acts but does not train)")
         if self.validate_networks and not self.env.networks:
             clash = [f for f in ("main_route", "ramp_edge", "routes_path") if getattr(self.env, f) is not None]
             if clash:

@@ -1,0 +1,58 @@
+"""`scripts/make_ensemble.py` in a subprocess: two shipped networks become one policy that
+`symco evaluate` and `scripts/reselect.py --weights` play; unlike members are a one-line
+error that writes nothing."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from symco_sumo.agents.dqn import DQNAgent
+from symco_sumo.commands.evaluate import checkpoint_env, checkpoint_networks
+from symco_sumo.files import read_json
+
+ROOT = Path(__file__).resolve().parents[1]
+V1, V2 = ROOT / "models" / "generalist_shield_v1.pt", ROOT / "models" / "generalist_shield_v2.pt"
+
+
+def script(name, *args):
+    return subprocess.run([sys.executable, str(ROOT / "scripts" / name), *map(str, args)], capture_output=True,
+                          text=True, timeout=300, cwd=ROOT)
+
+
+def test_an_ensemble_of_two_shipped_networks_plays_as_a_run_network(tmp_path):
+    out = tmp_path / "ens"
+    r = script("make_ensemble.py", V1, V2, "--out", out)
+    assert r.returncode == 0, r.stderr
+    agent = DQNAgent.load(out / "policy.pt")
+    assert agent.config.ensemble == 2 and agent.config.ensemble_combine == "normalized"
+    assert checkpoint_env(out / "policy.pt") == checkpoint_env(V1)  # the members' env
+    union = checkpoint_networks(out / "policy.pt")["train_networks"]
+    assert set(union) == set(checkpoint_networks(V1)["train_networks"]) | set(checkpoint_networks(V2)["train_networks"])
+    manifest = read_json(out / "config.json")
+    assert [m["file"] for m in manifest["members"]] == [str(V1), str(V2)] and manifest["combine"] == "normalized"
+    # a candidate of reselect.py like any weights file; its training networks are refused unless asked for
+    r = script("reselect.py", "--weights", out / "policy.pt", "--networks", "merge_2lane", "--episodes", 1,
+               "--out", tmp_path / "rs")
+    assert r.returncode != 0 and "is one of the run's training networks" in r.stderr
+    r = script("reselect.py", "--weights", out / "policy.pt", "--networks", "merge_2lane", "--episodes", 1,
+               "--with-training-networks", "--out", tmp_path / "rs")
+    assert r.returncode == 0, r.stderr
+    rows = pd.read_csv(tmp_path / "rs" / "reselect.csv")
+    assert list(rows["episodes"]) == [1] and list(rows["episode"]) == [-1]
+    assert "| 1 | — | `" in (tmp_path / "rs" / "reselect.md").read_text()
+    r = subprocess.run([sys.executable, "-m", "symco_sumo.commands", "evaluate", "--checkpoint", str(out / "policy.pt"),
+                        "--episodes", "1", "--out", str(tmp_path / "ev"), "--quiet"],
+                       capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+
+
+def test_unlike_members_are_one_line_and_write_nothing(tmp_path):
+    out = tmp_path / "ens"
+    for members, needle in (((V1, ROOT / "models" / "generalist_v1.pt"), "made for observations"),
+                            ((V1,), "at least 2 member files"),
+                            ((V1, tmp_path / "none.pt"), "checkpoint not found")):
+        r = script("make_ensemble.py", *members, "--out", out)
+        assert r.returncode != 0 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
+        assert not out.exists()
