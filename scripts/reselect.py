@@ -26,6 +26,10 @@ Writes OUT/reselect.csv (one row per candidate and network, rewritten after ever
 rerun with the same OUT skips the rows it holds) and OUT/reselect.md (one row per
 candidate, the winner first).
 
+``--weights FILE [FILE ...]`` replays these files instead of a run's checks (an ensemble
+made by ``scripts/make_ensemble.py``, shipped models), each one candidate; with several,
+they must share the observation, reward and shield.
+
 ``--combine DIR [DIR ...]`` plays nothing: it ranks the candidates of earlier OUT folders
 (one per run, say) together by ``--rule``, so that the choice across runs is one command.
 Each candidate must have been replayed on the same networks with the same episode count;
