@@ -10,7 +10,8 @@ episodes merged best (training data, not test data). ``--rule targets`` ranks in
 how far each network is over issue 15's targets (crashed 5 %, merge failed 10 %), averaged
 over the networks: failures under a network's target count for nothing, so a candidate is
 not paid for being perfect on the roads it already holds while it misses another, and the
-targets hold per network:
+targets hold per network. ``--rule within`` counts the networks within both targets first
+(the issue's pass or fail, network by network), then breaks ties as ``targets``:
 
     python scripts/reselect.py --run runs/fix_s0 \\
         --networks gen:10-12 gen:18-20 gen:22 gen:24-26 --episodes 20 --top 6 --out DIR
@@ -56,7 +57,7 @@ from symco_sumo.training.selection import validation_score
 
 RESELECT_SEED = 600_000
 TARGETS = {"crashed": 0.05, "merge_failed": 0.10}  # issue 15, part 3: each network at most these
-RULES = ("pooled", "targets")
+RULES = ("pooled", "targets", "within")
 
 
 def short(net: str) -> str:
@@ -129,7 +130,8 @@ def main() -> None:
     p.add_argument("--rule", choices=RULES, default="pooled",
                    help="pooled: crash rate + merge-failed rate over all episodes, then the longer distance (the "
                         "in-run rule; default); targets: the mean over networks of each one's excess over crashed "
-                        f"{TARGETS['crashed']:.0%} and merge failed {TARGETS['merge_failed']:.0%}, then as pooled")
+                        f"{TARGETS['crashed']:.0%} and merge failed {TARGETS['merge_failed']:.0%}, then as pooled; "
+                        "within: the most networks within both targets, then as targets")
     p.add_argument("--seed", type=int, default=RESELECT_SEED, help=f"first episode seed (default {RESELECT_SEED:,})")
     p.add_argument("--randomness", default="low", help="low, medium, high or a number (default low)")
     p.add_argument("--out", required=True, type=Path, help="directory for reselect.csv and reselect.md")
@@ -191,7 +193,14 @@ RULE_TEXT = {
     "targets": "Rule (`--rule targets`): the mean over networks of each network's excess over crashed "
                f"{TARGETS['crashed']:.0%} and merge failed {TARGETS['merge_failed']:.0%} (issue 15's targets), "
                "then crash rate + merge-failed rate over all episodes, then the longer distance.",
+    "within": "Rule (`--rule within`): the most networks within both of issue 15's targets (crashed "
+              f"{TARGETS['crashed']:.0%}, merge failed {TARGETS['merge_failed']:.0%}), then the mean excess over "
+              "them, then crash rate + merge-failed rate over all episodes, then the longer distance.",
 }
+
+
+def _rule_flag(rule: str) -> str:
+    return "" if rule == "pooled" else f" --rule {rule}"
 
 
 def target_excess(part: pd.DataFrame) -> pd.Series:
@@ -215,7 +224,8 @@ def ranked(df: pd.DataFrame, rule: str) -> list[dict]:
                      "run_check": ("—" if pd.isna(part["run_check_crashed"].iloc[0]) else
                                    f"{100 * part['run_check_crashed'].iloc[0]:.1f} / "
                                    f"{100 * part['run_check_merge_failed'].iloc[0]:.1f}"),
-                     "key": ((round(float(excess.mean()), 12), *pooled) if rule == "targets" else pooled)})
+                     "key": {"pooled": pooled, "targets": (round(float(excess.mean()), 12), *pooled),
+                             "within": (-int((excess == 0).sum()), round(float(excess.mean()), 12), *pooled)}[rule]})
     rows.sort(key=lambda r: (r["key"], r["episode"], r["weights"]))
     return rows
 
@@ -247,13 +257,13 @@ def table(df: pd.DataFrame, args) -> str:
                   f"{RULE_TEXT[args.rule]} Command: `python scripts/reselect.py --weights "
                   f"{' '.join(map(str, args.weights))} --networks {' '.join(args.networks)} --episodes {args.episodes}"
                   f"{' --with-training-networks' if args.with_training_networks else ''}"
-                  f"{' --rule targets' if args.rule == 'targets' else ''} --seed {args.seed} --out {args.out}`.")
+                  f"{_rule_flag(args.rule)} --seed {args.seed} --out {args.out}`.")
         return markdown(df, args.rule, header)
     picked = f"its {args.top} best kept checks" + (f" and episodes {', '.join(map(str, args.candidates))}"
                                                     if args.candidates else "")
     flags = "".join([f" --candidates {' '.join(map(str, args.candidates))}" if args.candidates else "",
                      " --with-training-networks" if args.with_training_networks else "",
-                     " --rule targets" if args.rule == "targets" else ""])
+                     _rule_flag(args.rule)])
     header = (f"Re-selection of `{args.run}`: {picked} ({df['weights'].nunique()} networks) replayed on "
               f"{_nets(df)}, {int(df['episodes'].iloc[0])} episodes each (seeds {args.seed:,}..), randomness "
               f"{args.randomness}. {RULE_TEXT[args.rule]} Command: `python scripts/reselect.py --run {args.run} "
@@ -283,7 +293,7 @@ def combine(args) -> None:
     header = (f"Re-selection across {', '.join(f'`{f}`' for f in args.combine)}: {df['weights'].nunique()} "
               f"candidates (each folder's reselect.md gives the command that replayed them) on {_nets(df)}, "
               f"{int(df['episodes'].iloc[0])} episodes each. {RULE_TEXT[args.rule]} Command: `python "
-              f"scripts/reselect.py --combine {sources}{' --rule targets' if args.rule == 'targets' else ''} "
+              f"scripts/reselect.py --combine {sources}{_rule_flag(args.rule)} "
               f"--out {args.out}`.")
     write_csv(args.out / "reselect.csv", df, index=False)
     write_text(args.out / "reselect.md", markdown(df, args.rule, header))
