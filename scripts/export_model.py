@@ -108,11 +108,14 @@ def main() -> None:
     r = cfg.env.reward
     lines = [
         f"# Model `{args.name}`", "",
-        f"- file: `models/{args.name}.pt` ({model.stat().st_size / 1e6:.1f} MB): the online Q-network in half "
+        f"- file: `models/{args.name}.pt` ({model.stat().st_size / 1e6:.1f} MB): "
+        f"{f'the ensemble of {len(members)} Q-networks' if members else 'the online Q-network'} in half "
         f"precision with the training config; from `{src.name}` of the run",
         f"- command: `{args.command}`",
-        f"- commit: `{args.commit}`; seed {cfg.seed}; trained {status.get('episode', '?')} episodes "
-        f"({status.get('status', '?')})",
+        (f"- commit: `{args.commit}` (the ensemble made); the lines below, to the deployed network, are its first "
+         f"member's run (seed {cfg.seed})" if members else
+         f"- commit: `{args.commit}`; seed {cfg.seed}; trained {status.get('episode', '?')} episodes "
+         f"({status.get('status', '?')})"),
         (f"- networks: trained over {len(cfg.train_networks)} ({', '.join(f'`{n}`' for n in cfg.train_networks)}), "
          f"one drawn per episode; validated on {', '.join(f'`{n}`' for n in cfg.validate_networks) or 'the same'} "
          "(docs/generator.md); mission " if cfg.env.networks else
@@ -185,7 +188,7 @@ def _ensemble(members: list[dict], combine: str, selection: str | None) -> str:
     listed = "; ".join(f"`{_shown(m['file'])}` (trained over {len(m['train_networks'])} networks)" for m in members)
     why = f", chosen by re-selection (`{selection}`, the Selection section below)" if selection else ""
     return (f"- deployed network: an ensemble of {len(members)} networks acting on their {combine} Q-values "
-            f"(symco_sumo/agents/ensemble.py){why}: {listed}. The training lines above are its first member's")
+            f"(symco_sumo/agents/ensemble.py){why}: {listed}")
 
 
 if __name__ == "__main__":

@@ -29,3 +29,13 @@ def test_card_says_which_network_is_deployed_and_why():
     assert "the network of episode 650 (`policies/policy_000650.pt`)" in line
     assert "chosen by re-selection on more networks (`docs/rs.md`" in line and "merge failed 40 % on 30" in line
     assert "re-selection" not in export_model._deployed(Path("runs/r/policies/policy_000650.pt"), best, vlog, None)
+
+
+def test_card_names_an_ensembles_members():
+    members = [{"file": str(ROOT / "runs" / "a" / "policies" / "policy_000650.pt"), "train_networks": ["x", "y"]},
+               {"file": "runs/b/best.pt", "train_networks": ["x"]}]
+    line = export_model._ensemble(members, "normalized", "docs/rs.md")
+    assert line.startswith("- deployed network: an ensemble of 2 networks acting on their normalized Q-values")
+    assert "`runs/a/policies/policy_000650.pt` (trained over 2 networks); `runs/b/best.pt` (trained over 1" in line
+    assert "chosen by re-selection (`docs/rs.md`" in line
+    assert "re-selection" not in export_model._ensemble(members, "mean", None)
