@@ -280,7 +280,7 @@ class DQNAgent:
     def observe_transition(self, t: Transition, stream_prefix: str = "") -> None:
         """Store a :class:`Transition` (its ``stream`` prefixed, e.g. with the episode)."""
         self.observe(t.obs, t.action, t.reward, t.next_obs, t.done, merge_distance_m=t.merge_distance_m,
-                     stream=f"{stream_prefix}{t.stream}", demo=t.demo, next_mask=t.next_mask)
+                     stream=f"{stream_prefix}{t.stream}", demo=t.demo, next_mask=t.next_mask, mask=t.mask)
 
     def observe(
         self,
@@ -293,6 +293,7 @@ class DQNAgent:
         stream: int | str = 0,
         demo: bool = False,
         next_mask: np.ndarray | None = None,
+        mask: np.ndarray | None = None,
     ) -> None:
         """Store one agent's transition (see :meth:`UniformReplay.add`) and count a step.
 
@@ -300,10 +301,11 @@ class DQNAgent:
         ``stream`` identifies the agent, so its history frames are stored once. ``demo``:
         a demonstration's step (the margin loss applies to it, ``DQNConfig.demo_margin``).
         ``next_mask``: the actions open in ``next_obs`` (the TD target's max is over these
-        with ``DQNConfig.action_mask``; None: all).
+        with ``DQNConfig.action_mask``; None: all). ``mask``: the actions open in ``obs``
+        (with ``DQNConfig.action_mask`` the demonstration margin competes only with these).
         """
         self.replay.add(obs, action, reward, next_obs, done, merge_distance_m, stream, demo=demo,
-                        next_mask=next_mask)
+                        next_mask=next_mask, mask=mask)
         self.steps += 1
 
     @property
@@ -392,7 +394,7 @@ class DQNAgent:
                 shortfall, torch.zeros_like(shortfall), reduction="none")
             per_sample = per_sample + cfg.return_bound * bound
         if cfg.demo_margin_weight > 0 and batch.demos is not None and batch.demos.any():
-            per_sample = per_sample + cfg.demo_margin_weight * self._margin_loss(q_all, q, actions, batch.demos)
+            per_sample = per_sample + cfg.demo_margin_weight * self._margin_loss(q_all, q, actions, batch)
         loss = (weights * per_sample).mean()
 
         self.optimizer.zero_grad(set_to_none=True)
@@ -433,15 +435,21 @@ class DQNAgent:
         return out
 
     def _margin_loss(self, q_all: torch.Tensor, q: torch.Tensor, actions: torch.Tensor,
-                     demos: np.ndarray) -> torch.Tensor:
+                     batch: Batch) -> torch.Tensor:
         """DQfD's large-margin loss (Hester et al. 2018) per sample, 0 off demonstrations:
         ``max_a [Q(s, a) + margin·(a ≠ a_E)] - Q(s, a_E)``, where ``a_E`` is the
         demonstrated action. It is 0 once ``Q(s, a_E)`` leads every other action by the
-        margin, so the greedy policy takes the demonstrated action there."""
+        margin, so the greedy policy takes the demonstrated action there. With
+        ``DQNConfig.action_mask`` the max runs over the actions open in ``s`` only
+        (``Batch.masks``): the greedy policy never takes a closed one, so its Q-value is
+        not pushed down."""
         margins = torch.full_like(q_all, float(self.config.demo_margin))
-        margins.scatter_(1, actions[:, None], 0.0)
+        if self.config.action_mask and batch.masks is not None:
+            closed = torch.from_numpy(~bits_mask(batch.masks, self.n_actions)).to(q.device)
+            margins = margins.masked_fill(closed, -torch.inf)
+        margins.scatter_(1, actions[:, None], 0.0)  # the demonstrated action competes as it is
         gap = (q_all + margins).max(dim=1).values - q
-        return gap * torch.from_numpy(demos).to(q.device, dtype=q.dtype)
+        return gap * torch.from_numpy(batch.demos).to(q.device, dtype=q.dtype)
 
     # ------------------------------------------------------------ checkpoints
     def state_dict(self, include_replay: bool = True) -> dict[str, Any]:

@@ -24,7 +24,8 @@ and sampled as such.
 
 Bytes per transition at the paper's size (4 x 64 x 512 frames, T = 10): one new frame of
 131,072 B, plus 2*T int32 indices, action, reward, done, merge distance, priority, the
-n-step links and the next state's action mask (130 B) and a 4 B reference count per frame,
+n-step links and the two action masks, this state's and the next one's (131 B), and a 4 B
+reference count per frame,
 plus each episode's first frame amortised over the episode (a reset that pads the history
 with copies of its first frame costs one frame). Measured with 4 interleaved agents and 18-step episodes
 (``scripts/bench_agents.py``): 1.056 frames and 138,488 B per transition, against
@@ -65,10 +66,10 @@ ObsShape = tuple[int, int, int, int]
 
 # Per-transition metadata [B]: two rows of frame indices (int32) + action (int64) +
 # reward (float32) + done (bool) + merge distance (float32) + priority (float64) + the
-# n-step links (serial, next slot, next serial: int64 each) + the next state's action mask
-# (uint8 bits).
+# n-step links (serial, next slot, next serial: int64 each) + the action masks of the state
+# and of the next state (uint8 bits each).
 _META_BYTES_PER_T = 2 * 4  # two int32 indices per history frame
-_META_BYTES_FIXED = 8 + 4 + 1 + 4 + 8 + 3 * 8 + 1
+_META_BYTES_FIXED = 8 + 4 + 1 + 4 + 8 + 3 * 8 + 2
 ALL_ACTIONS = 0xFF  # a next-state mask with every action open (bit k: action k)
 
 
@@ -107,6 +108,8 @@ class Transition(NamedTuple):
         demo: the step belongs to a demonstration (``DQNConfig.demo_margin``).
         next_mask: bool ``(n_actions,)``, the actions open in ``next_obs``
             (``info["action_mask"]``); None: all (``DQNConfig.action_mask``).
+        mask: the same for ``obs``, the actions that were open when ``action`` was chosen
+            (the demonstration margin's max runs over these).
     """
 
     stream: int
@@ -118,6 +121,7 @@ class Transition(NamedTuple):
     merge_distance_m: float
     demo: bool = False
     next_mask: np.ndarray | None = None
+    mask: np.ndarray | None = None
 
 
 class Batch(NamedTuple):
@@ -139,6 +143,7 @@ class Batch(NamedTuple):
         demos: ``(B,)`` bool, True where the transition belongs to a demonstration.
         next_masks: ``(B,)`` uint8, the actions open in ``next_obs`` as bits (bit k:
             action k; :func:`bits_mask` unpacks them); 255 where none was stored.
+        masks: ``(B,)`` uint8, the same for ``obs``.
     """
 
     obs: np.ndarray
@@ -151,6 +156,7 @@ class Batch(NamedTuple):
     discounts: np.ndarray
     demos: np.ndarray | None = None
     next_masks: np.ndarray | None = None
+    masks: np.ndarray | None = None
 
 
 class _FrameStore:
@@ -265,6 +271,7 @@ class UniformReplay:
         self._merge_m = np.full(n, np.inf, dtype=np.float32)
         self._demo = np.zeros(n, dtype=bool)
         self._next_mask = np.full(n, ALL_ACTIONS, dtype=np.uint8)
+        self._mask = np.full(n, ALL_ACTIONS, dtype=np.uint8)
         self._priority = np.zeros(n, dtype=np.float64)
         # n-step links: a slot's insertion serial, and the slot (and its serial, so that a
         # reused slot breaks the link) of the same stream's next transition
@@ -307,6 +314,7 @@ class UniformReplay:
             self._dones,
             self._merge_m,
             self._next_mask,
+            self._mask,
             self._priority,
             self._serial,
             self._next_slot,
@@ -370,6 +378,7 @@ class UniformReplay:
         stream: Hashable = 0,
         demo: bool = False,
         next_mask: np.ndarray | None = None,
+        mask: np.ndarray | None = None,
     ) -> int:
         """Store one transition; returns its buffer slot.
 
@@ -388,6 +397,7 @@ class UniformReplay:
             demo: the transition belongs to a demonstration (``Batch.demos``).
             next_mask: bool, the actions open in ``next_obs`` (``Batch.next_masks``);
                 None: every action.
+            mask: bool, the actions open in ``obs`` (``Batch.masks``); None: every action.
         """
         o = self._quantise(obs, "obs").transpose(1, 0, 2, 3)  # (T, C, H, W) view
         n = self._quantise(next_obs, "next_obs").transpose(1, 0, 2, 3)
@@ -453,6 +463,7 @@ class UniformReplay:
         self._merge_m[slot] = merge_distance_m
         self._demo[slot] = bool(demo)
         self._next_mask[slot] = mask_bits(next_mask)
+        self._mask[slot] = mask_bits(mask)
         self._priority[slot] = self._priority_of(reward, merge_distance_m)
         self._pos = (slot + 1) % self.capacity
         self._size = min(self._size + 1, self.capacity)
@@ -504,6 +515,7 @@ class UniformReplay:
             discounts=discounts,
             demos=self._demo[idx].copy(),
             next_masks=self._next_mask[last].copy(),  # the state the target bootstraps from
+            masks=self._mask[idx].copy(),
         )
 
     def returns_to_go(self, indices: np.ndarray) -> np.ndarray:
@@ -562,6 +574,7 @@ class UniformReplay:
             "merge_m": self._merge_m.copy(),
             "demo": self._demo.copy(),
             "next_mask": self._next_mask.copy(),
+            "mask": self._mask.copy(),
             "priority": self._priority.copy(),
             "serial": self._serial.copy(),
             "next_slot": self._next_slot.copy(),
@@ -607,6 +620,7 @@ class UniformReplay:
         self._merge_m[:] = np.asarray(state["merge_m"])
         self._demo[:] = np.asarray(state["demo"]) if "demo" in state else False  # older states: none
         self._next_mask[:] = np.asarray(state["next_mask"]) if "next_mask" in state else ALL_ACTIONS
+        self._mask[:] = np.asarray(state["mask"]) if "mask" in state else ALL_ACTIONS
         self._priority[:] = np.asarray(state["priority"])
         self._pos = int(state["pos"])
         self._size = int(state["size"])

@@ -144,6 +144,7 @@ class RolloutWorker:
                         allowed = open_
                 chosen = epsilon_greedy(q, job.epsilon, rng, explore=explore, allowed=allowed)
             actions = dict(zip(live, chosen.tolist(), strict=True))
+            open_now = {a: infos[a].get("action_mask") for a in live}  # the actions open in obs
             t_env = time.perf_counter()
             nxt, rewards, terms, _, infos = env.step(actions)
             env_s += time.perf_counter() - t_env
@@ -154,7 +155,7 @@ class RolloutWorker:
                     transitions.append(Transition(
                         i, obs[a], actions[a], rewards[a], nxt[a], self._terminal(job, terms[a], infos[a]),
                         float(infos[a].get("merge_distance_m", math.inf)), demo is not None,
-                        infos[a].get("action_mask")))
+                        infos[a].get("action_mask"), open_now[a]))
             obs = nxt
         return {
             "transitions": transitions,

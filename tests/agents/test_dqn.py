@@ -5,12 +5,14 @@ from __future__ import annotations
 import dataclasses
 import os
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 import torch
 
 from symco_sumo.agents.dqn import DQNAgent, DQNConfig, epsilon_at
+from symco_sumo.agents.replay import mask_bits
 from symco_sumo.errors import ConfigError
 
 # Toy MDP with image-like observations of shape (C, T, H, W) = (1, 2, 4, 4): two states
@@ -530,11 +532,28 @@ def test_return_bound_off_reads_no_returns(monkeypatch: pytest.MonkeyPatch) -> N
 def test_margin_loss_values() -> None:
     """max_a [Q(s, a) + margin (a != a_E)] - Q(s, a_E), zero off demonstrations."""
     agent = DQNAgent(toy_config(demo_margin=2.0, demo_margin_weight=1.0), SHAPE, N_ACTIONS, seed=0)
-    q_all = torch.tensor([[0.0, 5.0, 1.0, 0.0, 0.0], [4.0, 5.0, 1.0, 0.0, 0.0], [9.0, 5.0, 1.0, 0.0, 0.0]])
+    q_all = torch.tensor([[0.0, 5.0, 1.0], [4.0, 5.0, 1.0], [9.0, 5.0, 1.0]])
     actions = torch.tensor([1, 1, 1])
     q = q_all.gather(1, actions[:, None]).squeeze(1)
-    loss = agent._margin_loss(q_all, q, actions, np.array([True, True, False]))
+    batch = SimpleNamespace(demos=np.array([True, True, False]), masks=None)
+    loss = agent._margin_loss(q_all, q, actions, batch)
     assert loss.tolist() == [0.0, 1.0, 0.0]  # leads by 5 >= 2; leads by 1 < 2; not a demonstration
+
+
+def test_margin_loss_competes_with_open_actions_only() -> None:
+    """With action masking, a closed action (the greedy policy never takes it) does not
+    count in the margin's max; without masking it does."""
+    q_all = torch.tensor([[9.0, 5.0, 1.0], [9.0, 5.0, 8.0]])
+    actions = torch.tensor([1, 1])
+    q = q_all.gather(1, actions[:, None]).squeeze(1)
+    closed_0 = mask_bits(np.array([False, True, True]))
+    batch = SimpleNamespace(demos=np.array([True, True]), masks=np.array([closed_0, closed_0], np.uint8))
+    masked = DQNAgent(toy_config(demo_margin=2.0, demo_margin_weight=1.0, action_mask=True), SHAPE, N_ACTIONS, seed=0)
+    plain = DQNAgent(toy_config(demo_margin=2.0, demo_margin_weight=1.0), SHAPE, N_ACTIONS, seed=0)
+    # row 0: action 0 (9) is closed, the demonstrated 5 leads the open 1 by 4 >= 2 -> 0;
+    # row 1: the open action 2 (8) + 2 - 5 = 5
+    assert masked._margin_loss(q_all, q, actions, batch).tolist() == [0.0, 5.0]
+    assert plain._margin_loss(q_all, q, actions, batch).tolist() == [6.0, 6.0]  # 9 + 2 - 5
 
 
 def test_demo_margin_makes_the_demonstrated_action_greedy() -> None:

@@ -459,3 +459,23 @@ def test_next_masks_follow_the_bootstrap_state_and_are_checkpointed() -> None:
     assert (copy.get(np.arange(3)).next_masks == ALL_ACTIONS).all()
     with pytest.raises(ValueError, match="at most 8"):
         mask_bits(np.ones(9, bool))
+
+
+def test_state_masks_stay_with_their_own_transition_and_are_checkpointed() -> None:
+    """The mask of a transition's own state (the demonstration margin's) is that
+    transition's, also with n-step links, and survives a checkpoint; older states load
+    with every action open."""
+    buf = UniformReplay(8, (1, 1, 2, 2), np.uint8, seed=0, n_step=2)
+    s = _Stream(np.random.default_rng(1), buf.obs_shape)
+    obs = [s.reset()]
+    masks = [np.array([0, 1, 1, 1, 1], bool), np.array([1, 1, 1, 0, 0], bool), None]
+    for m in masks:
+        obs.append(s.step())
+        buf.add(obs[-2], 1, 1.0, obs[-1], False, stream="a", mask=m)
+    got = bits_mask(buf.get(np.arange(3)).masks, 5).tolist()
+    assert got == [masks[0].tolist(), masks[1].tolist(), [True] * 5]
+    copy = UniformReplay(8, (1, 1, 2, 2), np.uint8, seed=0, n_step=2)
+    copy.load_state_dict(buf.state_dict())
+    np.testing.assert_array_equal(copy.get(np.arange(3)).masks, buf.get(np.arange(3)).masks)
+    copy.load_state_dict({k: v for k, v in buf.state_dict().items() if k != "mask"})
+    assert (copy.get(np.arange(3)).masks == ALL_ACTIONS).all()
