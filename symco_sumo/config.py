@@ -188,6 +188,9 @@ class EnvConfig:
     # symco_sumo.scenarios.expand_networks): every episode draws one of them, and
     # scenario is then ignored; empty: the one network of scenario / net_path
     networks: tuple[str, ...] = ()
+    # how often a reset draws each pool network: one weight > 0 per entry of networks, in
+    # its order (weight 3: three times as often as weight 1); empty: every network alike
+    network_weights: tuple[float, ...] = ()
     routes_path: str | None = None  # optional background demand (.rou.xml)
     main_route: tuple[str, ...] | None = None  # override the detected main road (edge ids)
     ramp_edge: str | None = None  # override the detected on-ramp edge
@@ -225,6 +228,14 @@ class EnvConfig:
         if isinstance(self.networks, str) or not all(isinstance(n, str) and n for n in self.networks):
             raise ConfigError(f"{name}.networks: expected a list of network names or paths, got {self.networks!r}")
         object.__setattr__(self, "networks", tuple(self.networks))
+        weights = self.network_weights
+        if isinstance(weights, (str, int, float)) or not all(
+                not isinstance(w, bool) and isinstance(w, (int, float)) and 0 < w < math.inf for w in weights):
+            raise ConfigError(f"{name}.network_weights: expected a list of finite numbers > 0, got {weights!r}")
+        object.__setattr__(self, "network_weights", tuple(float(w) for w in weights))
+        if self.network_weights and len(self.network_weights) != len(self.networks):
+            raise ConfigError(f"{name}.network_weights: expected one weight per entry of networks "
+                              f"({len(self.networks)}), got {len(self.network_weights)}")
         if self.networks:
             clash = [f for f in ("net_path", "main_route", "ramp_edge", "routes_path") if getattr(self, f) is not None]
             if clash:

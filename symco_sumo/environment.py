@@ -24,7 +24,8 @@ step past the bottom level or the top one under the lane's limit, is 0. The acti
 same for sb3-contrib's ``MaskablePPO``.
 
 Networks: ``EnvConfig.networks`` names a pool (:func:`symco_sumo.scenarios.expand_networks`);
-each reset then draws one network from the episode's seed (:func:`draw_network`), or takes
+each reset then draws one network from the episode's seed (:func:`draw_network`; in
+proportion to ``EnvConfig.network_weights`` when given), or takes
 ``options={"network": NAME}``. Every network is analysed once, and observed in its own
 road frame; ``env.network_name`` says which one the episode runs on.
 
@@ -255,7 +256,7 @@ class MergeParallelEnv(ParallelEnv):
         the pool or an index), else drawn from the seed."""
         n = len(self._infos)
         if not options or options.get("network") is None:
-            return draw_network(seed, n)
+            return draw_network(seed, n, self.config.network_weights or None)
         want = options["network"]
         if isinstance(want, (int, np.integer)) and not isinstance(want, bool):
             if not 0 <= want < n:

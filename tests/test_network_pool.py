@@ -116,6 +116,29 @@ def test_reset_draws_or_takes_the_network(make_env):
         env.reset(seed=0, options={"network": 3})
 
 
+def test_a_pool_env_draws_by_its_weights(make_env):
+    """EnvConfig.network_weights weight the env's own draw (as --network-weights does the
+    trainer's), and training adopts them; a wrong count or value says which field."""
+    from symco_sumo.training import TrainConfig
+
+    weights = (1.0, 9.0)
+    env = make_env(networks=("merge_paper", "merge_2lane"), network_weights=weights)
+    for seed in range(6):
+        _, infos = env.reset(seed=seed)
+        assert infos["av_0"]["network"] == env.network_names[draw_network(seed, 2, weights)]
+    draws = [draw_network(s, 2, weights) for s in range(400)]
+    assert draws.count(1) > 300  # 9 : 1; uniform would give about 200
+    cfg = EnvConfig(networks=("merge_paper", "merge_2lane"), network_weights=weights, scenario=None)
+    assert EnvConfig.from_dict(cfg.to_dict()) == cfg
+    assert TrainConfig.preset("cpu", env=cfg).network_weights == weights
+    with pytest.raises(ConfigError, match="not two different lists"):
+        TrainConfig.preset("cpu", env=cfg, network_weights=(2.0, 1.0))
+    with pytest.raises(ConfigError, match=r"EnvConfig.network_weights: expected one weight per entry of networks \(2\), got 1"):
+        EnvConfig(networks=("merge_paper", "merge_2lane"), network_weights=(1.0,))
+    with pytest.raises(ConfigError, match="EnvConfig.network_weights: expected a list of finite numbers > 0"):
+        EnvConfig(networks=("merge_paper",), network_weights=(0.0,))
+
+
 def test_training_draws_from_the_pool_and_validates_apart(tmp_path):
     from symco_sumo.agents.dqn import DQNConfig
     from symco_sumo.training import TrainConfig, Trainer

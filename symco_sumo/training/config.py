@@ -211,6 +211,11 @@ class TrainConfig:
             if clash:
                 raise ConfigError(f"TrainConfig.validate_networks: the training network's {clash[0]} override "
                                   "cannot travel with a pool; put it in a scenario.toml beside the .net.xml")
+        if self.env.network_weights:  # the env's own draw weights are the training draw's
+            if self.network_weights and self.network_weights != self.env.network_weights:
+                raise ConfigError("TrainConfig.network_weights: give the training networks' weights once, "
+                                  "here or in env.network_weights, not two different lists")
+            object.__setattr__(self, "network_weights", self.env.network_weights)
         if self.network_weights and len(self.network_weights) != len(self.train_networks):
             raise ConfigError(f"TrainConfig.network_weights: expected one weight per training network "
                               f"({len(self.train_networks)}), got {len(self.network_weights)}")
@@ -297,7 +302,8 @@ class TrainConfig:
         if not self.validate_networks:
             return self.env
         pool = self.train_networks + tuple(n for n in self.validate_networks if n not in self.train_networks)
-        return self.env.replace(networks=pool, scenario=None, net_path=None)
+        # every job names its network, so the pool's own draw weights play no part
+        return self.env.replace(networks=pool, network_weights=(), scenario=None, net_path=None)
 
     def episode_network(self, seed: int) -> str | None:
         """The network of the training episode of seed ``seed`` (None: the env's one)."""
