@@ -56,3 +56,33 @@ def test_unlike_members_are_one_line_and_write_nothing(tmp_path):
         r = script("make_ensemble.py", *members, "--out", out)
         assert r.returncode != 0 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
         assert not out.exists()
+
+
+def test_recombine_rewrites_a_shipped_ensemble_with_another_combination(tmp_path):
+    import numpy as np
+    import torch
+
+    ens = ROOT / "models" / "generalist_ensemble_v1.pt"
+    out = tmp_path / "vote"
+    r = script("make_ensemble.py", "--recombine", ens, "--combine", "vote", "--out", out)
+    assert r.returncode == 0, r.stderr
+    vote, base = DQNAgent.load(out / "policy.pt"), DQNAgent.load(ens)
+    assert vote.config.ensemble_combine == "vote" and base.config.ensemble_combine == "normalized"
+    for a, b in zip(vote.q_network.state_dict().values(), base.q_network.state_dict().values(), strict=True):
+        assert torch.equal(a, b)  # the weights are copied as they are
+    assert checkpoint_networks(out / "policy.pt") == checkpoint_networks(ens)
+    assert read_json(out / "config.json")["recombined_from"] == str(ens)
+    obs = np.random.default_rng(0).integers(0, 256, size=(4, *base.obs_shape), dtype=np.uint8)
+    members = torch.stack([m(torch.from_numpy(obs).float() / 255) for m in base.q_network.members]).detach()
+    np.testing.assert_array_equal(vote.act(obs, greedy=True), combine_vote_argmax(members))
+    for extra, needle in (((V1, "--recombine", ens), "either two or more WEIGHTS"),
+                          (("--recombine", V1), "not an ensemble")):
+        r = script("make_ensemble.py", *extra, "--out", tmp_path / "bad")
+        assert r.returncode != 0 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
+        assert not (tmp_path / "bad").exists()
+
+
+def combine_vote_argmax(members):
+    from symco_sumo.agents.ensemble import combine_q
+
+    return combine_q(members, "vote").argmax(1).numpy()

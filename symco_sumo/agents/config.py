@@ -23,7 +23,7 @@ LOSSES = ("mse", "huber")
 CLIP_MODES = ("value", "norm", "none")
 REPLAYS = ("uniform", "merge_aware")
 DEVICES = ("auto", "cpu", "cuda")
-ENSEMBLE_COMBINES = ("normalized", "mean")
+ENSEMBLE_COMBINES = ("normalized", "mean", "vote")
 
 
 @dataclass(frozen=True)
@@ -148,7 +148,8 @@ class DQNConfig:
     Q-values. 1 = one network, the only value that trains."""
     ensemble_combine: str = "normalized"
     """How an ensemble combines its members' Q-values: ``normalized`` (each member's
-    standardised over the actions, then averaged) or ``mean`` (averaged as they are)."""
+    standardised over the actions, then averaged), ``mean`` (averaged as they are) or
+    ``vote`` (each member's greedy action one vote; ties go to the normalized average)."""
 
     def __post_init__(self) -> None:
         def need(ok: bool, name: str, rule: str) -> None:

@@ -7,7 +7,11 @@ acts greedily on the combination (:func:`combine_q`):
 - ``normalized`` (the default): each member's Q-values standardised over the actions
   (minus their mean, over their standard deviation), then averaged, so a member whose
   values spread wider does not outvote the others;
-- ``mean``: the members' Q-values averaged as they are.
+- ``mean``: the members' Q-values averaged as they are;
+- ``vote``: each member's greedy action gets one vote and the most votes win; the
+  normalized average breaks ties (it is scaled below half a vote, so it never overturns a
+  majority). With action masking the masked greedy choice is then taken over the votes, so
+  a closed action's votes are lost and the tie-break decides among the open ones.
 
 An ensemble is a :class:`~symco_sumo.agents.dqn.DQNAgent` whose ``DQNConfig.ensemble`` is
 its member count and whose network is a :class:`QEnsemble`, saved and loaded like any
@@ -32,13 +36,21 @@ _EPS = 1e-6  # keeps the standardisation finite for a member that values every a
 
 
 def combine_q(member_q: torch.Tensor, how: str = "normalized") -> torch.Tensor:
-    """``(K, B, A)`` Q-values of K members -> ``(B, A)`` the ensemble acts on."""
+    """``(K, B, A)`` Q-values of K members -> ``(B, A)`` the ensemble acts on (for
+    ``vote``: votes plus the tie-break, not Q-values)."""
     if how not in ENSEMBLE_COMBINES:
         raise ConfigError(f"ensemble combine: expected one of {ENSEMBLE_COMBINES}, got {how!r}")
+    if how == "mean":
+        return member_q.mean(dim=0)
+    centred = member_q - member_q.mean(dim=-1, keepdim=True)
+    normalized = (centred / (member_q.std(dim=-1, keepdim=True, unbiased=False) + _EPS)).mean(dim=0)
     if how == "normalized":
-        centred = member_q - member_q.mean(dim=-1, keepdim=True)
-        member_q = centred / (member_q.std(dim=-1, keepdim=True, unbiased=False) + _EPS)
-    return member_q.mean(dim=0)
+        return normalized
+    n_actions = member_q.shape[-1]
+    votes = torch.nn.functional.one_hot(member_q.argmax(dim=-1), n_actions).sum(dim=0).to(member_q.dtype)
+    # a standardised value is at most sqrt(A - 1) from 0, so this term stays inside
+    # (-1/2, 1/2): two actions' tie-breaks differ by less than one vote
+    return votes + normalized / (2.0 * n_actions**0.5)
 
 
 class QEnsemble(nn.Module):

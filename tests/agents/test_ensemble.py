@@ -44,10 +44,27 @@ def test_normalized_ignores_each_members_scale_and_offset_mean_does_not():
     flat = torch.ones(2, 1, N_ACTIONS)  # a member that values every action alike stays finite
     assert torch.isfinite(combine_q(flat)).all()
     with pytest.raises(ConfigError, match="ensemble combine"):
-        combine_q(q, "vote")
+        combine_q(q, "median")
 
 
-@pytest.mark.parametrize("combine", ["normalized", "mean"])
+def test_vote_takes_the_majority_and_breaks_ties_by_the_normalized_average():
+    # three members over three actions; member 2 spreads its values 100x wider
+    q = torch.tensor([[[0.0, 1.0, 0.9]],    # votes 1
+                      [[0.0, 1.0, 0.0]],    # votes 1
+                      [[0.0, 0.0, 100.0]]])  # votes 2, by far
+    assert combine_q(q, "vote").argmax(1).tolist() == [1]  # two votes beat one sharp preference
+    assert combine_q(q, "mean").argmax(1).tolist() == [2]
+    tie = torch.tensor([[[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.8]], [[0.0, 0.0, 1.0]]])  # one vote each
+    # action 2: second in member 1, first in member 2 -> the best normalized average
+    assert combine_q(tie, "vote").argmax(1).tolist() == [2] == combine_q(tie).argmax(1).tolist()
+    many = torch.randn(5, 64, 5, generator=torch.Generator().manual_seed(1))
+    votes = torch.nn.functional.one_hot(many.argmax(-1), 5).sum(0)
+    combined = combine_q(many, "vote")
+    assert ((combined - votes).abs() < 0.5).all()  # the tie-break never reaches half a vote
+    assert (votes.gather(1, combined.argmax(1, keepdim=True)) == votes.max(1, keepdim=True).values).all()
+
+
+@pytest.mark.parametrize("combine", ["normalized", "mean", "vote"])
 def test_an_ensemble_file_acts_as_its_members_combined(tmp_path, combine):
     paths = _members(tmp_path)
     agent, _ = ensemble_agent(paths, combine)
