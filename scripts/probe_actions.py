@@ -40,9 +40,7 @@ def probe(checkpoint: str, networks: list[str], episodes: int, seed: int, random
     ckpt = policy_file(checkpoint)
     trained = checkpoint_env(ckpt)
     pool = expand_networks(networks)
-    env = MergeParallelEnv(networks=pool, randomness=randomness, observation=trained["observation"],
-                           reward=trained["reward"], shield=trained["shield"],
-                           shield_margin_m=trained["shield_margin_m"])  # as the network was trained
+    env = MergeParallelEnv(networks=pool, randomness=randomness, **trained)  # as the network was trained
     policy, _ = greedy_policy(ckpt)
     rows = []
     try:

@@ -45,7 +45,7 @@ def main() -> None:
     gamma = checkpoint_train_config(ckpt).dqn.gamma
     policy, agent = greedy_policy(ckpt, device="cpu")
     shape = stack_shape(agent.obs_shape)
-    env = parallel_env(observation=trained["observation"], reward=trained["reward"])
+    env = parallel_env(**trained)  # as the network was trained: its observation, reward and shield
     try:
         for seed in args.seeds:
             obs, _ = env.reset(seed=seed)

@@ -165,9 +165,7 @@ def run(args) -> None:
     done = pd.read_csv(csv) if csv.exists() else pd.DataFrame(columns=["weights", "network"])
     have = set(zip(done["weights"].astype(str), done["network"], strict=True))
     rows = done.to_dict("records")
-    env = MergeParallelEnv(networks=pool, randomness=args.randomness, observation=trained["observation"],
-                           reward=trained["reward"], shield=trained["shield"],
-                           shield_margin_m=trained["shield_margin_m"])
+    env = MergeParallelEnv(networks=pool, randomness=args.randomness, **trained)  # as the networks were trained
     try:
         for episode, path, rec in picks:
             policy, _ = greedy_policy(path, device="cpu")

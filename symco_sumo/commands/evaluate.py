@@ -87,7 +87,9 @@ def checkpoint_train_config(ckpt: Path):
 
 
 def checkpoint_env(ckpt: Path) -> dict:
-    """The observation, reward and shield a checkpoint was trained with (EnvConfig fields)."""
+    """The observation, reward and shield a checkpoint was trained with, as EnvConfig
+    fields: ``MergeParallelEnv(networks=..., randomness=..., **checkpoint_env(ckpt))`` plays
+    the network in the env it learned in."""
     env = checkpoint_train_config(ckpt).env
     return {"observation": env.observation, "reward": env.reward, "shield": env.shield,
             "shield_margin_m": env.shield_margin_m}
