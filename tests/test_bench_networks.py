@@ -39,7 +39,7 @@ def test_copies_are_distinct_files_that_play_as_merge_paper(tmp_path):
                 assert env.source.net_path.parent.parent == tmp_path  # a copy was drawn, not the shipped file
         finally:
             env.close()
-    for expected, got in zip(traces["single"], traces["copies"]):
+    for expected, got in zip(traces["single"], traces["copies"], strict=True):
         assert len(expected) == len(got)
-        for e, g in zip(expected, got):
+        for e, g in zip(expected, got, strict=True):
             np.testing.assert_array_equal(e, g)
