@@ -117,7 +117,7 @@ def main() -> None:
                    help="copies of merge_paper in the third arm (default 4; 0 leaves the arm out)")
     p.add_argument("--env-episodes", type=int, default=40, help="env episodes per measurement (default 40)")
     p.add_argument("--train-episodes", type=int, default=40, help="training episodes per run (default 40)")
-    p.add_argument("--rounds", type=int, default=2, help="single/pool alternations (default 2)")
+    p.add_argument("--rounds", type=int, default=2, help="alternations of the arms (default 2)")
     args = p.parse_args()
 
     from symco_sumo.scenarios import expand_networks
@@ -145,7 +145,7 @@ def main() -> None:
     rows = (("env", "per episode", 0, "ms"), ("env", "per policy step (reset apart)", 1, "ms"),
             ("env", "per reset", 2, "ms"), ("train", "per episode", 0, "s"), ("train", "per policy step", 1, "s"))
     for key, what, i, unit in rows:
-        if (key, "single") not in figures or all(math.isnan(x[i]) for x in figures[(key, "single")]):
+        if (key, "single") not in figures:
             continue
         single = statistics.median(x[i] for x in figures[(key, "single")])
         cells = []

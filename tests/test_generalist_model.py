@@ -1,20 +1,19 @@
 """The shipped generalist (`models/generalist_shield_v3.pt`, issue 15) from a clean tree: its
 card, and `symco evaluate` on a generated 1-lane road it never saw, against v2 there."""
 
-import subprocess
-import sys
 from pathlib import Path
 
 import pandas as pd
+
+from tests.conftest import run_symco
 
 ROOT = Path(__file__).resolve().parents[1]
 V3, V2 = ROOT / "models" / "generalist_shield_v3.pt", ROOT / "models" / "generalist_shield_v2.pt"
 
 
 def evaluate(model, out, generated):
-    cmd = [sys.executable, "-m", "symco_sumo.commands", "evaluate", "--checkpoint", str(model),
-           "--networks", "gen:14", "--generated-dir", str(generated), "--episodes", "2", "--out", str(out)]
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=600, cwd=ROOT)
+    return run_symco("evaluate", "--checkpoint", model, "--networks", "gen:14", "--generated-dir", generated,
+                     "--episodes", 2, "--out", out, cwd=ROOT)
 
 
 def test_the_card_says_how_it_was_made():
