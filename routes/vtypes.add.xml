@@ -2,7 +2,7 @@
      (attribute "type") says which trajectory is an HV, an AV or the mission vehicle.
 
      HV / mission_HV: SUMO's IDM car-following (Treiber's Intelligent Driver Model, as
-     highway-env's IDMVehicle). Parameters from REFERENCE.md §2/§3 (highway-env's IDM):
+     highway-env's IDMVehicle). Parameters of highway-env's IDM (docs/paper.md, "highway-env's merge"):
      comfortable acceleration 3 m/s^2, comfortable deceleration 5 m/s^2, exponent
      delta 4, 5 m x 2 m bodies, desired speed 30 m/s (maxSpeed). Headway tau 0.4 s and
      minGap 2 m are a scenario choice (SUMO accepts any tau > 0; the step length of 0.1 s

@@ -3,9 +3,9 @@
     python scripts/bench_networks.py [--pool merge_paper merge_2lane merge_curve gen:0-4]
         [--copies 4] [--env-episodes 40] [--train-episodes 40] [--rounds 2]
 
-Issue 15 asks that training over many networks cost at most 1.2x the single-network recipe
-per episode. Three figures, each for merge_paper alone and for the pool, alternated
-``--rounds`` times in this process so that both see the same machine:
+The budget for the pool: training over many networks should cost at most 1.2x the
+single-network recipe per episode. Three figures, each for merge_paper alone and for the
+pool, alternated ``--rounds`` times in this process so that both see the same machine:
 
 - the pool's one-off set-up: analysing every network (``analyze_network``, cached per
   process afterwards), in ms per network;
@@ -78,7 +78,7 @@ def bench_train(networks: tuple[str, ...], episodes: int) -> tuple[float, float]
 
     from symco_sumo.training import TrainConfig, Trainer
 
-    base = TrainConfig.preset("cpu")
+    base = TrainConfig()
     env = base.env.replace(networks=networks, scenario=None) if len(networks) > 1 else base.env
     cfg = base.replace(env=env, episodes=episodes, schedule="simultaneous", validate_every=0,
                        checkpoint_every=episodes, dqn=base.dqn.replace(network_width=0.5))

@@ -43,7 +43,7 @@ def main() -> None:
     parser.add_argument("--ray", action="store_true", help="also measure Ray tasks (local cluster)")
     args = parser.parse_args()
 
-    cfg = TrainConfig.preset("cpu", schedule="simultaneous")
+    cfg = TrainConfig(schedule="simultaneous")
     agents, space, n_actions = env_spaces(cfg.env)
     spec = WorkerSpec(cfg.env.to_dict(), cfg.dqn.network, space.shape, n_actions, 0)
     agent = DQNAgent(DQNConfig.cpu(), space.shape, n_actions, seed=0)

@@ -6,7 +6,7 @@ and runs ``netconvert`` on them to produce ``networks/<name>/<name>.net.xml``.
     python scripts/build_networks.py            # all three networks
     python scripts/build_networks.py merge_paper
 
-Geometry (REFERENCE.md §2 and §3). x runs along the highway, y is up (SUMO's frame),
+Geometry (docs/paper.md, "The authors' code" and "highway-env's merge"). x runs along the highway, y is up (SUMO's frame),
 so the on-ramp lies at negative y, to the right of the driving direction. Lane width 4 m.
 
 - ``merge_paper`` (the authors' highway-env fork): one main lane; 220 m of highway

@@ -5,7 +5,8 @@ training runs with validation and checkpoints, an evaluation of a trained checkp
 into ``OUT``; ``--compare A B`` then compares every CSV under two such directories,
 ignoring wall-clock columns.
 
-    git stash; python scripts/check_equivalence.py runs/eq_before; git stash pop
+    git worktree add /tmp/before HEAD && (cd /tmp/before && pip install -e . -q &&
+        python scripts/check_equivalence.py runs/eq_before)   # then reinstall this checkout
     python scripts/check_equivalence.py runs/eq_after
     python scripts/check_equivalence.py --compare runs/eq_before runs/eq_after
 """
@@ -26,9 +27,14 @@ COMMANDS = [
     "simulate --policy cooperative --episodes 10 --out {o}/sim_coop_hv",
     "simulate --policy cooperative --mission av --episodes 10 --out {o}/sim_coop_av",
     "simulate --policy random --episodes 10 --seed 7 --scenario merge_2lane --out {o}/sim_random_2lane",
-    "train --preset cpu --episodes 24 --validate-every 12 --validate-episodes 3 "
+    # the training configs are spelled out flag by flag, so that one command line means the
+    # same run before and after a change of the presets: the base TrainConfig() (the paper's
+    # semi-sequential schedule) and the default recipe
+    "train --schedule semi-sequential --history 10 --network-width 1 --target-tau 0 --loss huber "
+    "--replay-capacity 5000 --validate-screen 0 --episodes 24 --validate-every 12 --validate-episodes 3 "
     "--checkpoint-every 12 --out {o}/train_semi",
-    "train --preset cpu --episodes 12 --schedule simultaneous --mission av --network toghi2021 "
+    "train --schedule simultaneous --history 5 --network-width 0.5 --target-tau 0.005 --loss mse "
+    "--replay-capacity 50000 --validate-screen 10 --episodes 12 --mission av --network toghi2021 "
     "--validate-every 0 --checkpoint-every 6 --out {o}/train_simul",
     "evaluate --checkpoint {o}/train_semi --episodes 6 --out {o}/eval_semi",
     "evaluate --policy cooperative --episodes 6 --randomness high --out {o}/eval_coop_high",

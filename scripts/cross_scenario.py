@@ -1,5 +1,6 @@
 """Trained policies on many networks, beside idle AVs and the scripted formation on the same
-seeds (the paper's limitation: a single geometry; issue 15's generalization table).
+seeds (the paper's limitation: a single geometry; the table of the generalization targets:
+crashed ≤ 5 %, merge failed ≤ 10 % on each network).
 
     python scripts/cross_scenario.py --checkpoint runs/sc_hv_v2 --episodes 200 \\
         --out docs/results/cross_scenario

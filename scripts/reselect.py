@@ -7,11 +7,11 @@ episodes). When those checks cannot tell its networks apart, this script takes t
 (crash rate + merge-failed rate over all its episodes, then the longer distance).
 ``--candidates`` adds checked episodes chosen on other grounds, e.g. where the training
 episodes merged best (training data, not test data). ``--rule targets`` ranks instead by
-how far each network is over issue 15's targets (crashed 5 %, merge failed 10 %), averaged
-over the networks: failures under a network's target count for nothing, so a candidate is
-not paid for being perfect on the roads it already holds while it misses another, and the
-targets hold per network. ``--rule within`` counts the networks within both targets first
-(the issue's pass or fail, network by network), then breaks ties as ``targets``:
+how far each network is over the generalization targets (crashed ≤ 5 %, merge failed ≤ 10 %
+on each network), averaged over the networks: failures under a network's target count for
+nothing, so a candidate is not paid for being perfect on the roads it already holds while it
+misses another, and the targets hold per network. ``--rule within`` counts the networks within both targets first
+(the targets' pass or fail, network by network), then breaks ties as ``targets``:
 
     python scripts/reselect.py --run runs/fix_s0 \\
         --networks gen:10-12 gen:18-20 gen:22 gen:24-26 --episodes 20 --top 6 --out DIR
@@ -56,7 +56,7 @@ from symco_sumo.training import greedy_policy
 from symco_sumo.training.selection import validation_score
 
 RESELECT_SEED = 600_000
-TARGETS = {"crashed": 0.05, "merge_failed": 0.10}  # issue 15, part 3: each network at most these
+TARGETS = {"crashed": 0.05, "merge_failed": 0.10}  # the generalization targets: each network at most these
 RULES = ("pooled", "targets", "within")
 
 
@@ -189,9 +189,9 @@ RULE_TEXT = {
     "pooled": "Rule: crash rate + merge-failed rate over all episodes, then the longer distance "
               "(the in-run rule, training/selection.py).",
     "targets": "Rule (`--rule targets`): the mean over networks of each network's excess over crashed "
-               f"{TARGETS['crashed']:.0%} and merge failed {TARGETS['merge_failed']:.0%} (issue 15's targets), "
+               f"{TARGETS['crashed']:.0%} and merge failed {TARGETS['merge_failed']:.0%} (the generalization targets), "
                "then crash rate + merge-failed rate over all episodes, then the longer distance.",
-    "within": "Rule (`--rule within`): the most networks within both of issue 15's targets (crashed "
+    "within": "Rule (`--rule within`): the most networks within both generalization targets (crashed "
               f"{TARGETS['crashed']:.0%}, merge failed {TARGETS['merge_failed']:.0%}), then the mean excess over "
               "them, then crash rate + merge-failed rate over all episodes, then the longer distance.",
 }

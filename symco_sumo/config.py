@@ -10,7 +10,7 @@ import dataclasses
 import math
 from dataclasses import dataclass, field
 
-from symco_sumo.errors import ConfigError
+from symco_sumo.errors import ConfigError, check_number
 from symco_sumo.observe.config import (
     OBSERVATIONS,
     ObservationConfig,
@@ -50,22 +50,9 @@ def parse_randomness(value) -> float:
     return value
 
 
-def _check(cls_name: str, name: str, value, *, positive=False, nonneg=False, integer=False):
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(f"{cls_name}.{name}: expected a number, got {value!r}")
-    if not math.isfinite(value):
-        raise ConfigError(f"{cls_name}.{name}: expected a finite number, got {value}")
-    if integer and int(value) != value:
-        raise ConfigError(f"{cls_name}.{name}: expected an integer, got {value}")
-    if positive and value <= 0:
-        raise ConfigError(f"{cls_name}.{name}: expected > 0, got {value}")
-    if nonneg and value < 0:
-        raise ConfigError(f"{cls_name}.{name}: expected >= 0, got {value}")
-
-
 @dataclass(frozen=True)
 class TrafficConfig:
-    """Who is spawned where (REFERENCE.md §2, tuned for SUMO; see docs/scenario.md).
+    """Who is spawned where (docs/paper.md, "The authors' code", tuned for SUMO; docs/scenario.md).
 
     The platoon is a single file on the main road's rightmost through lane, written
     front to back: ``A`` an AV, ``H`` an HV. The mission vehicle starts on the ramp so
@@ -85,24 +72,24 @@ class TrafficConfig:
     spacing_m: float = 21.5
     spacing_std_m: float = 0.7
     platoon_speed_mps: float = 25.0
-    speed_std_mps: float = 2.0 / 3.0  # REFERENCE §2: ±2 m/s at 3σ
+    speed_std_mps: float = 2.0 / 3.0  # the authors' code: ±2 m/s at 3σ (docs/paper.md)
     mission_speed_mps: float = 25.0
     mission_offset_m: float = 5.0  # [m] extra head start of the mission vehicle (+ = ahead)
-    mission_position_std_m: float = 5.0 / 3.0  # REFERENCE §2: N(0, 5/3) clipped ±5 m
+    mission_position_std_m: float = 5.0 / 3.0  # the authors' code: N(0, 5/3) clipped ±5 m (docs/paper.md)
     clip_sigmas: float = 3.0
 
     def __post_init__(self):
         name = "TrafficConfig"
         if not self.platoon or set(self.platoon) - {"A", "H"}:
             raise ConfigError(f"{name}.platoon: expected a string of 'A' (AV) and 'H' (HV), got {self.platoon!r}")
-        _check(name, "mission_slot", self.mission_slot, nonneg=True, integer=True)
+        check_number(f"{name}.mission_slot", self.mission_slot, nonneg=True, integer=True)
         if self.mission_slot >= len(self.platoon):
             raise ConfigError(f"{name}.mission_slot: expected < {len(self.platoon)} (platoon length), got {self.mission_slot}")
         for f in ("head_position_m", "spacing_m", "platoon_speed_mps", "mission_speed_mps"):
-            _check(name, f, getattr(self, f), positive=True)
+            check_number(f"{name}.{f}", getattr(self, f), positive=True)
         for f in ("spacing_std_m", "speed_std_mps", "mission_position_std_m", "clip_sigmas"):
-            _check(name, f, getattr(self, f), nonneg=True)
-        _check(name, "mission_offset_m", self.mission_offset_m)
+            check_number(f"{name}.{f}", getattr(self, f), nonneg=True)
+        check_number(f"{name}.mission_offset_m", self.mission_offset_m)
 
     @property
     def n_avs(self) -> int:
@@ -113,7 +100,8 @@ class TrafficConfig:
         return self.platoon.count("H")
 
 
-# Reward presets (REFERENCE §1 "Settings"): which of the λ weights are on.
+# Reward presets, the paper's settings E, C, S and SC (Toghi et al. 2021, Sec. V-C;
+# docs/paper.md, "The paper"): which of the λ weights are on.
 SETTINGS = {
     "E": dict(lambda_e=1.0, lambda_c=0.0, lambda_s=0.0),
     "C": dict(lambda_e=1.0, lambda_c=1.0, lambda_s=0.0),
@@ -124,12 +112,12 @@ SETTINGS = {
 
 @dataclass(frozen=True)
 class RewardConfig:
-    """``R_i = λE·rE_i + λC·Σ_j rC_ij + λS·Σ_k rS_ik`` (paper Eq. 1; REFERENCE §1).
+    """``R_i = λE·rE_i + λC·Σ_j rC_ij + λS·Σ_k rS_ik`` (Toghi et al. 2021, Eq. 2).
 
     rE_i = w_speed·u(v_i) + w_collision·crashed_i + w_lane_change·changed_i
            + w_accel_change·|Δa_i|/a_range     (own speed, safety, smoothness)
     rC_ij = u(v_j) for each visible ally j        (ally utility: its scaled speed)
-    rS_ik = rM_k + u(v_k) / (η · d_ik^ψ)          (paper Eq. 2)
+    rS_ik = rM_k + u(v_k) / (η · d_ik^ψ)          (Toghi et al. 2021, Eq. 3)
     u(v) = clip((v - speed_low) / (speed_high - speed_low), 0, 1), the authors' lmap of
     speed onto [15, 35] m/s. rM_k = merge_reward if k is the mission vehicle and it has
     merged. The authors' collision (-5), lane change (-0.2) and merge (10) weights are the defaults.
@@ -146,7 +134,7 @@ class RewardConfig:
     w_collision: float = -5.0
     w_lane_change: float = -0.2
     w_accel_change: float = -0.1
-    # rM: the paper's Eq. 3 gives 1 once merged; the authors' code paid 10. Measured here
+    # rM: the paper's Eq. 4 gives 1 once merged; the authors' code paid 10. Measured here
     # (docs/learning.md): with 1, double DQN never learned to open the gap (1 % merged at
     # test after 1,193 cpu episodes) — slowing the platoon costs more sympathy (HV speed)
     # than a merge pays; with 10 it merged in 72-80 % of test episodes after 2,257.
@@ -159,11 +147,11 @@ class RewardConfig:
 
     def __post_init__(self):
         for f in dataclasses.fields(self):
-            _check("RewardConfig", f.name, getattr(self, f.name))
+            check_number(f"RewardConfig.{f.name}", getattr(self, f.name))
         for f in ("eta", "min_distance_m", "accel_range_mps2"):
-            _check("RewardConfig", f, getattr(self, f), positive=True)
-        # psi < 0 would make a far human count more than a near one (paper Eq. 2: 1/d^psi)
-        _check("RewardConfig", "psi", self.psi, nonneg=True)
+            check_number(f"RewardConfig.{f}", getattr(self, f), positive=True)
+        # psi < 0 would make a far human count more than a near one (Toghi et al. 2021, Eq. 3: 1/d^psi)
+        check_number("RewardConfig.psi", self.psi, nonneg=True)
         if self.speed_high_mps <= self.speed_low_mps:
             raise ConfigError(
                 f"RewardConfig.speed_high_mps: expected > speed_low_mps ({self.speed_low_mps}), got {self.speed_high_mps}"
@@ -197,7 +185,7 @@ class EnvConfig:
     mission: str = "hv"  # "hv": human-driven mission vehicle; "av": an extra learning AV
     traffic: TrafficConfig = field(default_factory=TrafficConfig)
     randomness: float = 1.0
-    episode_s: float = 18.0  # [s] REFERENCE §2
+    episode_s: float = 18.0  # [s] the authors' code (docs/paper.md)
     policy_period_s: float = 1.0  # [s] 1 Hz meta-actions
     step_length_s: float = 0.1  # [s] SUMO step
     speed_levels_mps: tuple[float, ...] = (15.0, 25.0, 35.0)
@@ -247,10 +235,10 @@ class EnvConfig:
             raise ConfigError(f"{name}.mission: expected 'hv' or 'av', got {self.mission!r}")
         object.__setattr__(self, "randomness", parse_randomness(self.randomness))
         for f in ("episode_s", "policy_period_s", "step_length_s", "perception_range_m", "fcd_period_s"):
-            _check(name, f, getattr(self, f), positive=True)
+            check_number(f"{name}.{f}", getattr(self, f), positive=True)
         if not isinstance(self.shield, bool):
             raise ConfigError(f"{name}.shield: expected true or false, got {self.shield!r}")
-        _check(name, "shield_margin_m", self.shield_margin_m, nonneg=True)
+        check_number(f"{name}.shield_margin_m", self.shield_margin_m, nonneg=True)
         ratio = self.policy_period_s / self.step_length_s
         if abs(ratio - round(ratio)) > 1e-6:
             raise ConfigError(

@@ -56,7 +56,7 @@ from pettingzoo import ParallelEnv
 from symco_sumo.config import EnvConfig, RewardConfig, TrafficConfig, observation_from_options
 from symco_sumo.errors import ConfigError
 from symco_sumo.metrics import EpisodeMetrics
-from symco_sumo.observe import make_observer
+from symco_sumo.observe import Observer, make_observer
 from symco_sumo.policies import action_masks, make_policy
 from symco_sumo.reward import compute_rewards, visibility
 from symco_sumo.scenarios import draw_network, network_source, resolve
@@ -211,13 +211,15 @@ class MergeParallelEnv(ParallelEnv):
         else:
             src = resolve(cfg.scenario, cfg.net_path, cfg.main_route, cfg.ramp_edge, cfg.routes_path)
             sources = [src]
-            self.network_names = (cfg.scenario if cfg.net_path is None else str(cfg.net_path),)
+            name = cfg.scenario if cfg.net_path is None else str(cfg.net_path)
+            assert name is not None  # EnvConfig asks for a scenario or a net_path
+            self.network_names = (name,)
         # the pool: every network analysed once (and cached across envs in this process)
         self._sources = sources
         self._infos = [_network(s.net_path, s.main_route, s.ramp_edge) for s in sources]
         for info in self._infos:
             _check_speeds(cfg, info)
-        self._observers: dict[int, object] = {}
+        self._observers: dict[int, Observer] = {}
         n_avs = cfg.traffic.n_avs
         self.possible_agents = [f"av_{i}" for i in range(n_avs)] + (["mission"] if cfg.mission == "av" else [])
         self.agents: list[str] = []
@@ -249,7 +251,7 @@ class MergeParallelEnv(ParallelEnv):
                 raise ConfigError(f"networks: {self.network_name} gives observations of shape "
                                   f"{observer.space().shape}, the pool's first network {self._obs_space.shape}")
             self._observers[k] = observer
-        self.observer = self._observers[k]
+        self.observer: Observer = self._observers[k]
 
     def _pick(self, seed: int, options: dict | None) -> int:
         """The pool index of this episode's network: ``options["network"]`` (a name of
@@ -361,6 +363,7 @@ class MergeParallelEnv(ParallelEnv):
         if not self.agents:
             return {}
         snap = self.snapshot
+        assert snap is not None  # live agents: reset() read one
         masks = action_masks(snap, [snap.index(a) for a in self.agents])
         return dict(zip(self.agents, masks, strict=True))
 
@@ -370,6 +373,7 @@ class MergeParallelEnv(ParallelEnv):
         from symco_sumo.shield import safe_requests, shield_actions
 
         cfg, snap = self.config, self.snapshot
+        assert snap is not None  # step() runs after reset()
         agents = list(requested)
         safe = safe_requests(snap, [snap.index(a) for a in agents], cfg.speed_levels_mps,
                              cfg.policy_period_s, cfg.shield_margin_m)
@@ -568,6 +572,7 @@ class MergeGymEnv(gym.Env):
         if not others:
             return {}
         snap = self.parallel.snapshot
+        assert snap is not None  # other agents are live: the episode has a snapshot
         rows = [snap.index(a) for a in others]
         levels = snap.speed_level[rows].tolist()
         return dict(zip(others, self.others(snap, rows, levels), strict=True))

@@ -47,7 +47,7 @@ STRING_COLUMNS = ("id", "type", "lane", "edge", "leaderID")
 FORMATS = ("xml", "xml.gz", "csv", "parquet")
 
 
-def _vehicle_rows(path: Path) -> list[dict[str, str]]:
+def _vehicle_rows(path: Path) -> list[dict[str, str | None]]:
     """One ``{"time": ..., attribute: value, ...}`` per ``<vehicle>`` of a ``<timestep>``
     (a ``.gz`` file is decompressed as it is read)."""
     opener = gzip.open if path.name.endswith(".gz") else open
@@ -55,8 +55,8 @@ def _vehicle_rows(path: Path) -> list[dict[str, str]]:
         return _parse_rows(f)
 
 
-def _parse_rows(f) -> list[dict[str, str]]:
-    rows: list[dict[str, str]] = []
+def _parse_rows(f) -> list[dict[str, str | None]]:
+    rows: list[dict[str, str | None]] = []  # time None: a vehicle outside any <timestep>
     root = time = None
     for event, elem in ET.iterparse(f, events=("start", "end")):
         if root is None:

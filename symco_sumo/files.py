@@ -62,7 +62,7 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO]:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with os.fdopen(fd, mode, **({} if "b" in mode else {"encoding": "utf-8", "newline": ""})) as f:
+        with (os.fdopen(fd, mode) if "b" in mode else os.fdopen(fd, mode, encoding="utf-8", newline="")) as f:
             yield f
             f.flush()
             os.fsync(f.fileno())
@@ -164,6 +164,37 @@ def read_json(path: str | os.PathLike[str], what: str = "JSON file") -> Any:
         return json.loads(text)
     except json.JSONDecodeError as exc:
         raise ConfigError(f"{path}: not a valid {what} ({exc.msg} at line {exc.lineno})") from None
+
+
+def shown_path(path: str | os.PathLike[str]) -> str:
+    """``path`` as a written report names it, never as an absolute path of this machine.
+
+    A relative path stays as given. An absolute one becomes: ``networks/...`` for a shipped
+    network (in a checkout or in an installed wheel alike), relative to the repository
+    checkout or to the current directory when it lies under one of them, else its file
+    name alone.
+
+    Example:
+        >>> from symco_sumo.resources import data_dirs
+        >>> shown_path(data_dirs().networks / "merge_paper" / "merge_paper.net.xml")
+        'networks/merge_paper/merge_paper.net.xml'
+        >>> shown_path("/nowhere/else/x.net.xml")
+        'x.net.xml'
+    """
+    from symco_sumo.resources import CHECKOUT_DIR, data_dirs
+
+    path = Path(path)
+    if not path.is_absolute():
+        return path.as_posix()
+    path = path.resolve()
+    bases = [(data_dirs().networks.resolve(), Path("networks"))]
+    if (CHECKOUT_DIR / "pyproject.toml").is_file():  # a checkout, not site-packages
+        bases.append((CHECKOUT_DIR.resolve(), Path()))
+    bases.append((Path.cwd().resolve(), Path()))
+    for base, prefix in bases:
+        if path.is_relative_to(base):
+            return (prefix / path.relative_to(base)).as_posix()
+    return path.name
 
 
 def git_commit(path: str | os.PathLike[str] | None = None) -> str:

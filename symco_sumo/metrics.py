@@ -1,4 +1,5 @@
-"""Per-episode metrics (paper §V; the authors' post-processing, REFERENCE §2).
+"""Per-episode metrics (Toghi et al. 2021, Sec. V-D; the authors' post-processing:
+docs/paper.md, "The authors' code").
 
 - ``crashed``: any collision in the episode.
 - ``merged``: the mission vehicle *drives* on a main-road lane downstream of the merge
@@ -57,7 +58,8 @@ class EpisodeMetrics:
         crashed = self.crash_time_s is not None
         merged = self.merge_time_s is not None
         crashed_after_merge = (
-            crashed and merged and self.crash_time_s - self.merge_time_s <= self.merge_crash_window_s
+            self.crash_time_s is not None and self.merge_time_s is not None
+            and self.crash_time_s - self.merge_time_s <= self.merge_crash_window_s
         )
         dist = list(self._odometer_m.values())
 
@@ -68,7 +70,7 @@ class EpisodeMetrics:
             "crashed": crashed,
             "merged": merged,
             "merge_failed": (not merged) or crashed_after_merge,
-            "time_to_merge_s": (self.merge_time_s - self.start_time_s) if merged else math.nan,
+            "time_to_merge_s": (self.merge_time_s - self.start_time_s) if self.merge_time_s is not None else math.nan,
             "distance_travelled_m": mean(dist),
             "mean_speed_av_mps": mean(self._speeds[AV]),
             "mean_speed_hv_mps": mean(self._speeds[HV]),

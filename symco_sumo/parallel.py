@@ -36,6 +36,8 @@ def interrupt_children() -> None:
     workers; passed on, each stops as after a Ctrl-C (a trainer: after its episode, with a
     checkpoint)."""
     for child in mp.active_children():
+        if child.pid is None:  # not started
+            continue
         with contextlib.suppress(OSError):
             os.kill(child.pid, signal.SIGINT)
 
@@ -111,6 +113,7 @@ class WorkerPool:
                 for r in ready:
                     yield refs[r], ray.get(r)
             return
+        assert self._executor is not None  # neither in process nor on Ray: the process pool
         futures = {self._executor.submit(fn, *args): i for i, args in enumerate(jobs)}
         for fut in as_completed(futures):
             yield futures[fut], fut.result()

@@ -174,7 +174,8 @@ class RandomPolicy:
 
 
 class CooperativePolicy:
-    """The hand-written altruistic formation the paper's agents learn (REFERENCE §1).
+    """The hand-written altruistic formation the paper's agents learn
+    (docs/paper.md, "The paper").
 
     While the mission vehicle has not merged: the AV nearest behind it (the *guide AV*)
     decelerates and so slows the vehicles behind it; the AVs ahead of it accelerate to

@@ -118,7 +118,7 @@ class EpisodeRenderer:
         self.d_lim = (float(d_all.min()) - 2.0, float(d_all.max()) + 2.0)
         self.s_lim = (road.s_min, road.s_max)
         self._fig = None
-        self._window = None
+        self._window: tuple[float, float, float, float] | None = None
 
     # ------------------------------------------------------------- frame geometry
     def frame_extent(self, snap: Snapshot, row: int) -> tuple[float, float, float, float]:

@@ -1,6 +1,7 @@
-"""The decentralized social-value-orientation reward (paper Eq. 1–2), pure numpy.
+"""The decentralized social-value-orientation reward (Toghi et al. 2021, Eq. 2–4), pure
+numpy.
 
-For AV ``i`` (REFERENCE §1)::
+For AV ``i`` (Toghi et al. 2021, Eq. 2–3)::
 
     R_i = λE·rE_i + λC·Σ_j rC_ij + λS·Σ_k rS_ik
     rS_ik = rM_k + u_k / (η · d_ik^ψ)
@@ -54,7 +55,7 @@ def utility(speed: np.ndarray, cfg: RewardConfig) -> np.ndarray:
 def compute_rewards(
     snap: Snapshot,
     agent_rows: Sequence[int],
-    visible: Sequence[np.ndarray],
+    visible: Sequence[np.ndarray] | np.ndarray,
     cfg: RewardConfig,
 ) -> list[dict[str, float]]:
     """Named reward terms and the weighted total for every agent row.

@@ -30,7 +30,7 @@ Example:
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, cast
 
 try:
     from stable_baselines3.common.preprocessing import get_action_dim
@@ -95,9 +95,9 @@ class QNetworkExtractor(BaseFeaturesExtractor):
             network_kwargs["hidden"] = int(features_dim)
         # n_actions is a placeholder: the layer it sizes is dropped below
         net = make_network(network, shape, n_actions=1, **network_kwargs)
-        *trunk, _q_layer = net.head  # Flatten, Linear(flat, hidden), ReLU | Linear(hidden, n)
+        *trunk, _q_layer = cast(torch.nn.Sequential, net.head)  # Flatten, Linear(flat, hidden), ReLU | Linear(hidden, n)
         net.head = torch.nn.Sequential(*trunk)
-        super().__init__(observation_space, trunk[1].out_features)
+        super().__init__(observation_space, cast(torch.nn.Linear, trunk[1]).out_features)
         self.network_name = network
         self.network = net
         self._scale_uint8 = observation_space.dtype == np.uint8

@@ -1,6 +1,6 @@
 """The scenario report: what a network is, and whether its merge needs cooperation.
 
-The paper's premise (REFERENCE §1): one yielding AV is not enough, the AVs must work
+The paper's premise (Toghi et al. 2021, Sec. IV): one yielding AV is not enough, the AVs must work
 together. The report measures it with scripted probes on the same episode seeds:
 
 - ``idle``: every AV keeps lane and speed (the mission vehicle should fail to merge);
@@ -25,6 +25,7 @@ from pathlib import Path
 import pandas as pd
 
 from symco_sumo.config import EnvConfig, randomness_name
+from symco_sumo.files import shown_path
 from symco_sumo.rollout import run_episodes, scripted, wilson_pct
 
 # the premise thresholds (low randomness) the default scenario is built to meet
@@ -86,7 +87,7 @@ def scenario_report(config: EnvConfig, episodes: int = 30, seed: int = 0, progre
         env.close()
     table = competitiveness(config, episodes, seed, progress)
     return {
-        "scenario": config.scenario or str(config.net_path),
+        "scenario": config.scenario or shown_path(config.net_path or ""),
         "mission": config.mission,
         "randomness": randomness_name(config.randomness),
         "episodes": episodes,

@@ -17,6 +17,7 @@ can be done (``scripts/probe_feasibility.py``) and a teacher for demonstrations
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
@@ -43,10 +44,13 @@ def candidates(n_avs: int, noisy_tries: int = NOISY_TRIES) -> Iterator[Candidate
     of :func:`plan_family`, in this order."""
     yield Candidate("formation", lambda: scripted(CooperativePolicy()))
     for k in range(noisy_tries):
-        yield Candidate(f"formation+noise{NOISE_EPSILON:g}#{k}",
-                        lambda k=k: scripted(PerturbedPolicy(CooperativePolicy(), NOISE_EPSILON, k)))
+        yield Candidate(f"formation+noise{NOISE_EPSILON:g}#{k}", functools.partial(_noisy_formation, k))
     for plan in plan_family(n_avs):
-        yield Candidate(plan.name, lambda plan=plan: scripted(plan))
+        yield Candidate(plan.name, functools.partial(scripted, plan))
+
+
+def _noisy_formation(seed: int) -> Policy:
+    return scripted(PerturbedPolicy(CooperativePolicy(), NOISE_EPSILON, seed))
 
 
 def noisy(act: Policy, epsilon: float, seed: int) -> Policy:
@@ -67,7 +71,7 @@ def noisy_candidates(name: str, act: Policy, noisy_tries: int = NOISY_TRIES) -> 
     must not keep state between episodes."""
     yield Candidate(name, lambda: act)
     for k in range(noisy_tries):
-        yield Candidate(f"{name}+noise{NOISE_EPSILON:g}#{k}", lambda k=k: noisy(act, NOISE_EPSILON, k))
+        yield Candidate(f"{name}+noise{NOISE_EPSILON:g}#{k}", functools.partial(noisy, act, NOISE_EPSILON, k))
 
 
 def play(env, act: Policy, seed: int, options: dict | None = None) -> tuple[bool, bool]:

@@ -138,7 +138,7 @@ def test_training_episode_acts_among_open_actions(mask):
     from symco_sumo.training.trainer import env_spaces
     from symco_sumo.training.worker import EpisodeJob, RolloutWorker, WorkerSpec
 
-    env = TrainConfig.preset("cpu").env.replace(observation="kinematics")
+    env = TrainConfig().env.replace(observation="kinematics")
     _, space, n = env_spaces(env)
     worker = RolloutWorker(WorkerSpec(env.to_dict(), "mlp", tuple(space.shape), n, 0, action_mask=mask))
     try:
@@ -221,6 +221,6 @@ def test_network_weights_config_and_cli(tmp_path):
     with pytest.raises(ConfigError, match="--networks too"):
         parse("--network-weights", "3")
     with pytest.raises(ConfigError, match="one weight per training network"):
-        TrainConfig.preset("cpu", network_weights=(1.0, 2.0))
+        TrainConfig(network_weights=(1.0, 2.0))
     with pytest.raises(ConfigError, match="network_weights"):
-        TrainConfig.preset("cpu", network_weights=(-1.0,))
+        TrainConfig(network_weights=(-1.0,))

@@ -95,6 +95,20 @@ def test_every_help_page_renders(command):
     assert "%%" not in r.stdout
 
 
+def test_train_help_is_short_and_grouped(monkeypatch):
+    """`symco train --help` fits 120 lines of an 80-column terminal, in named groups, and
+    quotes the current recipe only."""
+    monkeypatch.setenv("COLUMNS", "80")
+    r = symco("train", "--help")
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    assert len(lines) <= 120, len(lines)
+    for group in ("recipe:", "scenario and reward:", "observation and network:", "learning:",
+                  "checks and checkpoints:", "run:"):
+        assert group in lines
+    assert "--preset" in r.stdout and "best-known" in r.stdout and "--preset cpu" not in r.stdout
+
+
 def test_help_and_usage_errors_load_no_learning_stack():
     """Parsing the command line (every subcommand's --help, a usage error) imports neither
     torch nor pandas nor libsumo: the answer comes in about a second, not after the

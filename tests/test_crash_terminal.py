@@ -24,7 +24,7 @@ def worker():
     from symco_sumo.training.trainer import env_spaces
     from symco_sumo.training.worker import RolloutWorker, WorkerSpec
 
-    env = TrainConfig.preset("cpu").env.replace(observation="kinematics")
+    env = TrainConfig().env.replace(observation="kinematics")
     _, space, n = env_spaces(env)
     w = RolloutWorker(WorkerSpec(env.to_dict(), "mlp", tuple(space.shape), n, 0))
     yield w
@@ -100,8 +100,8 @@ def test_trainer_passes_crash_terminal_to_its_training_episodes(tmp_path, monkey
     real = trainer_mod.play_episode
     monkeypatch.setattr(trainer_mod, "play_episode", lambda spec, job: seen.append(job.crash_terminal) or real(spec, job))
     dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu", network="mlp")
-    env = TrainConfig.preset("cpu").env.replace(observation="kinematics")
-    cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=2, validate_every=0, schedule="simultaneous",
+    env = TrainConfig().env.replace(observation="kinematics")
+    cfg = TrainConfig(episodes=2, checkpoint_every=2, validate_every=0, schedule="simultaneous",
                              crash_terminal="involved", dqn=dqn, env=env)
     Trainer(cfg, tmp_path / "run", progress=False).run()
     assert seen == ["involved", "involved"]

@@ -8,7 +8,7 @@ import pandas as pd
 from tests.conftest import run_symco
 
 ROOT = Path(__file__).resolve().parents[1]
-V3, V2 = ROOT / "models" / "generalist_shield_v3.pt", ROOT / "models" / "generalist_shield_v2.pt"
+V3, V2 = ROOT / "models" / "generalist_shield_v3.pt", ROOT / "models" / "archive" / "generalist_shield_v2.pt"
 
 
 def evaluate(model, out, generated):
@@ -26,7 +26,7 @@ def test_the_card_says_how_it_was_made():
 
 def test_v3_merges_on_the_1_lane_test_road_where_v2_fails(tmp_path):
     """gen_14 (1 main lane, 120 km/h) is held out of v3's training and selection; on the test's
-    seeds v3 merged 200 of 200 there and v2 4 of 200 (docs/generator.md). Two episodes each,
+    seeds v3 merged 200 of 200 there and v2 4 of 200 (docs/journal/generalization.md). Two episodes each,
     the shield on as trained."""
     merged = {}
     for name, model in (("v3", V3), ("v2", V2)):

@@ -13,7 +13,7 @@ from symco_sumo.commands.evaluate import checkpoint_env, checkpoint_networks
 from symco_sumo.files import read_json
 
 ROOT = Path(__file__).resolve().parents[1]
-V1, V2 = ROOT / "models" / "generalist_shield_v1.pt", ROOT / "models" / "generalist_shield_v2.pt"
+V1, V2 = ROOT / "models" / "archive" / "generalist_shield_v1.pt", ROOT / "models" / "archive" / "generalist_shield_v2.pt"
 
 
 def script(name, *args):
@@ -50,7 +50,7 @@ def test_an_ensemble_of_two_shipped_networks_plays_as_a_run_network(tmp_path):
 
 def test_unlike_members_are_one_line_and_write_nothing(tmp_path):
     out = tmp_path / "ens"
-    for members, needle in (((V1, ROOT / "models" / "generalist_v1.pt"), "made for observations"),
+    for members, needle in (((V1, ROOT / "models" / "archive" / "generalist_v1.pt"), "made for observations"),
                             ((V1,), "at least 2 member files"),
                             ((V1, tmp_path / "none.pt"), "checkpoint not found")):
         r = script("make_ensemble.py", *members, "--out", out)
@@ -62,7 +62,7 @@ def test_recombine_rewrites_a_shipped_ensemble_with_another_combination(tmp_path
     import numpy as np
     import torch
 
-    ens = ROOT / "models" / "generalist_ensemble_v1.pt"
+    ens = ROOT / "models" / "archive" / "generalist_ensemble_v1.pt"
     out = tmp_path / "vote"
     r = script("make_ensemble.py", "--recombine", ens, "--combine", "vote", "--out", out)
     assert r.returncode == 0, r.stderr

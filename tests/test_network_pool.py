@@ -130,9 +130,9 @@ def test_a_pool_env_draws_by_its_weights(make_env):
     assert draws.count(1) > 300  # 9 : 1; uniform would give about 200
     cfg = EnvConfig(networks=("merge_paper", "merge_2lane"), network_weights=weights, scenario=None)
     assert EnvConfig.from_dict(cfg.to_dict()) == cfg
-    assert TrainConfig.preset("cpu", env=cfg).network_weights == weights
+    assert TrainConfig(env=cfg).network_weights == weights
     with pytest.raises(ConfigError, match="not two different lists"):
-        TrainConfig.preset("cpu", env=cfg, network_weights=(2.0, 1.0))
+        TrainConfig(env=cfg, network_weights=(2.0, 1.0))
     with pytest.raises(ConfigError, match=r"EnvConfig.network_weights: expected one weight per entry of networks \(2\), got 1"):
         EnvConfig(networks=("merge_paper", "merge_2lane"), network_weights=(1.0,))
     with pytest.raises(ConfigError, match="EnvConfig.network_weights: expected a list of finite numbers > 0"):
@@ -145,7 +145,7 @@ def test_training_draws_from_the_pool_and_validates_apart(tmp_path):
 
     env = EnvConfig(networks=("merge_paper", "merge_2lane"), scenario=None)
     dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu", network_width=0.25)
-    cfg = TrainConfig.preset("cpu", env=env, dqn=dqn, episodes=6, checkpoint_every=6, validate_every=6,
+    cfg = TrainConfig(env=env, dqn=dqn, episodes=6, checkpoint_every=6, validate_every=6,
                              validate_episodes=2, schedule="simultaneous", validate_networks=("merge_curve",))
     assert TrainConfig.from_dict(cfg.to_dict()) == cfg
     assert cfg.worker_env.networks == ("merge_paper", "merge_2lane", "merge_curve")
@@ -165,7 +165,7 @@ def test_training_draws_from_the_pool_and_validates_apart(tmp_path):
 
 def test_cli_trains_over_networks_and_evaluates_each(tmp_path):
     run = tmp_path / "run"
-    r = run_symco("train", "--preset", "cpu", "--schedule", "simultaneous", "--network-width", "0.25",
+    r = run_symco("train", "--schedule", "simultaneous", "--network-width", "0.25",
                   "--networks", "merge_paper", "merge_2lane", "--validate-networks", "merge_curve",
                   "--episodes", "2", "--validate-every", "2", "--validate-episodes", "1", "--out", run, "--quiet")
     assert r.returncode == 0, r.stderr
@@ -195,7 +195,7 @@ def test_cross_scenario_table_has_a_row_per_network_and_policy_and_resumes(tmp_p
     from pathlib import Path
 
     script = Path(__file__).resolve().parents[1] / "scripts" / "cross_scenario.py"
-    model = Path(__file__).resolve().parents[1] / "models" / "sc_hv_sim_w05_polyak_v2.pt"
+    model = Path(__file__).resolve().parents[1] / "models" / "archive" / "sc_hv_sim_w05_polyak_v2.pt"
     argv = ["cross_scenario.py", "--checkpoint", str(model), "--networks", "merge_2lane", "merge_paper",
             "--episodes", "1", "--out", str(tmp_path)]
     monkeypatch.setattr(sys, "argv", argv)

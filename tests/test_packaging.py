@@ -37,8 +37,11 @@ EPISODE = textwrap.dedent(
         env.step({a: 1 for a in env.agents})
         steps += 1
     env.close()
+    from symco_sumo.training.config import TrainConfig
+
+    recipe = TrainConfig.preset("default")  # the presets are package data
     print(json.dumps({"package": symco_sumo.__file__, "net": str(env.source.net_path),
-                      "vtypes": str(VTYPES_PATH), "steps": steps,
+                      "vtypes": str(VTYPES_PATH), "steps": steps, "schedule": recipe.schedule,
                       "metrics": sorted(env.last_metrics)}))
     """
 )
@@ -84,6 +87,8 @@ def test_wheel_holds_the_data_folders(wheel):
         shipped = {p.relative_to(ROOT).as_posix() for p in (ROOT / folder).rglob("*") if p.is_file()}
         assert shipped, folder
         assert {f"symco_sumo/data/{p}" for p in shipped} <= names
+    presets = {f"symco_sumo/presets/{p.name}" for p in (ROOT / "symco_sumo" / "presets").glob("*.toml")}
+    assert "symco_sumo/presets/default.toml" in presets and presets <= names
     (meta,) = (n for n in names if n.endswith(".dist-info/METADATA"))
     meta = zf.read(meta).decode()
     assert "Requires-Python: >=3.11" in meta
@@ -105,6 +110,7 @@ def test_installed_wheel_runs_an_episode_outside_the_checkout(wheel, tmp_path):
     for key in ("package", "net", "vtypes"):
         assert Path(out[key]).resolve().is_relative_to(site), (key, out[key])
     assert Path(out["net"]).name == "merge_paper.net.xml"
+    assert out["schedule"] == "simultaneous"
     assert 1 <= out["steps"] <= 18  # 18 s episode at 1 Hz
     assert "crashed" in out["metrics"] and "merged" in out["metrics"]
 

@@ -8,7 +8,7 @@ import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "scripts" / "probe_actions.py"
-MODEL = ROOT / "models" / "generalist_v1.pt"
+MODEL = ROOT / "models" / "archive" / "generalist_v1.pt"
 
 
 def probe(*args):

@@ -8,7 +8,7 @@ import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "scripts" / "probe_merge_failures.py"
-MODEL = ROOT / "models" / "sc_hv_simultaneous_v2.pt"
+MODEL = ROOT / "models" / "archive" / "sc_hv_simultaneous_v2.pt"
 
 
 def probe(*args):

@@ -22,5 +22,5 @@ def test_evaluate_prints_randomness_by_name_and_writes_a_markdown_table(tmp_path
 def test_a_short_training_run_says_it_is_a_smoke_run(tmp_path):
     r = symco("train", "--episodes", 2, "--validate-every", 0, "--out", tmp_path / "run", "--quiet")
     assert r.returncode == 0, r.stderr
-    assert "smoke run" in r.stdout and "--episodes 20000" in r.stdout
+    assert "smoke run" in r.stdout and "symco train --out runs/NAME" in r.stdout  # the README's real run
     assert "conv3d on velocity_map" in r.stdout

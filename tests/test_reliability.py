@@ -274,7 +274,7 @@ def finished_runs(tmp_path_factory):
     d = tmp_path_factory.mktemp("runs")
     runs = {}
     for net in ("conv3d", "toghi2021"):
-        cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=2, validate_every=1, validate_episodes=1,
+        cfg = TrainConfig(episodes=2, checkpoint_every=2, validate_every=1, validate_episodes=1,
                                  dqn=DQNConfig.cpu().replace(network=net, device="cpu"))
         Trainer(cfg, d / net, progress=False).run()
         runs[net] = d / net
@@ -416,7 +416,7 @@ def test_a_failed_start_leaves_nothing_behind(tmp_path, monkeypatch):
 
     real = trainer.play_episode
     monkeypatch.setattr(trainer, "play_episode", fail_second)
-    cfg = TrainConfig.preset("cpu", episodes=3, checkpoint_every=3, validate_every=0)
+    cfg = TrainConfig(episodes=3, checkpoint_every=3, validate_every=0)
     with pytest.raises(SimulationError):
         Trainer(cfg, tmp_path / "new", progress=False).run()
     assert not (tmp_path / "new").exists()

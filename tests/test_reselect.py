@@ -10,7 +10,7 @@ import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "scripts" / "reselect.py"
-MODEL = ROOT / "models" / "sc_hv_sim_w05_polyak_v2.pt"  # trained on merge_paper alone
+MODEL = ROOT / "models" / "archive" / "sc_hv_sim_w05_polyak_v2.pt"  # trained on merge_paper alone
 
 
 def reselect(*args):
@@ -137,7 +137,7 @@ def test_the_targets_rule_ranks_by_the_excess_over_each_networks_targets():
     assert order == sorted(order), targets
     assert "| 3 | 250 | `w250` | 10.0 | 0.0 | a (0) | 1 | 7.5 |" in targets
     assert "| 4 | 100 | `w100` | 0.0 | 26.0 | b (42) | 1 | 16.0 |" in targets
-    assert "--rule targets" in targets and "issue 15's targets" in targets
+    assert "--rule targets" in targets and "(the generalization targets)" in targets
     # within: 200 and 150 hold both networks; 250, 100 and 50 one each, then by their excess
     within = mod.table(df, _args("within"))
     order = [within.index(f"| {e} |") for e in (200, 150, 250, 100, 50)]

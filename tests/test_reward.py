@@ -1,4 +1,4 @@
-"""SVO reward terms on hand-made states with known values (paper Eq. 1-2)."""
+"""SVO reward terms on hand-made states with known values (Toghi et al. 2021, Eq. 2-4)."""
 
 import numpy as np
 import pytest

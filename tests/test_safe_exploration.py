@@ -79,7 +79,7 @@ def test_training_episode_explores_only_among_safe_actions(monkeypatch):
         return m
 
     monkeypatch.setattr(policies, "safe_actions", spy)
-    cfg = TrainConfig.preset("cpu", schedule="simultaneous", safe_exploration=True)
+    cfg = TrainConfig(schedule="simultaneous", safe_exploration=True)
     env = cfg.env.replace(observation="kinematics")
     _, space, n = env_spaces(env)
     worker = RolloutWorker(WorkerSpec(env.to_dict(), "mlp", tuple(space.shape), n, 0))
@@ -126,8 +126,8 @@ def test_trainer_passes_safe_exploration_to_its_episodes(tmp_path, monkeypatch):
     dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu", network="mlp")
     for safe, out in ((False, "plain"), (True, "safe")):
         calls.clear()
-        env = TrainConfig.preset("cpu").env.replace(observation="kinematics")
-        cfg = TrainConfig.preset("cpu", episodes=1, checkpoint_every=1, validate_every=0, schedule="simultaneous",
+        env = TrainConfig().env.replace(observation="kinematics")
+        cfg = TrainConfig(episodes=1, checkpoint_every=1, validate_every=0, schedule="simultaneous",
                                  safe_exploration=safe, dqn=dqn, env=env)
         Trainer(cfg, tmp_path / out, progress=False).run()
         assert bool(calls) == safe

@@ -4,8 +4,10 @@ not enough for the human-driven mission vehicle to merge, the formation is."""
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -70,3 +72,30 @@ def test_the_report_lists_every_on_ramp_and_says_which_is_used(tmp_path):
     assert "`a_ramp` (2 lanes" in md and md.count("— the default") == 1
     assert "safety shield" not in md
     assert "drive through the safety shield" in report_markdown(report | {"shield": True})
+
+
+def _absolute_paths(value) -> list[str]:
+    """Every string in a JSON value that reads as an absolute path."""
+    if isinstance(value, dict):
+        return [p for v in value.values() for p in _absolute_paths(v)]
+    if isinstance(value, list):
+        return [p for v in value for p in _absolute_paths(v)]
+    return [value] if isinstance(value, str) and Path(value).is_absolute() else []
+
+
+def test_a_report_on_the_shipped_network_names_no_absolute_path(tmp_path):
+    # reports are committed (docs/results): they name the network relative to the repository
+    from symco_sumo.resources import CHECKOUT_DIR, data_dirs
+    from symco_sumo.scenario_report import scenario_report, write_report
+
+    net = (data_dirs().networks / "merge_paper" / "merge_paper.net.xml").resolve()
+    report = scenario_report(EnvConfig(net_path=str(net), scenario=None, observation="kinematics"),
+                             episodes=1, progress=False)
+    js, md = write_report(report, tmp_path)
+    assert report["scenario"] == report["geometry"]["net"] == "networks/merge_paper/merge_paper.net.xml"
+    assert _absolute_paths(json.loads(js.read_text())) == []
+    text = md.read_text() + js.read_text()
+    for root in {str(CHECKOUT_DIR.resolve()), str(data_dirs().networks.resolve()), str(Path.cwd()),
+                 str(Path.home()), str(tmp_path)}:
+        assert root not in text, root
+    assert re.search(r"(^|[\s`(\"'])/\w", md.read_text()) is None, md.read_text()

@@ -111,7 +111,7 @@ def worker():
     from symco_sumo.training.trainer import env_spaces
     from symco_sumo.training.worker import RolloutWorker, WorkerSpec
 
-    cfg = TrainConfig.preset("cpu", schedule="simultaneous")
+    cfg = TrainConfig(schedule="simultaneous")
     env = cfg.env.replace(observation="kinematics")
     _, space, n = env_spaces(env)
     w = RolloutWorker(WorkerSpec(env.to_dict(), "mlp", tuple(space.shape), n, 0))

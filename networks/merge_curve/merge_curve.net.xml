@@ -4,13 +4,13 @@
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/networks/merge_curve/merge_curve.nod.xml"/>
-        <edge-files value="/work/main/networks/merge_curve/merge_curve.edg.xml"/>
-        <connection-files value="/work/main/networks/merge_curve/merge_curve.con.xml"/>
+        <node-files value="networks/merge_curve/merge_curve.nod.xml"/>
+        <edge-files value="networks/merge_curve/merge_curve.edg.xml"/>
+        <connection-files value="networks/merge_curve/merge_curve.con.xml"/>
     </input>
 
     <output>
-        <output-file value="/work/main/networks/merge_curve/merge_curve.net.xml"/>
+        <output-file value="networks/merge_curve/merge_curve.net.xml"/>
         <output.street-names value="false"/>
     </output>
 

@@ -10,9 +10,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
-
-from symco_sumo.errors import ConfigError
+from symco_sumo.errors import ConfigError, field_checker, is_int, is_number
 
 #: The registered Q-networks (``symco_sumo.agents.networks.NETWORKS``; a test checks both agree).
 NETWORK_NAMES = ("conv3d", "mnih2013", "egorov2016", "toghi2021", "mlp")
@@ -152,31 +150,19 @@ class DQNConfig:
     ``vote`` (each member's greedy action one vote; ties go to the normalized average)."""
 
     def __post_init__(self) -> None:
-        def need(ok: bool, name: str, rule: str) -> None:
-            if not ok:
-                raise ConfigError(f"DQNConfig.{name}: expected {rule}, got {getattr(self, name)!r}")
-
-        def is_int(v: Any) -> bool:
-            return isinstance(v, (int, np.integer)) and not isinstance(v, bool)
-
-        def is_num(v: Any) -> bool:
-            return (
-                isinstance(v, (int, float, np.integer, np.floating))
-                and not isinstance(v, bool)
-                and math.isfinite(float(v))
-            )
+        need = field_checker(self, "DQNConfig")
 
         need(self.network in NETWORK_NAMES, "network", f"one of {sorted(NETWORK_NAMES)}")
-        need(is_num(self.network_width) and 0 < self.network_width <= 8, "network_width", "a number in (0, 8]")
-        need(is_num(self.lr) and self.lr > 0, "lr", "> 0")
-        need(is_num(self.gamma) and 0 <= self.gamma < 1, "gamma", "in [0, 1)")
-        need(is_num(self.target_tau) and 0 <= self.target_tau <= 1, "target_tau", "in [0, 1]")
-        need(is_num(self.return_bound) and self.return_bound >= 0, "return_bound", "a number >= 0")
-        need(is_num(self.demo_margin_weight) and self.demo_margin_weight >= 0, "demo_margin_weight", "a number >= 0")
-        need(is_num(self.demo_margin) and self.demo_margin > 0, "demo_margin", "a number > 0")
+        need(is_number(self.network_width) and 0 < self.network_width <= 8, "network_width", "a number in (0, 8]")
+        need(is_number(self.lr) and self.lr > 0, "lr", "> 0")
+        need(is_number(self.gamma) and 0 <= self.gamma < 1, "gamma", "in [0, 1)")
+        need(is_number(self.target_tau) and 0 <= self.target_tau <= 1, "target_tau", "in [0, 1]")
+        need(is_number(self.return_bound) and self.return_bound >= 0, "return_bound", "a number >= 0")
+        need(is_number(self.demo_margin_weight) and self.demo_margin_weight >= 0, "demo_margin_weight", "a number >= 0")
+        need(is_number(self.demo_margin) and self.demo_margin > 0, "demo_margin", "a number > 0")
         need(is_int(self.lr_warmup_steps) and self.lr_warmup_steps >= 0, "lr_warmup_steps", "an int >= 0")
         need(is_int(self.lr_decay_steps) and self.lr_decay_steps >= 0, "lr_decay_steps", "an int >= 0")
-        need(self.lr_end is None or (is_num(self.lr_end) and 0 < self.lr_end < math.inf), "lr_end",
+        need(self.lr_end is None or (is_number(self.lr_end) and 0 < self.lr_end < math.inf), "lr_end",
              "a finite number > 0 or None")
         need((self.lr_end is None) == (self.lr_decay_steps == 0), "lr_decay_steps",
              "> 0 exactly when lr_end is set (a decay needs both)")
@@ -199,23 +185,23 @@ class DQNConfig:
         )
         for name in ("eps_start", "eps_end"):
             v = getattr(self, name)
-            need(is_num(v) and 0 <= v <= 1, name, "in [0, 1]")
+            need(is_number(v) and 0 <= v <= 1, name, "in [0, 1]")
         need(self.loss in LOSSES, "loss", f"one of {LOSSES}")
         need(isinstance(self.double_dqn, bool), "double_dqn", "a bool")
         need(isinstance(self.dueling, bool), "dueling", "a bool")
         need(isinstance(self.action_mask, bool), "action_mask", "a bool")
         need(isinstance(self.value_init, bool), "value_init", "a bool")
-        need(is_num(self.grad_clip) and self.grad_clip > 0, "grad_clip", "> 0")
-        need(is_num(self.reward_scale) and 0 < self.reward_scale < math.inf, "reward_scale", "a finite number > 0")
+        need(is_number(self.grad_clip) and self.grad_clip > 0, "grad_clip", "> 0")
+        need(is_number(self.reward_scale) and 0 < self.reward_scale < math.inf, "reward_scale", "a finite number > 0")
         need(self.grad_clip_mode in CLIP_MODES, "grad_clip_mode", f"one of {CLIP_MODES}")
         need(self.replay in REPLAYS, "replay", f"one of {REPLAYS}")
-        need(is_num(self.merge_alpha) and self.merge_alpha >= 0, "merge_alpha", ">= 0")
-        need(is_num(self.merge_beta) and 0 <= self.merge_beta <= 1, "merge_beta", "in [0, 1]")
+        need(is_number(self.merge_alpha) and self.merge_alpha >= 0, "merge_alpha", ">= 0")
+        need(is_number(self.merge_beta) and 0 <= self.merge_beta <= 1, "merge_beta", "in [0, 1]")
         for name in ("merge_reward_weight", "merge_weight"):
             v = getattr(self, name)
-            need(is_num(v) and v >= 0, name, ">= 0")
-        need(is_num(self.merge_scale_m) and self.merge_scale_m > 0, "merge_scale_m", "> 0")
-        need(is_num(self.merge_eps) and self.merge_eps > 0, "merge_eps", "> 0")
+            need(is_number(v) and v >= 0, name, ">= 0")
+        need(is_number(self.merge_scale_m) and self.merge_scale_m > 0, "merge_scale_m", "> 0")
+        need(is_number(self.merge_eps) and self.merge_eps > 0, "merge_eps", "> 0")
         need(self.device in DEVICES, "device", f"one of {DEVICES}")
         need(is_int(self.ensemble) and self.ensemble >= 1, "ensemble", "an int >= 1")
         need(self.ensemble_combine in ENSEMBLE_COMBINES, "ensemble_combine", f"one of {ENSEMBLE_COMBINES}")

@@ -28,7 +28,7 @@ import math
 import os
 from collections.abc import Sequence
 from pathlib import Path
-from typing import IO, Any
+from typing import IO, Any, cast
 
 import numpy as np
 import torch
@@ -78,6 +78,7 @@ def lr_at(config: DQNConfig, step: int) -> float:
     ``lr_end`` over ``lr_decay_steps``, times the warm-up's ``min(1, (step + 1) / n)``."""
     lr = config.lr
     if config.lr_decay_steps:
+        assert config.lr_end is not None  # DQNConfig: lr_end and lr_decay_steps come together
         lr += min(1.0, step / config.lr_decay_steps) * (config.lr_end - config.lr)
     if config.lr_warmup_steps:
         lr *= min(1.0, (step + 1) / config.lr_warmup_steps)
@@ -205,8 +206,9 @@ class DQNAgent:
             nets = [make_network(config.network, self.obs_shape, self.n_actions, width=float(config.network_width),
                                  dueling=config.dueling) for _ in range(config.ensemble)]
         q = nets[0] if config.ensemble == 1 else QEnsemble(nets, config.ensemble_combine)
-        self.q_network: QNetwork = q.to(self.device)
-        self.target_network: QNetwork = copy.deepcopy(self.q_network).requires_grad_(False)
+        # an ensemble (config.ensemble > 1) only acts: it is loaded, never trained
+        self.q_network: QNetwork | QEnsemble = q.to(self.device)
+        self.target_network: QNetwork | QEnsemble = copy.deepcopy(self.q_network).requires_grad_(False)
         self.optimizer = torch.optim.Adam(self.q_network.parameters(), lr=config.lr)
         self._rng = np.random.Generator(np.random.PCG64(act_ss))
         replay_seed = int(replay_ss.generate_state(1, np.uint64)[0])
@@ -321,7 +323,7 @@ class DQNAgent:
         """DQNConfig.value_init: every Q-value starts near the warm-up data's value scale."""
         scale = self.replay.mean_reward() * self.config.reward_scale / (1.0 - self.config.gamma)
         with torch.no_grad():
-            self.q_network.output_bias().add_(scale)
+            cast(QNetwork, self.q_network).output_bias().add_(scale)  # a trained agent: one network
         self.sync_target()
 
     def td_target(self, batch: Batch) -> torch.Tensor:
@@ -400,7 +402,7 @@ class DQNAgent:
         self.optimizer.zero_grad(set_to_none=True)
         loss.backward()
         params = [p for p in self.q_network.parameters() if p.grad is not None]
-        grad_norm = torch.nn.utils.get_total_norm([p.grad for p in params])
+        grad_norm = torch.nn.utils.get_total_norm([p.grad for p in params if p.grad is not None])
         if cfg.grad_clip_mode == "value":
             torch.nn.utils.clip_grad_value_(params, cfg.grad_clip)
         elif cfg.grad_clip_mode == "norm":

@@ -25,6 +25,7 @@ from __future__ import annotations
 import os
 from collections.abc import Sequence
 from pathlib import Path
+from typing import cast
 
 import torch
 from torch import nn
@@ -108,7 +109,7 @@ def ensemble_agent(paths: Sequence[str | os.PathLike[str]], combine: str = "norm
     agent = DQNAgent(config, members[0].obs_shape, members[0].n_actions, members[0].seed, members[0].obs_dtype,
                      members[0].quantize_obs)
     with torch.no_grad():
-        for mine, theirs in zip(agent.q_network.members, members, strict=True):
+        for mine, theirs in zip(cast(QEnsemble, agent.q_network).members, members, strict=True):
             mine.load_state_dict(theirs.q_network.state_dict())
     agent.sync_target()
     return agent, [Path(p) for p in paths]

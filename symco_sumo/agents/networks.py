@@ -35,7 +35,7 @@ Example:
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any, ClassVar
+from typing import Any, ClassVar, cast
 
 import torch
 from torch import nn
@@ -74,7 +74,7 @@ def _validate_shape(obs_shape: Sequence[int], n_actions: int) -> ObsShape:
         )
     if int(n_actions) <= 0:
         raise ConfigError(f"n_actions must be > 0, actual value: {n_actions}")
-    return shape  # type: ignore[return-value]
+    return shape  # a 4-tuple: mypy narrows it by len()
 
 
 def as_input(obs: torch.Tensor) -> torch.Tensor:
@@ -119,7 +119,7 @@ class QNetwork(nn.Module):
             dummy = torch.zeros((1, *self.obs_shape))
             flat = int(self.features(self._select(dummy)).flatten(1).shape[1])
         self.flat_features = flat
-        self.head = nn.Sequential(
+        self.head: nn.Module = nn.Sequential(
             nn.Flatten(),
             nn.Linear(flat, hidden),
             nn.ReLU(),
@@ -136,7 +136,9 @@ class QNetwork(nn.Module):
 
     def output_bias(self) -> nn.Parameter:
         """The bias every Q-value adds: the last layer's, or the value stream's (dueling)."""
-        return self.head.value.bias if self.dueling else self.head[-1].bias
+        if self.dueling:
+            return cast(DuelingHead, self.head).value.bias
+        return cast(nn.Linear, cast(nn.Sequential, self.head)[-1]).bias
 
     def _ch(self, n: int) -> int:
         """``n`` channels (or units) scaled by ``width``."""
@@ -190,7 +192,7 @@ def _conv2d_stack(
     c = in_channels
     for out_c, kernel, stride in specs:
         k, s, size = fit_conv((kernel, kernel), (stride, stride), size)
-        layers += [nn.Conv2d(c, out_c, kernel_size=k, stride=s), nn.ReLU()]
+        layers += [nn.Conv2d(c, out_c, kernel_size=(k[0], k[1]), stride=(s[0], s[1])), nn.ReLU()]
         c = out_c
     return nn.Sequential(*layers)
 
@@ -224,7 +226,7 @@ class Conv3DQNet(QNetwork):
         in_c = c
         for out_c, kernel, stride in specs:
             k, s, size = fit_conv(kernel, stride, size)
-            layers += [nn.Conv3d(in_c, out_c, kernel_size=k, stride=s), nn.ReLU()]
+            layers += [nn.Conv3d(in_c, out_c, kernel_size=(k[0], k[1], k[2]), stride=(s[0], s[1], s[2])), nn.ReLU()]
             in_c = out_c
         return nn.Sequential(*layers)
 
@@ -344,7 +346,7 @@ def stack_shape(obs_shape: Sequence[int]) -> ObsShape:
     as it is, a 2-D table ``(rows, features)`` as ``(1, 1, rows, features)``."""
     shape = tuple(int(v) for v in obs_shape)
     if len(shape) == 4:
-        return shape  # type: ignore[return-value]
+        return shape
     if len(shape) == 2:
         return (1, 1, *shape)
     raise ConfigError(f"obs_shape: expected (C, T, H, W) or (rows, features), got {shape}")

@@ -60,7 +60,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from symco_sumo.errors import ConfigError
+from symco_sumo.errors import ConfigError, must
 
 ObsShape = tuple[int, int, int, int]
 
@@ -254,7 +254,7 @@ class UniformReplay:
         if dtype != np.uint8 and dtype.kind != "f":
             raise ConfigError(f"obs_dtype must be uint8 or a float dtype, actual value: {dtype}")
         self.capacity = int(capacity)
-        self.obs_shape: ObsShape = shape  # type: ignore[assignment]
+        self.obs_shape: ObsShape = shape
         self.obs_dtype = dtype
         self.quantize = bool(quantize)
         self.store_dtype = np.dtype(np.uint8) if dtype == np.uint8 or quantize else dtype
@@ -415,7 +415,7 @@ class UniformReplay:
         cursor = self._cursors.get(stream)
         # the stream goes on (its last next_obs is this obs): reuse its frames, link its step
         continues = cursor is not None and self._matches(cursor, o)
-        if continues:
+        if continues and cursor is not None:  # (continues implies a cursor)
             obs_ref = cursor.copy()
         else:
             obs_ref = self._write_stack(o)
@@ -534,7 +534,7 @@ class UniformReplay:
         sums and discounts in ``dtype``; m is the number of rewards summed."""
         total = self._rewards[idx].astype(dtype)
         done = self._dones[idx].copy()
-        discount = np.full(len(idx), self.gamma, dtype=dtype)
+        discount: np.ndarray = np.full(len(idx), self.gamma, dtype=dtype)
         last = idx.copy()
         steps = 0
         while max_steps is None or steps < max_steps:
@@ -684,8 +684,7 @@ class MergeAwareReplay(UniformReplay):
             ("eps", eps, eps > 0, "> 0"),
         )
         for name, value, ok, rule in rules:
-            if not (ok and math.isfinite(value)):
-                raise ConfigError(f"{name} must be {rule}, actual value: {value}")
+            must(ok and math.isfinite(value), name, rule, value, show=str)
         super().__init__(capacity, obs_shape, obs_dtype, seed, quantize, n_step, gamma)
         self.alpha = float(alpha)
         self.beta = float(beta)

@@ -128,14 +128,15 @@ def add_scenario_args(p: argparse.ArgumentParser, networks_help: str | None = No
     add_shield_args(g, shield_note)
 
 
-def add_shield_args(g, default_note: str = "default off") -> None:
+def add_shield_args(g, default_note: str = "default off", short: bool = False) -> None:
     """``--shield`` / ``--no-shield`` and ``--shield-margin-m`` (EnvConfig.shield, shield_margin_m)."""
-    g.add_argument("--shield", action=argparse.BooleanOptionalAction, default=None,
-                   help="the safety shield: an AV request that would leave it unable to brake behind its "
-                        "leader (or, for a lane change, its new follower unable to brake behind it) is "
-                        f"replaced by Idle or Decelerate before it reaches SUMO (docs/scenario.md); {default_note}")
+    what = ("the safety shield: unsafe AV requests become Idle or Decelerate (docs/scenario.md)" if short else
+            "the safety shield: an AV request that would leave it unable to brake behind its "
+            "leader (or, for a lane change, its new follower unable to brake behind it) is "
+            "replaced by Idle or Decelerate before it reaches SUMO (docs/scenario.md)")
+    g.add_argument("--shield", action=argparse.BooleanOptionalAction, default=None, help=f"{what}; {default_note}")
     g.add_argument("--shield-margin-m", dest="shield_margin_m", type=nonneg_float, default=None, metavar="M",
-                   help="gap in metres the shield keeps once speeds are matched (default 2)")
+                   help="gap in metres the shield keeps (default 2)")
 
 
 def shield_note(config) -> str:
@@ -155,7 +156,7 @@ def shield_options(args, default: dict | None = None) -> dict:
 
 
 def add_reward_args(p: argparse.ArgumentParser) -> None:
-    g = p.add_argument_group("reward (paper Eq. 1-2)")
+    g = p.add_argument_group("reward (Toghi et al. 2021, Eq. 2-4)")
     g.add_argument("--setting", type=str.upper, choices=tuple(SETTINGS), default="SC",
                    help="reward preset: egoistic, cooperative, sympathetic, sympathetic-cooperative; default SC")
     g.add_argument("--lambda-e", type=finite_float, default=None, metavar="X", help="override lambda_E")

@@ -104,12 +104,11 @@ def run_plot(args) -> int:
 
 
 def _common(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--budget", choices=tuple(BUDGETS), default="cpu",
-                   help="paper: 15,000 train / 3,000 test episodes per level (REFERENCE values); "
-                   "full-cpu: 600 / 200 with the time-to-competence recipe of docs/experiments.md "
-                   "(simultaneous, half-width Conv3D, 5 frames, MSE, replay 50k, screened checks every 10 "
-                   "episodes; ~25 min a trial on one core); "
-                   "cpu: 300 / 100 with the cpu training preset (default); tiny: 3 / 2 (smoke test)")
+    p.add_argument("--budget", choices=tuple(BUDGETS), default="full-cpu",
+                   help="train / test episodes per randomness level, and the training preset: "
+                   "full-cpu: 600 / 200, the default recipe (~25 min a trial on one core; the default); "
+                   "cpu: 300 / 100, the default recipe cut short; tiny: 3 / 2 (a smoke test); "
+                   "paper: 15,000 / 3,000 with the paper preset (the paper's protocol)")
     x = p.add_mutually_exclusive_group()
     x.add_argument("--scenario", default=None, metavar="NAME",
                    help="the shipped scenario every trial trains and tests on (see `symco scenarios`; "

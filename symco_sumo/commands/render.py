@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import importlib.util
 from pathlib import Path
+from typing import cast
 
 from symco_sumo.commands.common import (
     add_quiet,
@@ -18,7 +19,7 @@ from symco_sumo.commands.common import (
     shield_options,
 )
 from symco_sumo.errors import SymcoError
-from symco_sumo.observe.config import VELOCITY_MAP_PRESETS, observation_config
+from symco_sumo.observe.config import VELOCITY_MAP_PRESETS, VelocityMapConfig, observation_config
 from symco_sumo.policies import POLICIES
 from symco_sumo.render import DEFAULT_STEPS
 
@@ -100,7 +101,7 @@ def run(args) -> int:
         if observation.kind != "velocity_map":
             raise SymcoError(f"--checkpoint {args.checkpoint}: render draws VelocityMaps; this network "
                              f"observes {observation.kind} (use symco simulate --fcd for its trajectories)")
-        wanted = args.preset and observation_config("velocity_map", preset=args.preset).stack_shape
+        wanted = args.preset and cast(VelocityMapConfig, observation_config("velocity_map", preset=args.preset)).stack_shape
         if wanted and wanted != observation.stack_shape:
             raise SymcoError(f"--preset {args.preset}: the checkpoint was trained on VelocityMaps of "
                              f"{observation.stack_shape} (C, T, H, W), not {wanted}; leave --preset out")

@@ -12,8 +12,10 @@ Each figure is drawn only when its data exists:
 
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -32,6 +34,15 @@ def _plt():
     return plt
 
 
+def _savefig(fig, ext: str, meta: dict, f) -> None:
+    fig.savefig(f, dpi=120, bbox_inches="tight", format=ext, metadata=meta)
+
+
+def _level_key(level: str) -> Any:
+    """Sort key of a randomness level: its place in LEVEL_ORDER (None for another)."""
+    return LEVEL_ORDER.get(level)
+
+
 def _save(fig, out: Path, name: str) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()  # side-by-side panels: no y label over its neighbour's ticks
@@ -41,8 +52,7 @@ def _save(fig, out: Path, name: str) -> list[Path]:
         # no creation date in the PDF: the same results give the same bytes (a replot of
         # committed results leaves git clean)
         meta = {"CreationDate": None} if ext == "pdf" else {}
-        atomic_write(p, lambda f, ext=ext, meta=meta: fig.savefig(f, dpi=120, bbox_inches="tight", format=ext,
-                                                                 metadata=meta), binary=True)
+        atomic_write(p, functools.partial(_savefig, fig, ext, meta), binary=True)
         paths.append(p)
     _plt().close(fig)
     return paths
@@ -91,14 +101,15 @@ def _first_seed(trials: list[dict], group: str) -> dict | None:
 
 
 def fig_trajectories(trials, figdir: Path) -> list[Path]:
-    groups = [g for g in _groups(trials) if _first_seed(trials, g)]
+    first = {g: t for g in _groups(trials) if (t := _first_seed(trials, g))}
+    groups = list(first)
     if not groups:
         return []
     plt = _plt()
     fig, axes = plt.subplots(len(groups), 1, figsize=(8, 1.6 * len(groups) + 0.6), sharex=True,
                              squeeze=False)
     for ax, g in zip(axes[:, 0], groups, strict=True):
-        for path in _fcd_files(_first_seed(trials, g)):
+        for path in _fcd_files(first[g]):
             df = _read(path)
             m = df[df["type"].astype(str).str.startswith("mission")].sort_values("time")
             if len(m):
@@ -116,7 +127,7 @@ def fig_distance(table: pd.DataFrame, figdir: Path) -> list[Path]:
         return []
     plt = _plt()
     groups = list(dict.fromkeys(table["group"]))
-    levels = sorted(table["randomness"].unique(), key=LEVEL_ORDER.get)
+    levels = sorted(table["randomness"].unique(), key=_level_key)
     width = 0.8 / len(levels)
     fig, ax = plt.subplots(figsize=(max(5, 1.1 * len(groups) + 2), 3.6))
     x = np.arange(len(groups))
@@ -154,12 +165,13 @@ def fig_guide_speed(trials, figdir: Path) -> list[Path]:
     lowest seed (the first episode bold); one panel per mission vehicle when the groups
     have both (the settings grid); the SVO sweep compares its largest and smallest ratio
     (strongly vs weakly sympathetic)."""
-    groups = [g for g in _groups(trials) if _first_seed(trials, g)]
+    first = {g: t for g in _groups(trials) if (t := _first_seed(trials, g))}
+    groups = list(first)
     if trials and all("ratio" in t for t in trials) and len(groups) > 2:
         groups = [groups[-1], groups[0]]  # strongly vs weakly sympathetic
     if not groups:
         return []
-    mission = {g: _first_seed(trials, g).get("mission", "hv") for g in groups}
+    mission = {g: first[g].get("mission", "hv") for g in groups}
     panels = list(dict.fromkeys(mission[g] for g in groups))
     plt = _plt()
     fig, axes = plt.subplots(1, len(panels), figsize=(7 * len(panels) if len(panels) > 1 else 7, 3.6),
@@ -169,7 +181,7 @@ def fig_guide_speed(trials, figdir: Path) -> list[Path]:
     for ax, panel in zip(axes[0], panels, strict=True):
         for i, g in enumerate(g for g in groups if mission[g] == panel):
             label = _label(trials, g)
-            for j, path in enumerate(_fcd_files(_first_seed(trials, g))):
+            for j, path in enumerate(_fcd_files(first[g])):
                 s = guide_av_speed(_read(path))
                 if s is None:
                     continue
@@ -235,7 +247,7 @@ def fig_svo(table: pd.DataFrame, figdir: Path) -> list[Path]:
         return []
     plt = _plt()
     fig, axes = plt.subplots(1, 3, figsize=(11, 3.4))
-    for lv in sorted(t["randomness"].unique(), key=LEVEL_ORDER.get):
+    for lv in sorted(t["randomness"].unique(), key=_level_key):
         d = t[t["randomness"] == lv].sort_values("ratio")
         for ax, name in zip(axes, ("C %", "MF %", "DT m"), strict=True):
             ax.errorbar(d["ratio"], d[name],

@@ -1,4 +1,4 @@
-"""The paper's experiments as grids of resumable trials (REFERENCE §1, Protocol).
+"""The paper's experiments as grids of resumable trials (Toghi et al. 2021; docs/paper.md, "The paper").
 
 A *trial* is one training run followed by its evaluation at each randomness level,
 in its own directory ``OUT/trials/<name>/``::
@@ -52,24 +52,17 @@ LEVELS = ("low", "medium", "high")
 FCD_EPISODES = 5  # low-randomness test episodes with FCD, for trajectory figures
 TEST_SEED = 10_000  # first test episode seed: apart from training seeds, same for all trials
 
-# budget -> (train episodes, test episodes per randomness level, TrainConfig preset)
+# budget -> (train episodes, test episodes per randomness level, TrainConfig preset); every
+# budget but the paper's trains the default recipe (symco_sumo/presets/default.toml)
 BUDGETS = {
     "paper": (15_000, 3_000, "paper"),
-    # the learning recipe of docs/learning.md ("sim_w05_polyak_t5_mse_r50k_v10" in
-    # scripts/bench_learning.py): HV+SC competent at episode 420 and 460 for two of three
-    # seeds (the third not by 650); 600 episodes are ~23 min of training on one core
-    "full-cpu": (600, 200, "cpu"),
-    "cpu": (300, 100, "cpu"),
-    "tiny": (3, 2, "cpu"),
+    "full-cpu": (600, 200, "default"),  # the recipe's own 600 episodes: ~23 min per trial on one core
+    "cpu": (300, 100, "default"),
+    "tiny": (3, 2, "default"),
 }
-# budget -> changes to its preset's TrainConfig (TrainConfig.with_changes); part of a
-# trial's definition (JSON), so a trial run with another recipe is refused, not mixed in
-RECIPES = {
-    "full-cpu": {"schedule": "simultaneous", "updates_per_step": 1, "observation": {"history": 5},
-                 "validate_every": 10, "validate_episodes": 50, "validate_screen": 10,
-                 "checkpoint_every": 50,
-                 "dqn": {"network_width": 0.5, "target_tau": 0.005, "loss": "mse", "replay_capacity": 50_000}},
-}
+# Trials committed before the presets became files name the base config "cpu" and carry the
+# default recipe as a dict of changes ("recipe"); they resolve to the same TrainConfig.
+_BASE_PRESET = "cpu"
 MODEL_FILE = "model.pt"  # a finished trial's deployed network (half precision, with its config)
 
 
@@ -103,7 +96,7 @@ def build_trials(
     experiment: str,
     out,
     *,
-    budget: str = "cpu",
+    budget: str = "full-cpu",
     episodes: int | None = None,
     test_episodes: int | None = None,
     seeds: int = 1,
@@ -129,7 +122,6 @@ def build_trials(
     if budget not in BUDGETS:
         raise ConfigError(f"--budget: expected one of {sorted(BUDGETS)}, got {budget!r}")
     n_train, n_test, preset = BUDGETS[budget]
-    recipe = RECIPES.get(budget, {})
     n_train = episodes or n_train
     n_test = test_episodes or n_test
     levels = tuple(levels)
@@ -205,7 +197,6 @@ def build_trials(
                     seed=seed,
                     budget=budget,
                     preset=preset,
-                    recipe=recipe,
                     train_episodes=n_train,
                     test_episodes=n_test,
                     levels=list(levels),
@@ -219,7 +210,9 @@ def build_trials(
 
 def train_config(trial: dict) -> TrainConfig:
     """The TrainConfig of a trial."""
-    base = TrainConfig.preset(trial["preset"]).with_changes(trial.get("recipe") or {})
+    preset = trial["preset"]
+    base = TrainConfig() if preset == _BASE_PRESET else TrainConfig.preset(preset)
+    base = base.with_changes(trial.get("recipe") or {}, f"trial {trial.get('name')}: recipe")
     dqn = base.dqn.replace(network=trial["network"])
     overrides = {"lambda_s": float(trial["lambda_s"])} if "lambda_s" in trial else {}
     env = base.env.replace(mission=trial["mission"],
@@ -242,15 +235,17 @@ def train_config(trial: dict) -> TrainConfig:
     )
 
 
-# keys whose change makes a finished trial a different trial
+# keys whose change makes a finished trial a different trial (besides its TrainConfig, which
+# the preset and recipe make)
 _IDENTITY = ("experiment", "mission", "setting", "network", "observation", "seed", "train_episodes",
-             "test_episodes", "preset", "lambda_s", "recipe", "scenario", "net_path")
+             "test_episodes", "lambda_s", "scenario", "net_path")
 
 
 def _check_same(trial: dict, path: Path) -> None:
     old = read_json(path, "trial definition")
-    old.setdefault("recipe", {})  # trials written before recipes existed: the preset as is
     diff = [k for k in _IDENTITY if old.get(k) != trial.get(k)]
+    if not diff and train_config(old).to_dict() != train_config(trial).to_dict():
+        diff = ["preset"]  # another recipe: the same cell, trained another way
     if diff:
         raise SymcoError(
             f"{path.parent}: holds a trial with other {', '.join(diff)} "

@@ -9,6 +9,7 @@ runs any deployed model.
 
 from __future__ import annotations
 
+import functools
 import shutil
 from pathlib import Path
 
@@ -56,7 +57,7 @@ def export_models(out, dest) -> list[Path]:
         record = read_json(d / "DONE.json", "trial record")
         dst = dest / f"{model_name(d.name)}.pt"
         src = d / record.get("model", "model.pt")
-        atomic_write(dst, lambda f, src=src: _copy(src, f), binary=True)
+        atomic_write(dst, functools.partial(_copy, src), binary=True)
         written.append(dst)
         mine = episodes[episodes["trial"] == d.name] if not episodes.empty else pd.DataFrame()
         tests = "; ".join(

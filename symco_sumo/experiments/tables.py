@@ -1,4 +1,4 @@
-"""The results table in the paper's format (REFERENCE §1, Table).
+"""The results table in the paper's format (Toghi et al. 2021, Table I).
 
 Rows: one per group (setting, network or λS/(λC+λE) ratio) × randomness level.
 Columns: crashed C %, merging failed MF %, distance travelled DT m, each with a 95 %
@@ -27,7 +27,7 @@ GROUP_TITLE = {"settings": "setting", "architectures": "network", "svo": "λS/(�
 # architectures: the paper's networks, then the occupancy grid); others as first seen
 GROUP_ORDER = (*(f"{m}+{s}" for m in ("HV", "AV") for s in ("E", "C", "S", "SC")),
                "conv3d", "mnih2013", "egorov2016", "toghi2021", "occupancy_mlp")
-# the paper's architecture table (REFERENCE §1): network -> level -> (C %, MF %, DT m)
+# the paper's architecture table (Toghi et al. 2021, Table I): network -> level -> (C %, MF %, DT m)
 PAPER_ARCHITECTURES = {
     "conv3d": {"low": (3.3, 0.2, 334), "medium": (2.4, 0.4, 373), "high": (4.8, 1.0, 351)},
     "mnih2013": {"low": (9.6, 7.2, 350), "medium": (41.2, 41.2, 240), "high": (12.9, 10.8, 344)},
@@ -189,6 +189,7 @@ def checks_table(out) -> pd.DataFrame:
             r["score"] = list(validation_score([r]))  # a log row holds its check's means
             if replaces_best(r, best):
                 best = r
+        assert best is not None  # v has rows: replaces_best takes the first
         row = {"trial": done.parent.name, "group": str(rec.get("group")), "checks": len(v), "full checks": len(full),
                "competent at episode": int(bar["episode"].iloc[0]) if len(bar) else None,
                "deployed episode": int(best["episode"]), "deployed val C %": 100 * best["crashed"],
@@ -233,7 +234,7 @@ def checks_markdown(checks: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-PAPER_HOURS = 33.0  # REFERENCE §1: one 15,000-episode training run on a V100 + Xeon 6126
+PAPER_HOURS = 33.0  # Toghi et al. 2021, Sec. V-B: one 15,000-episode training run on a V100 + Xeon 6126
 PAPER_EPISODES = 15_000
 
 

@@ -1,4 +1,5 @@
-"""The paper's hypotheses judged from a results table (REFERENCE §1, Hypotheses).
+"""The paper's hypotheses judged from a results table (Toghi et al. 2021, Sec. V-E;
+(docs/paper.md, "The paper")).
 
 - **H1** (HV mission): HV+SC fails the merge less often than HV+C and HV+E, without
   crashing more.

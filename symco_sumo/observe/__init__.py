@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import abc
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any, ClassVar
 
 import numpy as np
@@ -212,6 +212,7 @@ class VelocityMapObserver(_StackedRasterObserver):
     def __init__(self, road: RoadGeometry, config: VelocityMapConfig | None = None) -> None:
         self.config = config or VelocityMapConfig.paper()
         cfg = self.config
+        box: spaces.Box
         if cfg.dtype == "uint8":
             box = spaces.Box(0, 255, cfg.stack_shape, dtype=np.uint8)
         else:
@@ -327,7 +328,8 @@ class KinematicsObserver(Observer):
         return out
 
 
-_OBSERVERS: dict[str, tuple[type[Observer], type]] = {
+# name -> (observer class, taking (road, config); its config class)
+_OBSERVERS: dict[str, tuple[Callable[[RoadGeometry, Any], Observer], type]] = {
     VelocityMapObserver.name: (VelocityMapObserver, VelocityMapConfig),
     OccupancyGridObserver.name: (OccupancyGridObserver, OccupancyGridConfig),
     KinematicsObserver.name: (KinematicsObserver, KinematicsConfig),

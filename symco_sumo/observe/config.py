@@ -22,7 +22,7 @@ import numbers
 from dataclasses import dataclass, replace
 from typing import Any, ClassVar, Literal
 
-from symco_sumo.errors import ConfigError
+from symco_sumo.errors import ConfigError, is_int, is_real, must
 
 _PIXEL_TOL = 1e-6  # how far length * resolution may be from an integer pixel count
 
@@ -34,18 +34,15 @@ DEFAULT_BETA = 1.0 / math.log(DEFAULT_ALPHA * DEFAULT_ZERO_SPEED_MPS)
 
 
 def _check_positive(name: str, value: float) -> None:
-    if not (isinstance(value, numbers.Real) and math.isfinite(value) and value > 0):
-        raise ConfigError(f"{name} must be a finite number > 0, actual value: {value!r}")
+    must(is_real(value) and value > 0, name, "a finite number > 0", value)
 
 
 def _check_non_negative(name: str, value: float) -> None:
-    if not (isinstance(value, numbers.Real) and math.isfinite(value) and value >= 0):
-        raise ConfigError(f"{name} must be a finite number >= 0, actual value: {value!r}")
+    must(is_real(value) and value >= 0, name, "a finite number >= 0", value)
 
 
 def _check_count(name: str, value: int, minimum: int = 1) -> None:
-    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-        raise ConfigError(f"{name} must be an integer >= {minimum}, actual value: {value!r}")
+    must(is_int(value, numpy=False) and value >= minimum, name, f"an integer >= {minimum}", value)
 
 
 def _pixels(name: str, extent_m: float, resolution: float) -> int:

@@ -190,8 +190,8 @@ class VelocityMapRasterizer:
 
     def _build_canvas(self, road: RoadGeometry) -> None:
         res = self._res
-        lanes = [(lane, self._lane_rows(lane)) for lane in road.lanes]
-        lanes = [(lane, r) for lane, r in lanes if r is not None]
+        found = [(lane, self._lane_rows(lane)) for lane in road.lanes]
+        lanes = [(lane, r) for lane, r in found if r is not None]
         if lanes:
             d_lo = min(float(np.min(dc - hw)) for _, (_, dc, hw) in lanes)
             d_hi = max(float(np.max(dc + hw)) for _, (_, dc, hw) in lanes)

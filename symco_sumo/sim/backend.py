@@ -2,7 +2,7 @@
 
 This module and :mod:`symco_sumo.sim.control` are the only code that talks to SUMO.
 ``libsumo`` (default) runs SUMO in this process; it allows **one simulation per
-process** (REFERENCE §4), so a second live libsumo backend raises
+process** (docs/paper.md, "SUMO facts"), so a second live libsumo backend raises
 :class:`SimulationError` instead of silently sharing the first one's state. ``traci``
 runs SUMO (or sumo-gui) as a subprocess over a socket and allows several.
 
@@ -32,6 +32,7 @@ import itertools
 import math
 import os
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -98,10 +99,11 @@ class SumoBackend:
         self.extra_routes = Path(extra_routes) if extra_routes else None
         self.fcd_period_s = fcd_period_s
         self._mod = _sumo_module(backend)
-        self._conn = None  # libsumo module or a traci Connection
-        self._label = None
-        self._static_ids = None
-        self._static_cols = None
+        self._conn: Any = None  # libsumo module or a traci Connection
+        self._label: str | None = None
+        self._static_ids: tuple[str, ...] | None = None
+        # role, length, width, max accel, max decel per row of _static_ids
+        self._static_cols: tuple[np.ndarray, ...] | None = None
         self._mission_row: int | None = None  # row of the mission vehicle in _static_ids
         self._collided: set[str] = set()
         self.collisions: list[tuple[str, str]] = []
@@ -117,7 +119,7 @@ class SumoBackend:
         self._type_cache: dict[str, tuple] = {}
         self._vtype: dict[str, str] = {}  # vehicle id -> vType id, this episode
         # a context subscription anchored on the merge junction reaches every vehicle
-        self._anchor = None
+        self._anchor: str | None = None
         self._ctx_range = info.frame.length + 1000.0
         self._last_accel: dict[str, float] = {}  # acceleration at the previous snapshot
         self._last_snapshot: Snapshot | None = None
@@ -404,6 +406,7 @@ class SumoBackend:
             self._static_ids = ids
             mission_rows = np.flatnonzero(self._static_cols[0] == MISSION)
             self._mission_row = int(mission_rows[0]) if len(mission_rows) else None
+        assert self._static_cols is not None  # built above on the first snapshot of an episode
         role, length, width, max_accel, max_decel = self._static_cols
         # SUMO: position = front bumper; angle in degrees, 0 = north, clockwise.
         heading_world = np.radians(90.0 - angle)

@@ -1,6 +1,6 @@
 """Meta-actions -> SUMO commands: where an AV's action reaches the simulation.
 
-The five meta-actions of the paper (REFERENCE §1) are, in this order::
+The five meta-actions of the paper (Toghi et al. 2021, Sec. V-A) are, in this order::
 
     0 LANE_LEFT   1 IDLE   2 LANE_RIGHT   3 ACCELERATE   4 DECELERATE
 
@@ -42,7 +42,8 @@ AV_LANE_CHANGE_MODE = 0
 def check_action(vid: str, action) -> int:
     """``action`` as an int, or a ValueError naming ``vid`` when it is not one of the
     meta-actions ``0 .. N_ACTIONS-1``."""
-    if not (np.isscalar(action) and float(action) == int(action) and 0 <= int(action) < N_ACTIONS):
+    scalar = bool(np.isscalar(action))  # a plain bool: numpy's TypeGuard narrows too far for int()
+    if not (scalar and float(action) == int(action) and 0 <= int(action) < N_ACTIONS):
         raise ValueError(f"actions[{vid!r}]: expected an integer in 0..{N_ACTIONS - 1}, got {action!r}")
     return int(action)
 
@@ -149,8 +150,8 @@ class Controller:
         if targets is None:
             count = 0 if not lane_id or lane_id.startswith(":") else \
                 conn.edge.getLaneNumber(lane_id.rpartition("_")[0])
-            targets = self._targets[lane_id] = tuple(
-                lane_change_target(lane_id, count, self.dead_end_lanes, a) for a in (LANE_LEFT, LANE_RIGHT))
+            left, right = (lane_change_target(lane_id, count, self.dead_end_lanes, a) for a in (LANE_LEFT, LANE_RIGHT))
+            targets = self._targets[lane_id] = (left, right)
         return targets
 
     def _change_lane(self, conn, vid: str, st: AVState, action: int) -> None:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 
+from symco_sumo.files import shown_path
 from symco_sumo.sim.network import NetworkInfo
 
 
@@ -26,12 +27,12 @@ def describe_network(info: NetworkInfo) -> dict:
     import sumolib  # imported here: the pure packages must not need SUMO
 
     net = sumolib.net.readNet(str(info.net_path), withInternal=False)
-    ramps = [dataclasses.asdict(r) if dataclasses.is_dataclass(r) else dict(r)
+    ramps = [dataclasses.asdict(r) if dataclasses.is_dataclass(r) and not isinstance(r, type) else dict(r)
              for r in getattr(info, "on_ramps", ())]
     main = _edges(net, info.main_route)
     ramp = _edges(net, info.ramp_route)
     return {
-        "net": str(info.net_path),
+        "net": shown_path(info.net_path),  # reports are committed: no absolute path
         "length_m": round(info.frame.length, 1),
         "main_road": main,
         "main_lanes": info.main_lane_count,

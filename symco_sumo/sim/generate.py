@@ -47,6 +47,7 @@ import numpy as np
 
 from symco_sumo.config import TrafficConfig
 from symco_sumo.errors import ConfigError, ScenarioError, SymcoError
+from symco_sumo.files import shown_path
 
 ID_STYLES = ("plain", "osm")
 TURNS = ("left", "right")
@@ -179,7 +180,7 @@ class MergeSpec:
 
         def integer(name: str) -> int:
             lo, hi = r[name]
-            return int(rng.integers(lo, hi + 1))
+            return int(rng.integers(int(lo), int(hi) + 1))  # the integer ranges hold whole numbers
 
         main_lanes = integer("main_lanes")
         ramp_lanes = integer("ramp_lanes")
@@ -512,7 +513,7 @@ def qualify(net_path, episodes: int = 30, seed: int = 0, progress: bool = False)
     from symco_sumo.scenario_report import PREMISE, scenario_report
     from symco_sumo.sim.network import analyze_network
 
-    out = {"net": str(net_path), "qualified": False, "reasons": [], "checks": {}, "measured": {},
+    out = {"net": shown_path(net_path), "qualified": False, "reasons": [], "checks": {}, "measured": {},
            "error": None, "warnings": [], "thresholds": dict(PREMISE), "episodes": int(episodes),
            "first_seed": int(seed)}
     with warnings.catch_warnings(record=True) as caught:

@@ -34,10 +34,12 @@ could not enter it).
 
 from __future__ import annotations
 
+import functools
 import math
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -57,6 +59,16 @@ class FrenetFrame:
     """Projection of world points onto the main road's reference polyline."""
 
     points: np.ndarray  # (P, 2) polyline vertices [m]
+    # derived in __post_init__ (not arguments, not compared, not shown)
+    _seg: np.ndarray = field(init=False, repr=False, compare=False)
+    _seg_len: np.ndarray = field(init=False, repr=False, compare=False)
+    _cum: np.ndarray = field(init=False, repr=False, compare=False)
+    _dir: np.ndarray = field(init=False, repr=False, compare=False)
+    _angle: np.ndarray = field(init=False, repr=False, compare=False)
+    _t_lo: np.ndarray = field(init=False, repr=False, compare=False)
+    _t_hi: np.ndarray = field(init=False, repr=False, compare=False)
+    _start: np.ndarray = field(init=False, repr=False, compare=False)
+    _rot: np.ndarray = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
         seg = np.diff(self.points, axis=0)
@@ -141,6 +153,8 @@ class NetworkInfo:
     ramp_lane_index: dict = field(default_factory=dict)
     # acceleration lanes of every on-ramp: neither main-road lanes nor platoon lanes
     dead_end_lanes: frozenset[str] = frozenset()
+    # edge id -> length [m] (main route and ramp chain); set by analyze_network
+    _edge_len: dict = field(init=False, repr=False, compare=False)
 
     @property
     def ramp_edge(self) -> str:
@@ -275,7 +289,7 @@ def _upstream_chain(edge, seen: set) -> list[str]:
         prev = [e for e in _normal_incoming(cur) if e.getID() not in seen]
         if not prev:
             return chain
-        cur = min(prev, key=lambda e, into=cur: _main_key(e, into))
+        cur = min(prev, key=functools.partial(_main_key, into=cur))
         chain.insert(0, cur.getID())
         seen.add(cur.getID())
 
@@ -290,20 +304,20 @@ def _route_through(merge, main_in) -> list[str]:
         nxt = [e for e in _normal_outgoing(cur) if e.getID() not in seen]
         if not nxt:
             return route
-        cur = min(nxt, key=lambda e, c=cur: _next_key(c, e))
+        cur = min(nxt, key=functools.partial(_next_key, cur))
         route.append(cur.getID())
         seen.add(cur.getID())
 
 
-def _ramps_along(route: list[str], edges: dict) -> list[tuple[int, object]]:
+def _ramps_along(route: list[str], edges: dict) -> list[tuple[int, Any]]:  # Any: a sumolib edge
     """(index of the merge edge in ``route``, ramp edge) of every edge entering the route
     from off it, upstream first; ramps into one merge edge in :func:`_main_key` order."""
     on_route = set(route)
-    found = []
+    found: list[tuple[int, Any]] = []
     for i in range(1, len(route)):
         merge = edges[route[i]]
         ramps = [e for e in _normal_incoming(merge) if e.getID() not in on_route]
-        found += [(i, e) for e in sorted(ramps, key=lambda e, m=merge: _main_key(e, m))]
+        found += [(i, e) for e in sorted(ramps, key=functools.partial(_main_key, into=merge))]
     return found
 
 
@@ -409,7 +423,7 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
         for m in candidates:
             if m.getID() in covered:
                 continue
-            r = _route_through(m, min(_normal_incoming(m), key=lambda e, into=m: _main_key(e, into)))
+            r = _route_through(m, min(_normal_incoming(m), key=functools.partial(_main_key, into=m)))
             covered |= set(r)
             routes.append(r)
         # separate roads: the one with the most on-ramps, then the longest
@@ -432,7 +446,7 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
             if onto is not None:
                 path, m = onto
                 others = [e for e in _normal_incoming(m) if e is not path[-1]]
-                route = _route_through(m, min(others, key=lambda e, mm=m: _main_key(e, mm)))
+                route = _route_through(m, min(others, key=functools.partial(_main_key, into=m)))
         if onto is None:
             raise ScenarioError(f"{net_path}: ramp edge {ramp_edge!r} does not lead onto the main road "
                                 f"({route_text()}); expected an edge that enters one of its edges")
@@ -539,11 +553,11 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
             "plus its 2 m minGap) so that the mission vehicle can enter it")
     on_ramps = []
     for i, r in ramps:
-        lanes = accel_of[(i, r.getID())]
+        ramp_lanes = accel_of[(i, r.getID())]
         m_s = offsets[route[i]]
         on_ramps.append(OnRamp(
             edge=r.getID(), merge_edge=route[i], lanes=len(_car_lanes(r)), speed_limit_mps=_edge_speed(r),
-            accel_lane_m=round(merge_end(lanes, m_s) - m_s, 3), merge_s=round(m_s, 3), accel_lanes=lanes,
+            accel_lane_m=round(merge_end(ramp_lanes, m_s) - m_s, 3), merge_s=round(m_s, 3), accel_lanes=ramp_lanes,
             default=(i, r) == ramps[0]))
 
     # the mission drives on the ramp lane nearest the main road: the left one where the

@@ -1,7 +1,7 @@
 """Episode spawning: the mixed platoon and the mission vehicle, as a SUMO route file.
 
 Positions are drawn from clipped Gaussians whose spread is scaled by the randomness
-level (REFERENCE §2; ``low`` = 1×, ``medium`` = 2×, ``high`` = 4×). Everything is
+level (docs/paper.md, "The authors' code"; ``low`` = 1×, ``medium`` = 2×, ``high`` = 4×). Everything is
 drawn from a ``numpy.random.Generator`` seeded with the episode seed, so one seed is one
 episode.
 
@@ -51,7 +51,7 @@ def vtype_max_speeds(path: Path = VTYPES_PATH) -> dict[str, float]:
     Parsed once per file (every reset asks)."""
     import xml.etree.ElementTree as ET
 
-    return {v.get("id"): float(v.get("maxSpeed", "inf")) for v in ET.parse(path).getroot().iter("vType")}
+    return {v.get("id", ""): float(v.get("maxSpeed", "inf")) for v in ET.parse(path).getroot().iter("vType")}
 
 
 @functools.lru_cache(maxsize=8)
@@ -64,10 +64,10 @@ def vtype_speed_factors(path: Path = VTYPES_PATH) -> dict[str, float]:
     for v in ET.parse(path).getroot().iter("vType"):
         text = v.get("speedFactor", "1")
         try:
-            out[v.get("id")] = float(text)
+            out[v.get("id", "")] = float(text)
         except ValueError:
             first = re.search(r"[-+]?\d*\.?\d+(?:[eE][-+]?\d+)?", text)
-            out[v.get("id")] = float(first.group()) if first else 1.0
+            out[v.get("id", "")] = float(first.group()) if first else 1.0
     return out
 
 
@@ -223,6 +223,7 @@ def spawn(info: NetworkInfo, traffic: TrafficConfig, *, mission: str, randomness
     # Mission vehicle: as far before the merge point as its platoon slot is, so that at
     # equal speeds both arrive together (by time where speed limits cap the speeds:
     # mission_distance_m); plus its head start and its own clipped-Gaussian jitter.
+    assert slot_centre is not None  # TrafficConfig keeps mission_slot inside the platoon
     if slot_centre >= info.merge_s:
         raise ScenarioError(
             f"{info.net_path}: the main road before the merge point is {info.merge_s:.1f} m long; platoon slot "

@@ -17,13 +17,13 @@ from symco_sumo.agents.config import IMAGE_NETWORKS, DQNConfig
 from symco_sumo.config import EnvConfig, RewardConfig, parse_randomness
 from symco_sumo.errors import ConfigError
 from symco_sumo.observe.config import VelocityMapConfig, observation_config
+from symco_sumo.presets import DEFAULT_PRESET, PRESETS, preset_changes  # noqa: F401 (PRESETS: re-exported)
 
 SCHEDULES = ("semi-sequential", "simultaneous")
 CRASH_TERMINAL = ("all", "involved")  # TrainConfig.crash_terminal
 DEMO_POLICIES = ("formation", "search", "greedy_search")  # TrainConfig.demo_policy
 # which weights file of a run directory to deploy (symco_sumo.training.selection.policy_file)
 WEIGHTS = ("auto", "best", "latest", "disseminated")
-PRESETS = ("cpu", "paper")
 # Episode seeds. Training episode e of a run with seed s: TRAIN_SEED + s * 1_000_003 + e;
 # validation episode i: VALIDATION_SEED + i; `symco evaluate` starts at 10,000 by default.
 # The three sets are disjoint for any run shorter than 500,000 episodes.
@@ -47,21 +47,19 @@ def _cpu_env() -> EnvConfig:
     return EnvConfig(observation=VelocityMapConfig.cpu(dtype="uint8"))
 
 
-# Where the `paper` preset departs from the paper (docs/training.md names each): the DQN
-# variant that learns here (plain DQN with MSE collapsed, the semi-sequential schedule
-# never found the cooperative merge of scenario v2, docs/learning.md), and the paper's
-# 720,000 iterations spread over its 15,000 episodes: 48 gradient steps per episode, i.e.
-# 2/3 per stored transition with 4 AVs x 18 policy steps in the simultaneous schedule.
+# The paper's 720,000 gradient iterations (Table II), which the `paper` preset spreads
+# over its 15,000 episodes (symco_sumo/presets/paper.toml).
 PAPER_ITERATIONS = 720_000
-PAPER_DEVIATIONS: dict[str, Any] = {
-    "dqn": {"double_dqn": True, "loss": "huber"},
-    "schedule": "simultaneous",
-}
 
 
 @dataclass(frozen=True)
 class TrainConfig:
-    """A training run; saved as ``config.json`` in the run directory."""
+    """A training run; saved as ``config.json`` in the run directory.
+
+    ``TrainConfig()`` is the base that the presets change: cpu-sized VelocityMaps and
+    :meth:`DQNConfig.cpu`, semi-sequential. The best-known recipe is
+    ``TrainConfig.preset("default")``, what ``symco train`` trains with no options.
+    """
 
     env: EnvConfig = field(default_factory=_cpu_env)
     dqn: DQNConfig = field(default_factory=DQNConfig.cpu)
@@ -228,45 +226,51 @@ class TrainConfig:
             )
 
     @classmethod
-    def preset(cls, name: str, **overrides) -> TrainConfig:
-        """``cpu``: learns on 2 cores within an hour; ``paper``: REFERENCE values."""
-        if name == "cpu":
-            base = cls()
-        elif name == "paper":
-            env = EnvConfig(observation=VelocityMapConfig.paper(dtype="uint8"))
-            transitions = env.traffic.n_avs * round(env.episode_s / env.policy_period_s)  # a full episode's
-            base = cls(
-                env=env,
-                episodes=15_000,
-                updates_per_step=PAPER_ITERATIONS / 15_000 / transitions,
-                dqn=DQNConfig.paper().replace(**PAPER_DEVIATIONS["dqn"]),
-                **{k: v for k, v in PAPER_DEVIATIONS.items() if k != "dqn"},
-                phase_episodes=100,
-                checkpoint_every=250,
-                validate_every=500,
-                validate_episodes=50,
-            )
-        else:
-            raise ConfigError(f"preset: expected one of {PRESETS}, got {name!r}")
-        return dataclasses.replace(base, **overrides)
+    def preset(cls, name: str = DEFAULT_PRESET, **overrides) -> TrainConfig:
+        """A shipped preset (``symco_sumo/presets/<name>.toml``; :data:`PRESETS`) with
+        ``overrides`` applied: ``default`` is the best-known recipe, ``paper`` the paper's
+        sizes and budget. ``TrainConfig()`` itself is the base every preset changes."""
+        return dataclasses.replace(cls().with_changes(preset_changes(name)), **overrides)
 
     def replace(self, **changes) -> TrainConfig:
         return dataclasses.replace(self, **changes)
 
-    def with_changes(self, changes: dict) -> TrainConfig:
+    def with_changes(self, changes: dict, where: str = "recipe") -> TrainConfig:
         """This config with a *recipe* applied: a plain dict of TrainConfig fields whose
         ``"dqn"``, ``"env"`` and ``"observation"`` entries are dicts of changes to
         :class:`DQNConfig`, :class:`EnvConfig` and the env's observation config (e.g.
-        ``{"loss": "mse"}``, ``{"history": 5}``). The recipes of ``scripts/bench_learning.py``
-        and of the experiments' budgets are such dicts, so they stay JSON in a trial's
-        definition."""
+        ``{"loss": "mse"}``, ``{"history": 5}``); an ``"env"`` entry that is itself a dict
+        (``"reward"``, ``"traffic"``) changes that nested config. ``"size": "paper"`` in
+        ``"dqn"`` or ``"observation"`` starts that part from the paper's sizes. The presets
+        (``symco_sumo/presets/*.toml``) and the experiments' budgets are such dicts. An
+        unknown field is a ConfigError naming it and ``where`` the changes came from."""
         changes = dict(changes)
-        dqn = self.dqn.replace(**changes.pop("dqn", {}))
-        env = self.env.replace(**changes.pop("env", {}))
-        if "observation" in changes:
-            env = env.replace(observation=dataclasses.replace(env.observation, **changes.pop("observation")))
-        lists = {k: tuple(v) for k, v in changes.items() if isinstance(v, list)}  # JSON keeps tuples as lists
-        return dataclasses.replace(self, **{**changes, **lists}, dqn=dqn, env=env)
+        dqn_changes = dict(changes.pop("dqn", {}) or {})
+        env_changes = dict(changes.pop("env", {}) or {})
+        obs_changes = dict(changes.pop("observation", {}) or {})
+        _known(changes, TrainConfig, where)
+        dqn = self.dqn
+        if dqn_changes.pop("size", None) == "paper":
+            dqn = DQNConfig.paper().replace(device=dqn.device)
+        _known(dqn_changes, DQNConfig, f"{where}: dqn")
+        dqn = dqn.replace(**dqn_changes)
+        env = self.env
+        _known(env_changes, EnvConfig, f"{where}: env")
+        for key, value in list(env_changes.items()):
+            nested = getattr(env, key)
+            if isinstance(value, dict) and dataclasses.is_dataclass(nested):
+                _known(value, type(nested), f"{where}: env.{key}")
+                env_changes[key] = dataclasses.replace(nested, **_tuples(value))
+        env = env.replace(**_tuples(env_changes))
+        size = obs_changes.pop("size", None)
+        if size is not None:
+            if size != "paper" or not isinstance(env.observation, VelocityMapConfig):
+                raise ConfigError(f"{where}: observation.size: expected \"paper\" (VelocityMaps only), got {size!r}")
+            env = env.replace(observation=VelocityMapConfig.paper(dtype=env.observation.dtype))
+        if obs_changes:
+            _known(obs_changes, type(env.observation), f"{where}: observation")
+            env = env.replace(observation=dataclasses.replace(env.observation, **_tuples(obs_changes)))
+        return dataclasses.replace(self, **_tuples(changes), dqn=dqn, env=env)
 
     def episode_explorers(self, episode: int, n_agents: int) -> tuple[int, ...] | None:
         """The agents that explore in training episode ``episode`` (None: all of them)."""
@@ -377,3 +381,15 @@ def _from_flat(data: dict[str, Any]) -> dict[str, Any]:
                                        dtype="uint8", history=flat.get("history", 10)),
     )
     return data
+
+
+def _known(changes: dict, cls: type, where: str) -> None:
+    known = {f.name for f in dataclasses.fields(cls)}
+    unknown = sorted(set(changes) - known)
+    if unknown:
+        raise ConfigError(f"{where}: unknown field {unknown[0]!r} of {cls.__name__}; expected one of {sorted(known)}")
+
+
+def _tuples(changes: dict) -> dict:
+    """JSON and TOML keep tuples as lists; the configs hold tuples."""
+    return {k: tuple(v) if isinstance(v, list) else v for k, v in changes.items()}

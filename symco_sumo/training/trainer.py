@@ -1,6 +1,7 @@
 """Multi-agent DQN training on the merge env: semi-sequential or simultaneous.
 
-One Q-network is trained offline and deployed in every AV (REFERENCE §1).
+One Q-network is trained offline and deployed in every AV
+(Toghi et al. 2021, Sec. IV; docs/paper.md, "The paper").
 
 - ``semi-sequential`` (the paper): during a *phase* of ``k`` episodes one agent (AV
   ``phase mod n``) explores and learns with the online weights w⁺ while its allies act
@@ -41,6 +42,7 @@ import signal
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -378,6 +380,7 @@ class Trainer:
             write_torch(self.run_dir / "best.pt", state)
             write_json(self.run_dir / "best.json", record, indent=1)
             best = record
+        assert best is not None  # replaces_best takes the first check
         return {k: v for k, v in best.items() if k != "last"} | {"last": record}
 
     def _checkpoint(self, agent: DQNAgent, episode: int, frozen: dict, best: dict | None,
@@ -544,6 +547,7 @@ class _Board:
     Only finite values are written (no loss before learning starts)."""
 
     def __init__(self, path: Path):
+        self.writer: Any = None  # a SummaryWriter; None without TensorBoard
         try:
             from torch.utils.tensorboard import SummaryWriter
 
@@ -551,8 +555,8 @@ class _Board:
         except Exception:  # TensorBoard is optional at run time
             self.writer = None
         self._t = time.perf_counter()
-        self._steps = None
-        self._grads = None
+        self._steps: int | None = None  # env and gradient steps at the last episode
+        self._grads: int | None = None
 
     def _add(self, tag: str, value, step: int, episode: int | None = None) -> None:
         value = float(value)
@@ -573,7 +577,7 @@ class _Board:
                            ("train/loss", np.mean(losses) if losses else math.nan)):
             self._add(tag, value, env_steps, e + 1)
         now = time.perf_counter()
-        if self._steps is not None and now > self._t:
+        if self._steps is not None and self._grads is not None and now > self._t:
             dt = now - self._t
             self._add("speed/env_steps_per_s", (env_steps - self._steps) / dt, env_steps)
             self._add("speed/grad_steps_per_s", (agent.grad_steps - self._grads) / dt, env_steps)

@@ -105,8 +105,8 @@ class RolloutWorker:
             self.frozen.load_state_dict({k: torch.as_tensor(v) for k, v in job.frozen_weights.items()})
         env = self.env
         rng = np.random.default_rng([self.spec.seed, job.seed])
-        options = {k: v for k, v in (("randomness", job.randomness), ("network", job.network)) if v is not None}
-        options = options or None
+        given = {k: v for k, v in (("randomness", job.randomness), ("network", job.network)) if v is not None}
+        options = given or None
         t_search = time.perf_counter()
         demo = self._demonstrator(job, options) if job.demo else None
         search_s = time.perf_counter() - t_search  # replaying the episode to find a demonstration
@@ -157,6 +157,7 @@ class RolloutWorker:
                         float(infos[a].get("merge_distance_m", math.inf)), demo is not None,
                         infos[a].get("action_mask"), open_now[a]))
             obs = nxt
+        assert env.last_metrics is not None  # the episode has ended
         return {
             "transitions": transitions,
             "metrics": dict(env.last_metrics),

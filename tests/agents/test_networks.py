@@ -67,7 +67,7 @@ def test_conv3d_is_the_papers_network_at_paper_size() -> None:
 
 
 def test_conv3d_matches_authors_flatten_on_their_500px_map() -> None:
-    # REFERENCE §2: the authors' 500 x 64 map gives FC 90,624 -> 512.
+    # the authors' code (docs/paper.md): their 500 x 64 map gives FC 90,624 -> 512.
     assert Conv3DQNet((4, 10, 64, 500), 5).flat_features == 90_624
 
 

@@ -6,6 +6,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from symco_sumo.training.config import TrainConfig
+
 _PATH = Path(__file__).resolve().parents[2] / "scripts" / "bench_learning.py"
 _spec = importlib.util.spec_from_file_location("bench_learning", _PATH)
 bench = importlib.util.module_from_spec(_spec)
@@ -56,10 +58,14 @@ def test_recipes_are_valid_train_configs():
     for name in bench.RECIPES:
         cfg = bench.config(name, seed=3, validate_every=50)
         assert cfg.seed == 3 and cfg.validate_episodes == 50
-    assert bench.config("today", 0, 50).schedule == "semi-sequential"
-    robust = bench.config("robust", 0, 50)
-    assert robust.train_randomness == (1.0, 2.0, 4.0) and robust.dqn.network_width == 0.5
-    assert bench.config("robust_ft", 0, 50).init_from.endswith("models/sc_hv_sim_w05_v2.pt")
+    assert bench.config("semi_sequential", 0, 50).schedule == "semi-sequential"
+    # "base" is the base TrainConfig() the presets change, at the bench's budget
+    budget = dict(episodes=1_000_000, validate_every=50, validate_episodes=50, checkpoint_every=50)
+    assert bench.config("base", 0, 50) == TrainConfig(**budget)
+    assert bench.config("default", 0, 50) == TrainConfig.preset("default", **budget)
+    robust = bench.config("robust_ft", 0, 50)
+    assert robust.train_randomness == (1.0, 2.0, 4.0, 4.0) and robust.dqn.network_width == 0.5
+    assert robust.init_from.endswith("models/archive/sc_hv_sim_w05_polyak_t5_v2.pt")
 
 
 def test_robust_is_the_first_check_under_the_bar_at_every_level(tmp_path):
@@ -79,30 +85,30 @@ def test_robust_is_the_first_check_under_the_bar_at_every_level(tmp_path):
     assert "robust_at_episode" not in bench.summarize(run, "sim_w05", 0)
 
 
-def test_the_documented_symco_train_command_is_the_mse_recipe(tmp_path):
-    """docs/learning.md's `symco train` line for the recipe that met the 20-minute median
-    builds exactly the bench's config (episodes and output aside)."""
+def test_symco_train_with_no_options_is_the_benchmarked_default_recipe(tmp_path):
+    """`symco train --out DIR` builds the bench's "default" recipe (its budget aside)."""
     from symco_sumo.commands import build_parser
     from symco_sumo.commands.train import config_from_args
 
-    line = ("train --preset cpu --schedule simultaneous --network-width 0.5 --target-tau 0.005 --history 5 "
-            "--loss mse --replay-capacity 50000 --validate-every 10 --validate-screen 10 --validate-episodes 50 "
-            "--checkpoint-every 50 --episodes 20000 --time-limit 25 --out").split() + [str(tmp_path / "run")]
-    cfg = config_from_args(build_parser().parse_args(line))
+    cfg = config_from_args(build_parser().parse_args(["train", "--out", str(tmp_path / "run")]))
     assert cfg.dqn.loss == "mse" and cfg.dqn.replay_capacity == 50_000 and cfg.validate_screen == 10
-    assert cfg.to_dict() == bench.config("sim_w05_polyak_t5_mse_r50k_v10", 0, 10).replace(episodes=20_000).to_dict()
+    assert cfg.schedule == "simultaneous" and cfg.env.observation.history == 5 and cfg.episodes == 600
+    bench_cfg = bench.config("default", 0, 10)
+    assert cfg == bench_cfg.replace(episodes=600, checkpoint_every=50)
 
 
-def test_the_full_cpu_budget_trains_the_benchmarked_recipe():
-    """``symco experiment --budget full-cpu`` trains HV+SC exactly as the time-to-competence
-    recipe of docs/learning.md does; only the number of episodes differs."""
+def test_the_full_cpu_budget_trains_the_default_recipe():
+    """``symco experiment --budget full-cpu`` trains HV+SC exactly as `symco train` does, and
+    the committed full-cpu trials (written when the recipe was a dict of changes to the base
+    config) resolve to the same config: they are trials of today's default."""
     from symco_sumo.experiments.grid import build_trials, train_config
+    from symco_sumo.files import read_json
 
     trial = next(t for t in build_trials("settings", "unused", budget="full-cpu") if t["group"] == "HV+SC")
-    grid = train_config(trial).to_dict()
-    bench_cfg = bench.config("sim_w05_polyak_t5_mse_r50k_v10", seed=0, validate_every=10).to_dict()
-    assert grid.pop("episodes") == 600 and bench_cfg.pop("episodes") == 1_000_000
-    assert grid == bench_cfg
+    assert train_config(trial) == TrainConfig.preset("default")
+    committed = read_json(_PATH.parents[1] / "docs/results/settings_full_cpu/trials/HV_SC-s0/trial.json", "trial")
+    assert committed["preset"] == "cpu" and committed["recipe"]
+    assert train_config(committed) == train_config(trial)
 
 
 def test_two_runs_at_once_each_in_its_own_process(tmp_path):
@@ -111,13 +117,13 @@ def test_two_runs_at_once_each_in_its_own_process(tmp_path):
     import subprocess
     import sys
 
-    cmd = [sys.executable, str(_PATH), "--recipe", "today", "--recipe", "sim_w05", "--seed", "0",
+    cmd = [sys.executable, str(_PATH), "--recipe", "base", "--recipe", "default", "--seed", "0",
            "--time-limit", "0.05", "--validate-every", "50", "--jobs", "2", "--out", str(tmp_path)]
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-2000:]
     table = pd.read_csv(tmp_path / "bench.csv")
-    assert sorted(table["recipe"]) == ["sim_w05", "today"] and (table["episodes"] >= 1).all()
-    logs = {name: len(pd.read_csv(tmp_path / f"{name}_s0" / "train_log.csv")) for name in ("today", "sim_w05")}
+    assert sorted(table["recipe"]) == ["base", "default"] and (table["episodes"] >= 1).all()
+    logs = {name: len(pd.read_csv(tmp_path / f"{name}_s0" / "train_log.csv")) for name in ("base", "default")}
     r = subprocess.run([*cmd, "--summarize-only"], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-2000:]
     assert {name: len(pd.read_csv(tmp_path / f"{name}_s0" / "train_log.csv")) for name in logs} == logs
@@ -131,10 +137,10 @@ def test_sigterm_to_the_bench_stops_every_run_with_a_checkpoint(tmp_path):
     import sys
     import time
 
-    cmd = [sys.executable, str(_PATH), "--recipe", "today", "--recipe", "sim_w05", "--seed", "0",
+    cmd = [sys.executable, str(_PATH), "--recipe", "base", "--recipe", "default", "--seed", "0",
            "--time-limit", "10", "--validate-every", "50", "--jobs", "2", "--out", str(tmp_path)]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    logs = [tmp_path / f"{name}_s0" / "train_log.csv" for name in ("today", "sim_w05")]
+    logs = [tmp_path / f"{name}_s0" / "train_log.csv" for name in ("base", "default")]
     try:
         deadline = time.monotonic() + 240
         while not all(log.exists() and len(log.read_text().splitlines()) > 2 for log in logs):
@@ -153,20 +159,30 @@ def test_sigterm_to_the_bench_stops_every_run_with_a_checkpoint(tmp_path):
     assert [len(log.read_text().splitlines()) for log in logs] == lengths  # nothing trains on
 
 
-def test_the_documented_robust_command_is_the_fine_tune_recipe(tmp_path, monkeypatch):
-    """The README's `symco train` line for `models/sc_hv_robust_ft_v2.pt` builds the bench's
-    `robust_ft_t5_mse_lr3` config (episodes, output and how the warm start is spelled aside)."""
+def test_the_robust_models_card_command_is_its_training_config(tmp_path, monkeypatch):
+    """The `symco train` line of models/sc_hv_robust_ft_v2.md builds the bench's `robust_ft`
+    recipe, and both are the config the shipped model was trained with (episodes, output
+    and how the warm start is spelled aside)."""
+    import re
+    import shlex
+
+    import torch
+
     from symco_sumo.commands import build_parser
     from symco_sumo.commands.train import config_from_args
 
-    monkeypatch.chdir(_PATH.parents[1])
-    line = ("train --preset cpu --schedule simultaneous --network-width 0.5 --target-tau 0.005 --history 5 "
-            "--loss mse --replay-capacity 50000 --init-from models/sc_hv_sim_w05_polyak_t5_v2.pt "
-            "--eps-start 0.1 --eps-end 0.02 --lr 3e-5 --train-randomness low,medium,high,high "
-            "--validate-randomness low,medium,high --validate-every 50 --validate-episodes 50 "
-            "--checkpoint-every 50 --episodes 20000 --time-limit 45 --seed 1 --out").split() + [str(tmp_path / "r")]
-    cli = config_from_args(build_parser().parse_args(line)).to_dict()
-    ref = bench.config("robust_ft_t5_mse_lr3", 1, 50).replace(episodes=20_000).to_dict()
-    assert Path(cli.pop("init_from")).resolve() == Path(ref.pop("init_from")).resolve()
+    root = _PATH.parents[1]
+    monkeypatch.chdir(root)
+    card = (root / "models/sc_hv_robust_ft_v2.md").read_text()
+    line = re.search(r"`symco (train [^`]*)`", card).group(1)
+    args = shlex.split(line)
+    args[args.index("--out") + 1] = str(tmp_path / "r")
+    cli = config_from_args(build_parser().parse_args(args)).to_dict()
+    ref = bench.config("robust_ft", 1, 50).replace(episodes=20_000).to_dict()
+    shipped = TrainConfig.from_dict(torch.load(root / "models/sc_hv_robust_ft_v2.pt", map_location="cpu",
+                                               weights_only=False)["train_config"]).to_dict()
+    for d in (cli, ref, shipped):
+        d["init_from"] = Path(d["init_from"]).name
+        d["episodes"] = 20_000
     assert cli["train_randomness"] == [1.0, 2.0, 4.0, 4.0]
-    assert cli == ref
+    assert cli == ref == shipped

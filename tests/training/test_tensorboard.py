@@ -22,7 +22,7 @@ def board(tmp_path_factory):
     from symco_sumo.training import TrainConfig, Trainer
 
     run = tmp_path_factory.mktemp("tb") / "run"
-    cfg = TrainConfig.preset("cpu", episodes=EPISODES, validate_every=2, validate_episodes=1, checkpoint_every=2,
+    cfg = TrainConfig(episodes=EPISODES, validate_every=2, validate_episodes=1, checkpoint_every=2,
                              dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
     Trainer(cfg, run, progress=False).run()
     acc = EventAccumulator(str(run / "tb"), size_guidance={"scalars": 0})  # 0: keep every event

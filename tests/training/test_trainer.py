@@ -16,7 +16,7 @@ def symco(*args):
 
 def test_train_evaluate_and_resume(tmp_path):
     run = tmp_path / "run"
-    r = symco("train", "--preset", "cpu", "--episodes", 3, "--phase-episodes", 2, "--checkpoint-every", 2,
+    r = symco("train", "--schedule", "semi-sequential", "--episodes", 3, "--phase-episodes", 2, "--checkpoint-every", 2,
               "--collision-reward", -20, "--reward-scale", 0.1, "--out", run, "--quiet")
     assert r.returncode == 0, r.stderr
     for f in ("config.json", "train_log.csv", "checkpoint.pt", "policy.pt", "disseminated.pt",
@@ -85,7 +85,7 @@ def test_resumed_run_equals_uninterrupted_run(tmp_path):
     from symco_sumo.agents.dqn import DQNConfig
     from symco_sumo.training import Trainer
 
-    cfg = TrainConfig.preset("cpu", episodes=4, phase_episodes=2, checkpoint_every=2,
+    cfg = TrainConfig(episodes=4, phase_episodes=2, checkpoint_every=2,
                              dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
     Trainer(cfg, tmp_path / "a", progress=False).run()
     Trainer(TrainConfig.from_dict(cfg.to_dict() | {"episodes": 2}), tmp_path / "b", progress=False).run()
@@ -105,7 +105,7 @@ def test_parallel_rollouts_feed_one_learner(tmp_path, pool):
 
     if pool == "ray":
         pytest.importorskip("ray")
-    cfg = TrainConfig.preset("cpu", episodes=4, workers=2, ray="local" if pool == "ray" else None,
+    cfg = TrainConfig(episodes=4, workers=2, ray="local" if pool == "ray" else None,
                              schedule="simultaneous", checkpoint_every=2)
     result = Trainer(cfg, tmp_path / "run", progress=False).run()
     assert result["episodes"] == 4 and not result["interrupted"]
@@ -125,7 +125,7 @@ def test_reward_overrides_reach_the_env():
     reward = cfg.env.reward
     assert (reward.lambda_e, reward.lambda_c, reward.lambda_s, reward.merge_reward) == (1.0, 1.0, 0.5, 10.0)
     assert reward.w_collision == -50.0
-    assert TrainConfig.preset("cpu").env.reward.w_collision == -5.0
+    assert TrainConfig().env.reward.w_collision == -5.0
     assert TrainConfig.from_dict({}) == TrainConfig()  # the old defaults are today's cpu preset
     with pytest.raises(ConfigError, match="merge_reward"):
         TrainConfig.from_dict({"merge_reward": "big"})
@@ -140,7 +140,7 @@ def test_validation_keeps_the_best_network(tmp_path):
     from symco_sumo.agents.dqn import DQNConfig
     from symco_sumo.training import Trainer, policy_file, validation_score
 
-    cfg = TrainConfig.preset("cpu", episodes=4, phase_episodes=1, checkpoint_every=2, validate_every=1,
+    cfg = TrainConfig(episodes=4, phase_episodes=1, checkpoint_every=2, validate_every=1,
                              validate_episodes=2,
                              dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
     Trainer(TrainConfig.from_dict(cfg.to_dict() | {"episodes": 2}), tmp_path / "run", progress=False).run()
@@ -179,7 +179,7 @@ def test_weights_choice_must_exist(tmp_path):
 def test_time_limit_stops_with_a_checkpoint_and_resumes(tmp_path):
     from symco_sumo.training import Trainer
 
-    cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=1, validate_every=0)
+    cfg = TrainConfig(episodes=2, checkpoint_every=1, validate_every=0)
     result = Trainer(cfg, tmp_path / "run", progress=False, time_limit_s=0.0).run()
     assert result["interrupted"] and result["episodes"] == 0
     assert (tmp_path / "run" / "checkpoint.pt").exists()
@@ -194,7 +194,7 @@ def test_a_positive_time_limit_counts_from_the_training_loop(tmp_path):
     start of ``run`` it trained none)."""
     from symco_sumo.training import Trainer
 
-    cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=1, validate_every=0)
+    cfg = TrainConfig(episodes=2, checkpoint_every=1, validate_every=0)
     result = Trainer(cfg, tmp_path / "run", progress=False, time_limit_s=0.05).run()
     assert result["interrupted"] and result["episodes"] == 1
 
@@ -240,7 +240,7 @@ def test_a_run_directory_of_the_first_layout_still_loads(tmp_path):
     from symco_sumo.training import Trainer
 
     run = tmp_path / "old"
-    cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=2, validate_every=0)
+    cfg = TrainConfig(episodes=2, checkpoint_every=2, validate_every=0)
     Trainer(cfg, run, progress=False).run()
     state = torch.load(run / "checkpoint.pt", weights_only=True)
     trainer = state.pop("trainer")
@@ -267,7 +267,7 @@ def test_two_runs_with_one_seed_give_identical_train_logs(tmp_path):
     from symco_sumo.agents.dqn import DQNConfig
     from symco_sumo.training import Trainer
 
-    cfg = TrainConfig.preset("cpu", episodes=3, checkpoint_every=3, validate_every=0, schedule="simultaneous",
+    cfg = TrainConfig(episodes=3, checkpoint_every=3, validate_every=0, schedule="simultaneous",
                              dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
     for name in ("a", "b"):
         Trainer(cfg, tmp_path / name, progress=False).run()
@@ -279,7 +279,7 @@ def test_timing_says_where_the_wall_time_went(tmp_path):
     from symco_sumo.agents.dqn import DQNConfig
     from symco_sumo.training import Trainer
 
-    cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=2, validate_every=2, validate_episodes=1,
+    cfg = TrainConfig(episodes=2, checkpoint_every=2, validate_every=2, validate_episodes=1,
                              dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
     Trainer(cfg, tmp_path / "run", progress=False).run()
     timing = json.loads((tmp_path / "run" / "timing.json").read_text())
@@ -296,7 +296,7 @@ def test_fractional_updates_spread_gradient_steps_over_transitions(tmp_path):
     from symco_sumo.training import Trainer
 
     dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu")
-    cfg = TrainConfig.preset("cpu", episodes=3, checkpoint_every=3, validate_every=0, schedule="simultaneous",
+    cfg = TrainConfig(episodes=3, checkpoint_every=3, validate_every=0, schedule="simultaneous",
                              updates_per_step=0.25, dqn=dqn)
     Trainer(cfg, tmp_path / "quarter", progress=False).run()
     log = pd.read_csv(tmp_path / "quarter" / "train_log.csv")
@@ -317,7 +317,7 @@ def test_training_and_validation_cycle_through_randomness_levels(tmp_path):
     from symco_sumo.agents.dqn import DQNConfig
     from symco_sumo.training import Trainer
 
-    cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=2, validate_every=2, validate_episodes=2,
+    cfg = TrainConfig(episodes=2, checkpoint_every=2, validate_every=2, validate_episodes=2,
                              schedule="simultaneous", train_randomness=("low", "high"),
                              validate_randomness="low,high".split(","),
                              dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
@@ -342,7 +342,7 @@ def test_train_cli_takes_the_recipe_options(tmp_path):
     args = build_parser().parse_args([
         "train", "--out", str(tmp_path / "r"), "--updates-per-step", "0.25", "--network-width", "0.5",
         "--train-randomness", "low,medium,high", "--validate-randomness", "low,high", "--n-step", "3",
-        "--target-tau", "0.005", "--dueling", "--schedule", "simultaneous", "--explorers", "1", "--value-init",
+        "--target-tau", "0.005", "--dueling", "--schedule", "simultaneous",
         "--lr", "1e-4", "--lr-warmup-steps", "500", "--learning-starts", "1000", "--lr-end", "1e-5",
         "--lr-decay-steps", "20000"])
     cfg = config_from_args(args)
@@ -351,20 +351,20 @@ def test_train_cli_takes_the_recipe_options(tmp_path):
     r = symco("train", "--out", tmp_path / "bad_lr", "--lr-end", "1e-5")
     assert r.returncode == 2 and "lr_decay_steps" in r.stderr and not (tmp_path / "bad_lr").exists()
     assert cfg.updates_per_step == 0.25 and cfg.dqn.network_width == 0.5
-    assert cfg.explorers == 1 and cfg.dqn.value_init and cfg.dqn.lr == 1e-4
+    assert cfg.dqn.lr == 1e-4
     assert cfg.dqn.n_step == 3 and cfg.dqn.target_tau == 0.005 and cfg.dqn.dueling
     assert cfg.train_randomness == (1.0, 2.0, 4.0) and cfg.validate_randomness == (1.0, 4.0)
-    r = symco("train", "--out", tmp_path / "bad_ls", "--learning-starts", "9999")
-    assert r.returncode == 2 and "learning_starts" in r.stderr and "5000" in r.stderr
+    r = symco("train", "--out", tmp_path / "bad_ls", "--learning-starts", "99999")  # > the replay's 50,000
+    assert r.returncode == 2 and "learning_starts" in r.stderr and "50000" in r.stderr
     r = symco("train", "--out", tmp_path / "bad", "--train-randomness", "low,wild")
     assert r.returncode == 2 and "Traceback" not in r.stderr and "wild" in r.stderr
-    cfg = config_from_args(build_parser().parse_args(["train", "--out", str(tmp_path / "h"), "--history", "5"]))
-    assert cfg.env.observation.stack_shape == (4, 5, 64, 16)
+    cfg = config_from_args(build_parser().parse_args(["train", "--out", str(tmp_path / "h"), "--history", "3"]))
+    assert cfg.env.observation.stack_shape == (4, 3, 64, 16)
     r = symco("train", "--out", tmp_path / "bad_h", "--observation", "kinematics", "--history", "5")
     assert r.returncode == 2 and "--history" in r.stderr and not (tmp_path / "bad_h").exists()
     cfg = config_from_args(build_parser().parse_args(["train", "--out", str(tmp_path / "v"), "--speed-channel",
                                                       "--ramp-layout-value", "0.5"]))
-    assert cfg.env.observation.speed_channel and cfg.env.observation.stack_shape == (5, 10, 64, 16)
+    assert cfg.env.observation.speed_channel and cfg.env.observation.stack_shape == (5, 5, 64, 16)
     assert cfg.env.observation.ramp_layout_value == 0.5
     r = symco("train", "--out", tmp_path / "bad_r", "--ramp-layout-value", "0")
     assert r.returncode == 2 and "ramp_layout_value" in r.stderr and "Traceback" not in r.stderr
@@ -394,7 +394,7 @@ def test_demonstration_episodes_are_driven_by_the_formation(tmp_path):
     from symco_sumo.training import Trainer
     from symco_sumo.training.config import train_seed
 
-    cfg = TrainConfig.preset("cpu", episodes=3, checkpoint_every=3, validate_every=0, schedule="simultaneous",
+    cfg = TrainConfig(episodes=3, checkpoint_every=3, validate_every=0, schedule="simultaneous",
                              demo_every=2, dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
     assert [cfg.is_demo(e) for e in range(4)] == [True, False, True, False] and not TrainConfig().is_demo(0)
     Trainer(cfg, tmp_path / "run", progress=False).run()
@@ -425,7 +425,7 @@ def test_warm_start_begins_from_the_given_weights(tmp_path):
     from symco_sumo.training import Trainer
 
     dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu", network_width=0.5)
-    cfg = TrainConfig.preset("cpu", episodes=1, checkpoint_every=1, validate_every=0, schedule="simultaneous",
+    cfg = TrainConfig(episodes=1, checkpoint_every=1, validate_every=0, schedule="simultaneous",
                              dqn=dqn)
     Trainer(cfg, tmp_path / "src", progress=False).run()
     source = DQNAgent.load(tmp_path / "src" / "policy.pt")
@@ -460,7 +460,7 @@ def test_a_dueling_n_step_polyak_learner_trains_through_the_rollout_workers(tmp_
 
     dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu", network_width=0.25,
                                   dueling=True, n_step=3, target_tau=0.01)
-    cfg = TrainConfig.preset("cpu", episodes=2, checkpoint_every=2, validate_every=2, validate_episodes=1,
+    cfg = TrainConfig(episodes=2, checkpoint_every=2, validate_every=2, validate_episodes=1,
                              schedule="simultaneous", dqn=dqn)
     Trainer(cfg, tmp_path / "run", progress=False).run()
     agent = DQNAgent.load(tmp_path / "run" / "best.pt")
@@ -476,7 +476,7 @@ def test_explorers_explore_while_the_other_avs_act_greedily(tmp_path):
     from symco_sumo.agents.networks import stack_shape
     from symco_sumo.training.worker import EpisodeJob, RolloutWorker, WorkerSpec
 
-    cfg = TrainConfig.preset("cpu", schedule="simultaneous", explorers=1)
+    cfg = TrainConfig(schedule="simultaneous", explorers=1)
     assert [cfg.episode_explorers(e, 4) for e in range(5)] == [(0,), (1,), (2,), (3,), (0,)]
     assert cfg.replace(explorers=2).episode_explorers(1, 4) == (2, 3)
     assert cfg.replace(explorers=0).episode_explorers(0, 4) is None
@@ -522,8 +522,8 @@ def test_keep_every_keeps_the_network_of_those_checkpoints(tmp_path):
     from symco_sumo.training.config import TrainConfig
 
     dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu", network="mlp")
-    env = TrainConfig.preset("cpu").env.replace(observation="kinematics")
-    cfg = TrainConfig.preset("cpu", episodes=4, checkpoint_every=1, keep_every=2, validate_every=0,
+    env = TrainConfig().env.replace(observation="kinematics")
+    cfg = TrainConfig(episodes=4, checkpoint_every=1, keep_every=2, validate_every=0,
                              schedule="simultaneous", dqn=dqn, env=env)
     out = tmp_path / "run"
     Trainer(cfg, out, progress=False).run()
@@ -538,7 +538,7 @@ def test_keep_every_keeps_the_network_of_those_checkpoints(tmp_path):
     Trainer(cfg.replace(keep_every=0), out, progress=False).run()
     assert not (out / "policies").exists()
     with pytest.raises(ConfigError, match="keep_every"):
-        TrainConfig.preset("cpu", checkpoint_every=50, keep_every=75)
+        TrainConfig(checkpoint_every=50, keep_every=75)
 
 
 def test_evaluate_reads_a_kept_policys_run_config_and_refuses_a_stray_file(tmp_path):

@@ -50,8 +50,8 @@ def _config(**changes) -> TrainConfig:
     from symco_sumo.agents.dqn import DQNConfig
 
     dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu", network="mlp")
-    env = TrainConfig.preset("cpu").env.replace(observation="kinematics")
-    return TrainConfig.preset("cpu", episodes=3, checkpoint_every=3, validate_every=1, validate_episodes=5,
+    env = TrainConfig().env.replace(observation="kinematics")
+    return TrainConfig(episodes=3, checkpoint_every=3, validate_every=1, validate_episodes=5,
                               schedule="simultaneous", dqn=dqn, env=env, **changes)
 
 
