@@ -121,14 +121,13 @@ def main() -> None:
          "(docs/generator.md); mission " if cfg.env.networks else
          f"- scenario: `{cfg.env.scenario or cfg.env.net_path}` (scenario v2, docs/scenario.md), mission ")
         + f"{cfg.env.mission.upper()}, training randomness "
-        f"{' / '.join(f'{v:g}×' for v in cfg.train_randomness) + ' (cycled per episode)' if cfg.train_randomness else f'{cfg.env.randomness:g}×'}"
-        f"{f', every {cfg.demo_every}th episode a demonstration by the scripted formation' if cfg.demo_every else ''}",
+        f"{' / '.join(f'{v:g}×' for v in cfg.train_randomness) + ' (cycled per episode)' if cfg.train_randomness else f'{cfg.env.randomness:g}×'}",
         f"- network {cfg.dqn.network} on {cfg.env.observation.kind} {tuple(cfg.env.observation.stack_shape)}, "
         f"schedule {cfg.schedule}, λ = ({r.lambda_e:g}, {r.lambda_c:g}, {r.lambda_s:g}), "
         f"DQN: double {cfg.dqn.double_dqn}, loss {cfg.dqn.loss}, replay {cfg.dqn.replay}, network width "
         f"{cfg.dqn.network_width:g}, {cfg.updates_per_step:g} gradient step(s) per transition",
         f"- DQN extras: n-step {cfg.dqn.n_step}, target tau {cfg.dqn.target_tau:g}, dueling {cfg.dqn.dueling}, "
-        f"value init {cfg.dqn.value_init}, lr {cfg.dqn.lr:g}, explorers {cfg.explorers or 'all'}"
+        f"lr {cfg.dqn.lr:g}"
         + (f", warm start from `{_shown(cfg.init_from)}`" if cfg.init_from else ""),
         *([f"- safety shield on (`--shield`, margin {cfg.env.shield_margin_m:g} m; docs/scenario.md): in training, "
            "validation and every test below, the scripted rows too; `symco evaluate` and `render` use it by default, "

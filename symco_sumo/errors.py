@@ -101,3 +101,24 @@ def must(ok: bool, name: str, rule: str, value: Any, *, show: Callable[[Any], st
     """``name must be RULE, actual value: VALUE`` unless ``ok``; ``show`` writes the value."""
     if not ok:
         raise ConfigError(f"{name} must be {rule}, actual value: {show(value)}")
+
+
+# The commit before features that did not pay were removed (docs/journal/README.md,
+# "Removed features"): a config that uses one is refused with this name.
+REMOVED_IN = "bf3fda1"
+
+
+def drop_removed(values: dict[str, Any], removed: dict[str, Any], owner: str) -> dict[str, Any]:
+    """``values`` without the removed fields it holds at their old defaults (configs saved
+    before the removal, the shipped models' among them, read as they were trained); a
+    removed field set to anything else is a ConfigError naming it and the last commit that
+    had it."""
+    out = dict(values)
+    for name, default in removed.items():
+        if name in out:
+            value = out.pop(name)
+            if value != default and not (isinstance(default, tuple) and list(default) == value):
+                raise ConfigError(f"{owner}.{name}: removed after commit {REMOVED_IN} "
+                                  f"(docs/journal/README.md, \"Removed features\"); this config sets it to "
+                                  f"{value!r}: train it with that commit")
+    return out

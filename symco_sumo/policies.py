@@ -126,32 +126,6 @@ def action_masks(snap: Snapshot, rows) -> np.ndarray:
     return mask
 
 
-def safe_actions(snap: Snapshot, row: int, headway_s: float = 1.0) -> np.ndarray:
-    """Which meta-actions the careful driver's rule calls safe for ``row`` now: a bool mask
-    ``(N_ACTIONS,)``, the set an exploring AV draws its random action from under
-    safe exploration (``TrainConfig.safe_exploration``).
-
-    * DECELERATE: always.
-    * IDLE and ACCELERATE: when the gap ahead is at least ``headway_s`` · speed
-      + 2 · closing speed + 2 m (:func:`keeps_distance`, :class:`CarefulPolicy`'s rule).
-    * LANE_LEFT / LANE_RIGHT: under the same rule, when the target lane's gaps ahead and
-      behind also allow ``headway_s`` each way (:func:`lane_gaps`; a side without a lane
-      has no vehicles, so there the change is a no-op and counts as IDLE).
-
-    It judges the situation, not the policy: the greedy action is never masked.
-    """
-    v = float(snap.v_s[row])
-    keep = keeps_distance(snap, row, headway_s)
-    mask = np.zeros(N_ACTIONS, dtype=bool)
-    mask[DECELERATE] = True
-    mask[IDLE] = mask[ACCELERATE] = keep
-    for action, offset in ((LANE_LEFT, LANE_OFFSET_M), (LANE_RIGHT, -LANE_OFFSET_M)):
-        gap_a, gap_b, v_a, v_b = lane_gaps(snap, row, offset)
-        ok_ahead, ok_behind = _lane_room(gap_a, gap_b, v, v_a, v_b, headway_s)
-        mask[action] = keep and ok_ahead and ok_behind
-    return mask
-
-
 class IdlePolicy:
     """Keep lane and speed level (meta-action 1) — the egoistic do-nothing baseline."""
 

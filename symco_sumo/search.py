@@ -11,8 +11,8 @@ plans 1; docs/results/learning/feasibility_high.md.) :func:`noisy_candidates` is
 around any policy, e.g. a network's greedy one.
 
 The search knows the episode's future, so it is not a policy: it is an estimate of what
-can be done (``scripts/probe_feasibility.py``) and a teacher for demonstrations
-(``TrainConfig.demo_policy``).
+can be done (``scripts/probe_feasibility.py``): the floor of merge failures no driving
+avoids, against which a learned policy's are measured.
 """
 
 from __future__ import annotations

@@ -302,3 +302,31 @@ def test_episode_rows_carry_the_raw_reward_terms_that_make_up_the_return(make_en
     parts = df[["return_speed", "return_collision", "return_lane_change", "return_accel_change", "return_mission"]]
     assert np.allclose(parts.sum(axis=1), df["return_egoistic"])
     assert (df["return_sympathetic"] > 0).all() and (df["return_cooperative"] > 0).all()
+
+
+_ACCELERATE = 3  # sim.control's meta-action
+
+
+def _crash(seed: int) -> tuple[int, list[str]]:
+    """Every AV accelerating: the policy steps until the crash and the AVs in it."""
+    from symco_sumo.environment import parallel_env
+
+    env = parallel_env(observation="kinematics")
+    try:
+        env.reset(seed=seed)
+        steps = 0
+        while env.agents:
+            _, _, terms, truncs, infos = env.step({a: _ACCELERATE for a in env.agents})
+            steps += 1
+        assert all(terms.values()) and not any(truncs.values())  # it crashed
+        collided = [a for a, i in infos.items() if i["collided"]]
+        for a, i in infos.items():  # the flag is the collision term's
+            assert (i["reward_terms"]["collision"] < 0) == (a in collided)
+        return steps, collided
+    finally:
+        env.close()
+
+
+def test_env_reports_each_agents_collision():
+    _, collided = _crash(7)
+    assert 0 < len(collided) < 4  # some AVs were in the crash, some were not

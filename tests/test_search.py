@@ -1,11 +1,10 @@
-"""The merge search: fixed plans, noisy formations, find_merge, search demonstrations and
+"""The merge search: fixed plans, noisy formations, find_merge and
 scripts/probe_feasibility.py."""
 
 import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from symco_sumo.policies import CooperativePolicy, PerturbedPolicy, PlanPolicy, plan_family
@@ -101,86 +100,6 @@ def test_find_merge_returns_a_candidate_that_merges_on_replay():
         assert easy.name == "formation" and one == 1
     finally:
         env.close()
-
-
-@pytest.fixture
-def worker():
-    """A rollout worker over the cpu preset's env with the kinematics observation and an
-    MLP (cheap), and its network's weights."""
-    from symco_sumo.training.config import TrainConfig
-    from symco_sumo.training.trainer import env_spaces
-    from symco_sumo.training.worker import RolloutWorker, WorkerSpec
-
-    cfg = TrainConfig(schedule="simultaneous")
-    env = cfg.env.replace(observation="kinematics")
-    _, space, n = env_spaces(env)
-    w = RolloutWorker(WorkerSpec(env.to_dict(), "mlp", tuple(space.shape), n, 0))
-    try:
-        yield w, {k: v.numpy() for k, v in w.net.state_dict().items()}
-    finally:
-        w.close()
-
-
-def test_search_demonstration_merges_where_the_formation_does_not(worker):
-    """A demonstration episode with demo_policy="search" is driven by the search's find:
-    the mission vehicle merges, every AV's transition is stored and the search time is
-    reported; the formation's demonstration of the same episode fails the merge."""
-    from symco_sumo.training.worker import EpisodeJob
-
-    worker, weights = worker
-    formation = worker.run(EpisodeJob(weights, None, 1.0, None, HARD_SEED, HIGH, demo=True))
-    assert formation["metrics"]["merge_failed"] and "demo_search_s" not in formation["timing"]
-    search = worker.run(EpisodeJob(weights, None, 1.0, None, HARD_SEED, HIGH, demo=True, demo_policy="search"))
-    assert not search["metrics"]["merge_failed"] and not search["metrics"]["crashed"]
-    assert search["timing"]["demo_search_s"] > 0
-    assert len(search["transitions"]) == 4 * search["steps"]  # every AV, every step
-    assert all(t.demo for t in search["transitions"])  # flagged for the margin loss
-    assert np.isfinite([t.reward for t in search["transitions"]]).all()
-
-
-def test_greedy_search_demonstration_searches_around_the_network(worker, monkeypatch):
-    """greedy_search plays the network's greedy policy and its noisy copies: with the
-    formation standing in for the greedy policy it finds the scripted search's episode
-    (the same noise draws), and when nothing merges the episode is an ordinary one."""
-    from symco_sumo.rollout import scripted as to_rollout
-    from symco_sumo.training.worker import EpisodeJob
-
-    worker, weights = worker
-    job = dict(weights=weights, frozen_weights=None, epsilon=0.0, learner=None, seed=HARD_SEED, randomness=HIGH,
-               demo=True)
-    scripted_find = worker.run(EpisodeJob(**job, demo_policy="search"))
-    formation = to_rollout(CooperativePolicy())
-    monkeypatch.setattr(worker, "_greedy", formation)
-    found = worker.run(EpisodeJob(**job, demo_policy="greedy_search"))
-    assert found["demonstration"] and not found["metrics"]["merge_failed"]
-    assert [t.action for t in found["transitions"]] == [t.action for t in scripted_find["transitions"]]
-    # one try only, and the stand-in (the formation) fails this episode: nothing found, so
-    # the episode is an ordinary, greedy one of the network, not a demonstration
-    none = worker.run(EpisodeJob(**job, demo_policy="greedy_search", demo_search_tries=1))
-    plain = worker.run(EpisodeJob(**(job | {"demo": False})))
-    assert not none["demonstration"] and none["timing"]["demo_search_s"] > 0
-    assert [t.action for t in none["transitions"]] == [t.action for t in plain["transitions"]]
-    assert not any(t.demo for t in none["transitions"] + plain["transitions"])
-
-
-def test_demo_policy_config_and_cli(tmp_path):
-    from symco_sumo.commands import build_parser
-    from symco_sumo.commands.train import config_from_args
-    from symco_sumo.errors import ConfigError
-    from symco_sumo.training.config import TrainConfig
-
-    cfg = config_from_args(build_parser().parse_args(
-        ["train", "--out", str(tmp_path / "r"), "--demo-every", "4", "--demo-policy", "search",
-         "--demo-search-tries", "30", "--demo-margin-weight", "1", "--demo-margin", "3"]))
-    assert (cfg.demo_every, cfg.demo_policy, cfg.demo_search_tries) == (4, "search", 30)
-    assert (cfg.dqn.demo_margin_weight, cfg.dqn.demo_margin) == (1.0, 3.0)
-    assert TrainConfig.from_dict(cfg.to_dict()).demo_policy == "search"
-    assert TrainConfig().demo_policy == "formation"
-    assert TrainConfig(demo_policy="greedy_search").demo_policy == "greedy_search"
-    with pytest.raises(ConfigError, match="demo_policy"):
-        TrainConfig(demo_policy="oracle")
-    with pytest.raises(ConfigError, match="demo_search_tries"):
-        TrainConfig(demo_search_tries=0)
 
 
 def test_probe_feasibility_script(tmp_path):

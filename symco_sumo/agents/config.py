@@ -10,7 +10,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from symco_sumo.errors import ConfigError, field_checker, is_int, is_number
+from symco_sumo.errors import ConfigError, drop_removed, field_checker, is_int, is_number
 
 #: The registered Q-networks (``symco_sumo.agents.networks.NETWORKS``; a test checks both agree).
 NETWORK_NAMES = ("conv3d", "mnih2013", "egorov2016", "toghi2021", "mlp")
@@ -20,6 +20,9 @@ IMAGE_NETWORKS = ("conv3d", "mnih2013", "egorov2016", "toghi2021")
 LOSSES = ("mse", "huber")
 CLIP_MODES = ("value", "norm", "none")
 REPLAYS = ("uniform", "merge_aware")
+# learner options that did not pay, removed (docs/journal/README.md, "Removed features"),
+# with the defaults that saved configs hold them at
+REMOVED_FIELDS = {"value_init": False, "return_bound": 0.0, "demo_margin_weight": 0.0, "demo_margin": 5.0}
 DEVICES = ("auto", "cpu", "cuda")
 ENSEMBLE_COMBINES = ("normalized", "mean", "vote")
 
@@ -85,37 +88,6 @@ class DQNConfig:
     """TD loss: "mse" (authors' code) or "huber" (smooth L1, delta 1)."""
     double_dqn: bool = False
     """Select the bootstrap action with the online network (van Hasselt et al. 2016)."""
-    value_init: bool = False
-    """At the first gradient step, shift the output layer's bias (the value stream's, with
-    a dueling head) by ``mean replay reward / (1 - gamma)``: the value of earning the warm-up
-    data's mean reward for ever. A bootstrapped Q-value otherwise grows by about one
-    discounted reward per target sync (tens of syncs to reach gamma 0.95's scale), and until
-    then a termination (a crash: no future reward) looks almost free. False = PyTorch's
-    default initialisation (the paper). Ignored by a warm start, whose network has its scale."""
-    return_bound: float = 0.0
-    """Weight of a lower-bound penalty on the Q-value (optimality tightening, He et al. 2017,
-    "Learning to Play in a Day"; self-imitation, Oh et al. 2018, in value form): where
-    ``Q(s, a)`` is below the discounted return the agent observed after ``(s, a)`` (its
-    stored rewards until the episode ended, or its stored stream stops), the loss adds
-    ``return_bound`` times the TD loss's function of the shortfall. A bootstrapped value
-    grows by about one discounted reward per target update; an observed return lifts the
-    actions that led to a merge or a long safe drive at once. Where the TD target is below
-    the observed return the two pull against each other: with the MSE loss Q settles at
-    (target + w·G) / (1 + w); with the Huber loss both pulls are capped at 1, so a weight
-    of 1 only stops Q from falling below the return and a weight w > 1 lifts it to within
-    1/w of it. 0 = off (the paper)."""
-    demo_margin_weight: float = 0.0
-    """Weight of DQfD's large-margin loss on demonstration transitions (Hester et al. 2018,
-    "Deep Q-learning from Demonstrations"; ``TrainConfig.demo_every``): on a stored
-    demonstration step the loss adds this times ``max_a [Q(s, a) + demo_margin·(a ≠ a_E)]
-    - Q(s, a_E)``, which is 0 once the demonstrated action ``a_E`` leads every other by
-    ``demo_margin``. Stored as ordinary transitions, demonstrations only teach values: the
-    learner's targets still come from its own maximum, and nothing makes it prefer the
-    demonstrated action (docs/learning.md, "Session of 2026-12-18"). 0 = off."""
-    demo_margin: float = 5.0
-    """The margin [Q units, i.e. discounted reward] by which the demonstrated action must
-    lead (with ``demo_margin_weight`` > 0). Q-values here are in the hundreds and the
-    greedy action of a trained network leads the next by a few units."""
     reward_scale: float = 1.0
     """Rewards are multiplied by this in the TD target (they are stored as observed): a
     common DQN device to keep Q-values near the loss's scale; 1 = the paper."""
@@ -157,9 +129,6 @@ class DQNConfig:
         need(is_number(self.lr) and self.lr > 0, "lr", "> 0")
         need(is_number(self.gamma) and 0 <= self.gamma < 1, "gamma", "in [0, 1)")
         need(is_number(self.target_tau) and 0 <= self.target_tau <= 1, "target_tau", "in [0, 1]")
-        need(is_number(self.return_bound) and self.return_bound >= 0, "return_bound", "a number >= 0")
-        need(is_number(self.demo_margin_weight) and self.demo_margin_weight >= 0, "demo_margin_weight", "a number >= 0")
-        need(is_number(self.demo_margin) and self.demo_margin > 0, "demo_margin", "a number > 0")
         need(is_int(self.lr_warmup_steps) and self.lr_warmup_steps >= 0, "lr_warmup_steps", "an int >= 0")
         need(is_int(self.lr_decay_steps) and self.lr_decay_steps >= 0, "lr_decay_steps", "an int >= 0")
         need(self.lr_end is None or (is_number(self.lr_end) and 0 < self.lr_end < math.inf), "lr_end",
@@ -190,7 +159,6 @@ class DQNConfig:
         need(isinstance(self.double_dqn, bool), "double_dqn", "a bool")
         need(isinstance(self.dueling, bool), "dueling", "a bool")
         need(isinstance(self.action_mask, bool), "action_mask", "a bool")
-        need(isinstance(self.value_init, bool), "value_init", "a bool")
         need(is_number(self.grad_clip) and self.grad_clip > 0, "grad_clip", "> 0")
         need(is_number(self.reward_scale) and 0 < self.reward_scale < math.inf, "reward_scale", "a finite number > 0")
         need(self.grad_clip_mode in CLIP_MODES, "grad_clip_mode", f"one of {CLIP_MODES}")
@@ -233,6 +201,7 @@ class DQNConfig:
     @classmethod
     def from_dict(cls, values: dict[str, Any]) -> DQNConfig:
         """Build from a dict, rejecting unknown keys (no silent typos)."""
+        values = drop_removed(values, REMOVED_FIELDS, "DQNConfig")
         known = {f.name for f in dataclasses.fields(cls)}
         unknown = sorted(set(values) - known)
         if unknown:

@@ -28,7 +28,7 @@ import math
 import os
 from collections.abc import Sequence
 from pathlib import Path
-from typing import IO, Any, cast
+from typing import IO, Any
 
 import numpy as np
 import torch
@@ -241,7 +241,6 @@ class DQNAgent:
             )
         self.steps = 0  # transitions observed
         self.grad_steps = 0
-        self.warm_started = False  # warm_start() gave the network its weights (and their scale)
 
     # ----------------------------------------------------------------- acting
     @property
@@ -279,35 +278,14 @@ class DQNAgent:
         return epsilon_greedy(masked_q(q, allowed), self.epsilon, self._rng, allowed=allowed)
 
     # --------------------------------------------------------------- learning
-    def observe_transition(self, t: Transition, stream_prefix: str = "") -> None:
-        """Store a :class:`Transition` (its ``stream`` prefixed, e.g. with the episode)."""
-        self.observe(t.obs, t.action, t.reward, t.next_obs, t.done, merge_distance_m=t.merge_distance_m,
-                     stream=f"{stream_prefix}{t.stream}", demo=t.demo, next_mask=t.next_mask, mask=t.mask)
-
-    def observe(
-        self,
-        obs: np.ndarray,
-        action: int,
-        reward: float,
-        next_obs: np.ndarray,
-        done: bool,
-        merge_distance_m: float = math.inf,
-        stream: int | str = 0,
-        demo: bool = False,
-        next_mask: np.ndarray | None = None,
-        mask: np.ndarray | None = None,
-    ) -> None:
-        """Store one agent's transition (see :meth:`UniformReplay.add`) and count a step.
-
-        ``done`` means *terminated* (no bootstrap); pass False on a time-limit truncation.
-        ``stream`` identifies the agent, so its history frames are stored once. ``demo``:
-        a demonstration's step (the margin loss applies to it, ``DQNConfig.demo_margin``).
-        ``next_mask``: the actions open in ``next_obs`` (the TD target's max is over these
-        with ``DQNConfig.action_mask``; None: all). ``mask``: the actions open in ``obs``
-        (with ``DQNConfig.action_mask`` the demonstration margin competes only with these).
-        """
-        self.replay.add(obs, action, reward, next_obs, done, merge_distance_m, stream, demo=demo,
-                        next_mask=next_mask, mask=mask)
+    def observe(self, t: Transition, stream_prefix: str = "") -> None:
+        """Store one agent's :class:`Transition` (see :meth:`UniformReplay.add`; its
+        ``stream`` prefixed, e.g. with the episode) and count a step. ``t.done`` means
+        *terminated* (no bootstrap); a time-limit truncation is False. With
+        ``DQNConfig.action_mask`` the TD target's max runs over ``t.next_mask``'s actions."""
+        if stream_prefix:
+            t = t._replace(stream=f"{stream_prefix}{t.stream}")
+        self.replay.add(t)
         self.steps += 1
 
     @property
@@ -318,13 +296,6 @@ class DQNAgent:
     def sync_target(self) -> None:
         """Copy the online weights into the target network."""
         self.target_network.load_state_dict(self.q_network.state_dict())
-
-    def _init_value(self) -> None:
-        """DQNConfig.value_init: every Q-value starts near the warm-up data's value scale."""
-        scale = self.replay.mean_reward() * self.config.reward_scale / (1.0 - self.config.gamma)
-        with torch.no_grad():
-            cast(QNetwork, self.q_network).output_bias().add_(scale)  # a trained agent: one network
-        self.sync_target()
 
     def td_target(self, batch: Batch) -> torch.Tensor:
         """Each transition's TD target ``r·reward_scale + gamma^m (1 - done) Q-(s', a*)``
@@ -371,32 +342,19 @@ class DQNAgent:
         if not self.ready:
             return {}
         cfg = self.config
-        if cfg.value_init and self.grad_steps == 0 and not self.warm_started:
-            self._init_value()
         batch = self.replay.sample(cfg.batch_size)
         dev = self.device
         obs = torch.from_numpy(batch.obs).to(dev, non_blocking=True)
         actions = torch.from_numpy(batch.actions).to(dev)
         weights = torch.from_numpy(batch.weights).to(dev)
 
-        q_all = self.q_network(obs)
-        q = q_all.gather(1, actions[:, None]).squeeze(1)
+        q = self.q_network(obs).gather(1, actions[:, None]).squeeze(1)
         target = self.td_target(batch)
         td = q - target
         if cfg.loss == "mse":
             per_sample = td.pow(2)
         else:
             per_sample = F.smooth_l1_loss(q, target, reduction="none")
-        if cfg.return_bound > 0:  # lift Q up to the observed return where it is below it
-            observed = torch.from_numpy(self.replay.returns_to_go(batch.indices)).to(dev)
-            if cfg.reward_scale != 1.0:
-                observed = observed * cfg.reward_scale
-            shortfall = F.relu(observed - q)
-            bound = shortfall.pow(2) if cfg.loss == "mse" else F.smooth_l1_loss(
-                shortfall, torch.zeros_like(shortfall), reduction="none")
-            per_sample = per_sample + cfg.return_bound * bound
-        if cfg.demo_margin_weight > 0 and batch.demos is not None and batch.demos.any():
-            per_sample = per_sample + cfg.demo_margin_weight * self._margin_loss(q_all, q, actions, batch)
         loss = (weights * per_sample).mean()
 
         self.optimizer.zero_grad(set_to_none=True)
@@ -435,23 +393,6 @@ class DQNAgent:
         out["epsilon"] = self.epsilon
         out["grad_steps"] = float(self.grad_steps)
         return out
-
-    def _margin_loss(self, q_all: torch.Tensor, q: torch.Tensor, actions: torch.Tensor,
-                     batch: Batch) -> torch.Tensor:
-        """DQfD's large-margin loss (Hester et al. 2018) per sample, 0 off demonstrations:
-        ``max_a [Q(s, a) + margin·(a ≠ a_E)] - Q(s, a_E)``, where ``a_E`` is the
-        demonstrated action. It is 0 once ``Q(s, a_E)`` leads every other action by the
-        margin, so the greedy policy takes the demonstrated action there. With
-        ``DQNConfig.action_mask`` the max runs over the actions open in ``s`` only
-        (``Batch.masks``): the greedy policy never takes a closed one, so its Q-value is
-        not pushed down."""
-        margins = torch.full_like(q_all, float(self.config.demo_margin))
-        if self.config.action_mask and batch.masks is not None:
-            closed = torch.from_numpy(~bits_mask(batch.masks, self.n_actions)).to(q.device)
-            margins = margins.masked_fill(closed, -torch.inf)
-        margins.scatter_(1, actions[:, None], 0.0)  # the demonstrated action competes as it is
-        gap = (q_all + margins).max(dim=1).values - q
-        return gap * torch.from_numpy(batch.demos).to(q.device, dtype=q.dtype)
 
     # ------------------------------------------------------------ checkpoints
     def state_dict(self, include_replay: bool = True) -> dict[str, Any]:
@@ -547,7 +488,6 @@ class DQNAgent:
             q = _pad_input_channels(q, self.q_network.state_dict(), theirs[0], self.obs_shape[0], where)
         self.q_network.load_state_dict(q)
         self.target_network.load_state_dict(q)
-        self.warm_started = True
 
     def deployable_state(self, half: bool = True) -> dict[str, Any]:
         """The online network only (no target, optimizer, RNG or replay), in half precision

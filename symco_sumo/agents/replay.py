@@ -24,7 +24,7 @@ and sampled as such.
 
 Bytes per transition at the paper's size (4 x 64 x 512 frames, T = 10): one new frame of
 131,072 B, plus 2*T int32 indices, action, reward, done, merge distance, priority, the
-n-step links and the two action masks, this state's and the next one's (131 B), and a 4 B
+n-step links and the next state's action mask (129 B), and a 4 B
 reference count per frame,
 plus each episode's first frame amortised over the episode (a reset that pads the history
 with copies of its first frame costs one frame). Measured with 4 interleaved agents and 18-step episodes
@@ -46,7 +46,7 @@ Example:
     >>> import numpy as np
     >>> buf = UniformReplay(100, (1, 2, 4, 4), np.uint8, seed=0)
     >>> o = np.zeros((1, 2, 4, 4), np.uint8)
-    >>> buf.add(o, 1, 0.5, o, False, stream="av0")
+    >>> buf.add(Transition(o, 1, 0.5, o, False, stream="av0"))
     0
     >>> buf.sample(4).obs.shape
     (4, 1, 2, 4, 4)
@@ -66,10 +66,10 @@ ObsShape = tuple[int, int, int, int]
 
 # Per-transition metadata [B]: two rows of frame indices (int32) + action (int64) +
 # reward (float32) + done (bool) + merge distance (float32) + priority (float64) + the
-# n-step links (serial, next slot, next serial: int64 each) + the action masks of the state
-# and of the next state (uint8 bits each).
+# n-step links (serial, next slot, next serial: int64 each) + the next state's action mask
+# (uint8 bits).
 _META_BYTES_PER_T = 2 * 4  # two int32 indices per history frame
-_META_BYTES_FIXED = 8 + 4 + 1 + 4 + 8 + 3 * 8 + 2
+_META_BYTES_FIXED = 8 + 4 + 1 + 4 + 8 + 3 * 8 + 1
 ALL_ACTIONS = 0xFF  # a next-state mask with every action open (bit k: action k)
 
 
@@ -94,34 +94,32 @@ MAX_STREAMS = 64
 
 
 class Transition(NamedTuple):
-    """One agent's step as a rollout worker returns it and :meth:`DQNAgent.observe_transition`
-    stores it.
+    """One agent's step, as a rollout worker returns it and the replay stores it
+    (:meth:`UniformReplay.add`, :meth:`DQNAgent.observe`).
 
     Attributes:
-        stream: the agent's index in the env's ``possible_agents`` (its replay stream).
         obs: observation before the step, ``(C, T, H, W)``.
         action: the meta-action taken.
         reward: the reward received.
         next_obs: observation after the step.
         done: the episode terminated (no bootstrap); False on a time-limit truncation.
-        merge_distance_m: the agent's distance past the merge point [m] (merge-aware replay).
-        demo: the step belongs to a demonstration (``DQNConfig.demo_margin``).
+        merge_distance_m: the agent's distance past the merge point [m] (merge-aware
+            replay; ``inf`` when unknown).
+        stream: the agent's key (its index in the env's ``possible_agents``, or a str):
+            the history it shares with its previous transition is stored once. An int or
+            str, for checkpoints.
         next_mask: bool ``(n_actions,)``, the actions open in ``next_obs``
             (``info["action_mask"]``); None: all (``DQNConfig.action_mask``).
-        mask: the same for ``obs``, the actions that were open when ``action`` was chosen
-            (the demonstration margin's max runs over these).
     """
 
-    stream: int
     obs: np.ndarray
     action: int
     reward: float
     next_obs: np.ndarray
     done: bool
-    merge_distance_m: float
-    demo: bool = False
+    merge_distance_m: float = math.inf
+    stream: Hashable = 0
     next_mask: np.ndarray | None = None
-    mask: np.ndarray | None = None
 
 
 class Batch(NamedTuple):
@@ -140,10 +138,8 @@ class Batch(NamedTuple):
         indices: ``(B,)`` int64 buffer slots of the drawn transitions.
         discounts: ``(B,)`` float32, ``gamma^m`` for the m rewards summed (``gamma`` with
             ``n_step`` 1).
-        demos: ``(B,)`` bool, True where the transition belongs to a demonstration.
         next_masks: ``(B,)`` uint8, the actions open in ``next_obs`` as bits (bit k:
             action k; :func:`bits_mask` unpacks them); 255 where none was stored.
-        masks: ``(B,)`` uint8, the same for ``obs``.
     """
 
     obs: np.ndarray
@@ -154,9 +150,7 @@ class Batch(NamedTuple):
     weights: np.ndarray
     indices: np.ndarray
     discounts: np.ndarray
-    demos: np.ndarray | None = None
     next_masks: np.ndarray | None = None
-    masks: np.ndarray | None = None
 
 
 class _FrameStore:
@@ -269,9 +263,7 @@ class UniformReplay:
         self._rewards = np.zeros(n, dtype=np.float32)
         self._dones = np.zeros(n, dtype=bool)
         self._merge_m = np.full(n, np.inf, dtype=np.float32)
-        self._demo = np.zeros(n, dtype=bool)
         self._next_mask = np.full(n, ALL_ACTIONS, dtype=np.uint8)
-        self._mask = np.full(n, ALL_ACTIONS, dtype=np.uint8)
         self._priority = np.zeros(n, dtype=np.float64)
         # n-step links: a slot's insertion serial, and the slot (and its serial, so that a
         # reused slot breaks the link) of the same stream's next transition
@@ -290,10 +282,6 @@ class UniformReplay:
     # ------------------------------------------------------------------ sizes
     def __len__(self) -> int:
         return self._size
-
-    def mean_reward(self) -> float:
-        """Mean reward of the stored transitions (0 when empty)."""
-        return float(self._rewards[: self._size].mean()) if self._size else 0.0
 
     @property
     def frame_nbytes(self) -> int:
@@ -314,7 +302,6 @@ class UniformReplay:
             self._dones,
             self._merge_m,
             self._next_mask,
-            self._mask,
             self._priority,
             self._serial,
             self._next_slot,
@@ -367,42 +354,19 @@ class UniformReplay:
     def _matches(self, refs: np.ndarray, stack: np.ndarray) -> bool:
         return all(self._frames.equal(int(r), stack[k]) for k, r in enumerate(refs))
 
-    def add(
-        self,
-        obs: np.ndarray,
-        action: int,
-        reward: float,
-        next_obs: np.ndarray,
-        done: bool,
-        merge_distance_m: float = math.inf,
-        stream: Hashable = 0,
-        demo: bool = False,
-        next_mask: np.ndarray | None = None,
-        mask: np.ndarray | None = None,
-    ) -> int:
-        """Store one transition; returns its buffer slot.
+    def add(self, t: Transition) -> int:
+        """Store one :class:`Transition`; returns its buffer slot.
 
-        Args:
-            obs: ``(C, T, H, W)`` observation before the action.
-            action: Discrete action taken.
-            reward: Reward received.
-            next_obs: ``(C, T, H, W)`` observation after the action.
-            done: True if the episode *terminated* (crash): no bootstrapping from
-                ``next_obs``. Pass False on a time-limit truncation.
-            merge_distance_m: [m] distance of the transition's vehicle to the merge point
-                (used by :class:`MergeAwareReplay`; ``inf`` when unknown).
-            stream: Key of the agent producing this transition (e.g. its id), so that the
-                history it shares with its previous transition is stored once. Use an int
-                or str for checkpoints.
-            demo: the transition belongs to a demonstration (``Batch.demos``).
-            next_mask: bool, the actions open in ``next_obs`` (``Batch.next_masks``);
-                None: every action.
-            mask: bool, the actions open in ``obs`` (``Batch.masks``); None: every action.
+        ``t.done`` means *terminated* (a crash): no bootstrapping from ``t.next_obs``; a
+        time-limit truncation is False. ``t.merge_distance_m`` weighs the draw of
+        :class:`MergeAwareReplay`; ``t.stream`` keys the agent, whose history frames are
+        stored once; ``t.next_mask`` is :attr:`Batch.next_masks`'s source (None: all open).
         """
-        o = self._quantise(obs, "obs").transpose(1, 0, 2, 3)  # (T, C, H, W) view
-        n = self._quantise(next_obs, "next_obs").transpose(1, 0, 2, 3)
-        reward = float(reward)
-        merge_distance_m = float(merge_distance_m)
+        o = self._quantise(t.obs, "obs").transpose(1, 0, 2, 3)  # (T, C, H, W) view
+        n = self._quantise(t.next_obs, "next_obs").transpose(1, 0, 2, 3)
+        reward = float(t.reward)
+        merge_distance_m = float(t.merge_distance_m)
+        done, stream = bool(t.done), t.stream
         if not math.isfinite(reward):
             raise ValueError(f"reward must be finite, actual value: {reward}")
         if math.isnan(merge_distance_m):
@@ -457,13 +421,11 @@ class UniformReplay:
 
         self._obs_ref[slot] = obs_ref
         self._next_ref[slot] = next_ref
-        self._actions[slot] = int(action)
+        self._actions[slot] = int(t.action)
         self._rewards[slot] = reward
-        self._dones[slot] = bool(done)
+        self._dones[slot] = done
         self._merge_m[slot] = merge_distance_m
-        self._demo[slot] = bool(demo)
-        self._next_mask[slot] = mask_bits(next_mask)
-        self._mask[slot] = mask_bits(mask)
+        self._next_mask[slot] = mask_bits(t.next_mask)
         self._priority[slot] = self._priority_of(reward, merge_distance_m)
         self._pos = (slot + 1) % self.capacity
         self._size = min(self._size + 1, self.capacity)
@@ -513,18 +475,8 @@ class UniformReplay:
             weights=np.asarray(weights, dtype=np.float32),
             indices=idx,
             discounts=discounts,
-            demos=self._demo[idx].copy(),
             next_masks=self._next_mask[last].copy(),  # the state the target bootstraps from
-            masks=self._mask[idx].copy(),
         )
-
-    def returns_to_go(self, indices: np.ndarray) -> np.ndarray:
-        """``(B,)`` float32: each transition's discounted return ``sum_k gamma^k r_{t+k}``
-        along its stream's stored steps, up to the step that terminated the episode, the
-        stream's last stored step (a time-limit truncation: no bootstrap, the tail is left
-        out) or a link broken by eviction."""
-        total, *_ = self._follow(np.asarray(indices, dtype=np.int64), None, np.float64)
-        return total.astype(np.float32)
 
     def _follow(self, idx: np.ndarray, max_steps: int | None,
                 dtype: type) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -572,9 +524,7 @@ class UniformReplay:
             "rewards": self._rewards.copy(),
             "dones": self._dones.copy(),
             "merge_m": self._merge_m.copy(),
-            "demo": self._demo.copy(),
             "next_mask": self._next_mask.copy(),
-            "mask": self._mask.copy(),
             "priority": self._priority.copy(),
             "serial": self._serial.copy(),
             "next_slot": self._next_slot.copy(),
@@ -618,18 +568,15 @@ class UniformReplay:
         self._rewards[:] = np.asarray(state["rewards"])
         self._dones[:] = np.asarray(state["dones"])
         self._merge_m[:] = np.asarray(state["merge_m"])
-        self._demo[:] = np.asarray(state["demo"]) if "demo" in state else False  # older states: none
-        self._next_mask[:] = np.asarray(state["next_mask"]) if "next_mask" in state else ALL_ACTIONS
-        self._mask[:] = np.asarray(state["mask"]) if "mask" in state else ALL_ACTIONS
+        self._next_mask[:] = np.asarray(state["next_mask"])
         self._priority[:] = np.asarray(state["priority"])
         self._pos = int(state["pos"])
         self._size = int(state["size"])
         self._cursors = {k: np.asarray(v, dtype=np.int32).copy() for k, v in state["cursors"]}
-        # states saved before the n-step links have none: every chain starts afresh
         for name in ("serial", "next_slot", "next_serial"):
-            getattr(self, f"_{name}")[:] = np.asarray(state[name]) if name in state else -1
-        self._added = int(state.get("added", 0))
-        self._last = {k: (int(slot), int(serial)) for k, slot, serial in state.get("last", [])}
+            getattr(self, f"_{name}")[:] = np.asarray(state[name])
+        self._added = int(state["added"])
+        self._last = {k: (int(slot), int(serial)) for k, slot, serial in state["last"]}
         self._rng.bit_generator.state = state["rng"]
 
 

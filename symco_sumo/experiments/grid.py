@@ -34,14 +34,15 @@ import time
 from pathlib import Path
 
 from symco_sumo.agents.config import IMAGE_NETWORKS
-from symco_sumo.config import MISSIONS, SETTINGS, RewardConfig
+from symco_sumo.config import MISSIONS, RewardConfig
+from symco_sumo.config import SETTINGS as _SETTING_WEIGHTS
 from symco_sumo.errors import ConfigError, SymcoError
 from symco_sumo.files import git_commit, read_json, write_csv, write_json
 from symco_sumo.observe.config import observation_config
 from symco_sumo.training.config import TrainConfig
 
 EXPERIMENTS = ("settings", "architectures", "svo")
-SETTINGS = tuple(SETTINGS)
+SETTINGS: tuple[str, ...] = tuple(_SETTING_WEIGHTS)  # E, C, S, SC
 NETWORK_NAMES = IMAGE_NETWORKS  # Q-networks on the VelocityMap
 # the architectures experiment's groups: the four VelocityMap networks, and the paper's
 # other representation, the occupancy grid, through a fully connected network

@@ -11,17 +11,15 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field
-from typing import Any
 
 from symco_sumo.agents.config import IMAGE_NETWORKS, DQNConfig
-from symco_sumo.config import EnvConfig, RewardConfig, parse_randomness
-from symco_sumo.errors import ConfigError
-from symco_sumo.observe.config import VelocityMapConfig, observation_config
+from symco_sumo.config import EnvConfig, parse_randomness
+from symco_sumo.errors import ConfigError, drop_removed, field_checker
+from symco_sumo.errors import is_int as _is_int
+from symco_sumo.observe.config import VelocityMapConfig
 from symco_sumo.presets import DEFAULT_PRESET, PRESETS, preset_changes  # noqa: F401 (PRESETS: re-exported)
 
 SCHEDULES = ("semi-sequential", "simultaneous")
-CRASH_TERMINAL = ("all", "involved")  # TrainConfig.crash_terminal
-DEMO_POLICIES = ("formation", "search", "greedy_search")  # TrainConfig.demo_policy
 # which weights file of a run directory to deploy (symco_sumo.training.selection.policy_file)
 WEIGHTS = ("auto", "best", "latest", "disseminated")
 # Episode seeds. Training episode e of a run with seed s: TRAIN_SEED + s * 1_000_003 + e;
@@ -29,6 +27,10 @@ WEIGHTS = ("auto", "best", "latest", "disseminated")
 # The three sets are disjoint for any run shorter than 500,000 episodes.
 TRAIN_SEED = 1_000_000
 VALIDATION_SEED = 500_000
+# training options that did not pay, removed (docs/journal/README.md, "Removed features"),
+# with the defaults that saved configs hold them at
+REMOVED_FIELDS = {"demo_every": 0, "demo_policy": "formation", "demo_search_tries": 100, "explorers": 0,
+                  "safe_exploration": False, "crash_terminal": "all"}
 
 
 def train_seed(run_seed: int, episode: int) -> int:
@@ -78,42 +80,6 @@ class TrainConfig:
     # gradient steps per stored transition; a fraction spreads them out (0.25: one step per
     # four transitions, i.e. one per policy step with 4 AVs in the simultaneous schedule)
     updates_per_step: float = 1
-    # demonstrations: every demo_every-th training episode (e % demo_every == 0; 0 = never)
-    # is driven by the scripted cooperative formation (symco_sumo.policies) instead of the
-    # epsilon-greedy network, and its transitions go to the replay like any other: the
-    # off-policy learner sees the joint manoeuvre it would rarely stumble on
-    demo_every: int = 0
-    # who drives a demonstration: "formation", the scripted cooperative formation;
-    # "search", the first candidate of symco_sumo.search.find_merge (the formation, then
-    # noisy formations, then fixed plans, at most demo_search_tries) that merges that very
-    # episode with no crash, found by replaying it (the formation when none does);
-    # "greedy_search", the first of the network's own greedy policy and its noisy copies
-    # that merges it (an ordinary training episode when none does): a demonstration close
-    # to what the network already does. The search knows the episode's future, which a
-    # policy does not: it shows the learner a way through episodes it fails
-    # (scripts/probe_feasibility.py)
-    demo_policy: str = "formation"
-    demo_search_tries: int = 100
-    # simultaneous schedule: how many AVs explore (epsilon-greedy) in each training episode;
-    # the others act greedily, and every AV's transitions are stored. The explorers rotate:
-    # episode e's are agents (e*k .. e*k + k-1) mod n. 0 = every AV explores. With four
-    # AVs exploring at once, one random Accelerate or lane change by any of them ends most
-    # episodes in a crash the others could not have prevented (docs/learning.md)
-    explorers: int = 0
-    # safe exploration: an exploring AV's random action is drawn among the actions the
-    # careful driver's rule calls safe in that situation (policies.safe_actions: no
-    # Accelerate, Idle or lane change into a short gap) instead of all five. The greedy
-    # action is never masked, so the network still learns from its own crashes; validation,
-    # evaluation and deployment are unmasked. False: uniform over all actions (the paper)
-    safe_exploration: bool = False
-    # which AVs a crash is terminal for in the stored transitions. "all" (the paper): the
-    # episode ends on any crash, and every AV's last transition is terminal (no future
-    # value). "involved": terminal only for the AVs in the crash; for the others the end
-    # is stored like the 18 s time limit, a cut whose value bootstraps from the next state.
-    # With four AVs exploring, most crashes are one AV's random action; under "all" they
-    # zero the other three's values too, whatever those did (docs/learning.md). The env and
-    # its metrics are unchanged: the episode still ends and counts as crashed
-    crash_terminal: str = "all"
     # randomness levels the training episodes cycle through (episode e plays
     # levels[e % len]); empty: every episode at env.randomness
     train_randomness: tuple[float, ...] = ()
@@ -148,12 +114,10 @@ class TrainConfig:
     init_from: str | None = None
 
     def __post_init__(self):
-        def need(ok, name, rule):
-            if not ok:
-                raise ConfigError(f"TrainConfig.{name}: expected {rule}, got {getattr(self, name)!r}")
+        need = field_checker(self, "TrainConfig")
 
         def is_int(v):
-            return isinstance(v, int) and not isinstance(v, bool)
+            return _is_int(v, numpy=False)
 
         for name in ("episodes", "phase_episodes", "checkpoint_every", "workers", "validate_episodes"):
             need(is_int(getattr(self, name)) and getattr(self, name) >= 1, name, "an integer >= 1")
@@ -165,14 +129,6 @@ class TrainConfig:
         need(not isinstance(self.validate_screen_rate, bool) and isinstance(self.validate_screen_rate, (int, float))
              and 0 <= self.validate_screen_rate <= 2, "validate_screen_rate",
              "a number in [0, 2] (crash rate + merge-failed rate)")
-        need(is_int(self.demo_every) and self.demo_every >= 0, "demo_every", "an integer >= 0")
-        need(self.demo_policy in DEMO_POLICIES, "demo_policy", f"one of {DEMO_POLICIES}")
-        need(is_int(self.demo_search_tries) and self.demo_search_tries >= 1, "demo_search_tries", "an integer >= 1")
-        need(is_int(self.explorers) and self.explorers >= 0, "explorers", "an integer >= 0")
-        need(isinstance(self.safe_exploration, bool), "safe_exploration", "true or false")
-        need(self.crash_terminal in CRASH_TERMINAL, "crash_terminal", f"one of {CRASH_TERMINAL}")
-        need(self.explorers == 0 or self.schedule == "simultaneous", "explorers",
-             "0 with the semi-sequential schedule (its one learner is the explorer)")
         need(not isinstance(self.updates_per_step, bool) and isinstance(self.updates_per_step, (int, float))
              and math.isfinite(self.updates_per_step) and self.updates_per_step >= 0,
              "updates_per_step", "a finite number >= 0")
@@ -258,7 +214,7 @@ class TrainConfig:
         _known(env_changes, EnvConfig, f"{where}: env")
         for key, value in list(env_changes.items()):
             nested = getattr(env, key)
-            if isinstance(value, dict) and dataclasses.is_dataclass(nested):
+            if isinstance(value, dict) and dataclasses.is_dataclass(nested) and not isinstance(nested, type):
                 _known(value, type(nested), f"{where}: env.{key}")
                 env_changes[key] = dataclasses.replace(nested, **_tuples(value))
         env = env.replace(**_tuples(env_changes))
@@ -271,17 +227,6 @@ class TrainConfig:
             _known(obs_changes, type(env.observation), f"{where}: observation")
             env = env.replace(observation=dataclasses.replace(env.observation, **_tuples(obs_changes)))
         return dataclasses.replace(self, **_tuples(changes), dqn=dqn, env=env)
-
-    def episode_explorers(self, episode: int, n_agents: int) -> tuple[int, ...] | None:
-        """The agents that explore in training episode ``episode`` (None: all of them)."""
-        k = self.explorers
-        if not k or k >= n_agents:
-            return None
-        return tuple(sorted((episode * k + j) % n_agents for j in range(k)))
-
-    def is_demo(self, episode: int) -> bool:
-        """Whether training episode ``episode`` is a demonstration (by ``demo_policy``)."""
-        return bool(self.demo_every) and episode % self.demo_every == 0
 
     def episode_randomness(self, episode: int) -> float:
         """The randomness level of training episode ``episode``."""
@@ -297,7 +242,11 @@ class TrainConfig:
     def train_networks(self) -> tuple[str, ...]:
         """The networks training episodes draw from: the env's pool, or its one network."""
         env = self.env
-        return env.networks or (env.scenario if env.net_path is None else str(env.net_path),)
+        if env.networks:
+            return env.networks
+        name = env.scenario if env.net_path is None else str(env.net_path)
+        assert name is not None  # EnvConfig names one network when it has no pool
+        return (name,)
 
     @property
     def worker_env(self) -> EnvConfig:
@@ -337,14 +286,11 @@ class TrainConfig:
 
     @classmethod
     def from_dict(cls, data: dict) -> TrainConfig:
-        """Inverse of :meth:`to_dict`; also reads the flat layout of run directories
-        written before the config tree (``setting``, ``mission``, ``observation_preset``, …
-        at the top level)."""
+        """Inverse of :meth:`to_dict`. Options removed since (:data:`REMOVED_FIELDS`) are
+        read at their old defaults and refused otherwise."""
         if not isinstance(data, dict):
             raise ConfigError(f"train config: expected a JSON object, got {type(data).__name__}")
-        data = dict(data)
-        if "env" not in data:
-            data = _from_flat(data)
+        data = drop_removed(data, REMOVED_FIELDS, "TrainConfig")
         known = {f.name for f in dataclasses.fields(cls)}
         unknown = set(data) - known
         if unknown:
@@ -354,33 +300,6 @@ class TrainConfig:
         if isinstance(data.get("dqn"), dict):
             data["dqn"] = DQNConfig.from_dict(data["dqn"])
         return cls(**data)
-
-
-# the flat fields of the first layout, and how they became the env config
-_FLAT_ENV = ("setting", "lambda_e", "lambda_c", "lambda_s", "merge_reward", "collision_reward",
-             "mission", "scenario", "net_path", "randomness", "observation_preset", "history")
-
-
-def _from_flat(data: dict[str, Any]) -> dict[str, Any]:
-    flat = {k: data.pop(k) for k in _FLAT_ENV if k in data}
-    overrides = {k: flat[k] for k in ("lambda_e", "lambda_c", "lambda_s", "merge_reward")
-                 if flat.get(k) is not None}
-    if flat.get("collision_reward") is not None:
-        overrides["w_collision"] = flat["collision_reward"]
-    for k, v in overrides.items():
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-            raise ConfigError(f"train config: {k}: expected a finite number, got {v!r}")
-    net_path = flat.get("net_path")
-    data["env"] = EnvConfig(
-        scenario=None if net_path else flat.get("scenario", "merge_paper"),
-        net_path=net_path,
-        mission=flat.get("mission", "hv"),
-        randomness=flat.get("randomness", 1.0),
-        reward=RewardConfig.preset(flat.get("setting", "SC"), **overrides),
-        observation=observation_config("velocity_map", preset=flat.get("observation_preset", "cpu"),
-                                       dtype="uint8", history=flat.get("history", 10)),
-    )
-    return data
 
 
 def _known(changes: dict, cls: type, where: str) -> None:

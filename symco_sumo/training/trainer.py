@@ -26,8 +26,7 @@ The run directory (``--out``)::
     best.pt, best.json   the best network on the validation seeds, and its record
     policies/            with keep_every: policy_<episode>.pt, the network of those checkpoints
     timing.json          where the wall time went: collect (acting + env, in the workers:
-                         act_s, env_s; demo_search_s replaying episodes to find
-                         demonstrations), learn, validate, checkpoint; env and gradient steps
+                         act_s, env_s), learn, validate, checkpoint; env and gradient steps
     trainer_state.json   written last at every checkpoint: episode and status
                          (running / interrupted / complete)
     tb/                  TensorBoard scalars against environment steps
@@ -237,22 +236,13 @@ class Trainer:
                 f"{self.ckpt_path}: made for observations {agent.obs_shape} / {agent.n_actions} "
                 f"actions, but this run's env gives {_net_shape(self.obs_shape)} / {self.n_actions}")
         _check_same_learner(self.ckpt_path, agent.config, cfg.dqn)
-        import torch
 
         trainer = state.get("trainer")
-        if trainer is not None:
-            episode, frozen, best = trainer["episode"], trainer["frozen"], trainer.get("best")
-            self._env_steps = int(trainer.get("env_steps", 0))
-            self.timing = {k: float(v) for k, v in (trainer.get("timing") or {}).items()}
-        else:  # run directories written before the single-file checkpoint
-            state = run_status(self.run_dir)
-            if state is None:
-                raise CheckpointError(f"{self.run_dir}: checkpoint.pt has no episode and there is no trainer_state.json")
-            episode = state["episode"]
-            frozen_path = self.run_dir / "frozen.pt"
-            frozen = torch.load(frozen_path, weights_only=True) if frozen_path.exists() else _weights(agent)
-            best_path = self.run_dir / "best.json"
-            best = read_json(best_path, "best record") if best_path.exists() else None
+        if trainer is None:
+            raise CheckpointError(f"{self.ckpt_path}: not a checkpoint of this trainer (it holds no episode counter)")
+        episode, frozen, best = trainer["episode"], trainer["frozen"], trainer.get("best")
+        self._env_steps = int(trainer.get("env_steps", 0))
+        self.timing = {k: float(v) for k, v in (trainer.get("timing") or {}).items()}
         # log rows written after the checkpoint are replayed now
         for path, keep in ((self.log_path, lambda df: df["episode"] < episode),
                            (self.vlog_path, lambda df: df["episode"] <= episode)):
@@ -284,11 +274,8 @@ class Trainer:
             learner = (e // cfg.phase_episodes) % len(self.agents) if semi else None
             seed = train_seed(cfg.seed, e)
             jobs.append((self.spec, EpisodeJob(weights, frozen if semi else None, agent.epsilon,
-                                               learner, seed, cfg.episode_randomness(e), cfg.is_demo(e),
-                                               cfg.episode_network(seed),
-                                               cfg.episode_explorers(e, len(self.agents)),
-                                               cfg.safe_exploration, cfg.crash_terminal,
-                                               cfg.demo_policy, cfg.demo_search_tries)))
+                                               learner, seed, cfg.episode_randomness(e),
+                                               cfg.episode_network(seed))))
         return pool.map(play_episode, jobs)
 
     def _learn(self, agent: DQNAgent, episode: int, result: dict) -> list[float]:
@@ -299,7 +286,7 @@ class Trainer:
         losses = []
         u = self.config.updates_per_step
         for t in result["transitions"]:
-            agent.observe_transition(t, stream_prefix=f"{episode}:")
+            agent.observe(t, stream_prefix=f"{episode}:")
             n = agent.steps
             for _ in range(math.floor(n * u) - math.floor((n - 1) * u)):
                 stats = agent.train_step()
@@ -340,7 +327,7 @@ class Trainer:
         cfg = self.config
         weights = _weights(agent, clone=False)
         levels = cfg.validation_levels
-        jobs = [(self.spec, EpisodeJob(weights, None, 0.0, None, VALIDATION_SEED + i, level, False,
+        jobs = [(self.spec, EpisodeJob(weights, None, 0.0, None, VALIDATION_SEED + i, level,
                                        cfg.validation_network(i)))
                 for level in levels for i in range(cfg.validate_episodes)]
         screen = min(cfg.validate_screen, len(jobs))

@@ -50,12 +50,8 @@ class WorkerSpec:
 class EpisodeJob:
     """One episode to play. ``learner``: index of the exploring agent (semi-sequential),
     or None (every agent explores with the online weights; ``epsilon`` 0 = greedy).
-    ``randomness``: the episode's randomness level (None: the env config's). ``demo``: a
-    scripted driver drives every AV instead (a demonstration; every AV's transition is
-    returned): the cooperative formation; with ``demo_policy="search"`` the first scripted
-    candidate of :func:`symco_sumo.search.find_merge` that merges this episode (else the
-    formation); with ``"greedy_search"`` the first of the network's greedy policy and its
-    noisy copies that merges it (else an ordinary training episode)."""
+    ``randomness``: the episode's randomness level (None: the env config's); ``network``:
+    a name of the env's pool (None: the env's one network)."""
 
     weights: dict
     frozen_weights: dict | None
@@ -63,13 +59,7 @@ class EpisodeJob:
     learner: int | None
     seed: int
     randomness: float | None = None
-    demo: bool = False
-    network: str | None = None  # a name of the env's pool (None: the env's one network)
-    explorers: tuple[int, ...] | None = None  # agents that explore (None: every learning agent)
-    safe_exploration: bool = False  # random actions drawn among policies.safe_actions
-    crash_terminal: str = "all"  # TrainConfig.crash_terminal: "involved" = only the AVs in the crash
-    demo_policy: str = "formation"  # TrainConfig.demo_policy
-    demo_search_tries: int = 100  # TrainConfig.demo_search_tries
+    network: str | None = None
 
 
 class RolloutWorker:
@@ -96,8 +86,7 @@ class RolloutWorker:
 
     def run(self, job: EpisodeJob) -> dict[str, Any]:
         """Play one episode; returns the learning agents' transitions, the episode's
-        metrics, its policy steps, the agents' mean return, its timing and whether a
-        demonstration drove it."""
+        metrics, its policy steps, the agents' mean return and its timing."""
         import torch
 
         self.net.load_state_dict({k: torch.as_tensor(v) for k, v in job.weights.items()})
@@ -105,15 +94,10 @@ class RolloutWorker:
             self.frozen.load_state_dict({k: torch.as_tensor(v) for k, v in job.frozen_weights.items()})
         env = self.env
         rng = np.random.default_rng([self.spec.seed, job.seed])
-        given = {k: v for k, v in (("randomness", job.randomness), ("network", job.network)) if v is not None}
-        options = given or None
-        t_search = time.perf_counter()
-        demo = self._demonstrator(job, options) if job.demo else None
-        search_s = time.perf_counter() - t_search  # replaying the episode to find a demonstration
-        searched = job.demo and job.demo_policy != "formation"
+        options = {k: v for k, v in (("randomness", job.randomness), ("network", job.network)) if v is not None}
         t0 = time.perf_counter()
         env_s = 0.0  # SUMO and the env's per-step work (reset, step); the rest is acting
-        obs, infos = env.reset(seed=job.seed, options=options)
+        obs, infos = env.reset(seed=job.seed, options=options or None)
         env_s += time.perf_counter() - t0
         obs = {a: o.reshape(self.net_shape) for a, o in obs.items()}
         agents = list(env.possible_agents)
@@ -124,27 +108,17 @@ class RolloutWorker:
             steps += 1
             live = list(env.agents)
             index = [agents.index(a) for a in live]
-            learning = [demo is not None or job.learner is None or i == job.learner for i in index]
-            if demo is not None:
-                scripted_actions = demo(env, obs)
-                chosen = np.array([scripted_actions[a] for a in live])
-            else:
-                batch = np.stack([obs[a] for a in live])
-                q = self._q(self.net, batch)
-                if job.learner is not None:  # the allies drive greedily with w-
-                    q = np.where(np.array(learning)[:, None], q, self._q(self.frozen, batch))
-                explore = learning if job.explorers is None else [i in job.explorers for i in index]
-                allowed = self._safe_masks(env, live) if job.safe_exploration and job.epsilon > 0 else None
-                if self.spec.action_mask:
-                    open_ = np.stack([infos[a]["action_mask"] for a in live]).astype(bool)
-                    q = masked_q(q, open_)
-                    if allowed is not None:  # safe and open; a row with no safe open action: open
-                        allowed = np.where((open_ & allowed).any(axis=1, keepdims=True), open_ & allowed, open_)
-                    else:
-                        allowed = open_
-                chosen = epsilon_greedy(q, job.epsilon, rng, explore=explore, allowed=allowed)
+            learning = [job.learner is None or i == job.learner for i in index]
+            batch = np.stack([obs[a] for a in live])
+            q = self._q(self.net, batch)
+            if job.learner is not None:  # the allies drive greedily with w-
+                q = np.where(np.array(learning)[:, None], q, self._q(self.frozen, batch))
+            allowed = None
+            if self.spec.action_mask:
+                allowed = np.stack([infos[a]["action_mask"] for a in live]).astype(bool)
+                q = masked_q(q, allowed)
+            chosen = epsilon_greedy(q, job.epsilon, rng, explore=learning, allowed=allowed)
             actions = dict(zip(live, chosen.tolist(), strict=True))
-            open_now = {a: infos[a].get("action_mask") for a in live}  # the actions open in obs
             t_env = time.perf_counter()
             nxt, rewards, terms, _, infos = env.step(actions)
             env_s += time.perf_counter() - t_env
@@ -153,9 +127,9 @@ class RolloutWorker:
                 ret[a] += rewards[a]
                 if learns:
                     transitions.append(Transition(
-                        i, obs[a], actions[a], rewards[a], nxt[a], self._terminal(job, terms[a], infos[a]),
-                        float(infos[a].get("merge_distance_m", math.inf)), demo is not None,
-                        infos[a].get("action_mask"), open_now[a]))
+                        obs[a], actions[a], rewards[a], nxt[a], bool(terms[a]),
+                        float(infos[a].get("merge_distance_m", math.inf)), stream=i,
+                        next_mask=infos[a].get("action_mask")))
             obs = nxt
         assert env.last_metrics is not None  # the episode has ended
         return {
@@ -163,53 +137,9 @@ class RolloutWorker:
             "metrics": dict(env.last_metrics),
             "network": env.network_name,
             "steps": steps,
-            "timing": {"env_s": env_s, "act_s": time.perf_counter() - t0 - env_s,
-                       **({"demo_search_s": search_s} if searched else {})},
-            "demonstration": demo is not None,
+            "timing": {"env_s": env_s, "act_s": time.perf_counter() - t0 - env_s},
             "return": float(np.mean(list(ret.values()))),
         }
-
-    @staticmethod
-    def _terminal(job: EpisodeJob, terminated: bool, info: dict) -> bool:
-        """Whether a stored transition is terminal: the env's termination, except that with
-        ``crash_terminal="involved"`` a crash the AV was not in is a cut (bootstrapped)."""
-        if job.crash_terminal == "involved" and info.get("collided") is False:
-            return False
-        return bool(terminated)
-
-    @staticmethod
-    def _safe_masks(env, live: list[str]) -> np.ndarray:
-        """``(len(live), N_ACTIONS)`` bool: each live AV's safe actions in the current snapshot."""
-        from symco_sumo.policies import safe_actions
-
-        snap = env.snapshot
-        return np.stack([safe_actions(snap, snap.index(a)) for a in live])
-
-    def _greedy(self, env, observations: dict) -> dict:
-        """Every live AV's greedy action under the online weights (a rollout policy)."""
-        live = list(env.agents)
-        q = self._q(self.net, np.stack([observations[a].reshape(self.net_shape) for a in live]))
-        if self.spec.action_mask:
-            masks = env.action_masks()
-            q = masked_q(q, np.stack([masks[a] for a in live]))
-        return dict(zip(live, q.argmax(axis=1).tolist(), strict=True))
-
-    def _demonstrator(self, job: EpisodeJob, options: dict | None):
-        """The demonstration's driver (a rollout policy), or None for an ordinary episode:
-        see :class:`EpisodeJob`."""
-        from symco_sumo.policies import CooperativePolicy
-        from symco_sumo.rollout import scripted
-
-        formation = scripted(CooperativePolicy())
-        if job.demo_policy == "formation":
-            return formation
-        from symco_sumo.search import find_merge, noisy_candidates
-
-        tries = noisy_candidates("greedy", self._greedy) if job.demo_policy == "greedy_search" else None
-        found, _ = find_merge(self.env, job.seed, options, max_tries=job.demo_search_tries, tries=tries)
-        if found is not None:
-            return found.make()
-        return formation if job.demo_policy == "search" else None
 
     def close(self) -> None:
         self.env.close()

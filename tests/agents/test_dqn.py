@@ -5,14 +5,13 @@ from __future__ import annotations
 import dataclasses
 import os
 from pathlib import Path
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
 import torch
 
-from symco_sumo.agents.dqn import DQNAgent, DQNConfig, epsilon_at
-from symco_sumo.agents.replay import mask_bits
+from symco_sumo.agents.dqn import DQNAgent, DQNConfig, epsilon_at, epsilon_greedy
+from symco_sumo.agents.replay import Transition
 from symco_sumo.errors import ConfigError
 
 # Toy MDP with image-like observations of shape (C, T, H, W) = (1, 2, 4, 4): two states
@@ -48,7 +47,7 @@ def run_toy(agent: DQNAgent, steps: int, state: int = 0) -> int:
     for _ in range(steps):
         action = int(agent.act(render(state)[None])[0])
         reward = 1.0 if action == state else 0.0
-        agent.observe(
+        agent.observe(Transition(
             render(state),
             action,
             reward,
@@ -56,7 +55,7 @@ def run_toy(agent: DQNAgent, steps: int, state: int = 0) -> int:
             False,
             merge_distance_m=10.0 * state,
             stream="av0",
-        )
+        ))
         agent.train_step()
         state = 1 - state
     return state
@@ -135,7 +134,7 @@ def test_epsilon_schedule() -> None:
     seen = []
     for _ in range(12):
         seen.append(agent.epsilon)
-        agent.observe(render(0), 0, 0.0, render(1), False)
+        agent.observe(Transition(render(0), 0, 0.0, render(1), False))
     np.testing.assert_allclose(seen, [1.0 - 0.1 * k for k in range(11)] + [0.0], atol=1e-12)
 
 
@@ -199,7 +198,7 @@ def test_terminal_transitions_do_not_bootstrap() -> None:
     agent = DQNAgent(toy_config(gamma=0.9, learning_starts=32), SHAPE, N_ACTIONS, seed=1)
     for i in range(400):
         a = i % N_ACTIONS
-        agent.observe(render(0), a, float(a), render(1), True)
+        agent.observe(Transition(render(0), a, float(a), render(1), True))
         agent.train_step()
     np.testing.assert_allclose(agent.q_values(render(0)[None])[0], [0.0, 1.0, 2.0], atol=0.1)
 
@@ -207,9 +206,9 @@ def test_terminal_transitions_do_not_bootstrap() -> None:
 def test_train_step_waits_for_learning_starts() -> None:
     agent = DQNAgent(toy_config(learning_starts=10, batch_size=4), SHAPE, N_ACTIONS)
     for _ in range(9):
-        agent.observe(render(0), 0, 1.0, render(1), False)
+        agent.observe(Transition(render(0), 0, 1.0, render(1), False))
         assert agent.train_step() == {}
-    agent.observe(render(0), 0, 1.0, render(1), False)
+    agent.observe(Transition(render(0), 0, 1.0, render(1), False))
     stats = agent.train_step()
     assert set(stats) >= {"loss", "q_mean", "q_max", "target_mean", "td_abs_mean", "grad_norm"}
     assert stats["grad_steps"] == 1 and all(np.isfinite(list(stats.values())))
@@ -218,7 +217,7 @@ def test_train_step_waits_for_learning_starts() -> None:
 def _filled(agent: DQNAgent) -> DQNAgent:
     """``agent`` with 8 toy transitions stored (enough for a batch of 8)."""
     for i in range(8):
-        agent.observe(render(i % 2), i % 3, float(i % 2), render(1 - i % 2), False)
+        agent.observe(Transition(render(i % 2), i % 3, float(i % 2), render(1 - i % 2), False))
     return agent
 
 
@@ -250,7 +249,7 @@ def test_lr_warmup_rises_linearly_to_the_learning_rate_and_resumes(tmp_path: Pat
 def test_target_network_period() -> None:
     agent = DQNAgent(toy_config(target_period=5, learning_starts=8, batch_size=8), SHAPE, 3)
     for i in range(8):
-        agent.observe(render(i % 2), i % 3, float(i % 2), render(1 - i % 2), False)
+        agent.observe(Transition(render(i % 2), i % 3, float(i % 2), render(1 - i % 2), False))
 
     def target() -> list[torch.Tensor]:
         return [p.detach().clone() for p in agent.target_network.parameters()]
@@ -271,7 +270,7 @@ def test_target_network_period() -> None:
 def test_polyak_target_moves_tau_of_the_way_after_every_step() -> None:
     agent = DQNAgent(toy_config(target_tau=0.25, target_period=5, learning_starts=8, batch_size=8), SHAPE, 3)
     for i in range(8):
-        agent.observe(render(i % 2), i % 3, float(i % 2), render(1 - i % 2), False)
+        agent.observe(Transition(render(i % 2), i % 3, float(i % 2), render(1 - i % 2), False))
     for _ in range(6):  # past target_period: no hard copy either
         before = [p.detach().clone() for p in agent.target_network.parameters()]
         agent.train_step()
@@ -347,7 +346,7 @@ def test_unquantized_agent_round_trip(tmp_path: Path) -> None:
     agent = DQNAgent(cfg, SHAPE, N_ACTIONS, seed=0, obs_dtype=np.float32, quantize_obs=False)
     obs = -np.ones((1, *SHAPE), np.float32)  # outside [0, 1]
     for _ in range(8):
-        agent.observe(obs[0], 0, 1.0, obs[0], False)
+        agent.observe(Transition(obs[0], 0, 1.0, obs[0], False))
     assert agent.train_step()
     assert agent.replay.sample(1).obs.dtype == np.float32
     loaded = DQNAgent.load(agent.save(tmp_path / "f.pt"))
@@ -372,8 +371,8 @@ def test_reward_scale_scales_the_td_target() -> None:
     plain = DQNAgent(toy_config(learning_starts=16, batch_size=8), SHAPE, N_ACTIONS, seed=2)
     for t in range(16):
         s = t % 2
-        scaled.observe(render(s), s, 4.0, render(1 - s), False)
-        plain.observe(render(s), s, 1.0, render(1 - s), False)
+        scaled.observe(Transition(render(s), s, 4.0, render(1 - s), False))
+        plain.observe(Transition(render(s), s, 1.0, render(1 - s), False))
     a, b = scaled.train_step(), plain.train_step()
     assert a["target_mean"] == pytest.approx(b["target_mean"])
     pa, pb = scaled.q_network.state_dict(), plain.q_network.state_dict()
@@ -432,8 +431,8 @@ def test_n_step_targets_sum_the_agents_rewards_to_the_termination() -> None:
     assert agent.replay.n_step == 2 and agent.replay.gamma == g
     for i in range(600):
         a = i % N_ACTIONS
-        agent.observe(render(0), a, float(a), render(1), False, stream=i)
-        agent.observe(render(1), 0, 2.0 * a, render(0), True, stream=i)
+        agent.observe(Transition(render(0), a, float(a), render(1), False, stream=i))
+        agent.observe(Transition(render(1), 0, 2.0 * a, render(0), True, stream=i))
         agent.train_step()
     np.testing.assert_allclose(agent.q_values(render(0)[None])[0], [0.0, 1 + 2 * g, 2 + 4 * g], atol=0.15)
     assert agent.q_values(render(1)[None])[0, 0] == pytest.approx(2.0, abs=0.15)
@@ -453,131 +452,6 @@ def test_dueling_agent_learns_the_toy_mdp_and_travels_in_its_checkpoint(tmp_path
     np.testing.assert_array_equal(back.q_values(obs), agent.q_values(obs))
     with pytest.raises(ConfigError, match="dueling"):
         toy_config(dueling=1)
-
-
-@pytest.mark.parametrize("dueling", [False, True])
-def test_value_init_starts_q_at_the_warm_up_datas_value_scale(dueling: bool) -> None:
-    """value_init: before the first gradient step every Q-value is shifted by mean reward /
-    (1 - gamma), in the online and the target network; off, nothing moves."""
-    def agent(**changes):
-        a = DQNAgent(toy_config(learning_starts=16, batch_size=8, dueling=dueling, **changes), SHAPE, N_ACTIONS, seed=3)
-        for t in range(16):
-            a.observe(render(t % 2), 0, 3.0 if t % 2 else 1.0, render(1 - t % 2), False, stream="av0")
-        return a
-
-    probe = torch.from_numpy(np.stack([render(0), render(1)]))
-    on, off = agent(value_init=True), agent()
-    before = on.q_network(probe).detach()
-    assert torch.equal(before, off.q_network(probe).detach())  # same seed, same initial weights
-    on._init_value()
-    shift = 2.0 / (1 - 0.5)  # mean reward 2, gamma 0.5
-    assert torch.allclose(on.q_network(probe) - before, torch.full_like(before, shift), atol=1e-5)
-    assert torch.allclose(on.target_network(probe), on.q_network(probe))
-    # train_step does it once, at the first gradient step only
-    fresh = agent(value_init=True)
-    fresh.train_step()
-    assert fresh.q_network(probe).mean() > before.mean() + 0.5 * shift
-    bias = fresh.q_network.output_bias().detach().clone()
-    fresh.train_step()
-    assert (fresh.q_network.output_bias().detach() - bias).abs().max() < 0.5 * shift
-    # a warm start keeps its network's own scale
-    warm = agent(value_init=True)
-    warm.warm_start(off.state_dict(include_replay=False))
-    w0 = warm.q_network(probe).detach()
-    warm.train_step()
-    assert (warm.q_network(probe).detach() - w0).abs().max() < 0.5 * shift
-    with pytest.raises(ConfigError, match="value_init"):
-        toy_config(value_init=1)
-
-
-def test_return_bound_lifts_q_to_the_observed_return() -> None:
-    """Two-step episodes s0 -a-> s1 -> end with rewards 0 then 10; the target network never
-    syncs, so the TD target of Q(s0, a) stays at g * (initial Q(s1)) ~ 0. The observed
-    return is g * 10 = 9: with the MSE loss and weight w, Q(s0, a) settles at 9 w / (1 + w)
-    (the bound against the stale target); without, near 0. Q(s1), a terminal step, learns
-    10 either way."""
-    g = 0.9
-
-    def trained(bound: float) -> DQNAgent:
-        agent = DQNAgent(toy_config(gamma=g, learning_starts=32, target_period=10**6, return_bound=bound),
-                         SHAPE, N_ACTIONS, seed=2)
-        for i in range(400):
-            agent.observe(render(0), 1, 0.0, render(1), False, stream=i)
-            agent.observe(render(1), 1, 10.0, render(0), True, stream=i)
-            agent.train_step()
-        return agent
-
-    one, four, without = trained(1.0), trained(4.0), trained(0.0)
-    assert one.q_values(render(0)[None])[0, 1] == pytest.approx(9 * 1 / 2, abs=0.8)
-    assert four.q_values(render(0)[None])[0, 1] == pytest.approx(9 * 4 / 5, abs=0.8)
-    assert abs(without.q_values(render(0)[None])[0, 1]) < 1.5
-    for agent in (one, four, without):
-        assert agent.q_values(render(1)[None])[0, 1] == pytest.approx(10.0, abs=1.0)
-    with pytest.raises(ConfigError, match="return_bound"):
-        toy_config(return_bound=-1.0)
-
-
-def test_return_bound_off_reads_no_returns(monkeypatch: pytest.MonkeyPatch) -> None:
-    from symco_sumo.agents.replay import UniformReplay
-
-    def fail(self, indices):
-        raise AssertionError("returns_to_go called with return_bound 0")
-
-    monkeypatch.setattr(UniformReplay, "returns_to_go", fail)
-    agent = DQNAgent(toy_config(learning_starts=8, batch_size=4), SHAPE, N_ACTIONS, seed=0)
-    run_toy(agent, 20)
-    assert agent.grad_steps > 0
-
-
-def test_margin_loss_values() -> None:
-    """max_a [Q(s, a) + margin (a != a_E)] - Q(s, a_E), zero off demonstrations."""
-    agent = DQNAgent(toy_config(demo_margin=2.0, demo_margin_weight=1.0), SHAPE, N_ACTIONS, seed=0)
-    q_all = torch.tensor([[0.0, 5.0, 1.0], [4.0, 5.0, 1.0], [9.0, 5.0, 1.0]])
-    actions = torch.tensor([1, 1, 1])
-    q = q_all.gather(1, actions[:, None]).squeeze(1)
-    batch = SimpleNamespace(demos=np.array([True, True, False]), masks=None)
-    loss = agent._margin_loss(q_all, q, actions, batch)
-    assert loss.tolist() == [0.0, 1.0, 0.0]  # leads by 5 >= 2; leads by 1 < 2; not a demonstration
-
-
-def test_margin_loss_competes_with_open_actions_only() -> None:
-    """With action masking, a closed action (the greedy policy never takes it) does not
-    count in the margin's max; without masking it does."""
-    q_all = torch.tensor([[9.0, 5.0, 1.0], [9.0, 5.0, 8.0]])
-    actions = torch.tensor([1, 1])
-    q = q_all.gather(1, actions[:, None]).squeeze(1)
-    closed_0 = mask_bits(np.array([False, True, True]))
-    batch = SimpleNamespace(demos=np.array([True, True]), masks=np.array([closed_0, closed_0], np.uint8))
-    masked = DQNAgent(toy_config(demo_margin=2.0, demo_margin_weight=1.0, action_mask=True), SHAPE, N_ACTIONS, seed=0)
-    plain = DQNAgent(toy_config(demo_margin=2.0, demo_margin_weight=1.0), SHAPE, N_ACTIONS, seed=0)
-    # row 0: action 0 (9) is closed, the demonstrated 5 leads the open 1 by 4 >= 2 -> 0;
-    # row 1: the open action 2 (8) + 2 - 5 = 5
-    assert masked._margin_loss(q_all, q, actions, batch).tolist() == [0.0, 5.0]
-    assert plain._margin_loss(q_all, q, actions, batch).tolist() == [6.0, 6.0]  # 9 + 2 - 5
-
-
-def test_demo_margin_makes_the_demonstrated_action_greedy() -> None:
-    """One-step episodes from one state: action 2 earns 1, the demonstrations take action 1
-    and earn 0.5. Without the margin loss the greedy action is 2 (the larger value); with
-    it, the demonstrated action 1 leads by about the margin (or more)."""
-
-    def trained(weight: float) -> DQNAgent:
-        agent = DQNAgent(toy_config(learning_starts=32, demo_margin=1.0, demo_margin_weight=weight), SHAPE,
-                         N_ACTIONS, seed=1)
-        for i in range(300):
-            agent.observe(render(0), 2, 1.0, render(1), True, stream=f"x{i}")
-            agent.observe(render(0), 1, 0.5, render(1), True, stream=f"d{i}", demo=True)
-            agent.train_step()
-        return agent
-
-    q_plain = trained(0.0).q_values(render(0)[None])[0]
-    q_demo = trained(10.0).q_values(render(0)[None])[0]
-    assert int(q_plain.argmax()) == 2
-    assert int(q_demo.argmax()) == 1 and q_demo[1] - np.delete(q_demo, 1).max() > 0.5
-    with pytest.raises(ConfigError, match="demo_margin_weight"):
-        toy_config(demo_margin_weight=-1.0)
-    with pytest.raises(ConfigError, match="demo_margin"):
-        toy_config(demo_margin=0.0)
 
 
 @pytest.mark.parametrize("network", ["conv3d", "mnih2013"])
@@ -626,7 +500,7 @@ def test_masked_td_target_bootstraps_from_the_best_open_action(double_dqn: bool)
     masked = DQNAgent(toy_config(action_mask=True, double_dqn=double_dqn, batch_size=4, learning_starts=4),
                       SHAPE, N_ACTIONS, seed=3)
     for t in range(4):
-        masked.observe(render(t % 2), 0, 1.0, render(1 - t % 2), False, next_mask=np.array([False, True, False]))
+        masked.observe(Transition(render(t % 2), 0, 1.0, render(1 - t % 2), False, next_mask=np.array([False, True, False])))
     batch = masked.replay.sample(4)
     q_next = masked.target_network(torch.from_numpy(batch.next_obs).float() / 255).detach()
     np.testing.assert_allclose(masked.td_target(batch).numpy(), 1.0 + 0.5 * q_next[:, 1].numpy(), rtol=1e-6)
@@ -654,3 +528,24 @@ def test_lr_decays_linearly_to_lr_end_and_resumes(tmp_path: Path) -> None:
         toy_config(lr_decay_steps=10)
     with pytest.raises(ConfigError, match="lr_end"):
         toy_config(lr_end=-1.0, lr_decay_steps=10)
+
+
+def test_epsilon_greedy_draws_among_allowed_actions_only():
+    """The env's action mask narrows a random action, never the greedy one."""
+    _LANE_RIGHT, _IDLE, _DECELERATE, _N = 2, 1, 4, 5  # sim.control's meta-actions
+    q = np.tile(np.arange(_N, dtype=float), (200, 1))  # argmax: _DECELERATE (4)
+    allowed = np.zeros((200, _N), dtype=bool)
+    allowed[:, [_IDLE, _LANE_RIGHT]] = True
+    allowed[0] = False  # none allowed: falls back to all five
+    a = epsilon_greedy(q, 1.0, np.random.default_rng(0), allowed=allowed)
+    assert set(a[1:].tolist()) == {_IDLE, _LANE_RIGHT}
+    greedy = epsilon_greedy(q, 0.0, np.random.default_rng(0), allowed=allowed)
+    assert (greedy == _DECELERATE).all()  # the greedy action is never masked
+    # without a mask the draws are the unmasked rule's, one integers(0, 5) per explored row
+    plain = epsilon_greedy(q, 1.0, np.random.default_rng(3))
+    rng = np.random.default_rng(3)
+    expected = []
+    for _ in range(200):
+        rng.random()
+        expected.append(int(rng.integers(0, _N)))
+    assert plain.tolist() == expected

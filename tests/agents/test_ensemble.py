@@ -11,6 +11,7 @@ import torch
 
 from symco_sumo.agents.dqn import DQNAgent, DQNConfig
 from symco_sumo.agents.ensemble import combine_q, ensemble_agent
+from symco_sumo.agents.replay import Transition
 from symco_sumo.errors import CheckpointError, ConfigError
 from symco_sumo.training import TrainConfig
 
@@ -85,7 +86,7 @@ def test_an_ensemble_file_acts_as_its_members_combined(tmp_path, combine):
 def test_an_ensemble_never_trains(tmp_path):
     agent, _ = ensemble_agent(_members(tmp_path, 2))
     for _ in range(8):
-        agent.observe(_obs(1)[0], 0, 1.0, _obs(1)[0], False)
+        agent.observe(Transition(_obs(1)[0], 0, 1.0, _obs(1)[0], False))
     with pytest.raises(ConfigError, match="does not train"):
         agent.train_step()
     with pytest.raises(CheckpointError, match="warm-start from one of its members"):

@@ -13,6 +13,7 @@ from symco_sumo.agents.replay import (
     ALL_ACTIONS,
     Batch,
     MergeAwareReplay,
+    Transition,
     UniformReplay,
     bits_mask,
     mask_bits,
@@ -71,9 +72,9 @@ def _fill(
         truncated = left[k] == 0 and not terminated
         action, reward = int(rng.integers(5)), float(rng.normal())
         key = int(rng.integers(3)) if scramble_streams else k
-        slot = buf.add(
+        slot = buf.add(Transition(
             obs[k], action, reward, nxt, terminated, merge_distance_m=float(i), stream=key
-        )
+        ))
         stored[slot] = (obs[k].copy(), nxt.copy(), action, reward, terminated)
         if terminated or truncated:
             obs[k] = streams[k].reset()
@@ -154,10 +155,10 @@ def test_history_is_stored_once() -> None:
 def test_float_obs_are_quantised() -> None:
     buf = UniformReplay(4, (1, 2, 2, 2), np.float32, seed=0)
     o = np.linspace(0, 1, 8, dtype=np.float32).reshape(1, 2, 2, 2)
-    buf.add(o, 0, 0.0, o, True)
+    buf.add(Transition(o, 0, 0.0, o, True))
     np.testing.assert_array_equal(buf.get(np.array([0])).obs[0], np.rint(o * 255).astype(np.uint8))
     with pytest.raises(ValueError, match=r"must lie in \[0, 1\], actual range: \[0.0, 2.0\]"):
-        buf.add(o * 2, 0, 0.0, o, True)
+        buf.add(Transition(o * 2, 0, 0.0, o, True))
 
 
 def test_unquantized_float_storage() -> None:
@@ -170,7 +171,7 @@ def test_unquantized_float_storage() -> None:
     for _ in range(40):
         nxt = np.concatenate([obs[:, 1:], rng.uniform(-1, 1, (7, 1, 4, 5))], axis=1)
         nxt = nxt.astype(np.float32)
-        stored[buf.add(obs, 0, 0.0, nxt, False)] = (obs, nxt)
+        stored[buf.add(Transition(obs, 0, 0.0, nxt, False))] = (obs, nxt)
         obs = nxt
     batch = buf.get(np.array(sorted(stored)))
     assert batch.obs.dtype == np.float32
@@ -192,10 +193,10 @@ def test_bad_inputs() -> None:
     with pytest.raises(ValueError, match="cannot sample from an empty"):
         buf.sample(1)
     with pytest.raises(ValueError, match=r"obs must have shape \(1, 2, 2, 2\)"):
-        buf.add(np.zeros((1, 2, 2), np.uint8), 0, 0.0, np.zeros((1, 2, 2, 2), np.uint8), False)
+        buf.add(Transition(np.zeros((1, 2, 2), np.uint8), 0, 0.0, np.zeros((1, 2, 2, 2), np.uint8), False))
     with pytest.raises(ValueError, match="reward must be finite, actual value: nan"):
         z = np.zeros((1, 2, 2, 2), np.uint8)
-        buf.add(z, 0, float("nan"), z, False)
+        buf.add(Transition(z, 0, float("nan"), z, False))
     for kwargs, msg in (
         ({"alpha": -1.0}, "alpha must be >= 0, actual value: -1.0"),
         ({"beta": 1.5}, r"beta must be in \[0, 1\], actual value: 1.5"),
@@ -215,7 +216,7 @@ def _merge_buffer(n: int = 20, **kwargs: float) -> tuple[MergeAwareReplay, np.nd
     dists[:3] = [0.0, 5.0, math.inf]
     z = np.zeros((1, 1, 2, 2), np.uint8)
     for r, d in zip(rewards, dists, strict=True):
-        buf.add(z, 0, r, z, False, merge_distance_m=d)
+        buf.add(Transition(z, 0, r, z, False, merge_distance_m=d))
     return buf, rewards.astype(np.float32), dists
 
 
@@ -257,7 +258,7 @@ def test_uniform_empirical_distribution() -> None:
     buf = UniformReplay(20, (1, 1, 1, 1), seed=3)
     z = np.zeros((1, 1, 1, 1), np.uint8)
     for _ in range(20):
-        buf.add(z, 0, 0.0, z, False)
+        buf.add(Transition(z, 0, 0.0, z, False))
     draws = np.concatenate([buf.sample_indices(10_000)[0] for _ in range(10)])
     counts = np.bincount(draws, minlength=20)
     expected = len(draws) / 20
@@ -305,7 +306,7 @@ def _episode(buf: UniformReplay, stream, rewards, terminal: bool, rng) -> list[n
     obs = [s.reset()]
     for k, r in enumerate(rewards):
         obs.append(s.step())
-        buf.add(obs[-2], 0, r, obs[-1], terminal and k == len(rewards) - 1, stream=stream)
+        buf.add(Transition(obs[-2], 0, r, obs[-1], terminal and k == len(rewards) - 1, stream=stream))
     return obs
 
 
@@ -321,10 +322,10 @@ def test_n_step_returns_follow_each_stream_and_stop_at_its_end() -> None:
     a, b = [s_a.reset()], [s_b.reset()]
     for k in range(4):  # a's steps 0-3 (terminal at the last), b's 0-1 (truncated) between them
         a.append(s_a.step())
-        buf.add(a[-2], 0, a_rewards[k], a[-1], k == 3, stream="a")
+        buf.add(Transition(a[-2], 0, a_rewards[k], a[-1], k == 3, stream="a"))
         if k < 2:
             b.append(s_b.step())
-            buf.add(b[-2], 0, b_rewards[k], b[-1], False, stream="b")
+            buf.add(Transition(b[-2], 0, b_rewards[k], b[-1], False, stream="b"))
     slots_a, slots_b = [0, 2, 4, 5], [1, 3]
     batch = buf.get(np.array(slots_a + slots_b))
     np.testing.assert_allclose(batch.rewards, [1 + g * 2 + g * g * 4, 2 + g * 4 + g * g * 8, 4 + g * 8, 8,
@@ -358,10 +359,6 @@ def test_n_step_chain_breaks_at_an_evicted_transition_and_survives_a_checkpoint(
     _episode(copy, "a", [2.0], False, np.random.default_rng(2))
     for x, y in zip(buf.get(np.arange(4)), copy.get(np.arange(4)), strict=True):
         np.testing.assert_array_equal(x, y)
-    # a state saved before the links existed loads with every chain cut
-    old = {k: v for k, v in buf.state_dict().items() if k not in ("serial", "next_slot", "next_serial", "last")}
-    copy.load_state_dict(old)
-    np.testing.assert_allclose(copy.get(np.arange(4)).discounts, g)
     with pytest.raises(ConfigError, match="n_step"):
         UniformReplay(4, (1, 1, 2, 2), n_step=0)
 
@@ -390,43 +387,6 @@ def test_n_step_chain_never_crosses_into_a_new_episode_of_the_same_stream() -> N
     np.testing.assert_allclose(buf.get(np.arange(4)).rewards, [1.5, 1.0, 10.5, 7.0])
 
 
-def test_returns_to_go_follow_each_stream_to_its_episodes_end() -> None:
-    """The discounted sum of a transition's own stream's rewards from it to the termination
-    or the stream's last stored step (a truncation, no tail), another stream interleaved;
-    a new episode of the same stream starts a new sum; an evicted link stops the sum."""
-    g = 0.5
-    buf = UniformReplay(6, (1, 2, 2, 2), np.uint8, seed=0, n_step=1, gamma=g)
-    rng = np.random.default_rng(0)
-    s_a, s_b = _Stream(rng, buf.obs_shape), _Stream(rng, buf.obs_shape)
-    a, b = [s_a.reset()], [s_b.reset()]
-    for k, (ra, rb) in enumerate(zip([1.0, 2.0, 4.0], [8.0, 8.0, 8.0], strict=True)):
-        a.append(s_a.step())
-        buf.add(a[-2], 0, ra, a[-1], k == 2, stream="a")  # slots 0, 2, 4; terminal at 4
-        b.append(s_b.step())
-        buf.add(b[-2], 0, rb, b[-1], False, stream="b")  # slots 1, 3, 5; truncated
-    np.testing.assert_allclose(buf.returns_to_go(np.arange(6)),
-                               [1 + g * 2 + g * g * 4, 8 + g * 8 + g * g * 8, 2 + g * 4, 8 + g * 8, 4, 8])
-    _episode(buf, "a", [3.0], True, rng)  # a new episode of stream a, into slot 0
-    np.testing.assert_allclose(buf.returns_to_go(np.array([0, 2])), [3.0, 2 + g * 4])
-    assert buf.returns_to_go(np.array([1]))[0] == pytest.approx(8 + g * 8 + g * g * 8)
-    _episode(buf, "c", [5.0], True, rng)  # evicts slot 1: b's first step still sums its own
-    np.testing.assert_allclose(buf.returns_to_go(np.array([3])), [8 + g * 8])
-
-
-def test_demo_flags_are_stored_sampled_and_checkpointed() -> None:
-    buf = UniformReplay(8, (1, 1, 2, 2), np.uint8, seed=0)
-    frame = np.zeros((1, 1, 2, 2), dtype=np.uint8)
-    for i in range(6):
-        buf.add(frame, 0, 0.0, frame, True, stream=i, demo=i % 3 == 0)
-    assert buf.get(np.arange(6)).demos.tolist() == [True, False, False, True, False, False]
-    copy = UniformReplay(8, (1, 1, 2, 2), np.uint8, seed=0)
-    copy.load_state_dict(buf.state_dict())
-    assert copy.get(np.arange(6)).demos.tolist() == [True, False, False, True, False, False]
-    # a state saved before demonstrations were flagged loads with none
-    copy.load_state_dict({k: v for k, v in buf.state_dict().items() if k != "demo"})
-    assert not copy.get(np.arange(6)).demos.any()
-
-
 @given(st.lists(st.booleans(), min_size=1, max_size=8))
 def test_mask_bits_round_trip(mask: list[bool]) -> None:
     bits = mask_bits(np.array(mask))
@@ -445,37 +405,16 @@ def test_next_masks_follow_the_bootstrap_state_and_are_checkpointed() -> None:
     masks = [np.array([1, 1, 0, 1, 1], bool), np.array([0, 1, 1, 1, 0], bool), None]
     for m in masks:
         obs.append(s.step())
-        buf.add(obs[-2], 1, 1.0, obs[-1], False, stream="a", next_mask=m)
+        buf.add(Transition(obs[-2], 1, 1.0, obs[-1], False, stream="a", next_mask=m))
     got = bits_mask(buf.get(np.arange(3)).next_masks, 5)
     assert got.tolist() == [masks[1].tolist(), [True] * 5, [True] * 5]
     one = UniformReplay(8, (1, 1, 2, 2), np.uint8, seed=0)
-    one.add(obs[0], 1, 1.0, obs[1], False, next_mask=masks[0])
+    one.add(Transition(obs[0], 1, 1.0, obs[1], False, next_mask=masks[0]))
     assert bits_mask(one.get(np.array([0])).next_masks, 5)[0].tolist() == masks[0].tolist()
     copy = UniformReplay(8, (1, 1, 2, 2), np.uint8, seed=0, n_step=2)
     copy.load_state_dict(buf.state_dict())
     np.testing.assert_array_equal(copy.get(np.arange(3)).next_masks, buf.get(np.arange(3)).next_masks)
-    # a state saved before masks were stored loads with every action open
-    copy.load_state_dict({k: v for k, v in buf.state_dict().items() if k != "next_mask"})
-    assert (copy.get(np.arange(3)).next_masks == ALL_ACTIONS).all()
     with pytest.raises(ValueError, match="at most 8"):
         mask_bits(np.ones(9, bool))
 
 
-def test_state_masks_stay_with_their_own_transition_and_are_checkpointed() -> None:
-    """The mask of a transition's own state (the demonstration margin's) is that
-    transition's, also with n-step links, and survives a checkpoint; older states load
-    with every action open."""
-    buf = UniformReplay(8, (1, 1, 2, 2), np.uint8, seed=0, n_step=2)
-    s = _Stream(np.random.default_rng(1), buf.obs_shape)
-    obs = [s.reset()]
-    masks = [np.array([0, 1, 1, 1, 1], bool), np.array([1, 1, 1, 0, 0], bool), None]
-    for m in masks:
-        obs.append(s.step())
-        buf.add(obs[-2], 1, 1.0, obs[-1], False, stream="a", mask=m)
-    got = bits_mask(buf.get(np.arange(3)).masks, 5).tolist()
-    assert got == [masks[0].tolist(), masks[1].tolist(), [True] * 5]
-    copy = UniformReplay(8, (1, 1, 2, 2), np.uint8, seed=0, n_step=2)
-    copy.load_state_dict(buf.state_dict())
-    np.testing.assert_array_equal(copy.get(np.arange(3)).masks, buf.get(np.arange(3)).masks)
-    copy.load_state_dict({k: v for k, v in buf.state_dict().items() if k != "mask"})
-    assert (copy.get(np.arange(3)).masks == ALL_ACTIONS).all()

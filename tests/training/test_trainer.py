@@ -120,15 +120,16 @@ def test_parallel_rollouts_feed_one_learner(tmp_path, pool):
 
 
 def test_reward_overrides_reach_the_env():
-    # the flat layout of run directories written before the config tree still loads
-    cfg = TrainConfig.from_dict({"setting": "C", "lambda_s": 0.5, "merge_reward": 10.0, "collision_reward": -50.0})
+    cfg = TrainConfig().with_changes({"env": {"reward": {"lambda_s": 0.5, "merge_reward": 10.0, "w_collision": -50.0}}})
     reward = cfg.env.reward
     assert (reward.lambda_e, reward.lambda_c, reward.lambda_s, reward.merge_reward) == (1.0, 1.0, 0.5, 10.0)
     assert reward.w_collision == -50.0
     assert TrainConfig().env.reward.w_collision == -5.0
-    assert TrainConfig.from_dict({}) == TrainConfig()  # the old defaults are today's cpu preset
+    assert TrainConfig.from_dict({}) == TrainConfig()
     with pytest.raises(ConfigError, match="merge_reward"):
-        TrainConfig.from_dict({"merge_reward": "big"})
+        TrainConfig().with_changes({"env": {"reward": {"merge_reward": "big"}}})
+    with pytest.raises(ConfigError, match="unknown fields"):
+        TrainConfig.from_dict({"setting": "C"})  # the flat layout of the first run directories is gone
     assert TrainConfig.from_dict(cfg.to_dict()) == cfg
 
 
@@ -230,35 +231,6 @@ def test_a_network_that_does_not_fit_the_observation_is_refused():
 
     with pytest.raises(ConfigError, match="does not fit the kinematics"):
         TrainConfig(env=EnvConfig(observation="kinematics"), dqn=DQNConfig.cpu())
-
-
-def test_a_run_directory_of_the_first_layout_still_loads(tmp_path):
-    """config.json with flat fields, checkpoint.pt without the trainer state, frozen.pt and
-    trainer_state.json: `evaluate` deploys it and `--resume` continues it."""
-    import torch
-
-    from symco_sumo.training import Trainer
-
-    run = tmp_path / "old"
-    cfg = TrainConfig(episodes=2, checkpoint_every=2, validate_every=0)
-    Trainer(cfg, run, progress=False).run()
-    state = torch.load(run / "checkpoint.pt", weights_only=True)
-    trainer = state.pop("trainer")
-    torch.save(state, run / "checkpoint.pt")
-    torch.save(trainer["frozen"], run / "frozen.pt")
-    (run / "trainer_state.json").write_text(json.dumps({"episode": 2}))
-    flat = {"episodes": 2, "schedule": "semi-sequential", "phase_episodes": 20, "setting": "SC",
-            "lambda_e": None, "lambda_c": None, "lambda_s": None, "merge_reward": None,
-            "collision_reward": None, "mission": "hv", "scenario": "merge_paper", "net_path": None,
-            "randomness": 1.0, "observation_preset": "cpu", "history": 10, "seed": 0, "workers": 1,
-            "ray": None, "checkpoint_every": 2, "updates_per_step": 1, "validate_every": 0,
-            "validate_episodes": 30, "dqn": cfg.dqn.to_dict()}
-    (run / "config.json").write_text(json.dumps({"config": flat, "seed": 0}))
-    r = symco("evaluate", "--checkpoint", run, "--episodes", 1, "--out", tmp_path / "eval", "--quiet")
-    assert r.returncode == 0, r.stderr
-    r = symco("train", "--episodes", 3, "--out", run, "--resume", "--quiet")
-    assert r.returncode == 0, r.stderr
-    assert list(pd.read_csv(run / "train_log.csv")["episode"]) == [0, 1, 2]
 
 
 def test_two_runs_with_one_seed_give_identical_train_logs(tmp_path):
@@ -384,35 +356,6 @@ def test_paper_preset_maps_the_papers_iterations_onto_its_episodes():
     assert cfg.env.observation.stack_shape == (4, 10, 512, 64) and cfg.dqn.batch_size == 32
 
 
-def test_demonstration_episodes_are_driven_by_the_formation(tmp_path):
-    """demo_every 2: episodes 0 and 2 are the scripted cooperative formation (it merges
-    the mission vehicle at low randomness, with every AV's transition stored), 1 and 3
-    are the epsilon-greedy network; the rule is a function of the episode index."""
-    from symco_sumo.agents.dqn import DQNConfig
-    from symco_sumo.policies import make_policy
-    from symco_sumo.rollout import run_episodes, scripted
-    from symco_sumo.training import Trainer
-    from symco_sumo.training.config import train_seed
-
-    cfg = TrainConfig(episodes=3, checkpoint_every=3, validate_every=0, schedule="simultaneous",
-                             demo_every=2, dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
-    assert [cfg.is_demo(e) for e in range(4)] == [True, False, True, False] and not TrainConfig().is_demo(0)
-    Trainer(cfg, tmp_path / "run", progress=False).run()
-    log = pd.read_csv(tmp_path / "run" / "train_log.csv")
-    from symco_sumo.environment import MergeParallelEnv
-
-    env = MergeParallelEnv(observation="kinematics")
-    try:
-        scripted_rows = run_episodes(env, scripted(make_policy("cooperative")), 1, train_seed(0, 2), progress=False)
-    finally:
-        env.close()
-    demo = log.iloc[2]
-    assert bool(demo["merged"]) == bool(scripted_rows["merged"].iloc[0])
-    assert demo["distance_travelled_m"] == pytest.approx(float(scripted_rows["distance_travelled_m"].iloc[0]))
-    with pytest.raises(ConfigError, match="demo_every"):
-        TrainConfig(demo_every=-1)
-
-
 def test_warm_start_begins_from_the_given_weights(tmp_path):
     """init_from: a new run's online and target networks start from another run's weights
     (a deployed fp16 model too); counters and exploration start fresh; another width is
@@ -467,48 +410,6 @@ def test_a_dueling_n_step_polyak_learner_trains_through_the_rollout_workers(tmp_
     assert agent.q_network.dueling and agent.grad_steps > 0 and agent.config.n_step == 3
 
 
-def test_explorers_explore_while_the_other_avs_act_greedily(tmp_path):
-    """explorers k: episode e's explorers are agents (e k .. e k + k - 1) mod n; at epsilon
-    1 they act at random while every other AV takes its argmax, and all are stored."""
-    import numpy as np
-    import torch
-
-    from symco_sumo.agents.networks import stack_shape
-    from symco_sumo.training.worker import EpisodeJob, RolloutWorker, WorkerSpec
-
-    cfg = TrainConfig(schedule="simultaneous", explorers=1)
-    assert [cfg.episode_explorers(e, 4) for e in range(5)] == [(0,), (1,), (2,), (3,), (0,)]
-    assert cfg.replace(explorers=2).episode_explorers(1, 4) == (2, 3)
-    assert cfg.replace(explorers=0).episode_explorers(0, 4) is None
-    assert cfg.replace(explorers=9).episode_explorers(0, 4) is None
-    with pytest.raises(ConfigError, match="explorers"):
-        TrainConfig(explorers=1)  # the semi-sequential default
-    env = cfg.env.replace(observation="kinematics")
-    from symco_sumo.training.trainer import env_spaces
-
-    agents, space, n = env_spaces(env)
-    spec = WorkerSpec(env.to_dict(), "mlp", tuple(space.shape), n, 0)
-    worker = RolloutWorker(spec)
-    try:
-        weights = {k: v.numpy() for k, v in worker.net.state_dict().items()}
-        res = worker.run(EpisodeJob(weights, None, 1.0, None, 7, explorers=(2,)))
-    finally:
-        worker.close()
-    by_agent = {}
-    for t in res["transitions"]:
-        by_agent.setdefault(t.stream, []).append(t)
-    assert set(by_agent) == set(range(len(agents)))  # every AV's transitions are stored
-    shape = stack_shape(tuple(space.shape))
-    for i, ts in by_agent.items():
-        with torch.no_grad():
-            q = worker.net(torch.as_tensor(np.stack([t.obs.reshape(shape) for t in ts]))).numpy()
-        greedy = [int(t.action) == int(a) for t, a in zip(ts, q.argmax(1), strict=True)]
-        if i == 2:
-            assert not all(greedy)  # random at epsilon 1 (5 actions, ~18 steps)
-        else:
-            assert all(greedy), i
-
-
 def test_keep_every_keeps_the_network_of_those_checkpoints(tmp_path):
     """keep_every 2 with a checkpoint every episode: policies/policy_000002.pt and _000004.pt,
     each the network policy.pt held at that checkpoint (the last equals policy.pt); a fresh
@@ -560,3 +461,19 @@ def test_evaluate_reads_a_kept_policys_run_config_and_refuses_a_stray_file(tmp_p
     r = symco("evaluate", "--checkpoint", stray, "--episodes", "2", "--quiet", "--out", tmp_path / "ev2")
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert str(stray) in r.stderr and "observes" in r.stderr and not (tmp_path / "ev2").exists()
+
+
+def test_removed_options_read_at_their_old_defaults_and_refused_otherwise():
+    """Configs saved before the options that did not pay were removed (the shipped models'
+    among them) still load; one that used such an option is refused, naming the commit."""
+    from symco_sumo.agents.config import DQNConfig
+
+    old = TrainConfig().to_dict() | {"demo_every": 0, "explorers": 0, "crash_terminal": "all"}
+    old["dqn"] = old["dqn"] | {"value_init": False, "return_bound": 0.0, "demo_margin_weight": 0.0, "demo_margin": 5.0}
+    assert TrainConfig.from_dict(old) == TrainConfig()
+    with pytest.raises(ConfigError, match=r"TrainConfig.explorers: removed after commit bf3fda1.*sets it to 2"):
+        TrainConfig.from_dict(old | {"explorers": 2})
+    with pytest.raises(ConfigError, match="DQNConfig.return_bound: removed"):
+        DQNConfig.from_dict(old["dqn"] | {"return_bound": 1.0})
+    r = symco("train", "--out", "unused", "--explorers", "1")
+    assert r.returncode == 2 and "--explorers" in r.stderr
