@@ -5,8 +5,8 @@ training runs with validation and checkpoints, an evaluation of a trained checkp
 into ``OUT``; ``--compare A B`` then compares every CSV under two such directories,
 ignoring wall-clock columns.
 
-    git worktree add /tmp/before HEAD && (cd /tmp/before && pip install -e . -q &&
-        python scripts/check_equivalence.py runs/eq_before)   # then reinstall this checkout
+    git worktree add /tmp/before BEFORE_COMMIT
+    PYTHONPATH=/tmp/before python scripts/check_equivalence.py runs/eq_before   # that checkout's code
     python scripts/check_equivalence.py runs/eq_after
     python scripts/check_equivalence.py --compare runs/eq_before runs/eq_after
 """
@@ -44,7 +44,8 @@ COMMANDS = [
 def run(out: Path) -> None:
     out.mkdir(parents=True, exist_ok=True)
     for cmd in COMMANDS:
-        args = ["symco", *cmd.format(o=out).split(), "--quiet"]
+        # the package on sys.path (PYTHONPATH=CHECKOUT runs another checkout's code)
+        args = [sys.executable, "-m", "symco_sumo.commands", *cmd.format(o=out).split(), "--quiet"]
         print("$", " ".join(args), flush=True)
         subprocess.run(args, check=True)
 

@@ -24,14 +24,15 @@ import numpy as np
 import pandas as pd
 from tqdm.auto import tqdm
 
-from symco_sumo.commands.evaluate import checkpoint_env
 from symco_sumo.config import parse_randomness
 from symco_sumo.environment import parallel_env
 from symco_sumo.errors import SymcoError
+from symco_sumo.markdown import table
 from symco_sumo.policies import make_policy
 from symco_sumo.rollout import scripted
 from symco_sumo.snapshot import MISSION
 from symco_sumo.training import greedy_policy, policy_file
+from symco_sumo.training.checkpoints import checkpoint_env
 
 
 def arrival_slot(env) -> tuple[int, float, float]:
@@ -76,17 +77,15 @@ def markdown(df: pd.DataFrame, randomness: float, args: str) -> str:
     lines = [f"Made by `python scripts/probe_merge_failures.py {args}`.", "",
              f"Randomness {randomness:g}, seeds {df['seed'].min()}..{df['seed'].max()}; crashed % / merge failed % "
              "by the mission vehicle's arrival slot (main-road vehicles reaching the merge point before it).", "",
-             "| arrival slot | episodes | " + " | ".join(policies) + " |",
-             "|---|---|" + "---|" * len(policies)]
-    for slot, part in df.groupby("arrival_slot"):
-        cells = []
-        for name in policies:
-            mine = part[part["policy"] == name]
-            cells.append(f"{100 * mine['crashed'].mean():.1f} / {100 * mine['merge_failed'].mean():.1f}")
-        lines.append(f"| {slot} | {len(part) // len(policies)} | " + " | ".join(cells) + " |")
-    cells = [f"{100 * df.loc[df['policy'] == n, 'crashed'].mean():.1f} / "
-             f"{100 * df.loc[df['policy'] == n, 'merge_failed'].mean():.1f}" for n in policies]
-    lines.append(f"| all | {len(df) // len(policies)} | " + " | ".join(cells) + " |")
+             ""]
+
+    def rates(part: pd.DataFrame) -> list[str]:
+        return [f"{100 * part.loc[part['policy'] == n, 'crashed'].mean():.1f} / "
+                f"{100 * part.loc[part['policy'] == n, 'merge_failed'].mean():.1f}" for n in policies]
+
+    rows = [[str(slot), str(len(part) // len(policies)), *rates(part)] for slot, part in df.groupby("arrival_slot")]
+    rows.append(["all", str(len(df) // len(policies)), *rates(df)])
+    lines = [*lines[:-1], table(pd.DataFrame(rows, columns=["arrival slot", "episodes", *policies]))]
     failed = df.pivot(index="seed", columns="policy", values="merge_failed").all(axis=1)
     lines += ["", f"Episodes whose merge failed under every policy: {int(failed.sum())} of {len(failed)} "
                   f"({100 * failed.mean():.1f} %)."]

@@ -113,17 +113,10 @@ def summarize(df: pd.DataFrame) -> pd.DataFrame:
 
 
 def summary_markdown(summary: pd.DataFrame) -> str:
-    """The :func:`summarize` table as GitHub Markdown (no optional packages needed)."""
-    cols = list(summary.columns)
+    """The :func:`summarize` table as Markdown (numbers to 2 decimals)."""
+    from symco_sumo.markdown import table
 
-    def cell(v) -> str:
-        if isinstance(v, float):
-            return "" if math.isnan(v) else f"{v:.2f}"
-        return str(v)
-
-    lines = ["| " + " | ".join(cols) + " |", "|" + "|".join("---" for _ in cols) + "|"]
-    lines += ["| " + " | ".join(cell(v) for v in row) + " |" for row in summary.itertuples(index=False)]
-    return "\n".join(lines) + "\n"
-
+    cells = summary.astype(object).map(lambda v: ("" if math.isnan(v) else f"{v:.2f}") if isinstance(v, float) else str(v))
+    return table(cells) + "\n"
 
 __all__ = ["METRIC_COLUMNS", "TERM_COLUMNS", "run_episodes", "scripted", "summarize", "summary_markdown"]

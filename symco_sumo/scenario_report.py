@@ -109,6 +109,8 @@ def _pct(row: dict, name: str) -> str:
 
 def report_markdown(report: dict) -> str:
     """The report as Markdown: geometry, then the probe table, then the verdict."""
+    from symco_sumo.markdown import table
+
     g = report["geometry"]
     lines = [f"# Scenario report: {report['scenario']}", "",
              f"{report['episodes']} episodes per probe (seeds {report['first_seed']}–"
@@ -130,9 +132,8 @@ def report_markdown(report: dict) -> str:
              f"- merge edge `{g['merge_edge']}`, merge point at s = {g['merge_point_m']} m, acceleration lane "
              f"{g['acceleration_lane_m']} m", "",
              "## Competitiveness (merged / merge failed / crashed %, 95 % CI)", "",
-             "| probe | merged % | merge failed % | crashed % |", "|---|---|---|---|"]
-    for row in report["probes"]:
-        lines.append(f"| {row['probe']} | {_pct(row, 'merged')} | {_pct(row, 'merge_failed')} | {_pct(row, 'crashed')} |")
+             table([{"probe": row["probe"], "merged %": _pct(row, "merged"), "merge failed %": _pct(row, "merge_failed"),
+                     "crashed %": _pct(row, "crashed")} for row in report["probes"]])]
     checks = report["premise"]["checks"]
     lines += ["", "## Premise (one yielding AV is not enough)", ""]
     lines += [f"- {'yes' if ok else 'NO'}: {name}" for name, ok in checks.items()]

@@ -3,6 +3,7 @@ it (fixtures below) so the next test can start its own."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -27,6 +28,12 @@ def make_env():
     yield factory
     for env in made:
         env.close()
+
+
+def squash(markdown: str) -> str:
+    """A Markdown table with its column padding squashed (``| a   | b |`` -> ``| a | b |``),
+    so tests can look for rows as they read."""
+    return re.sub(r" *\| *", " | ", markdown)
 
 
 def run_symco(*args, cwd=None, env: dict | None = None):

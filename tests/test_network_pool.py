@@ -14,7 +14,7 @@ import pytest
 from symco_sumo.config import EnvConfig
 from symco_sumo.errors import ConfigError, ScenarioError
 from symco_sumo.scenarios import NETWORKS_DIR, draw_network, expand_networks
-from tests.conftest import run_symco
+from tests.conftest import run_symco, squash
 
 PAPER = str(NETWORKS_DIR / "merge_paper" / "merge_paper.net.xml")
 
@@ -180,7 +180,7 @@ def test_cli_trains_over_networks_and_evaluates_each(tmp_path):
     assert list(table["role"]) == ["train", "validate", "train"] and list(table["episodes"]) == [2, 2, 2]
     episodes = pd.read_csv(out / "episodes.csv")
     assert list(episodes["seed"]) == [10000, 10001] * 3
-    assert "| merge_curve | validate | 2 |" in (out / "networks.md").read_text()
+    assert "| merge_curve | validate | 2 |" in squash((out / "networks.md").read_text())
     # bad input: one line, exit 2, nothing written
     for args, needle in ((("--networks", "nowhere"), "'nowhere' is not a shipped scenario"),
                          (("--networks", "merge_paper", "--ramp-edge", "x"), "--networks: --routes")):

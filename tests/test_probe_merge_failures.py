@@ -1,5 +1,6 @@
 """`scripts/probe_merge_failures.py` in a subprocess: arrival slots at low randomness, bad input."""
 
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -29,8 +30,8 @@ def test_low_randomness_mission_arrives_beside_its_slot(tmp_path):
     assert (rows.loc[rows["policy"] == "idle", "merge_failed"]).all()  # idle AVs never let it in
     assert "merge failed under every policy" in r.stdout
     table = (tmp_path / "rows.md").read_text()
-    assert "| arrival slot | episodes | idle | sc_hv_simultaneous_v2 |" in table
-    assert "| all | 3 | 0.0 / 100.0 |" in table  # idle: no crash, no merge
+    assert re.search(r"\| arrival slot\s*\| episodes\s*\| idle\s*\| sc_hv_simultaneous_v2\s*\|", table)
+    assert re.search(r"\| all\s*\| 3\s*\| 0\.0 / 100\.0\s*\|", table)  # idle: no crash, no merge
 
 
 def test_bad_input_is_one_line(tmp_path):

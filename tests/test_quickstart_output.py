@@ -1,5 +1,5 @@
 """What the quick start prints and writes explains itself: randomness by name, what the
-table means, Markdown without optional packages, and a smoke-run note after a short run."""
+table means, a Markdown table, and a smoke-run note after a short run."""
 
 from tests.conftest import run_symco
 
@@ -15,8 +15,9 @@ def test_evaluate_prints_randomness_by_name_and_writes_a_markdown_table(tmp_path
     assert "randomness=medium" in r.stdout and "merge failed %" in r.stdout
     assert "crashed %: episodes with any collision" in r.stdout  # what the numbers mean
     md = (tmp_path / "summary.md").read_text().splitlines()
-    assert md[0].startswith("| metric | value | ci95_low | ci95_high | n |") and md[1].startswith("|---")
-    assert any(line.startswith("| merge failed % | 100.00 |") for line in md)
+    cells = [[c.strip() for c in line.strip("|").split("|")] for line in md]
+    assert cells[0] == ["metric", "value", "ci95_low", "ci95_high", "n"] and md[1].startswith("|:---")
+    assert any(row[:2] == ["merge failed %", "100.00"] for row in cells)
 
 
 def test_a_short_training_run_says_it_is_a_smoke_run(tmp_path):

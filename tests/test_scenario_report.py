@@ -47,7 +47,7 @@ def test_inspect_command_writes_json_and_markdown(tmp_path):
                                                       "cooperative"]
     assert report["geometry"]["main_lanes"] == 2 and report["geometry"]["acceleration_lane_m"] > 0
     md = (tmp_path / "report.md").read_text()
-    assert "| yield_3 |" in md and "merge point" in md and "Premise" in r.stdout
+    assert re.search(r"\| yield_3\s*\|", md) and "merge point" in md and "Premise" in r.stdout
 
 
 def test_the_report_lists_every_on_ramp_and_says_which_is_used(tmp_path):

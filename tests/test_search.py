@@ -11,6 +11,7 @@ from symco_sumo.policies import CooperativePolicy, PerturbedPolicy, PlanPolicy, 
 from symco_sumo.rollout import scripted
 from symco_sumo.sim.control import ACCELERATE, DECELERATE, IDLE
 from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
+from tests.conftest import squash
 
 ROOT = Path(__file__).resolve().parents[1]
 HIGH = 4.0
@@ -113,7 +114,7 @@ def test_probe_feasibility_script(tmp_path):
     assert df["seed"].tolist() == [HARD_SEED, HARD_SEED + 1]
     first = df.iloc[0]
     assert first["formation_merge_failed"] and first["solved_by"] not in ("", "formation") and first["tries"] > 1
-    assert "| all | 2 |" in out.with_suffix(".md").read_text() and "| all | 2 |" in r.stdout
+    assert "| all | 2 |" in squash(out.with_suffix(".md").read_text()) and "| all | 2 |" in squash(r.stdout)
     bad = subprocess.run([sys.executable, "scripts/probe_feasibility.py", "--episodes", "0"], cwd=ROOT,
                          capture_output=True, text=True)
     assert bad.returncode == 2 and "--episodes" in bad.stderr

@@ -19,6 +19,7 @@ from pathlib import Path
 import pandas as pd
 
 from symco_sumo.errors import SymcoError
+from symco_sumo.markdown import table as md_table
 from symco_sumo.rollout import RAW_TERMS, TERM_COLUMNS, mean_ci, wilson_pct
 
 LEVEL_ORDER = {"low": 0, "medium": 1, "high": 2}
@@ -120,12 +121,9 @@ def terms_markdown(terms: pd.DataFrame) -> str:
              "or kept from such a run has no row here); `seeds` and `episodes` say what each row pools."]
     for exp, t in terms.groupby("experiment", sort=False):
         head = [GROUP_TITLE.get(exp, "group"), "randomness", *RAW_TERMS, "seeds", "episodes"]
-        lines = [f"### {exp}", "", "| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
-        for _, r in t.iterrows():
-            cells = [str(r["group"]), r["randomness"], *(f"{r[k]:.2f}" for k in RAW_TERMS),
-                     str(int(r["seeds"])), str(int(r["episodes"]))]
-            lines.append("| " + " | ".join(cells) + " |")
-        parts.append("\n".join(lines))
+        rows = [[str(r["group"]), r["randomness"], *(f"{r[k]:.2f}" for k in RAW_TERMS),
+                 str(int(r["seeds"])), str(int(r["episodes"]))] for _, r in t.iterrows()]
+        parts.append(f"### {exp}\n\n" + md_table(pd.DataFrame(rows, columns=head)))
     return "\n\n".join(parts) + "\n"
 
 
@@ -136,8 +134,7 @@ def to_markdown(table: pd.DataFrame) -> str:
         paper = exp == "architectures"  # the paper's row beside ours
         head = [GROUP_TITLE.get(exp, "group"), "randomness", "C %", "MF %", "DT m",
                 "C % per seed", "MF % per seed", "seeds", "episodes"] + (["paper C / MF / DT"] if paper else [])
-        lines = [f"### {exp}", "", "| " + " | ".join(head) + " |",
-                 "|" + "|".join("---" for _ in head) + "|"]
+        rows = []
         for _, r in t.iterrows():
             cells = [str(r["group"]), r["randomness"]]
             for name, fmt in (("C %", ".1f"), ("MF %", ".1f"), ("DT m", ".0f")):
@@ -148,8 +145,8 @@ def to_markdown(table: pd.DataFrame) -> str:
             if paper:
                 ref = PAPER_ARCHITECTURES.get(str(r["group"]), {}).get(r["randomness"])
                 cells.append(f"{ref[0]:g} / {ref[1]:g} / {ref[2]:g}" if ref else "—")
-            lines.append("| " + " | ".join(cells) + " |")
-        parts.append("\n".join(lines))
+            rows.append(cells)
+        parts.append(f"### {exp}\n\n" + md_table(pd.DataFrame(rows, columns=head)))
     return "\n\n".join(parts) + "\n"
 
 
@@ -220,18 +217,15 @@ def checks_markdown(checks: pd.DataFrame) -> str:
              "benchmark's bar), the check it deployed (the "
              "trainer's rule: the lowest crashed + merge failed rate, a full check before a screened "
              f"one), what its last {TRAIN_TAIL} training episodes did (exploring: crashed, and merged "
-             "before any crash) and its test rates at low randomness (200 episodes).", "",
-             "| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
-    for r in checks.to_dict("records"):
-        cells = []
-        for k in head:
-            x = r[k]
-            if isinstance(x, float):
-                cells.append("—" if math.isnan(x) else (f"{x:.0f}" if k.endswith("episode") else f"{x:.1f}"))
-            else:
-                cells.append("—" if x is None else str(x))
-        lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"
+             "before any crash) and its test rates at low randomness (200 episodes).", ""]
+
+    def cell(k: str, x) -> str:
+        if isinstance(x, float):
+            return "—" if math.isnan(x) else (f"{x:.0f}" if k.endswith("episode") else f"{x:.1f}")
+        return "—" if x is None else str(x)
+
+    rows = [{k: cell(k, r[k]) for k in head} for r in checks.to_dict("records")]
+    return "\n".join(lines) + "\n" + md_table(rows, head) + "\n"
 
 
 PAPER_HOURS = 33.0  # Toghi et al. 2021, Sec. V-B: one 15,000-episode training run on a V100 + Xeon 6126
@@ -267,12 +261,12 @@ def cost_table(out) -> pd.DataFrame:
 
 def cost_markdown(cost: pd.DataFrame) -> str:
     """Per-trial minutes, their sum, and the paper's cost for the same episodes."""
-    lines = ["| trial | train episodes | train min | eval min | total min |", "|---|---|---|---|---|"]
     reused = cost["reused_from"].notna() if "reused_from" in cost else pd.Series(False, index=cost.index)
-    for (_, r), copy in zip(cost.iterrows(), reused, strict=True):
-        note = f" (run once, in {r['reused_from']})" if copy else ""
-        lines.append(f"| {r['trial']}{note} | {r['train_episodes']} | {r['train_min']:.1f} | {r['eval_min']:.1f} "
-                     f"| {r['total_min']:.1f} |")
+    rows = [{"trial": f"{r['trial']}" + (f" (run once, in {r['reused_from']})" if copy else ""),
+             "train episodes": str(r["train_episodes"]), "train min": f"{r['train_min']:.1f}",
+             "eval min": f"{r['eval_min']:.1f}", "total min": f"{r['total_min']:.1f}"}
+            for (_, r), copy in zip(cost.iterrows(), reused, strict=True)]
+    lines = [md_table(rows, ["trial", "train episodes", "train min", "eval min", "total min"])]
     own = cost[~reused]
     total_h = own["total_min"].sum() / 60
     episodes = own["train_episodes"].sum()
@@ -310,15 +304,16 @@ def reproduction_cost(dirs) -> pd.DataFrame:
     return pd.concat([table, pd.DataFrame([total])], ignore_index=True)
 
 
-def reproduction_cost_markdown(table: pd.DataFrame, cores: int = 2) -> str:
+def reproduction_cost_markdown(costs: pd.DataFrame, cores: int = 2) -> str:
     """:func:`reproduction_cost` as markdown, beside the paper's cost for the same trials."""
-    lines = ["| experiment | folder | trials | trained there | training episodes | hours of one core |",
-             "|---|---|---|---|---|---|"]
-    for r in table.to_dict("records"):
+    rows = []
+    for r in costs.to_dict("records"):
         bold = "**" if r["experiment"] == "all" else ""
-        lines.append(f"| {bold}{r['experiment']}{bold} | {r['folder']} | {r['trials']} | {r['trained here']} "
-                     f"| {r['training episodes']:,} | {bold}{r['core h']:.1f}{bold} |")
-    total = table.iloc[-1]
+        rows.append({"experiment": f"{bold}{r['experiment']}{bold}", "folder": r["folder"], "trials": str(r["trials"]),
+                     "trained there": str(r["trained here"]), "training episodes": f"{r['training episodes']:,}",
+                     "hours of one core": f"{bold}{r['core h']:.1f}{bold}"})
+    lines = [md_table(rows)]
+    total = costs.iloc[-1]
     lines += ["", f"{total['trained here']} trainings of {total['trials']} trials: {total['core h']:.1f} h of one core, "
               f"{total['core h'] / cores:.1f} h of wall time with {cores} trials at a time on a {cores}-core machine. "
               f"The paper trained {PAPER_EPISODES:,} episodes a trial, {PAPER_HOURS:g} h each on a V100: the same "

@@ -26,6 +26,8 @@ from __future__ import annotations
 
 import pandas as pd
 
+from symco_sumo.markdown import table as md_table
+
 LEVELS = ("low", "medium", "high")
 
 
@@ -160,9 +162,7 @@ def verdicts_markdown(table: pd.DataFrame, per_seed: dict[int, pd.DataFrame] | N
             continue
         cols = [k for k in hrows[0] if k not in ("hypothesis", "randomness", "verdict", "why", "seeds", "per seed")]
         head = ["randomness", "verdict", *cols, "seeds", *(["per seed"] if "per seed" in hrows[0] else []), "why"]
-        parts += ["", f"### {h}", "", "| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
-        for r in hrows:
-            parts.append("| " + " | ".join(str(r.get(k, "")) for k in head) + " |")
+        parts += ["", f"### {h}", "", md_table([{k: str(r.get(k, "")) for k in head} for r in hrows], head)]
     return "\n".join(parts) + "\n"
 
 

@@ -12,7 +12,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from tests.conftest import ROOT, run_symco
+from tests.conftest import ROOT, run_symco, squash
 
 TINY = ("--budget", "tiny", "--seeds", "1", "--randomness-levels", "low", "--quiet")
 
@@ -50,13 +50,13 @@ def test_settings_end_to_end(settings_run):
         assert col in table and table[col].notna().all()
     assert (table["episodes"] == 2).all()
     assert set(table["MF % per seed"].astype(str)) <= {"0.0", "50.0", "100.0"}  # one seed, 2 episodes
-    assert "| HV+SC | low |" in (out / "results.md").read_text()
+    assert "| HV+SC | low |" in squash((out / "results.md").read_text())
     cost = pd.read_csv(out / "cost.csv")  # every finished trial's minutes, and their sum
     assert list(cost["trial"]) == ["HV_E-s0", "HV_SC-s0"] and (cost["train_min"] > 0).all()
     assert (cost["eval_min"] > 0).all() and "training episodes" in (out / "cost.md").read_text()
     terms = pd.read_csv(out / "terms.csv")  # the raw reward terms of the same rows
     assert list(terms["group"]) == ["HV+E", "HV+SC"] and terms["sympathetic"].notna().all()
-    assert "| HV+SC | low |" in (out / "terms.md").read_text()
+    assert "| HV+SC | low |" in squash((out / "terms.md").read_text())
     done = json.loads((out / "trials" / "HV_SC-s0" / "DONE.json").read_text())
     assert set(done["eval_s"]) == {"low"} and done["train_s"] > 0 and done["commit"]
     assert "HV+SC" in r.stdout
@@ -77,7 +77,7 @@ def test_architectures_and_plot(tmp_path):
     assert list(table["group"]) == ["conv3d", "occupancy_mlp"]
     assert (table["experiment"] == "architectures").all()
     md = (tmp_path / "results.md").read_text()  # the paper's row beside ours; it has no occupancy row
-    assert "paper C / MF / DT" in md and "| 3.3 / 0.2 / 334 |" in md and "| — |" in md
+    assert "paper C / MF / DT" in md and "| 3.3 / 0.2 / 334 |" in squash(md) and "| — |" in squash(md)
     cfg = json.loads((tmp_path / "trials" / "occupancy_mlp-s0" / "train" / "config.json").read_text())
     assert cfg["config"]["dqn"]["network"] == "mlp"
     assert cfg["config"]["env"]["observation"]["kind"] == "occupancy_grid"
@@ -93,7 +93,7 @@ def test_architectures_and_plot(tmp_path):
     # each group's lowest-seed network, with a card naming its trial and test results
     assert sorted(p.name for p in models.iterdir()) == ["README.md", "conv3d_seed0.pt", "occupancy_mlp_seed0.pt"]
     card = (models / "README.md").read_text()
-    assert "| `occupancy_mlp_seed0.pt` | occupancy_mlp seed 0 | 3 |" in card and "low 0.0 / " in card
+    assert "| `occupancy_mlp_seed0.pt` | occupancy_mlp seed 0 | 3 |" in squash(card) and "low 0.0 / " in card
     r = symco("evaluate", "--checkpoint", models / "occupancy_mlp_seed0.pt", "--episodes", 1,
               "--out", tmp_path / "e", "--quiet")
     assert r.returncode == 0, r.stderr

@@ -5,6 +5,7 @@ from __future__ import annotations
 import pandas as pd
 
 from symco_sumo.experiments.tables import results_table
+from tests.conftest import squash
 
 
 def episodes(group, seed, crashed, merge_failed):
@@ -42,7 +43,7 @@ def test_terms_table_pools_only_the_evaluations_that_recorded_the_terms():
     assert c["egoistic"] == 1.0 + TERM_COLUMNS.index("return_egoistic") + 1
     assert t.set_index("group").loc["AV+SC", "sympathetic"] == 3.0 + TERM_COLUMNS.index("return_sympathetic") + 1
     md = terms_markdown(t)
-    assert "| AV+SC | low |" in md and "sympathetic" in md
+    assert "| AV+SC | low |" in squash(md) and "sympathetic" in md
 
 
 def test_checks_table_replays_the_trainers_choice_of_deployed_check(tmp_path):
@@ -71,4 +72,4 @@ def test_checks_table_replays_the_trainers_choice_of_deployed_check(tmp_path):
     assert row["competent at episode"] == 40  # episode 30 misses the bar on merge failures
     assert row["deployed episode"] == 40  # the screened 0 / 0 at episode 50 cannot replace a full check
     assert row["deployed val C %"] == 2.0 and row["test low C %"] == 50.0
-    assert "| HV_SC-s0 | HV+SC | 5 | 3 | 40 | 40 |" in checks_markdown(checks_table(tmp_path))
+    assert "| HV_SC-s0 | HV+SC | 5 | 3 | 40 | 40 |" in squash(checks_markdown(checks_table(tmp_path)))

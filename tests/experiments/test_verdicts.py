@@ -5,6 +5,7 @@ from __future__ import annotations
 import pandas as pd
 
 from symco_sumo.experiments.verdicts import compare, verdicts, verdicts_markdown
+from tests.conftest import squash
 
 
 def row(group, mf, crash, *, half=2.0, experiment="settings", level="low", seeds=3, **extra):
@@ -82,7 +83,7 @@ def test_each_level_is_judged_and_missing_groups_are_left_out():
     got = by_hypothesis(t)
     assert set(got) == {("H1", "low"), ("H1", "high")}  # H2 lacks AV+SC and AV+E
     md = verdicts_markdown(t)
-    assert "### H1" in md and "### H2" not in md and md.count("| holds |") == 2
+    assert "### H1" in md and "### H2" not in md and squash(md).count("| holds |") == 2
     assert verdicts_markdown(table(row("AV+C", 3, 1))) == ""
 
 
@@ -95,5 +96,5 @@ def test_each_seed_gets_its_own_verdict():
     (v,) = verdicts(pooled, {0: seed0, 1: seed1, 2: seed2})
     assert v["verdict"] == "holds" and v["per seed"] == "s0 holds · s1 does not hold"
     md = verdicts_markdown(pooled, {0: seed0, 1: seed1})
-    assert "| per seed |" in md and "s1 does not hold" in md
+    assert "| per seed |" in squash(md) and "s1 does not hold" in md
     assert "per seed" not in verdicts(pooled)[0]  # no seed tables: no column
