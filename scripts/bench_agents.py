@@ -28,6 +28,7 @@ import torch
 
 from symco_sumo.agents import NETWORKS, DQNAgent, DQNConfig, UniformReplay
 from symco_sumo.agents.dqn import resolve_device
+from symco_sumo.agents.replay import Transition
 
 SIZES = {"cpu": (4, 10, 64, 16), "paper": (4, 10, 512, 64)}  # (C, T, H, W) as the env gives them
 N_ACTIONS = 5
@@ -52,15 +53,8 @@ def _fill(buf_owner: DQNAgent | UniformReplay, shape: tuple[int, ...], n: int, s
         nxt = np.concatenate([stacks[k][:, 1:], _random_frame(rng, shape)[:, None]], axis=1)
         ages[k] += 1
         end = ages[k] == 18
-        add(
-            stacks[k],
-            int(rng.integers(N_ACTIONS)),
-            float(rng.random()),
-            nxt,
-            False,
-            float(rng.uniform(0, 300)),
-            k,
-        )
+        add(Transition(stacks[k], int(rng.integers(N_ACTIONS)), float(rng.random()), nxt, False,
+                       float(rng.uniform(0, 300)), stream=k))
         stacks[k] = nxt
         if end:
             ages[k] = 0

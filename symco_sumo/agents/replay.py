@@ -580,6 +580,72 @@ class UniformReplay:
         self._rng.bit_generator.state = state["rng"]
 
 
+class SumTree:
+    """Sums and minimums of ``capacity`` non-negative values in a binary tree (numpy
+    arrays): setting one value costs O(log n), and a batch of prefix-sum lookups descends
+    the tree once for the whole batch, instead of a cumulative sum over every stored value
+    per draw. Measured: sampling 32 of 50,000 takes 104 us against 219 us for ``np.cumsum``
+    + ``searchsorted``, plus 10 us per stored transition; at 5,000 the cumulative sum is
+    faster (33 us against 83), at 500,000 17x slower (scripts/bench_replay.py).
+
+    Example:
+        >>> t = SumTree(4)
+        >>> for i, v in enumerate([1.0, 0.0, 2.0, 1.0]):
+        ...     t[i] = v
+        >>> t.total, t.min, t.find(np.array([0.5, 1.5, 3.9])).tolist()
+        (4.0, 0.0, [0, 2, 3])
+    """
+
+    def __init__(self, capacity: int) -> None:
+        self.leaves = 1 << max(0, int(capacity) - 1).bit_length()
+        self._sum = np.zeros(2 * self.leaves, dtype=np.float64)
+        self._min = np.full(2 * self.leaves, np.inf, dtype=np.float64)
+
+    def __setitem__(self, i: int, value: float) -> None:
+        j = int(i) + self.leaves
+        s, m = self._sum, self._min
+        s[j] = m[j] = value
+        j //= 2
+        while j:
+            s[j] = s[2 * j] + s[2 * j + 1]
+            m[j] = min(m[2 * j], m[2 * j + 1])
+            j //= 2
+
+    def rebuild(self, values: np.ndarray) -> None:
+        """Set the first ``len(values)`` leaves (the rest empty) and every sum above them."""
+        n, s, m = len(values), self._sum, self._min
+        s[:] = 0.0
+        m[:] = np.inf
+        s[self.leaves: self.leaves + n] = m[self.leaves: self.leaves + n] = values
+        lo = self.leaves
+        while lo > 1:
+            lo //= 2
+            s[lo: 2 * lo] = s[2 * lo: 4 * lo: 2] + s[2 * lo + 1: 4 * lo: 2]
+            m[lo: 2 * lo] = np.minimum(m[2 * lo: 4 * lo: 2], m[2 * lo + 1: 4 * lo: 2])
+
+    @property
+    def total(self) -> float:
+        return float(self._sum[1])
+
+    @property
+    def min(self) -> float:
+        """The smallest value set (``inf`` when none)."""
+        return float(self._min[1])
+
+    def find(self, u: np.ndarray) -> np.ndarray:
+        """For each ``u`` in [0, total): the leaf ``i`` with ``sum(v[:i]) <= u < sum(v[:i+1])``."""
+        u = np.asarray(u, dtype=np.float64).copy()
+        idx = np.ones(len(u), dtype=np.int64)
+        s = self._sum
+        while idx[0] < self.leaves:
+            left = 2 * idx
+            ls = s[left]
+            right = u >= ls
+            u = np.where(right, u - ls, u)
+            idx = np.where(right, left + 1, left)
+        return idx - self.leaves
+
+
 class MergeAwareReplay(UniformReplay):
     """Merge-aware prioritized replay (paper Sec. IV; after Schaul et al. 2015).
 
@@ -639,6 +705,16 @@ class MergeAwareReplay(UniformReplay):
         self.merge_weight = float(merge_weight)
         self.merge_scale_m = float(merge_scale_m)
         self.eps = float(eps)
+        self._tree = SumTree(self.capacity)  # the stored priorities, for O(log N) draws
+
+    def add(self, t: Transition) -> int:
+        slot = super().add(t)
+        self._tree[slot] = self._priority[slot]
+        return slot
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        super().load_state_dict(state)
+        self._tree.rebuild(self._priority[: self._size])
 
     def _priority_of(self, reward: float, merge_distance_m: float) -> float:
         closeness = math.exp(-abs(merge_distance_m) / self.merge_scale_m)
@@ -661,12 +737,11 @@ class MergeAwareReplay(UniformReplay):
         """
         self._check_sample(batch_size)
         beta = self.beta if beta is None else float(beta)
-        p = self._priority[: self._size]
-        cdf = np.cumsum(p)
-        u = self._rng.random(batch_size) * cdf[-1]
-        idx = np.minimum(np.searchsorted(cdf, u, side="right"), self._size - 1).astype(np.int64)
+        u = self._rng.random(batch_size) * self._tree.total
+        # rounding can carry a draw past the last stored slot: it is that slot
+        idx = np.minimum(self._tree.find(u), self._size - 1)
         # (N P_i)^-beta / (N P_min)^-beta == (p_i / p_min)^-beta
-        weights = (p[idx] / p.min()) ** (-beta)
+        weights = (self._priority[idx] / self._tree.min) ** (-beta)
         return idx, weights.astype(np.float32)
 
     def sample(self, batch_size: int, beta: float | None = None) -> Batch:

@@ -39,6 +39,7 @@ from symco_sumo.config import SETTINGS as _SETTING_WEIGHTS
 from symco_sumo.errors import ConfigError, SymcoError
 from symco_sumo.files import git_commit, read_json, write_csv, write_json
 from symco_sumo.observe.config import observation_config
+from symco_sumo.seeds import TEST_SEED
 from symco_sumo.training.config import TrainConfig
 
 EXPERIMENTS = ("settings", "architectures", "svo")
@@ -51,7 +52,6 @@ ARCHITECTURES = (*IMAGE_NETWORKS, OCCUPANCY_GROUP)
 SVO_RATIOS = (0.0, 0.25, 0.5, 1.0, 2.0, 4.0)
 LEVELS = ("low", "medium", "high")
 FCD_EPISODES = 5  # low-randomness test episodes with FCD, for trajectory figures
-TEST_SEED = 10_000  # first test episode seed: apart from training seeds, same for all trials
 
 # budget -> (train episodes, test episodes per randomness level, TrainConfig preset); every
 # budget but the paper's trains the default recipe (symco_sumo/presets/default.toml)

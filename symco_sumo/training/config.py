@@ -19,23 +19,16 @@ from symco_sumo.errors import is_int as _is_int
 from symco_sumo.observe.config import VelocityMapConfig
 from symco_sumo.presets import DEFAULT_PRESET, PRESETS, preset_changes  # noqa: F401 (PRESETS: re-exported)
 
+# the episode seeds, re-exported (symco_sumo.seeds is their one definition)
+from symco_sumo.seeds import TRAIN_SEED, VALIDATION_SEED, train_seed  # noqa: F401
+
 SCHEDULES = ("semi-sequential", "simultaneous")
 # which weights file of a run directory to deploy (symco_sumo.training.selection.policy_file)
 WEIGHTS = ("auto", "best", "latest", "disseminated")
-# Episode seeds. Training episode e of a run with seed s: TRAIN_SEED + s * 1_000_003 + e;
-# validation episode i: VALIDATION_SEED + i; `symco evaluate` starts at 10,000 by default.
-# The three sets are disjoint for any run shorter than 500,000 episodes.
-TRAIN_SEED = 1_000_000
-VALIDATION_SEED = 500_000
 # training options that did not pay, removed (docs/journal/README.md, "Removed features"),
 # with the defaults that saved configs hold them at
 REMOVED_FIELDS = {"demo_every": 0, "demo_policy": "formation", "demo_search_tries": 100, "explorers": 0,
                   "safe_exploration": False, "crash_terminal": "all"}
-
-
-def train_seed(run_seed: int, episode: int) -> int:
-    """The episode seed of training episode ``episode`` of a run with seed ``run_seed``."""
-    return TRAIN_SEED + run_seed * 1_000_003 + episode
 
 
 def default_network(observation_kind: str) -> str:

@@ -418,3 +418,28 @@ def test_next_masks_follow_the_bootstrap_state_and_are_checkpointed() -> None:
         mask_bits(np.ones(9, bool))
 
 
+
+
+def test_sum_tree_draws_what_a_cumulative_sum_draws() -> None:
+    """The merge-aware replay's sum tree gives the slots a cumulative sum over every stored
+    priority gives for the same uniform draws, through evictions and a checkpoint."""
+    from symco_sumo.agents.replay import SumTree
+
+    rng = np.random.default_rng(0)
+    buf = MergeAwareReplay(300, (1, 1, 2, 2), np.uint8, seed=0)
+    z = np.zeros((1, 1, 2, 2), np.uint8)
+    for k in range(700):  # wraps the ring twice
+        buf.add(Transition(z, 0, float(rng.normal()), z, True, merge_distance_m=float(rng.uniform(-100, 100))))
+    p = buf._priority[: len(buf)]
+    cdf = np.cumsum(p)
+    u = rng.random(5000) * cdf[-1]
+    expected = np.minimum(np.searchsorted(cdf, u, side="right"), len(buf) - 1)
+    np.testing.assert_array_equal(buf._tree.find(u), expected)
+    assert buf._tree.total == pytest.approx(cdf[-1], rel=1e-12) and buf._tree.min == p.min()
+    copy = MergeAwareReplay(300, (1, 1, 2, 2), np.uint8, seed=0)
+    copy.load_state_dict(buf.state_dict())
+    np.testing.assert_array_equal(copy._tree.find(u), expected)
+    np.testing.assert_array_equal(copy.sample(64).indices, buf.sample(64).indices)
+    t = SumTree(5)  # capacities that are not a power of two
+    t.rebuild(np.array([0.0, 3.0, 0.0, 1.0]))
+    assert t.leaves == 8 and t.total == 4.0 and t.min == 0.0 and t.find(np.array([0.0, 2.9, 3.0])).tolist() == [1, 1, 3]
