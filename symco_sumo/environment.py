@@ -65,6 +65,18 @@ from symco_sumo.sim.network import analyze_network
 from symco_sumo.snapshot import AV, Snapshot
 
 RENDER_MODES = ("rgb_array", "human")
+
+
+def _available_render_modes() -> list[str]:
+    """The render modes this machine can show: ``human`` (sumo-gui) needs a display, so a
+    headless machine's envs declare ``rgb_array`` only and Gymnasium's checker, which
+    opens one env per declared mode, passes there (``render_mode="human"`` still says
+    why it cannot start)."""
+    import sys
+
+    headless = sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+    return ["rgb_array"] if headless else list(RENDER_MODES)
+
 SUMO_SEED_LIMIT = 2**31 - 1  # SUMO parses --seed as a signed 32-bit integer
 
 
@@ -193,7 +205,7 @@ class MergeParallelEnv(ParallelEnv):
     requests it replaced in the episode.
     """
 
-    metadata = {"name": "symco_merge_v0", "render_modes": list(RENDER_MODES), "render_fps": 1,
+    metadata = {"name": "symco_merge_v0", "render_modes": _available_render_modes(), "render_fps": 1,
                 "is_parallelizable": True}
 
     def __init__(self, config: EnvConfig | None = None, *, render_mode: str | None = None, **options):
@@ -515,7 +527,7 @@ class MergeGymEnv(gym.Env):
     or a callable ``(snapshot, rows, levels) -> actions``.
     """
 
-    metadata = {"render_modes": list(RENDER_MODES), "render_fps": 1}
+    metadata = {"render_modes": _available_render_modes(), "render_fps": 1}
 
     def __init__(self, agent: str = "av_0", other_policy="idle", config: EnvConfig | None = None, *,
                  render_mode: str | None = None, **options):

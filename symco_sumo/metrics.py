@@ -15,7 +15,6 @@ docs/paper.md, "The authors' code").
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -63,14 +62,16 @@ class EpisodeMetrics:
         )
         dist = list(self._odometer_m.values())
 
+        # None where a metric is undefined (no merge, no vehicle of a role): a value that
+        # equals itself, so infos compare (PettingZoo's seed_test), and NaN in a DataFrame
         def mean(values):
-            return float(np.mean(values)) if values else math.nan
+            return float(np.mean(values)) if values else None
 
         return {
             "crashed": crashed,
             "merged": merged,
             "merge_failed": (not merged) or crashed_after_merge,
-            "time_to_merge_s": (self.merge_time_s - self.start_time_s) if self.merge_time_s is not None else math.nan,
+            "time_to_merge_s": (self.merge_time_s - self.start_time_s) if self.merge_time_s is not None else None,
             "distance_travelled_m": mean(dist),
             "mean_speed_av_mps": mean(self._speeds[AV]),
             "mean_speed_hv_mps": mean(self._speeds[HV]),

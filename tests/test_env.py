@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import symco_sumo
-from symco_sumo.errors import ConfigError, SimulationError
+from symco_sumo.errors import ConfigError
 from symco_sumo.sim.control import ACCELERATE, IDLE, LANE_LEFT, LANE_RIGHT
 from symco_sumo.snapshot import AV, MISSION
 
@@ -29,9 +29,18 @@ def test_gymnasium_checker(observation):
 
     env = gymnasium.make("symco_sumo/Merge-v0", observation=observation, disable_env_checker=True)
     try:
-        check_env(env.unwrapped, skip_render_check=True)
+        # with its defaults: the render check opens a second env in this process (TraCI)
+        check_env(env.unwrapped)
     finally:
         env.close()
+
+
+def test_pettingzoo_seed_test():
+    """Two envs of one seed in one process give the same episode, infos included."""
+    from pettingzoo.test import parallel_seed_test, seed_test
+
+    seed_test(lambda: symco_sumo.env(observation="kinematics"), num_cycles=20)  # the AEC view
+    parallel_seed_test(lambda: symco_sumo.parallel_env(observation="kinematics"), num_cycles=20)
 
 
 def test_same_seed_same_episode(make_env):
@@ -128,15 +137,27 @@ def test_mission_av_is_an_agent(make_env):
     assert sum(env.snapshot.role == AV) == 4
 
 
-def test_close_twice_and_one_libsumo_per_process(make_env):
+def test_a_second_simulation_in_a_process_runs_over_traci(make_env, recwarn):
+    """libsumo runs one simulation per process: a second env open at the same time falls
+    back to TraCI with one warning per process, and plays the same episode."""
+    import symco_sumo.sim.backend as backend
+
+    backend._FELL_BACK.clear()
     a = make_env()
     a.reset(seed=0)
-    b = make_env()
-    with pytest.raises(SimulationError, match="one simulation per process"):
-        b.reset(seed=0)
+    b, c = make_env(), make_env()
+    b.reset(seed=0)
+    c.reset(seed=0)
+    assert (a.backend.backend, b.backend.backend, c.backend.backend) == ("libsumo", "traci", "traci")
+    assert [str(w.message) for w in recwarn if "TraCI instead" in str(w.message)] and len(
+        [w for w in recwarn if "TraCI instead" in str(w.message)]) == 1
+    while a.agents:
+        a.step({x: IDLE for x in a.agents})
+        b.step({x: IDLE for x in b.agents})
+    assert a.last_metrics == b.last_metrics
+    c.close()
     a.close()
-    a.close()
-    b.reset(seed=0)  # now it may start
+    a.close()  # twice is fine
     b.close()
 
 

@@ -1,6 +1,5 @@
 """Episode metrics on hand-made snapshot sequences."""
 
-import math
 
 import pytest
 
@@ -47,7 +46,7 @@ def test_never_merged():
     for t in range(3):
         m.update(snap(float(t)))
     r = m.result()
-    assert not r["merged"] and r["merge_failed"] and math.isnan(r["time_to_merge_s"])
+    assert not r["merged"] and r["merge_failed"] and r["time_to_merge_s"] is None
 
 
 def test_distance_counts_vehicles_that_left():

@@ -189,24 +189,48 @@ def test_cli_trains_over_networks_and_evaluates_each(tmp_path):
         assert not (tmp_path / "bad").exists()
 
 
-def test_cross_scenario_table_has_a_row_per_network_and_policy_and_resumes(tmp_path, monkeypatch, capsys):
-    import runpy
-    import sys
+def test_cross_scenario_table_has_a_row_per_network_and_policy_and_resumes(tmp_path):
+    """`symco evaluate --baselines`: the learned policy beside the idle and cooperative rows
+    on each network; a rerun with the same --out plays nothing."""
     from pathlib import Path
 
-    script = Path(__file__).resolve().parents[1] / "scripts" / "cross_scenario.py"
+    from tests.markdown_rows import md_rows
+
     model = Path(__file__).resolve().parents[1] / "models" / "archive" / "sc_hv_sim_w05_polyak_v2.pt"
-    argv = ["cross_scenario.py", "--checkpoint", str(model), "--networks", "merge_2lane", "merge_paper",
-            "--episodes", "1", "--out", str(tmp_path)]
-    monkeypatch.setattr(sys, "argv", argv)
-    runpy.run_path(str(script), run_name="__main__")
+    args = ("evaluate", "--baselines", "--checkpoint", model, "--networks", "merge_2lane", "merge_paper",
+            "--episodes", "1", "--out", tmp_path)
+    r = run_symco(*args)
+    assert r.returncode == 0, r.stderr
     table = pd.read_csv(tmp_path / "cross_scenario.csv")
     assert list(table["network"]) == ["merge_2lane"] * 3 + ["merge_paper"] * 3
     assert list(table["role"].fillna("")) == ["", "", "held out", "", "", "train"]
-    capsys.readouterr()
-    runpy.run_path(str(script), run_name="__main__")  # every row is there: nothing is rerun
-    assert "crashed" not in capsys.readouterr().out.replace("crashed %", "")
+    assert list(table.columns) == ["network", "premise", "policy", "shield", "role", "episodes", "crashed_pct",
+                                   "crashed_ci_low", "crashed_ci_high", "merge_failed_pct", "merge_failed_ci_low",
+                                   "merge_failed_ci_high", "distance_travelled_m", "shield_replaced_per_episode"]
+    rows = md_rows((tmp_path / "cross_scenario.md").read_text())
+    assert [(row["network"], row["policy"], row["role"]) for row in rows] == [
+        (net, policy, role) for net, role in (("merge_2lane", "held out"), ("merge_paper", "train"))
+        for policy, role in (("idle", ""), ("cooperative (scripted)", ""),
+                             ("learned sc_hv_sim_w05_polyak_v2.pt", role))]
+    assert list(rows[0]) == ["network", "premise", "policy", "shield", "role", "crashed % [95 % CI]",
+                             "merge failed % [95 % CI]", "distance m", "replaced"]
+    r = run_symco(*args)  # every row is there: nothing is rerun
+    assert r.returncode == 0, r.stderr
+    assert "crashed" not in r.stdout.replace("crashed %", "")
     assert len(pd.read_csv(tmp_path / "cross_scenario.csv")) == 6
+    # bad input: one line, exit 2, nothing written
+    for extra, needle in ((("--policy", "idle"), "not allowed with argument --checkpoint"),
+                          (("--fcd-output", tmp_path / "fcd"), "--fcd-output"),
+                          (("--networks", "nowhere"), "nowhere")):
+        r = run_symco("evaluate", "--baselines", "--checkpoint", model, *extra, "--episodes", "1",
+                      "--out", tmp_path / "bad")
+        assert r.returncode == 2 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
+        assert not (tmp_path / "bad").exists()
+    r = run_symco("evaluate", "--baselines", "--policy", "idle", "--out", tmp_path / "bad")
+    assert r.returncode == 2 and "--baselines: give one or more --checkpoint" in r.stderr
+    r = run_symco("evaluate", "--checkpoint", model, "--checkpoint", model, "--out", tmp_path / "bad")
+    assert r.returncode == 2 and "--checkpoint: one without --baselines" in r.stderr
+    assert not (tmp_path / "bad").exists()
 
 
 def test_avs_keep_the_lane_speed_limit_on_a_slow_network(tmp_path, make_env):

@@ -191,11 +191,10 @@ def test_episode_statistics_wrappers_run_to_two_episode_ends(gym_env, wrapper):
         assert env.get_episode_lengths() == [int(e["l"]) for e in ends]
 
 
-def test_dummy_vec_env_cannot_hold_two_libsumo_envs(sb3):
-    """The documented limitation: one libsumo simulation per process."""
+def test_dummy_vec_env_holds_two_envs_in_one_process(sb3):
+    """A DummyVecEnv of two: the second env runs SUMO over TraCI (libsumo: one simulation
+    per process), and both step."""
     from stable_baselines3.common.env_util import make_vec_env
-
-    from symco_sumo.errors import SimulationError
 
     def make_env():
         import gymnasium
@@ -206,8 +205,10 @@ def test_dummy_vec_env_cannot_hold_two_libsumo_envs(sb3):
 
     vec = make_vec_env(make_env, n_envs=2)
     try:
-        with pytest.raises(SimulationError, match="one simulation per process"):
-            vec.reset()
+        obs = vec.reset()
+        assert obs.shape[0] == 2
+        _, rewards, _, _ = vec.step(np.array([1, 1]))
+        assert rewards.shape == (2,)
     finally:
         vec.close()
 

@@ -114,7 +114,7 @@ class DQNConfig:
     """One of "auto" (CUDA when available), "cpu" or "cuda"."""
     ensemble: int = 1
     """Members of a deployed ensemble (``symco_sumo.agents.ensemble``, made by
-    ``scripts/make_ensemble.py``): several trained networks acting on their combined
+    ``symco ensemble``): several trained networks acting on their combined
     Q-values. 1 = one network, the only value that trains."""
     ensemble_combine: str = "normalized"
     """How an ensemble combines its members' Q-values: ``normalized`` (each member's

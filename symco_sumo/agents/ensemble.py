@@ -17,7 +17,7 @@ An ensemble is a :class:`~symco_sumo.agents.dqn.DQNAgent` whose ``DQNConfig.ense
 its member count and whose network is a :class:`QEnsemble`, saved and loaded like any
 other checkpoint, so ``symco evaluate``, ``render`` and the scripts play it unchanged. It
 acts; it does not learn (``train_step`` and warm starts refuse it).
-``scripts/make_ensemble.py`` builds one from kept networks.
+``symco ensemble`` builds one from kept networks.
 """
 
 from __future__ import annotations

@@ -1,4 +1,5 @@
-"""The ``symco`` command: one module per subcommand, each a thin shell over the package.
+"""The ``symco`` command: one module per subcommand, each a thin shell over the package
+(``python -m symco_sumo`` is the same command; ``symco --version`` names the release).
 
 Errors a user can fix (a bad value, a missing or unreadable file, a path that cannot be
 written) print one line naming the file or field and exit with status 2, without a
@@ -20,14 +21,30 @@ EXIT_USAGE = 2
 EXIT_INTERRUPTED = 130
 
 
+def version() -> str:
+    """``symco-sumo <version>``: the installed distribution's version (importlib.metadata),
+    else the package's own ``__version__`` (a checkout that was never installed)."""
+    from importlib.metadata import PackageNotFoundError
+    from importlib.metadata import version as installed
+
+    try:
+        number = installed("symco-sumo")
+    except PackageNotFoundError:
+        from symco_sumo import __version__ as number
+    return f"symco-sumo {number}"
+
+
 def build_parser() -> argparse.ArgumentParser:
     from symco_sumo.commands import (
+        ensemble,
         evaluate,
         experiment,
+        export,
         generate,
         inspect,
         render,
         scenarios,
+        select,
         simulate,
         train,
     )
@@ -36,9 +53,12 @@ def build_parser() -> argparse.ArgumentParser:
         prog="symco",
         description="SymCoDrive on SUMO: altruistic AVs merging a mission vehicle into mixed traffic.",
     )
+    parser.add_argument("--version", action="version", version=version(),
+                        help="print symco-sumo and its version, and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
-    for module in (scenarios, inspect, generate, simulate, render, train, evaluate, experiment):
+    for module in (scenarios, inspect, generate, simulate, render, train, evaluate, select, ensemble, export,
+                   experiment):
         module.register(sub)
     return parser
 

@@ -146,7 +146,7 @@ def shield_note(config) -> str:
 
 def shield_options(args, default: dict | None = None) -> dict:
     """The EnvConfig shield fields of a command line, over those of ``default`` (e.g. a
-    checkpoint's :func:`~symco_sumo.commands.evaluate.checkpoint_env`; other keys ignored)."""
+    checkpoint's :func:`~symco_sumo.training.checkpoints.checkpoint_env`; other keys ignored)."""
     out = {k: default[k] for k in ("shield", "shield_margin_m") if default and k in default}
     if args.shield is not None:
         out["shield"] = args.shield

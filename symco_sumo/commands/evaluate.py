@@ -1,4 +1,5 @@
-"""``symco evaluate``: a checkpoint (greedy in every AV) or a scripted policy, with 95 % CIs."""
+"""``symco evaluate``: a checkpoint (greedy in every AV) or a scripted policy, with 95 % CIs;
+``--baselines``: the cross-network table (:func:`symco_sumo.evaluation.cross_network`)."""
 
 from __future__ import annotations
 
@@ -20,11 +21,11 @@ from symco_sumo.commands.common import (
     shield_note,
     shield_options,
 )
-from symco_sumo.errors import CheckpointError, SymcoError
+from symco_sumo.errors import ConfigError, SymcoError
 from symco_sumo.policies import POLICIES
+from symco_sumo.seeds import TEST_SEED
 from symco_sumo.training.config import WEIGHTS
 
-TEST_SEED = 10_000  # first test seed: apart from the training and validation seeds
 WEIGHT_NOTES = {
     "best.pt": "the network that scored best on the validation seeds",
     "policy.pt": "the learner's network when training stopped",
@@ -37,11 +38,14 @@ def register(sub) -> None:
         "evaluate",
         help="evaluate a checkpoint or a scripted policy; metrics with 95%% CIs",
         description="Greedy policy (or a scripted one) in every AV; writes episodes.csv, summary.csv "
-        "and summary.md (crash %, merge-failed %, distance travelled, with 95 % CIs).",
+        "and summary.md (crash %, merge-failed %, distance travelled, with 95 % CIs). With --baselines: "
+        "the cross-network table instead, each --checkpoint beside idle AVs and the scripted cooperative "
+        "formation on each network, the same seeds (OUT/cross_scenario.csv and cross_scenario.md).",
     )
     src = p.add_mutually_exclusive_group()
-    src.add_argument("--checkpoint", default=None, metavar="PATH",
-                     help="a run directory, or a weights file (best.pt, policy.pt, checkpoint.pt, models/*.pt)")
+    src.add_argument("--checkpoint", action="append", default=None, metavar="PATH",
+                     help="a run directory, or a weights file (best.pt, policy.pt, checkpoint.pt, models/*.pt); "
+                          "repeat it with --baselines for several policies in one table")
     src.add_argument("--policy", choices=POLICIES, default=None, help="a scripted policy")
     add_scenario_args(p, networks_help=(
         "evaluate on each of these networks in turn, --episodes each on the same seeds (shipped names, "
@@ -63,110 +67,54 @@ def register(sub) -> None:
     p.add_argument("--out", required=True, metavar="DIR", help="output directory")
     add_fcd_args(p)
     add_quiet(p)
+    g = p.add_argument_group("cross-network table (--baselines)")
+    g.add_argument("--baselines", action="store_true",
+                   help="write the cross-network table: each --checkpoint (greedy, its observation and shield "
+                        "as trained) beside idle AVs and the scripted cooperative formation on each network of "
+                        "--networks (or the --scenario / --net given; default: every shipped scenario), "
+                        "--episodes each on the same seeds, with 95 %% CIs, each network's role for the "
+                        "checkpoint's run and a generated network's premise verdict; OUT/cross_scenario.csv is "
+                        "rewritten after every row and a rerun with the same --out skips the rows it holds")
+    g.add_argument("--no-scripted", action="store_true",
+                   help="with --baselines: leave out the idle and cooperative rows (the checkpoints alone)")
+    g.add_argument("--scripted-shield", action="store_true",
+                   help="with --baselines: run the idle and cooperative rows with the safety shield too "
+                        "(docs/scenario.md; default off); --shield / --no-shield set the checkpoints' shield")
     p.set_defaults(func=run)
 
 
-def checkpoint_train_config(ckpt: Path):
-    """The training config a checkpoint was made with: the one a shipped model carries
-    (``models/*.pt``), else its run's config.json (beside it, or one folder up for a kept
-    ``policies/policy_<episode>.pt``), else the default training config."""
-    from symco_sumo.agents.dqn import read_checkpoint
-    from symco_sumo.files import read_json
-    from symco_sumo.training import TrainConfig
+def run_baselines(args) -> int:
+    """``--baselines``: the cross-network table."""
+    import functools
 
-    embedded = read_checkpoint(ckpt).get("train_config")
-    run_cfg = ckpt.parent / "config.json"
-    if ckpt.parent.name == "policies" and not run_cfg.exists():
-        run_cfg = ckpt.parent.parent / "config.json"
-    if embedded is not None:
-        return TrainConfig.from_dict(embedded)
-    if run_cfg.exists():
-        data = read_json(run_cfg, "run config")
-        return TrainConfig.from_dict(data.get("config", {}) if isinstance(data, dict) else data)
-    return TrainConfig()
+    from symco_sumo.evaluation import cross_network
+    from symco_sumo.scenarios import expand_networks, shipped_scenarios
 
-
-def checkpoint_env(ckpt: Path) -> dict:
-    """The observation, reward and shield a checkpoint was trained with, as EnvConfig
-    fields: ``MergeParallelEnv(networks=..., randomness=..., **checkpoint_env(ckpt))`` plays
-    the network in the env it learned in."""
-    env = checkpoint_train_config(ckpt).env
-    return {"observation": env.observation, "reward": env.reward, "shield": env.shield,
-            "shield_margin_m": env.shield_margin_m}
-
-
-def checkpoint_networks(ckpt: Path) -> dict:
-    """The networks a checkpoint's run trained (``train``) and validated (``validate``) on;
-    for an ensemble (``scripts/make_ensemble.py``), those of any of its members."""
-    from symco_sumo.agents.dqn import read_checkpoint
-
-    members = read_checkpoint(ckpt).get("members")
-    if members:
-        return {key: tuple(dict.fromkeys(n for m in members for n in m[key]))
-                for key in ("train_networks", "validate_networks")}
-    train = checkpoint_train_config(ckpt)
-    return {"train_networks": train.train_networks, "validate_networks": train.validate_networks}
-
-
-def network_role(name: str, trained: dict | None) -> str:
-    """``train``, ``validate`` or ``held out``: what a checkpoint's run did with a network."""
-    if trained is None:
-        return ""
-    from symco_sumo.errors import ScenarioError
-    from symco_sumo.scenarios import same_network
-
-    def among(names) -> bool:
-        for other in names:
-            try:
-                if same_network(name, other):
-                    return True
-            except ScenarioError:  # a network of the run that is not on this machine
-                continue
-        return False
-
-    if among(trained["train_networks"]):
-        return "train"
-    if among(trained["validate_networks"]):
-        return "validate"
-    return "held out"
-
-
-def per_network(df, trained: dict | None):
-    """One row per network: crashed and merge-failed % with 95 % intervals, and its role."""
-    import pandas as pd
-
-    from symco_sumo.rollout import wilson_pct
-
-    rows = []
-    for name, part in df.groupby("network", sort=False):
-        row = {"network": name, "role": network_role(name, trained), "episodes": len(part)}
-        for col in ("crashed", "merge_failed"):
-            row[f"{col}_pct"], row[f"{col}_ci95_low"], row[f"{col}_ci95_high"] = wilson_pct(part[col].astype(float))
-        rows.append(row)
-    return pd.DataFrame(rows)
-
-
-def per_network_markdown(table) -> str:
-    lines = ["| network | role | episodes | crashed % [95 % CI] | merge failed % [95 % CI] |",
-             "|---|---|---|---|---|"]
-    for r in table.itertuples(index=False):
-        lines.append(f"| {r.network} | {r.role} | {r.episodes} | {r.crashed_pct:.1f} [{r.crashed_ci95_low:.1f}, "
-                     f"{r.crashed_ci95_high:.1f}] | {r.merge_failed_pct:.1f} [{r.merge_failed_ci95_low:.1f}, "
-                     f"{r.merge_failed_ci95_high:.1f}] |")
-    return "\n".join(lines) + "\n"
-
-
-def _check_shapes(env, agent, ckpt: Path) -> None:
-    """A network that observes another shape than the env gives is refused, naming the file
-    (say a weights file copied away from the run whose config.json says how it observed)."""
-    from symco_sumo.agents.networks import stack_shape
-
-    env_shape = stack_shape(env.observation_space(env.possible_agents[0]).shape)
-    if tuple(env_shape) != tuple(agent.obs_shape):
-        env.close()
-        raise CheckpointError(f"{ckpt}: its network observes {tuple(agent.obs_shape)}, the evaluation env "
-                              f"gives {tuple(env_shape)}; the file carries no training config and no run "
-                              "config.json is beside it (keep it in its run directory, or in its policies/)")
+    if not args.checkpoint:
+        raise ConfigError("--baselines: give one or more --checkpoint PATH (the policies beside the scripted rows)")
+    if args.fcd_output or args.fcd_format:
+        raise ConfigError("--baselines: --fcd-output and --fcd-format are for one policy's episodes; "
+                          "drop --baselines to record them")
+    if args.routes or args.main_route or args.ramp_edge:
+        raise ConfigError("--baselines: --routes, --main-route and --ramp-edge apply to one network; put them "
+                          "in a scenario.toml beside its .net.xml and give that file")
+    opts = env_options(args)
+    if opts["networks"]:
+        networks = opts["networks"]
+    elif args.net or args.scenario:
+        networks = expand_networks([args.net or args.scenario], args.generated_dir)
+    else:
+        networks = tuple(shipped_scenarios())
+    env = {k: v for k, v in opts.items() if k not in ("networks", "scenario", "net_path", "routes_path", "main_route",
+                                                       "ramp_edge", "randomness", "reward", "shield",
+                                                       "shield_margin_m")}
+    csv, md = cross_network(args.checkpoint, networks, Path(args.out), episodes=args.episodes, seed=args.seed,
+                            randomness=args.randomness, weights=args.weights, env=env, reward=opts.get("reward"),
+                            scripted_rows=not args.no_scripted, scripted_shield=args.scripted_shield,
+                            shield=args.shield, shield_margin_m=args.shield_margin_m,
+                            log=functools.partial(print, flush=True))
+    print(f"wrote {csv} and {md}")
+    return 0
 
 
 def run(args) -> int:
@@ -175,15 +123,27 @@ def run(args) -> int:
     from symco_sumo.files import write_csv, write_text
     from symco_sumo.rollout import run_episodes, scripted, summarize, summary_markdown
 
+    if args.baselines:
+        return run_baselines(args)
+    if args.no_scripted or args.scripted_shield:
+        raise ConfigError("--no-scripted and --scripted-shield: only with --baselines")
     if bool(args.checkpoint) == bool(args.policy):
         raise SymcoError("give exactly one of --checkpoint PATH or --policy NAME")
+    if args.checkpoint and len(args.checkpoint) > 1:
+        raise ConfigError(f"--checkpoint: one without --baselines, got {len(args.checkpoint)}")
     opts = env_options(args)
     fcd_dir, fcd_format = fcd_options(args)
     trained = None
     if args.checkpoint:
         from symco_sumo.training import greedy_policy, policy_file, run_status
+        from symco_sumo.training.checkpoints import (
+            check_shapes,
+            checkpoint_env,
+            checkpoint_networks,
+        )
 
-        ckpt = policy_file(args.checkpoint, args.weights)
+        (checkpoint,) = args.checkpoint
+        ckpt = policy_file(checkpoint, args.weights)
         trained = checkpoint_env(ckpt) | checkpoint_networks(ckpt)
         opts["observation"] = trained["observation"]
         if args.setting is None:
@@ -191,7 +151,7 @@ def run(args) -> int:
         opts |= shield_options(args, trained)
         policy, agent = greedy_policy(ckpt, device=args.device)
         name = f"checkpoint {ckpt}" + (f" ({WEIGHT_NOTES[ckpt.name]})" if ckpt.name in WEIGHT_NOTES else "")
-        state = run_status(ckpt.parent) if Path(args.checkpoint).is_dir() else None
+        state = run_status(ckpt.parent) if Path(checkpoint).is_dir() else None
         if state is not None and state.get("status", "complete") != "complete":
             print(f"note: {ckpt.parent} is an unfinished run ({state.get('status')} at episode "
                   f"{state['episode']} of {state.get('episodes', '?')}); evaluating {ckpt.name}")
@@ -203,7 +163,7 @@ def run(args) -> int:
         name = f"policy {args.policy}"
     env = MergeParallelEnv(fcd_dir=fcd_dir, **opts)
     if trained is not None:
-        _check_shapes(env, agent, ckpt)
+        check_shapes(env, agent, ckpt)
     pool = opts["networks"] or (None,)
     files = ["episodes.csv", "summary.csv", "summary.md"] + (["networks.csv", "networks.md"] if opts["networks"] else [])
     try:
@@ -222,6 +182,8 @@ def run(args) -> int:
     write_text(out / "summary.md", summary_markdown(summary))
     write_csv(out / "episodes.csv", df)
     if opts["networks"]:
+        from symco_sumo.evaluation import per_network, per_network_markdown
+
         table = per_network(df, trained)
         write_csv(out / "networks.csv", table)
         write_text(out / "networks.md", per_network_markdown(table))

@@ -91,8 +91,8 @@ def run(args) -> int:
         raise SymcoError("--format mp4 needs imageio-ffmpeg (pip install imageio-ffmpeg); or use --format gif")
     opts = env_options(args)
     if args.checkpoint:
-        from symco_sumo.commands.evaluate import checkpoint_env
         from symco_sumo.training import greedy_policy, policy_file
+        from symco_sumo.training.checkpoints import checkpoint_env
 
         ckpt = policy_file(args.checkpoint)
         trained = checkpoint_env(ckpt)

@@ -1,7 +1,8 @@
 """Ship an experiment's deployed networks: each group's lowest-seed finished trial's
 ``model.pt`` (half precision, with its training config) copied under a models folder
 as ``<trial>_seed<k>.pt`` (``HV_SC-s0`` -> ``hv_sc_seed0.pt``), with a ``README.md``
-card listing every file: its trial, training episodes, commit and test results.
+card listing every file: its trial, training episodes, commit and test results (written
+by :func:`symco_sumo.cards.card_text`, as every model card is).
 
 ``symco evaluate --checkpoint models/settings/hv_sc_seed0.pt`` runs such a file as it
 runs any deployed model.
@@ -15,8 +16,10 @@ from pathlib import Path
 
 import pandas as pd
 
+from symco_sumo.cards import card_text
 from symco_sumo.experiments.tables import GROUP_ORDER, load_episodes, results_table
 from symco_sumo.files import atomic_write, read_json, write_text
+from symco_sumo.markdown import table
 
 
 def model_name(trial: str) -> str:
@@ -45,11 +48,7 @@ def export_models(out, dest) -> list[Path]:
         return []
     dest.mkdir(parents=True, exist_ok=True)
     episodes = load_episodes(out)
-    lines = [f"# Deployed networks of `{out}`", "",
-             "Each group's lowest-seed trial, half precision, with its training config "
-             f"(`symco plot {out} --models {dest}` remakes this folder). Test results: crashed % / "
-             "merge failed % of that seed's test episodes at each randomness level.", "",
-             "| file | trial | train episodes | commit | test C % / MF % |", "|---|---|---|---|---|"]
+    rows = []
     written = []
     order = [g for g in GROUP_ORDER if g in chosen] + sorted(g for g in chosen if g not in GROUP_ORDER)
     for group in order:
@@ -63,9 +62,14 @@ def export_models(out, dest) -> list[Path]:
         tests = "; ".join(
             f"{r['randomness']} {r['C %']:.1f} / {r['MF %']:.1f} ({int(r['episodes'])})"
             for _, r in results_table(mine).iterrows()) if not mine.empty else "not evaluated"
-        lines.append(f"| `{dst.name}` | {group} seed {seed} | {record.get('train_episodes')} "
-                     f"| {record.get('commit', 'not recorded')} | {tests} |")
-    written.append(write_text(dest / "README.md", "\n".join(lines) + "\n"))
+        rows.append({"file": f"`{dst.name}`", "trial": f"{group} seed {seed}",
+                     "train episodes": str(record.get("train_episodes")),
+                     "commit": str(record.get("commit", "not recorded")), "test C % / MF %": tests})
+    text = card_text(f"Deployed networks of `{out}`", [
+        "Each group's lowest-seed trial, half precision, with its training config "
+        f"(`symco plot {out} --models {dest}` remakes this folder). Test results: crashed % / "
+        "merge failed % of that seed's test episodes at each randomness level.", "", table(rows)])
+    written.append(write_text(dest / "README.md", text))
     return written
 
 

@@ -28,6 +28,8 @@ per-vehicle subscriptions, which SUMO evaluates on every 0.1 s step.
 
 from __future__ import annotations
 
+import contextlib
+import io
 import itertools
 import math
 import os
@@ -42,6 +44,7 @@ from symco_sumo.sim.network import NetworkInfo
 from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
 
 _ACTIVE_LIBSUMO: list = []  # the one live libsumo backend of this process, if any
+_FELL_BACK: list = []  # a backend of this process has fallen back to TraCI (warned once)
 _LABELS = itertools.count()
 
 
@@ -107,14 +110,9 @@ class SumoBackend:
         self._mission_row: int | None = None  # row of the mission vehicle in _static_ids
         self._collided: set[str] = set()
         self.collisions: list[tuple[str, str]] = []
-        m = self._mod if backend == "libsumo" else self._mod.constants
-        self._const = m
-        self._vars = (m.VAR_POSITION, m.VAR_ANGLE, m.VAR_SPEED, m.VAR_ACCELERATION,
-                      m.VAR_LANE_ID, m.VAR_LANE_INDEX, m.VAR_DISTANCE, m.VAR_TYPE)
-        # "auto": getter calls in process (libsumo), one subscription over a socket (traci)
-        if reader == "auto":
-            reader = "calls" if backend == "libsumo" else "subscription"
+        self._reader_auto = reader == "auto"
         self.reader = reader
+        self._set_module(backend)
         self._armed = False
         self._type_cache: dict[str, tuple] = {}
         self._vtype: dict[str, str] = {}  # vehicle id -> vType id, this episode
@@ -123,6 +121,33 @@ class SumoBackend:
         self._ctx_range = info.frame.length + 1000.0
         self._last_accel: dict[str, float] = {}  # acceleration at the previous snapshot
         self._last_snapshot: Snapshot | None = None
+
+    def _set_module(self, backend: str) -> None:
+        self.backend = backend
+        self._mod = _sumo_module(backend)
+        m = self._mod if backend == "libsumo" else self._mod.constants
+        self._const = m
+        self._vars = (m.VAR_POSITION, m.VAR_ANGLE, m.VAR_SPEED, m.VAR_ACCELERATION,
+                      m.VAR_LANE_ID, m.VAR_LANE_INDEX, m.VAR_DISTANCE, m.VAR_TYPE)
+        # "auto": getter calls in process (libsumo), one subscription over a socket (traci)
+        if self._reader_auto:
+            self.reader = "calls" if backend == "libsumo" else "subscription"
+
+    def _fall_back_to_traci(self) -> None:
+        """libsumo runs one simulation per process: a second one open at the same time
+        (a Gymnasium checker's second env, a DummyVecEnv, an in-process eval env) runs
+        SUMO over TraCI instead, the same simulation through a socket. Warned once per
+        process."""
+        import warnings
+
+        if not _FELL_BACK:
+            warnings.warn(
+                "libsumo runs one simulation per process and one is already open here: this "
+                "environment runs SUMO over TraCI instead (the same episodes, slower per step); for "
+                "speed give each environment its own process (SubprocVecEnv, AsyncVectorEnv)",
+                RuntimeWarning, stacklevel=4)
+            _FELL_BACK.append(True)
+        self._set_module("traci")
 
     def use_network(self, info: NetworkInfo, extra_routes: Path | None = None) -> None:
         """Run the next episodes on another analysed network (a pool's draw): the next
@@ -192,13 +217,9 @@ class SumoBackend:
             _require_display()  # before anything starts: fail fast, not after TraCI's retries
         import sumolib
 
+        if self.backend == "libsumo" and _ACTIVE_LIBSUMO and _ACTIVE_LIBSUMO[0] is not self:
+            self._fall_back_to_traci()
         if self.backend == "libsumo":
-            if _ACTIVE_LIBSUMO and _ACTIVE_LIBSUMO[0] is not self:
-                raise SimulationError(
-                    "libsumo runs one simulation per process and one is already open here; "
-                    "close() the other environment first, run this one in another process, "
-                    "or use backend='traci'"
-                )
             binary = sumolib.checkBinary("sumo")
             self._mod.start([binary, *args])
             self._conn = self._mod
@@ -207,7 +228,9 @@ class SumoBackend:
             binary = sumolib.checkBinary("sumo-gui" if self.gui else "sumo")
             self._label = f"symco-{os.getpid()}-{next(_LABELS)}"
             extra = ["--start", "--quit-on-end"] if self.gui else []
-            self._mod.start([binary, *args, *extra], label=self._label)
+            # traci prints " Retrying in 1 seconds" while SUMO starts up: not the user's output
+            with contextlib.redirect_stdout(io.StringIO()):
+                self._mod.start([binary, *args, *extra], label=self._label)
             self._conn = self._mod.getConnection(self._label)
 
     def close(self) -> None:

@@ -152,7 +152,7 @@ class TrainConfig:
         need(isinstance(self.dqn, DQNConfig), "dqn", "a DQNConfig")
         if self.dqn.ensemble != 1:
             raise ConfigError(f"TrainConfig.dqn.ensemble: expected 1, got {self.dqn.ensemble} (an ensemble, "
-                              "scripts/make_ensemble.py, acts but does not train)")
+                              "symco ensemble, acts but does not train)")
         if self.validate_networks and not self.env.networks:
             clash = [f for f in ("main_route", "ramp_edge", "routes_path") if getattr(self.env, f) is not None]
             if clash:

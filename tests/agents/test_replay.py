@@ -428,7 +428,7 @@ def test_sum_tree_draws_what_a_cumulative_sum_draws() -> None:
     rng = np.random.default_rng(0)
     buf = MergeAwareReplay(300, (1, 1, 2, 2), np.uint8, seed=0)
     z = np.zeros((1, 1, 2, 2), np.uint8)
-    for k in range(700):  # wraps the ring twice
+    for _ in range(700):  # wraps the ring twice
         buf.add(Transition(z, 0, float(rng.normal()), z, True, merge_distance_m=float(rng.uniform(-100, 100))))
     p = buf._priority[: len(buf)]
     cdf = np.cumsum(p)

@@ -1,21 +1,25 @@
-"""`scripts/reselect.py` in a subprocess: a run's best checks replayed on other networks,
-ranked by the in-run rule; resumable; bad input is one line."""
+"""`symco select` (symco_sumo.training.reselect): a run's best checks replayed on other
+networks, ranked by the in-run rule; resumable; bad input is one line."""
 
+import re
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import pandas as pd
+import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-SCRIPT = ROOT / "scripts" / "reselect.py"
+from symco_sumo.errors import ConfigError
+from symco_sumo.training import reselect as mod
+from tests.conftest import run_symco
+from tests.markdown_rows import md_rows
+
+ROOT = Path(__file__).resolve().parents[2]
 MODEL = ROOT / "models" / "archive" / "sc_hv_sim_w05_polyak_v2.pt"  # trained on merge_paper alone
+CELLS = ("rank", "episode", "weights", "crashed %", "merge failed %", "worst network (merge failed %)")
 
 
-def reselect(*args):
-    return subprocess.run([sys.executable, str(SCRIPT), *map(str, args)], capture_output=True, text=True,
-                          timeout=300, cwd=ROOT)
+def select(*args):
+    return run_symco("select", *args, cwd=ROOT)
 
 
 def _run(tmp_path):
@@ -30,35 +34,43 @@ def _run(tmp_path):
     return run
 
 
+def _cells(row, n=8):
+    """The first ``n`` cells of a ranked row (rank .. mean excess)."""
+    return list(row.values())[:n]
+
+
 def test_the_best_kept_checks_are_replayed_and_ranked(tmp_path):
     run, out = _run(tmp_path), tmp_path / "out"
-    r = reselect("--run", run, "--networks", "merge_2lane", "merge_curve", "--episodes", 1, "--top", 2, "--out", out)
+    r = select("--run", run, "--networks", "merge_2lane", "merge_curve", "--episodes", 1, "--top", 2, "--out", out,
+               "--quiet")
     assert r.returncode == 0, r.stderr
     rows = pd.read_csv(out / "reselect.csv")
     # episode 100 scored best in the run but was not kept; 150 (0.1) then 50 (0.3)
     assert list(rows["episode"]) == [150, 150, 50, 50]
     assert list(rows["network"]) == ["merge_2lane", "merge_curve"] * 2
     assert set(rows["episodes"]) == {1}
-    table = (out / "reselect.md").read_text()
+    text = (out / "reselect.md").read_text()
+    table = md_rows(text)
     # the same weights on the same seeds: a tie, which the earlier episode wins
-    assert table.index("| 1 | 50 |") < table.index("| 2 | 150 |")
-    assert "| 1 | 50 | " in table and "10.0 / 0.0 |" in table  # the run's own check of episode 150
+    assert [(t["rank"], t["episode"]) for t in table] == [("1", "50"), ("2", "150")]
+    assert table[1]["run's own check (crashed / merge failed %)"] == "10.0 / 0.0"  # the run's own check of 150
+    assert f"Command: `symco select --run {run} --networks merge_2lane merge_curve" in text
     # a rerun finds every row done and plays nothing
-    r = reselect("--run", run, "--networks", "merge_2lane", "merge_curve", "--episodes", 1, "--top", 2, "--out", out)
-    assert r.returncode == 0 and "episode 150 on" not in r.stderr, r.stderr
+    r = select("--run", run, "--networks", "merge_2lane", "merge_curve", "--episodes", 1, "--top", 2, "--out", out)
+    assert r.returncode == 0 and "episode 150 on" not in r.stderr and " on merge_" not in r.stderr, r.stderr
     assert len(pd.read_csv(out / "reselect.csv")) == 4
 
 
 def test_candidates_add_episodes_beyond_the_top_checks(tmp_path):
     run, out = _run(tmp_path), tmp_path / "out"
-    r = reselect("--run", run, "--networks", "merge_2lane", "--episodes", 1, "--top", 1, "--candidates", 50,
-                 "--out", out)
+    r = select("--run", run, "--networks", "merge_2lane", "--episodes", 1, "--top", 1, "--candidates", 50,
+               "--out", out, "--quiet")
     assert r.returncode == 0, r.stderr
     assert list(pd.read_csv(out / "reselect.csv")["episode"]) == [150, 50]
     assert "its 1 best kept checks and episodes 50 (2 networks)" in (out / "reselect.md").read_text()
     # training networks are refused unless asked for; then they join the same table
-    r = reselect("--run", run, "--networks", "merge_2lane", "merge_paper", "--episodes", 1, "--top", 1,
-                 "--candidates", 50, "--with-training-networks", "--out", out)
+    r = select("--run", run, "--networks", "merge_2lane", "merge_paper", "--episodes", 1, "--top", 1,
+               "--candidates", 50, "--with-training-networks", "--out", out, "--quiet")
     assert r.returncode == 0, r.stderr
     assert sorted(pd.read_csv(out / "reselect.csv")["network"]) == ["merge_2lane"] * 2 + ["merge_paper"] * 2
     assert "--with-training-networks" in (out / "reselect.md").read_text()
@@ -69,32 +81,42 @@ def test_bad_input_is_one_line_and_writes_nothing(tmp_path):
     for args, needle in (((run, "merge_paper"), "is one of the run's training networks"),
                          ((tmp_path, "merge_2lane"), "no validation_log.csv"),
                          ((run, "nowhere"), "nowhere"),
-                         ((run, "merge_2lane", "--candidates", 100), "--candidates 100: the run has no check")):
-        r = reselect("--run", args[0], "--networks", *args[1:], "--episodes", 1, "--out", out)
-        assert r.returncode != 0 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
+                         ((run, "merge_2lane", "--candidates", 100), "--candidates 100: the run has no check"),
+                         ((run, "merge_2lane", "--randomness", "wild"), "wild")):
+        r = select("--run", args[0], "--networks", *args[1:], "--episodes", 1, "--out", out)
+        assert r.returncode == 2 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
+        assert len(r.stderr.strip().splitlines()) == 1, r.stderr
         assert not out.exists()
+    r = select("--run", run, "--networks", "merge_2lane", "--episodes", 0, "--out", out)
+    assert r.returncode == 2 and "--episodes" in r.stderr and not out.exists()
+    out.write_text("a file")
+    r = select("--run", run, "--networks", "merge_2lane", "--episodes", 1, "--out", out)
+    assert r.returncode == 2 and "is a file" in r.stderr and "Traceback" not in r.stderr, r.stderr
 
 
-def _module():
-    import importlib.util
+def test_help_explains_every_option():
+    r = run_symco("select", "--help")
+    assert r.returncode == 0, r.stderr
+    for opt in ("--run", "--weights", "--combine", "--networks", "--episodes", "--top", "--candidates",
+                "--with-training-networks", "--rule", "--seed", "--randomness", "--out", "--quiet"):
+        assert re.search(rf"^\s+{opt}\b", r.stdout, re.M), opt  # listed with its help
+    from symco_sumo.commands import select as command
 
-    spec = importlib.util.spec_from_file_location("reselect", SCRIPT)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    assert command.RULES == mod.RULES and command.RESELECT_SEED == mod.RESELECT_SEED
 
 
-def _args(rule):
-    import argparse
+def _sel(rule):
+    return mod.Selection(run=Path("r"), top=3, candidates=(), networks=("a", "b"), episodes=10, seed=600_000,
+                         randomness="low", with_training_networks=False, out=Path("o"), rule=rule)
 
-    return argparse.Namespace(run="r", top=3, candidates=(), networks=["a", "b"], episodes=10, seed=600_000,
-                              randomness="low", with_training_networks=False, out="o", rule=rule)
+
+def _order(text):
+    return [int(r["episode"]) for r in md_rows(text)]
 
 
 def test_the_table_ranks_by_the_in_run_rule():
     """The pooled crash + merge-failed rate decides, whatever the episode order; a tie goes
     to the longer distance."""
-    mod = _module()
     row = dict(episodes=10, run_check_crashed=0.0, run_check_merge_failed=0.0)
     df = pd.DataFrame([
         {**row, "episode": 50, "weights": "w50", "network": "a", "crashed": 0.0, "merge_failed": 0.4, "distance_travelled_m": 300.0},
@@ -104,19 +126,21 @@ def test_the_table_ranks_by_the_in_run_rule():
         {**row, "episode": 450, "weights": "w450", "network": "a", "crashed": 0.0, "merge_failed": 0.1, "distance_travelled_m": 320.0},
         {**row, "episode": 450, "weights": "w450", "network": "b", "crashed": 0.0, "merge_failed": 0.0, "distance_travelled_m": 320.0},
     ])
-    text = mod.table(df, _args("pooled"))
+    text = mod.table(df, _sel("pooled"))
     # 900 and 450 both score 0.05; 450 drove further. 50 scores 0.2.
-    assert text.index("| 1 | 450 |") < text.index("| 2 | 900 |") < text.index("| 3 | 50 |")
+    rows = md_rows(text)
+    assert [(r["rank"], r["episode"]) for r in rows] == [("1", "450"), ("2", "900"), ("3", "50")]
     # 50: network a is 30 points over the 10 % target, b within: 1 of 2 within, 15 points on average
-    assert "| 3 | 50 | `w50` | 0.0 | 20.0 | a (40) | 1 | 15.0 |" in text
+    assert _cells(rows[2]) == ["3", "50", "`w50`", "0.0", "20.0", "a (40)", "1", "15.0"]
+    assert list(rows[2])[6] == "networks within targets (of 2)"
     assert "the in-run rule" in text and "--rule" not in text
+    assert re.search(r"^\|\s*3\s*\|\s*50\s*\|\s*`w50`\s*\|", text, re.M)  # the padded table itself
 
 
 def test_the_targets_rule_ranks_by_the_excess_over_each_networks_targets():
     """Failures under a network's target count for nothing: the candidate perfect on one
     road and far over on the other loses to the one a little over on both, which the
     pooled rule ranks the other way; within the targets, the pooled rule breaks the tie."""
-    mod = _module()
     row = dict(episodes=10, run_check_crashed=0.0, run_check_merge_failed=0.0,
                distance_travelled_m=300.0, crashed=0.0)
     df = pd.DataFrame([
@@ -131,22 +155,30 @@ def test_the_targets_rule_ranks_by_the_excess_over_each_networks_targets():
         {**row, "episode": 250, "weights": "w250", "network": "a", "merge_failed": 0.0, "crashed": 0.2},  # excess 0.15 / 2
         {**row, "episode": 250, "weights": "w250", "network": "b", "merge_failed": 0.0},
     ])
-    pooled, targets = mod.table(df, _args("pooled")), mod.table(df, _args("targets"))
-    assert pooled.index("| 50 |") < pooled.index("| 100 |")
-    order = [targets.index(f"| {e} |") for e in (200, 150, 250, 100, 50)]
-    assert order == sorted(order), targets
-    assert "| 3 | 250 | `w250` | 10.0 | 0.0 | a (0) | 1 | 7.5 |" in targets
-    assert "| 4 | 100 | `w100` | 0.0 | 26.0 | b (42) | 1 | 16.0 |" in targets
+    pooled, targets = mod.table(df, _sel("pooled")), mod.table(df, _sel("targets"))
+    assert _order(pooled).index(50) < _order(pooled).index(100)
+    assert _order(targets) == [200, 150, 250, 100, 50], targets
+    rows = md_rows(targets)
+    assert _cells(rows[2]) == ["3", "250", "`w250`", "10.0", "0.0", "a (0)", "1", "7.5"]
+    assert _cells(rows[3]) == ["4", "100", "`w100`", "0.0", "26.0", "b (42)", "1", "16.0"]
     assert "--rule targets" in targets and "(the generalization targets)" in targets
     # within: 200 and 150 hold both networks; 250, 100 and 50 one each, then by their excess
-    within = mod.table(df, _args("within"))
-    order = [within.index(f"| {e} |") for e in (200, 150, 250, 100, 50)]
-    assert order == sorted(order) and "--rule within" in within, within
+    within = mod.table(df, _sel("within"))
+    assert _order(within) == [200, 150, 250, 100, 50] and "--rule within" in within, within
     # one road held and one lost beats two roads a little over: within ranks them the other way round
     df = pd.DataFrame([{**row, "episode": e, "weights": f"w{e}", "network": n, "merge_failed": f}
                        for e, n, f in ((300, "a", 0.0), (300, "b", 1.0), (350, "a", 0.2), (350, "b", 0.2))])
-    assert mod.table(df, _args("targets")).index("| 350 |") < mod.table(df, _args("targets")).index("| 300 |")
-    assert mod.table(df, _args("within")).index("| 300 |") < mod.table(df, _args("within")).index("| 350 |")
+    assert _order(mod.table(df, _sel("targets"))) == [350, 300]
+    assert _order(mod.table(df, _sel("within"))) == [300, 350]
+
+
+def test_a_selection_is_a_run_or_weights_with_positive_counts():
+    with pytest.raises(ConfigError, match="either a run"):
+        mod.Selection(out=Path("o"), networks=("a",))
+    with pytest.raises(ConfigError, match="--top"):
+        mod.Selection(out=Path("o"), run=Path("r"), top=0)
+    with pytest.raises(ConfigError, match="--rule"):
+        mod.Selection(out=Path("o"), run=Path("r"), rule="best")
 
 
 def test_combine_ranks_the_candidates_of_several_folders_together(tmp_path):
@@ -162,19 +194,25 @@ def test_combine_ranks_the_candidates_of_several_folders_together(tmp_path):
                              "network": net, "merge_failed": f} for net, f in zip(("n1", "n2"), fails, strict=True)])
         pd.concat([old, new]).to_csv(folder / "reselect.csv", index=False)
     out = tmp_path / "all"
-    r = reselect("--combine", tmp_path / "rs_a", tmp_path / "rs_b", "--rule", "targets", "--out", out)
+    r = select("--combine", tmp_path / "rs_a", tmp_path / "rs_b", "--rule", "targets", "--out", out)
     assert r.returncode == 0, r.stderr
     text = (out / "reselect.md").read_text()
     # b/50 within both targets on both networks; a/50 and a/100 tie at 20 points over, a/50's pooled 0.25 beats 0.3
-    assert text.index("| 1 | 50 | `runs/b/") < text.index("| 2 | 50 | `runs/a/") < text.index("| 3 | 100 | `runs/a/")
-    assert "--combine " in text and len(pd.read_csv(out / "reselect.csv")) == 6
+    assert [(t["rank"], t["episode"], t["weights"][:8]) for t in md_rows(text)] == [
+        ("1", "50", "`runs/b/"), ("2", "50", "`runs/a/"), ("3", "100", "`runs/a/")]
+    assert "symco select --combine " in text and len(pd.read_csv(out / "reselect.csv")) == 6
     pd.DataFrame([{**row, "episode": 50, "weights": "runs/c/policies/policy_000050.pt", "network": "n1",
                    "merge_failed": 0.0}]).to_csv((tmp_path / "rs_c").mkdir() or tmp_path / "rs_c" / "reselect.csv",
                                                  index=False)
+    (tmp_path / "rs_d").mkdir()
+    (tmp_path / "rs_d" / "reselect.csv").write_text("not,a\nreselect,table\n")
     for args, needle in (((tmp_path / "rs_a", tmp_path / "rs_c"), "was not replayed on n2"),
-                         ((tmp_path / "nowhere",), "no reselect.csv")):
-        r = reselect("--combine", *args, "--out", tmp_path / "bad")
-        assert r.returncode != 0 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
+                         ((tmp_path / "nowhere",), "no reselect.csv"),
+                         ((tmp_path / "rs_d",), "not a reselect.csv table")):
+        r = select("--combine", *args, "--out", tmp_path / "bad")
+        assert r.returncode == 2 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
         assert not (tmp_path / "bad").exists()
-    r = reselect("--run", tmp_path, "--out", tmp_path / "bad")
-    assert r.returncode != 0 and "--networks: required with --run" in r.stderr
+    r = select("--run", tmp_path, "--out", tmp_path / "bad")
+    assert r.returncode == 2 and "--networks: required with --run" in r.stderr
+    r = select("--combine", tmp_path / "rs_a", "--networks", "n1", "--out", tmp_path / "bad")
+    assert r.returncode == 2 and "--combine: plays nothing" in r.stderr
