@@ -49,6 +49,8 @@ def parse_randomness(value) -> float:
         raise ConfigError(f"randomness: expected a positive number, got {value}")
     return value
 
+FCD_FORMATS = ("xml", "xml.gz", "csv", "parquet")  # EnvConfig.fcd_format (symco_sumo.fcd)
+
 
 @dataclass(frozen=True)
 class TrafficConfig:
@@ -210,6 +212,9 @@ class EnvConfig:
     gui: bool = False
     fcd_dir: str | None = None  # write SUMO's FCD output here, one file per episode
     fcd_period_s: float = 0.1
+    # the format SUMO writes it in, itself (symco_sumo.fcd.FORMATS): "xml", "xml.gz",
+    # "csv" or "parquet" (SUMO's tabular output, columns named as the XML attributes)
+    fcd_format: str = "xml"
 
     def __post_init__(self):
         name = "EnvConfig"
@@ -248,6 +253,8 @@ class EnvConfig:
         if len(levels) < 2 or any(b <= a for a, b in zip(levels, levels[1:], strict=False)) or levels[0] < 0:
             raise ConfigError(f"{name}.speed_levels_mps: expected >= 2 increasing non-negative speeds, got {self.speed_levels_mps}")
         object.__setattr__(self, "speed_levels_mps", levels)
+        if self.fcd_format not in FCD_FORMATS:
+            raise ConfigError(f"{name}.fcd_format: expected one of {', '.join(FCD_FORMATS)}, got {self.fcd_format!r}")
         if self.backend not in ("libsumo", "traci"):
             raise ConfigError(f"{name}.backend: expected 'libsumo' or 'traci', got {self.backend!r}")
         if self.sumo_reader not in ("auto", "subscription", "calls"):

@@ -77,6 +77,7 @@ def _available_render_modes() -> list[str]:
     headless = sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
     return ["rgb_array"] if headless else list(RENDER_MODES)
 
+PART = ".part"  # FCD files SUMO is still writing: episode_K.<format>.part
 SUMO_SEED_LIMIT = 2**31 - 1  # SUMO parses --seed as a signed 32-bit integer
 
 
@@ -332,9 +333,11 @@ class MergeParallelEnv(ParallelEnv):
         fcd = None
         if cfg.fcd_dir is not None:
             Path(cfg.fcd_dir).mkdir(parents=True, exist_ok=True)
-            # SUMO writes episode_K.xml.part; it gets its name once the episode has ended
-            # and SUMO has closed it, so a killed run leaves no complete-looking file
-            fcd = Path(cfg.fcd_dir) / f"episode_{self._episode:05d}.xml.part"
+            # SUMO writes episode_K.<format>.part (XML for xml.gz, gzipped when it is done);
+            # the file gets its name once the episode has ended and SUMO has closed it, so a
+            # killed run leaves no complete-looking file
+            written = "xml" if cfg.fcd_format == "xml.gz" else cfg.fcd_format
+            fcd = Path(cfg.fcd_dir) / f"episode_{self._episode:05d}.{written}{PART}"
         # the new file is known before SUMO starts writing it, and not finished until the
         # episode ends
         previous, previous_done = self._fcd_part, self._episode_ended
@@ -474,7 +477,12 @@ class MergeParallelEnv(ParallelEnv):
             part.unlink()
             return None
         final = part.with_suffix("")
-        os.replace(part, final)
+        if self.config.fcd_format == "xml.gz":
+            from symco_sumo.fcd import gzip_file
+
+            final = gzip_file(part, final.with_name(final.name + ".gz"))
+        else:
+            os.replace(part, final)
         self.fcd_paths.append(final)
         return final
 

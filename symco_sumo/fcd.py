@@ -1,11 +1,21 @@
-"""SUMO's own FCD trajectory output, read back and converted with pandas.
+"""SUMO's own FCD trajectory output, read back with pandas.
 
-SUMO writes ``--fcd-output`` itself (C++), one XML file per episode
-(``episode_00000.xml`` …) in the FCD directory; the vType id in the ``type`` column is
-the role (``HV``, ``AV``, ``mission_HV``, ``mission_AV``). CSV and Parquet are made from
-that XML after the run.
+SUMO writes ``--fcd-output`` itself (C++), one file per episode (``episode_00000.xml`` …)
+in the FCD directory, in the format ``EnvConfig.fcd_format`` names: XML, gzipped XML
+(SUMO's XML, compressed by :func:`gzip_file` once the episode has ended), or SUMO's
+tabular output, CSV or Parquet (SUMO 1.24+ ``--output.format``, the columns named as the
+XML attributes: ``--output.column-header plain``). No pyarrow is
+needed to write Parquet; reading it back is pandas' and needs it. The vType id in the
+``type`` column is the role (``HV``, ``AV``, ``mission_HV``, ``mission_AV``).
 
-The reader streams the file (``xml.etree.ElementTree.iterparse``, each element cleared
+Columns and units (SUMO's FCD output docs): ``time`` [s], ``id``, ``x``, ``y`` [m,
+network coordinates of the front bumper's middle], ``angle`` [deg, 0 = north,
+clockwise], ``type`` (the role), ``speed`` [m/s], ``pos`` [m along the lane], ``lane``,
+``slope`` [deg], ``acceleration`` [m/s^2]; the tabular formats also have ``edge``
+(empty: it is for mesoscopic runs). XML and CSV carry SUMO's 2 decimals, Parquet the
+values unrounded (float64 x, y; float32 the others).
+
+The XML reader streams the file (``xml.etree.ElementTree.iterparse``, each element cleared
 once read) and keeps **every attribute SUMO wrote**, whatever the set: the defaults, the
 ``--fcd-output.acceleration`` / ``--fcd-output.distance`` / ``--fcd-output.signals``
 additions, or a subset chosen with ``--fcd-output.attributes``. Attributes are matched by
@@ -35,7 +45,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from symco_sumo.files import atomic_write, write_csv
+from symco_sumo.config import FCD_FORMATS as FORMATS  # noqa: F401 (the formats SUMO writes)
+from symco_sumo.files import atomic_write
 
 #: Columns every frame from :func:`read_fcd` has (after ``time``): SUMO's default vehicle
 #: attributes plus ``acceleration``, which this tool always asks for. One that the file
@@ -44,7 +55,6 @@ FCD_COLUMNS = ("id", "x", "y", "angle", "type", "speed", "pos", "lane", "acceler
 #: Textual vehicle attributes of SUMO's ``fcd_file.xsd``, kept as strings; every other
 #: column is converted to float when all its values parse as numbers.
 STRING_COLUMNS = ("id", "type", "lane", "edge", "leaderID")
-FORMATS = ("xml", "xml.gz", "csv", "parquet")
 
 
 def _vehicle_rows(path: Path) -> list[dict[str, str | None]]:
@@ -73,26 +83,48 @@ def _parse_rows(f) -> list[dict[str, str | None]]:
 
 def read_fcd(path) -> pd.DataFrame:
     """One row per vehicle and time step: ``time``, then every vehicle attribute in the
-    order SUMO wrote them (at least :data:`FCD_COLUMNS`).
+    order SUMO wrote them (at least :data:`FCD_COLUMNS`), from any file this tool writes:
+    ``.xml``, ``.xml.gz``, ``.csv`` or ``.parquet``.
 
     :data:`STRING_COLUMNS` stay strings; any other column is converted to float when all
     its values are numbers (a textual attribute such as ``leaderID`` stays a string).
     Persons and containers (``<person>``/``<container>``) are not read.
 
     Raises:
-        ValueError: ``path`` is not well-formed XML, naming the file and position.
+        ValueError: ``path`` is not a readable FCD file of its format, naming it (a
+            Parquet file without pyarrow says how to install it).
     """
     path = Path(path)
-    try:
-        rows = _vehicle_rows(path)
-    except (ET.ParseError, EOFError, gzip.BadGzipFile) as exc:
-        raise ValueError(f"{path}: not a readable FCD XML file ({exc})") from None
-    df = pd.DataFrame.from_records(rows) if rows else pd.DataFrame(columns=["time"])
+    name = path.name
+    if name.endswith(".csv"):
+        try:
+            df = pd.read_csv(path, dtype={c: str for c in STRING_COLUMNS}, keep_default_na=False, na_values=[""])
+        except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+            raise ValueError(f"{path}: not a readable FCD CSV file ({exc})") from None
+        # this tool's CSV has every FCD_COLUMNS column, each row whole
+        missing = sorted({"time", *FCD_COLUMNS} - set(df.columns))
+        if missing or df[["time", "id", "x", "y", "speed"]].isna().any().any():
+            raise ValueError(f"{path}: not a readable FCD CSV file (cut short, or without the columns "
+                             f"{missing or 'time, id, x, y, speed'} filled)")
+    elif name.endswith(".parquet"):
+        try:
+            df = pd.read_parquet(path)
+        except ImportError:
+            raise ValueError(f"{path}: reading Parquet needs pyarrow (pip install 'symco-sumo[parquet]')") from None
+        except Exception as exc:  # pyarrow's own errors: a cut or foreign file
+            raise ValueError(f"{path}: not a readable FCD Parquet file ({type(exc).__name__})") from None
+    else:
+        try:
+            rows = _vehicle_rows(path)
+        except (ET.ParseError, EOFError, gzip.BadGzipFile) as exc:
+            raise ValueError(f"{path}: not a readable FCD XML file ({exc})") from None
+        df = pd.DataFrame.from_records(rows) if rows else pd.DataFrame(columns=["time"])
     for col in FCD_COLUMNS:
         if col not in df.columns:
             df[col] = None
     for col in df.columns:
         if col in STRING_COLUMNS:
+            df[col] = df[col].astype(object).where(df[col].notna(), None)
             continue
         try:
             df[col] = pd.to_numeric(df[col], errors="raise").astype(float)
@@ -101,30 +133,15 @@ def read_fcd(path) -> pd.DataFrame:
     return df
 
 
-def convert(path, fmt: str) -> Path:
-    """Convert one FCD XML file to ``xml.gz`` (the same XML, gzip-compressed: ~1/10 of
-    the size, read back by :func:`read_fcd`), ``csv`` or ``parquet`` beside it
-    (atomically) and remove the XML. ``xml`` leaves it as SUMO wrote it."""
-    path = Path(path)
-    if fmt not in FORMATS:
-        raise ValueError(f"fcd format: expected one of {', '.join(FORMATS)}, got {fmt!r}")
-    if fmt == "xml":
-        return path
-    if fmt == "xml.gz":
-        out = path.with_name(path.name + ".gz")
+def gzip_file(src, dst) -> Path:
+    """``src`` gzipped into ``dst`` (atomically; no timestamp in the header, so one episode
+    gives the same bytes every time), then ``src`` removed. Returns ``dst``."""
+    src, dst = Path(src), Path(dst)
 
-        def compress(f):
-            with open(path, "rb") as src, gzip.GzipFile(filename="", fileobj=f, mode="wb", mtime=0) as gz:
-                shutil.copyfileobj(src, gz)
+    def compress(f):
+        with open(src, "rb") as s, gzip.GzipFile(filename="", fileobj=f, mode="wb", mtime=0) as gz:
+            shutil.copyfileobj(s, gz)
 
-        atomic_write(out, compress, binary=True)
-        os.unlink(path)
-        return out
-    df = read_fcd(path)
-    out = path.with_suffix(f".{fmt}")
-    if fmt == "csv":
-        write_csv(out, df)
-    else:
-        atomic_write(out, lambda f: df.to_parquet(f, index=False), binary=True)
-    os.unlink(path)
-    return out
+    atomic_write(dst, compress, binary=True)
+    os.unlink(src)
+    return dst

@@ -33,7 +33,7 @@ def scripted(policy) -> Policy:
 
 
 def run_episodes(env, policy: Policy, episodes: int, seed: int, *, randomness=None, network=None,
-                 progress: bool = True, desc: str = "episodes", fcd_format: str = "xml") -> pd.DataFrame:
+                 progress: bool = True, desc: str = "episodes") -> pd.DataFrame:
     """``episodes`` episodes with seeds ``seed, seed + 1, …``; one metrics row each, with
     the network it ran on. ``network``: a name of the env's pool for every episode (None:
     each episode's draw).
@@ -41,10 +41,10 @@ def run_episodes(env, policy: Policy, episodes: int, seed: int, *, randomness=No
     ``mean_return`` is the episode's reward (each step's mean over the AVs, summed);
     :data:`TERM_COLUMNS` are the same sums of each raw reward term before the λ weights
     (``return_sympathetic``: how well the humans near the AVs fared, whatever the AVs
-    were paid for), so a table can show why one setting beats another."""
+    were paid for), so a table can show why one setting beats another. With the env's
+    ``fcd_dir`` each row names the episode's FCD file (``fcd_file``), written by SUMO in
+    the env's ``fcd_format``."""
     from tqdm.auto import tqdm
-
-    from symco_sumo.fcd import convert
 
     rows = []
     bar = tqdm(range(episodes), desc=desc, disable=not progress, unit="ep", dynamic_ncols=True)
@@ -62,7 +62,7 @@ def run_episodes(env, policy: Policy, episodes: int, seed: int, *, randomness=No
                     terms += [info["reward_terms"][t] / len(rewards) for t in RAW_TERMS]
         m = dict(env.last_metrics)
         if env.config.fcd_dir is not None:
-            m["fcd_file"] = str(convert(env.flush_fcd(), fcd_format))
+            m["fcd_file"] = str(env.flush_fcd())
         row = {"episode": k, "seed": seed + k, "network": env.network_name, **m, "mean_return": ret,
                **dict(zip(TERM_COLUMNS, terms.tolist(), strict=True))}
         rows.append(row)

@@ -1,4 +1,4 @@
-"""FCD output: every attribute SUMO wrote survives read_fcd and the csv/parquet conversion."""
+"""FCD output: every attribute SUMO wrote survives read_fcd, in each format SUMO writes."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from symco_sumo.fcd import FCD_COLUMNS, STRING_COLUMNS, convert, read_fcd
+from symco_sumo.fcd import FCD_COLUMNS, STRING_COLUMNS, read_fcd
 
 
 @pytest.fixture(scope="module")
@@ -70,29 +70,58 @@ def test_read_fcd_keeps_every_column_of_a_sumo_episode(fcd_xml):
         assert (df[col].dtype == float) != (col in STRING_COLUMNS), (col, df[col].dtype)
 
 
+@pytest.fixture(scope="module")
+def episode_files(tmp_path_factory):
+    """The same episode (seed 0, 4 AVs at 25 m/s), its FCD written by SUMO in each format."""
+    import symco_sumo
+
+    files = {}
+    for fmt in ("xml", "xml.gz", "csv", "parquet"):
+        out = tmp_path_factory.mktemp(fmt.replace(".", "_"))
+        env = symco_sumo.parallel_env(observation="kinematics", fcd_dir=str(out), fcd_format=fmt)
+        try:
+            env.reset(seed=0)
+            while env.agents:
+                env.step({a: 1 for a in env.agents})
+        finally:
+            env.close()
+        (files[fmt],) = env.fcd_paths
+        assert sorted(p.name for p in out.iterdir()) == [files[fmt].name]  # no .part, no temp file
+    return files
+
+
 @pytest.mark.parametrize("fmt", ["xml.gz", "csv", "parquet"])
-def test_conversion_round_trips(fcd_xml, tmp_path, fmt):
-    xml = shutil.copy(fcd_xml, tmp_path / "episode_00000.xml")
-    expected = read_fcd(xml)
-    size = xml.stat().st_size
-    out = convert(xml, fmt)
-    assert out == tmp_path / f"episode_00000.{fmt}"
-    assert sorted(p.name for p in tmp_path.iterdir()) == [out.name]  # XML gone, no temp file
+def test_every_format_reads_back_as_the_xml(episode_files, fmt):
+    """SUMO writes CSV and Parquet itself with the XML's attribute names (plus its empty
+    ``edge``); gzipped XML is SUMO's XML compressed. read_fcd reads each back as the XML."""
+    path = episode_files[fmt]
+    assert path.name == f"episode_00000.{fmt}"
+    xml = read_fcd(episode_files["xml"])
+    back = read_fcd(path)
     if fmt == "xml.gz":
-        assert gzip.decompress(out.read_bytes()).startswith(b"<?xml") and out.stat().st_size < size / 4
-    back = {"csv": pd.read_csv, "parquet": pd.read_parquet, "xml.gz": read_fcd}[fmt](out)
-    pd.testing.assert_frame_equal(back, expected, check_dtype=fmt == "parquet")
+        assert gzip.decompress(path.read_bytes()).startswith(b"<?xml")
+        assert path.stat().st_size < episode_files["xml"].stat().st_size / 4
+    else:
+        assert back["edge"].isna().all()  # mesoscopic runs only
+        back = back.drop(columns="edge")
+    assert list(back.columns) == list(xml.columns)
+    # XML and CSV have SUMO's 2 decimals; Parquet keeps more (float64 x, y; float32 others)
+    tol = {"atol": 0.0051, "rtol": 1e-6} if fmt == "parquet" else {"atol": 0, "rtol": 0}
+    pd.testing.assert_frame_equal(back, xml, check_dtype=False, **tol)
+    assert {"HV", "AV", "mission_HV"} <= set(back["type"])
 
 
-def test_convert_rejects_an_unknown_format_and_keeps_the_xml(fcd_xml, tmp_path):
-    xml = shutil.copy(fcd_xml, tmp_path / "episode_00000.xml")
-    with pytest.raises(ValueError, match="'feather'"):
-        convert(xml, "feather")
-    assert convert(xml, "xml") == xml and xml.exists()
+def test_a_truncated_csv_or_parquet_names_the_file(episode_files, tmp_path):
+    for fmt in ("csv", "parquet"):
+        cut = tmp_path / f"episode_00000.{fmt}"
+        for n in (60, 200):  # inside the header, inside a row
+            cut.write_bytes(episode_files[fmt].read_bytes()[:n])
+            with pytest.raises(ValueError, match=f"episode_00000.{fmt}: not a readable FCD"):
+                read_fcd(cut)
 
 
-def test_a_truncated_gzip_names_the_file(fcd_xml, tmp_path):
-    gz = convert(shutil.copy(fcd_xml, tmp_path / "episode_00000.xml"), "xml.gz")
+def test_a_truncated_gzip_names_the_file(episode_files, tmp_path):
+    gz = shutil.copy(episode_files["xml.gz"], tmp_path / "episode_00000.xml.gz")
     gz.write_bytes(gz.read_bytes()[:200])
     with pytest.raises(ValueError, match="episode_00000.xml.gz: not a readable FCD"):
         read_fcd(gz)

@@ -8,11 +8,10 @@ import math
 import tempfile
 from pathlib import Path
 
-from symco_sumo.config import MISSIONS, SETTINGS
+from symco_sumo.config import FCD_FORMATS, MISSIONS, SETTINGS
 from symco_sumo.errors import ConfigError
 
 BACKENDS = ("libsumo", "traci")
-FCD_FORMATS = ("xml", "xml.gz", "csv", "parquet")  # symco_sumo.fcd.FORMATS
 DEVICES = ("auto", "cpu", "cuda")
 
 
@@ -212,8 +211,9 @@ def add_fcd_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--fcd-output", default=None, metavar="DIR",
                    help="write SUMO's FCD trajectories, one file per episode (DIR/episode_00000.xml, ...)")
     p.add_argument("--fcd-format", choices=FCD_FORMATS, default=None,
-                   help="keep SUMO's XML, gzip it (xml.gz: ~1/10 of the size, the same XML) or convert "
-                        "each FCD file to csv/parquet after its episode (needs --fcd-output); default xml")
+                   help="the format SUMO writes each FCD file in: xml (default), xml.gz (the same XML, "
+                        "~1/10 of the size), csv or parquet (SUMO's tabular output, columns named as the "
+                        "XML attributes; symco_sumo.fcd.read_fcd reads all four); needs --fcd-output")
 
 
 def fcd_options(args) -> tuple[str | None, str]:
@@ -245,8 +245,8 @@ def make_dir(path, option: str = "--out") -> Path:
 
 
 def clear_fcd_dir(path) -> None:
-    """Remove an earlier run's episode files (``episode_*.xml|xml.gz|csv|parquet`` and
-    unfinished ``*.part``) so that a rerun with fewer episodes leaves only its own."""
+    """Remove an earlier run's episode files (``episode_*.xml|xml.gz|csv|parquet``, finished
+    or not) so that a rerun with fewer episodes leaves only its own."""
     path = Path(path)
     if not path.is_dir():
         return
@@ -256,8 +256,8 @@ def clear_fcd_dir(path) -> None:
 
 
 def remove_partial_fcd(path) -> None:
-    """Remove unfinished ``*.part`` FCD files: after an env is closed, any left is an
-    episode cut short (e.g. SIGTERM while SUMO was starting), never a result."""
+    """Remove unfinished FCD files (``episode_K.<format>.part``): after an env is closed,
+    any left is an episode cut short (e.g. SIGTERM while SUMO was starting), never a result."""
     if path is not None and Path(path).is_dir():
         for f in Path(path).glob("episode_*.part"):
             f.unlink(missing_ok=True)

@@ -161,7 +161,7 @@ def run(args) -> int:
         opts["observation"] = "kinematics"
         policy = scripted(make_policy(args.policy, seed=args.seed))
         name = f"policy {args.policy}"
-    env = MergeParallelEnv(fcd_dir=fcd_dir, **opts)
+    env = MergeParallelEnv(fcd_dir=fcd_dir, fcd_format=fcd_format, **opts)
     if trained is not None:
         check_shapes(env, agent, ckpt)
     pool = opts["networks"] or (None,)
@@ -169,8 +169,8 @@ def run(args) -> int:
     try:
         out = prepare_out(args.out, files)
         parts = [run_episodes(env, policy, args.episodes, args.seed, network=net, progress=not args.quiet,
-                              desc="evaluate" if net is None else f"evaluate {Path(net).name}",
-                              fcd_format=fcd_format) for net in pool]
+                              desc="evaluate" if net is None else f"evaluate {Path(net).name}")
+                 for net in pool]
     finally:
         env.close()
         remove_partial_fcd(fcd_dir)

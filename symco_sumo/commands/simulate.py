@@ -47,11 +47,11 @@ def run(args) -> int:
     policy = make_policy(args.policy, seed=args.seed)
     opts = env_options(args)
     fcd_dir, fcd_format = fcd_options(args)
-    env = MergeParallelEnv(observation="kinematics", fcd_dir=fcd_dir, **opts)
+    env = MergeParallelEnv(observation="kinematics", fcd_dir=fcd_dir, fcd_format=fcd_format, **opts)
     try:
         out = prepare_out(args.out, ["episodes.csv", "summary.csv", "config.json"])
         df = run_episodes(env, scripted(policy), args.episodes, args.seed, progress=not args.quiet,
-                          desc=f"simulate {args.policy}", fcd_format=fcd_format)
+                          desc=f"simulate {args.policy}")
     finally:
         env.close()
         remove_partial_fcd(fcd_dir)

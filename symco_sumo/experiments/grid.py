@@ -482,10 +482,10 @@ def _evaluate(trial: dict, cfg: TrainConfig, policy_path: Path, level: str, d: P
     for count, first, fcd in ((n_fcd, 0, True), (n - n_fcd, n_fcd, False)):
         if count <= 0:
             continue
-        env = MergeParallelEnv(env_cfg, fcd_dir=str(part / "fcd") if fcd else None)
+        fcd_options = {"fcd_dir": str(part / "fcd"), "fcd_format": "xml.gz"} if fcd else {}
+        env = MergeParallelEnv(env_cfg, **fcd_options)
         try:
-            df = run_episodes(env, policy, count, TEST_SEED + first, progress=progress, desc=desc,
-                              fcd_format="xml.gz")
+            df = run_episodes(env, policy, count, TEST_SEED + first, progress=progress, desc=desc)
         finally:
             env.close()
         df["episode"] += first

@@ -185,6 +185,12 @@ class SumoBackend:
         if fcd_path is not None:
             args += ["--fcd-output", str(fcd_path), "--device.fcd.period", f"{self.fcd_period_s}",
                      "--fcd-output.acceleration", "true"]
+            tabular = next((f for f in ("csv", "parquet") if fcd_path.name.split(".")[1:2] == [f]), None)
+            if tabular:
+                # SUMO's tabular output (SUMO 1.24+; the file's own suffix is .part): columns
+                # named as the XML attributes (time, id, x, ...), comma-separated
+                args += ["--output.format", tabular, "--output.column-header", "plain",
+                         "--output.column-separator", ","]
         return args
 
     def reset(self, seed: int, routes: Path, fcd_path: Path | None = None) -> None:
