@@ -53,8 +53,17 @@ def _fill(buf_owner: DQNAgent | UniformReplay, shape: tuple[int, ...], n: int, s
         nxt = np.concatenate([stacks[k][:, 1:], _random_frame(rng, shape)[:, None]], axis=1)
         ages[k] += 1
         end = ages[k] == 18
-        add(Transition(stacks[k], int(rng.integers(N_ACTIONS)), float(rng.random()), nxt, False,
-                       float(rng.uniform(0, 300)), stream=k))
+        add(
+            Transition(
+                stacks[k],
+                int(rng.integers(N_ACTIONS)),
+                float(rng.random()),
+                nxt,
+                False,
+                float(rng.uniform(0, 300)),
+                stream=k,
+            )
+        )
         stacks[k] = nxt
         if end:
             ages[k] = 0

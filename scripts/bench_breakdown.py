@@ -39,8 +39,17 @@ def part1(episodes: int) -> None:
             env.step({a: 1 for a in env.agents})
             total += time.perf_counter() - t0
             n += 1
-    parts = dict.fromkeys(("SUMO: 10 steps (advance)", "snapshot read + Frenet", "V2V visibility", "reward",
-                           "observation", "metrics"), 0.0)
+    parts = dict.fromkeys(
+        (
+            "SUMO: 10 steps (advance)",
+            "snapshot read + Frenet",
+            "V2V visibility",
+            "reward",
+            "observation",
+            "metrics",
+        ),
+        0.0,
+    )
     m = 0
     for ep in range(episodes):
         env.reset(seed=100 + ep)
@@ -118,7 +127,9 @@ def part2(episodes: int) -> None:
                 if mode.startswith("context subscription, armed"):
                     t_end = libsumo.simulation.getTime() + 1.0
                     rng = 10.0 if mode.endswith("10 m range") else be._ctx_range
-                    libsumo.junction.subscribeContext(anchor, D, rng, be._vars, t_end - 0.05, t_end + 0.05)
+                    libsumo.junction.subscribeContext(
+                        anchor, D, rng, be._vars, t_end - 0.05, t_end + 0.05
+                    )
                 for _ in range(10):
                     libsumo.simulationStep()
                 if mode == "per-vehicle subscriptions":
@@ -131,8 +142,13 @@ def part2(episodes: int) -> None:
             total += time.perf_counter() - t0
         return 1e3 * total / n
 
-    modes = ("raw (no reads)", "per-vehicle subscriptions", "getter calls", "context subscription, armed",
-             "context subscription, armed, 10 m range")
+    modes = (
+        "raw (no reads)",
+        "per-vehicle subscriptions",
+        "getter calls",
+        "context subscription, armed",
+        "context subscription, armed, 10 m range",
+    )
     results = {mode: run(mode) for mode in modes}
     ids = v.getIDList()
     t0 = time.perf_counter()
@@ -180,8 +196,10 @@ def part3(episodes: int) -> None:
         libsumo.load = real_load
     text = (env._tmp / "episode.rou.xml").read_text()
     env.close()
-    print(f"env.reset: {1e3 * total / episodes:.2f} ms per episode, of which libsumo.load "
-          f"{1e3 * load / episodes:.2f} ms ({episodes} episodes)")
+    print(
+        f"env.reset: {1e3 * total / episodes:.2f} ms per episode, of which libsumo.load "
+        f"{1e3 * load / episodes:.2f} ms ({episodes} episodes)"
+    )
     dirs = {"system temp dir": tempfile.mkdtemp()}
     if os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK):
         dirs["/dev/shm"] = tempfile.mkdtemp(dir="/dev/shm")
@@ -190,7 +208,9 @@ def part3(episodes: int) -> None:
         t0 = time.perf_counter()
         for _ in range(200):
             path.write_text(text)
-        print(f"route file write ({len(text)} bytes) to {name}: {1e3 * (time.perf_counter() - t0) / 200:.3f} ms")
+        print(
+            f"route file write ({len(text)} bytes) to {name}: {1e3 * (time.perf_counter() - t0) / 200:.3f} ms"
+        )
         path.unlink()
         os.rmdir(d)
 

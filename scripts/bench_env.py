@@ -121,10 +121,18 @@ def main() -> None:
     import statistics
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--episodes", type=lambda s: max(1, int(s)), default=10,
-                        help="episodes per measurement and round (default 10)")
-    parser.add_argument("--rounds", type=lambda s: max(1, int(s)), default=5,
-                        help="rounds; each measures every row once, in turn (default 5)")
+    parser.add_argument(
+        "--episodes",
+        type=lambda s: max(1, int(s)),
+        default=10,
+        help="episodes per measurement and round (default 10)",
+    )
+    parser.add_argument(
+        "--rounds",
+        type=lambda s: max(1, int(s)),
+        default=5,
+        help="rounds; each measures every row once, in turn (default 5)",
+    )
     parser.add_argument("--highway-env", action="store_true", help="also time highway-env merge-v0")
     args = parser.parse_args()
 
@@ -137,10 +145,18 @@ def main() -> None:
         kin, routes, n_ours = bench_env(args.episodes, observation="kinematics")
         rows["kin"].append(kin)
         rows["raw"].append(bench_raw(routes, substeps=10))
-        rows["vm"].append(bench_env(args.episodes, observation="velocity_map",
-                                    observation_options={"preset": "cpu"})[0])
-        rows["paper"].append(bench_env(max(2, args.episodes // 3), observation="velocity_map",
-                                       observation_options={"preset": "paper", "dtype": "uint8"})[0])
+        rows["vm"].append(
+            bench_env(
+                args.episodes, observation="velocity_map", observation_options={"preset": "cpu"}
+            )[0]
+        )
+        rows["paper"].append(
+            bench_env(
+                max(2, args.episodes // 3),
+                observation="velocity_map",
+                observation_options={"preset": "paper", "dtype": "uint8"},
+            )[0]
+        )
         if args.highway_env:
             hw_info = bench_highway_env(steps=30 * args.episodes)
             if hw_info is not None:
@@ -152,17 +168,23 @@ def main() -> None:
     print(f"{'raw libsumo (10 x 0.1 s steps, no reads)':<48}{raw:>16.1f}{1.0:>14.2f}")
     print(f"{'env, kinematics, 4 AVs idle':<48}{med['kin']:>16.1f}{raw / med['kin']:>14.2f}")
     print(f"{'env, cpu VelocityMap stack, 4 AVs':<48}{med['vm']:>16.1f}{raw / med['vm']:>14.2f}")
-    print(f"{'env, paper VelocityMap stack uint8, 4 AVs':<48}{med['paper']:>16.1f}{raw / med['paper']:>14.2f}")
-    print(f"VelocityMap (cpu) adds {100 * (med['kin'] / med['vm'] - 1):.0f} % per step over kinematics")
+    print(
+        f"{'env, paper VelocityMap stack uint8, 4 AVs':<48}{med['paper']:>16.1f}{raw / med['paper']:>14.2f}"
+    )
+    print(
+        f"VelocityMap (cpu) adds {100 * (med['kin'] / med['vm'] - 1):.0f} % per step over kinematics"
+    )
     if args.highway_env:
         if hw_info is None:
             print("highway-env not installed (pip install 'symco-sumo[bench]')")
         else:
             _, n_hw, sub_hw = hw_info
             print(f"{'highway-env merge-v0, default observation':<48}{med['hw']:>16.1f}")
-            print(f"ours (cpu VelocityMap, 4 AVs) / highway-env = {med['vm'] / med['hw']:.2f}x "
-                  f"(highway-env: 1 controlled vehicle of {n_hw}, {sub_hw} steps per policy step; "
-                  f"ours: 4 AVs of {n_ours:.0f} vehicles on average, 10 SUMO steps per policy step)")
+            print(
+                f"ours (cpu VelocityMap, 4 AVs) / highway-env = {med['vm'] / med['hw']:.2f}x "
+                f"(highway-env: 1 controlled vehicle of {n_hw}, {sub_hw} steps per policy step; "
+                f"ours: 4 AVs of {n_ours:.0f} vehicles on average, 10 SUMO steps per policy step)"
+            )
 
 
 if __name__ == "__main__":

@@ -44,14 +44,22 @@ RECIPES = {
     # the base TrainConfig() the presets change (semi-sequential, full-width Conv3D, 10
     # frames, double DQN + Huber, a 5,000-transition replay, unscreened checks): the
     # baseline the default recipe's speed-up was measured against
-    "base": {"schedule": "semi-sequential", "validate_screen": 0, "observation": {"history": 10},
-             "dqn": {"network_width": 1.0, "target_tau": 0.0, "loss": "huber", "replay_capacity": 5_000}},
+    "base": {
+        "schedule": "semi-sequential",
+        "validate_screen": 0,
+        "observation": {"history": 10},
+        "dqn": {"network_width": 1.0, "target_tau": 0.0, "loss": "huber", "replay_capacity": 5_000},
+    },
     # models/sc_hv_robust_ft_v2.pt's fine-tune: the default recipe's model of 5 frames goes
     # on over the three randomness levels (half of its episodes at high), exploring at
     # 0.1 -> 0.02 with a 3e-5 learning rate, every check at all three levels
-    "robust_ft": {"init_from": str(MODELS / "archive" / "sc_hv_sim_w05_polyak_t5_v2.pt"), "validate_screen": 0,
-                  "dqn": {"eps_start": 0.1, "eps_end": 0.02, "lr": 3e-5},
-                  "train_randomness": (1.0, 2.0, 4.0, 4.0), "validate_randomness": (1.0, 2.0, 4.0)},
+    "robust_ft": {
+        "init_from": str(MODELS / "archive" / "sc_hv_sim_w05_polyak_t5_v2.pt"),
+        "validate_screen": 0,
+        "dqn": {"eps_start": 0.1, "eps_end": 0.02, "lr": 3e-5},
+        "train_randomness": (1.0, 2.0, 4.0, 4.0),
+        "validate_randomness": (1.0, 2.0, 4.0),
+    },
 }
 LEVEL = "low"  # the competence check's randomness
 CRASHED_MAX = COMPETENT_CRASHED
@@ -63,12 +71,20 @@ INTERRUPTED = "interrupted: every run stopped with a checkpoint; rerun the same 
 
 
 def config(recipe: str, seed: int, validate_every: int) -> TrainConfig:
-    base = TrainConfig.preset("default", episodes=1_000_000, seed=seed, validate_every=validate_every,
-                              validate_episodes=50, checkpoint_every=validate_every)
+    base = TrainConfig.preset(
+        "default",
+        episodes=1_000_000,
+        seed=seed,
+        validate_every=validate_every,
+        validate_episodes=50,
+        checkpoint_every=validate_every,
+    )
     return base.with_changes(RECIPES[recipe])
 
 
-def train(recipe: str, seed: int, validate_every: int, run: str, limit_min: float, one_thread: bool) -> bool:
+def train(
+    recipe: str, seed: int, validate_every: int, run: str, limit_min: float, one_thread: bool
+) -> bool:
     """Train (or resume) one run up to its time limit; a complete run is left as it is.
     True when a signal (SIGINT, SIGTERM) stopped it, with a checkpoint."""
     if one_thread:
@@ -78,62 +94,120 @@ def train(recipe: str, seed: int, validate_every: int, run: str, limit_min: floa
     run = Path(run)
     state = run_status(run) if (run / "checkpoint.pt").exists() else None
     if state is None or state.get("status") != "complete":
-        result = Trainer(config(recipe, seed, validate_every), run, resume=state is not None,
-                         progress=not one_thread, time_limit_s=60.0 * limit_min).run()
+        result = Trainer(
+            config(recipe, seed, validate_every),
+            run,
+            resume=state is not None,
+            progress=not one_thread,
+            time_limit_s=60.0 * limit_min,
+        ).run()
         return bool(result["signalled"])
     return False
 
 
 def summarize(run: Path, recipe: str, seed: int) -> dict:
     log = pd.read_csv(run / "train_log.csv")
-    vlog = pd.read_csv(run / "validation_log.csv") if (run / "validation_log.csv").exists() else pd.DataFrame()
+    vlog = (
+        pd.read_csv(run / "validation_log.csv")
+        if (run / "validation_log.csv").exists()
+        else pd.DataFrame()
+    )
     timing = read_json(run / "timing.json", "timing") if (run / "timing.json").exists() else {}
     row = {"recipe": recipe, "seed": seed, "episodes": len(log)}
     # a check over several levels logs each level's rates; a low-only check, the plain columns
-    crashed, failed = ((f"crashed_{LEVEL}", f"merge_failed_{LEVEL}") if f"crashed_{LEVEL}" in vlog
-                       else ("crashed", "merge_failed"))
-    good = vlog[(vlog[crashed] <= CRASHED_MAX) & (vlog[failed] <= MERGE_FAILED_MAX)] if len(vlog) else vlog
+    crashed, failed = (
+        (f"crashed_{LEVEL}", f"merge_failed_{LEVEL}")
+        if f"crashed_{LEVEL}" in vlog
+        else ("crashed", "merge_failed")
+    )
+    good = (
+        vlog[(vlog[crashed] <= CRASHED_MAX) & (vlog[failed] <= MERGE_FAILED_MAX)]
+        if len(vlog)
+        else vlog
+    )
     if len(good):
         first = int(good["episode"].iloc[0])
         # train_log's wall_s is the wall time of this invocation, validation included
-        row |= {"competent_at_episode": first,
-                "minutes_to_competence": float(log.loc[log["episode"] == first - 1, "wall_s"].iloc[0]) / 60}
+        row |= {
+            "competent_at_episode": first,
+            "minutes_to_competence": float(log.loc[log["episode"] == first - 1, "wall_s"].iloc[0])
+            / 60,
+        }
     else:
         row |= {"competent_at_episode": None, "minutes_to_competence": None}
     if all(f"crashed_{lv}" in vlog for lv in ROBUST_LEVELS):
-        ok = np.logical_and.reduce([(vlog[f"crashed_{lv}"] <= CRASHED_MAX)
-                                    & (vlog[f"merge_failed_{lv}"] <= ROBUST_MERGE_FAILED_MAX)
-                                    for lv in ROBUST_LEVELS])
+        ok = np.logical_and.reduce(
+            [
+                (vlog[f"crashed_{lv}"] <= CRASHED_MAX)
+                & (vlog[f"merge_failed_{lv}"] <= ROBUST_MERGE_FAILED_MAX)
+                for lv in ROBUST_LEVELS
+            ]
+        )
         first = int(vlog.loc[ok, "episode"].iloc[0]) if ok.any() else None
         row["robust_at_episode"] = first
-        row["minutes_to_robust"] = (None if first is None else
-                                    float(log.loc[log["episode"] == first - 1, "wall_s"].iloc[0]) / 60)
+        row["minutes_to_robust"] = (
+            None
+            if first is None
+            else float(log.loc[log["episode"] == first - 1, "wall_s"].iloc[0]) / 60
+        )
     wall = sum(timing.get(k, 0.0) for k in ("collect_s", "learn_s", "validate_s", "checkpoint_s"))
     if wall:
-        row |= {"grad_steps_per_s": timing["grad_steps"] / max(timing.get("learn_s", 0.0), 1e-9),
-                "env_steps_per_s": timing["env_steps"] / max(timing.get("env_s", 0.0), 1e-9),
-                **{f"{k[:-2]}_pct": 100 * timing.get(k, 0.0) / wall
-                   for k in ("learn_s", "act_s", "env_s", "demo_search_s", "validate_s", "checkpoint_s")}}
+        row |= {
+            "grad_steps_per_s": timing["grad_steps"] / max(timing.get("learn_s", 0.0), 1e-9),
+            "env_steps_per_s": timing["env_steps"] / max(timing.get("env_s", 0.0), 1e-9),
+            **{
+                f"{k[:-2]}_pct": 100 * timing.get(k, 0.0) / wall
+                for k in (
+                    "learn_s",
+                    "act_s",
+                    "env_s",
+                    "demo_search_s",
+                    "validate_s",
+                    "checkpoint_s",
+                )
+            },
+        }
     return row
 
 
 def main() -> None:
     signal.signal(signal.SIGTERM, signal.default_int_handler)  # a kill stops as Ctrl-C does
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--recipe", action="append", choices=sorted(RECIPES), required=True,
-                   help="a recipe to run (repeat to compare in one invocation)")
-    p.add_argument("--seed", type=int, action="append", default=None, help="run seed(s) (default 0)")
+    p.add_argument(
+        "--recipe",
+        action="append",
+        choices=sorted(RECIPES),
+        required=True,
+        help="a recipe to run (repeat to compare in one invocation)",
+    )
+    p.add_argument(
+        "--seed", type=int, action="append", default=None, help="run seed(s) (default 0)"
+    )
     p.add_argument("--time-limit", type=float, default=30.0, help="minutes per run (default 30)")
-    p.add_argument("--limit", action="append", default=[], metavar="RECIPE=MIN",
-                   help="another time limit for one recipe, e.g. base=40")
+    p.add_argument(
+        "--limit",
+        action="append",
+        default=[],
+        metavar="RECIPE=MIN",
+        help="another time limit for one recipe, e.g. base=40",
+    )
     p.add_argument("--baseline", default="base", help="recipe the speed-ups are measured against")
-    p.add_argument("--summarize-only", action="store_true",
-                   help="train nothing: read the run directories in --out (finished or stopped at their limit)")
-    p.add_argument("--validate-every", type=int, default=100, help="episodes between checks (default 100)")
-    p.add_argument("--jobs", type=int, default=1,
-                   help="runs trained at once, each in its own process with one torch thread (default 1: "
-                        "one after another, every core for each); on a 2-core machine --jobs 2 halves the "
-                        "wall time, and every run shares the machine the same way")
+    p.add_argument(
+        "--summarize-only",
+        action="store_true",
+        help="train nothing: read the run directories in --out (finished or stopped at their limit)",
+    )
+    p.add_argument(
+        "--validate-every", type=int, default=100, help="episodes between checks (default 100)"
+    )
+    p.add_argument(
+        "--jobs",
+        type=int,
+        default=1,
+        help="runs trained at once, each in its own process with one torch thread (default 1: "
+        "one after another, every core for each); on a 2-core machine --jobs 2 halves the "
+        "wall time, and every run shares the machine the same way",
+    )
     p.add_argument("--out", required=True, help="folder of the run directories and bench.csv")
     args = p.parse_args()
     out = Path(args.out)
@@ -146,13 +220,21 @@ def main() -> None:
     if args.jobs < 1:
         p.error(f"--jobs: expected >= 1, got {args.jobs}")
     if args.validate_every < 1:
-        p.error(f"--validate-every: expected >= 1 (competence is read from the checks), got {args.validate_every}")
-    runs = [(recipe, seed, out / f"{recipe}_s{seed}") for seed in args.seed or [0] for recipe in args.recipe]
+        p.error(
+            f"--validate-every: expected >= 1 (competence is read from the checks), got {args.validate_every}"
+        )
+    runs = [
+        (recipe, seed, out / f"{recipe}_s{seed}")
+        for seed in args.seed or [0]
+        for recipe in args.recipe
+    ]
     for recipe, seed, _ in runs:  # a bad config is one error here, not one per process
         config(recipe, seed, args.validate_every)
     if not args.summarize_only:
-        jobs = [(recipe, seed, args.validate_every, str(run), limits[recipe], args.jobs > 1)
-                for recipe, seed, run in runs]
+        jobs = [
+            (recipe, seed, args.validate_every, str(run), limits[recipe], args.jobs > 1)
+            for recipe, seed, run in runs
+        ]
         if args.jobs == 1:
             for job in jobs:
                 if train(*job):
@@ -182,7 +264,9 @@ def main() -> None:
         rows.append(summarize(run, recipe, seed) | {"limit_min": limits[recipe]})
         print(rows[-1], flush=True)
     if not rows:
-        sys.exit(f"error: no run in {out} has a train log yet (nothing to table; a longer --time-limit trains more)")
+        sys.exit(
+            f"error: no run in {out} has a train log yet (nothing to table; a longer --time-limit trains more)"
+        )
     table = pd.DataFrame(rows)
     table.to_csv(out / "bench.csv", index=False)
     print(table.to_string(index=False, float_format=lambda v: f"{v:.2f}"))
@@ -204,18 +288,29 @@ def median_table(table: pd.DataFrame, baseline: str) -> pd.DataFrame:
         # a run that never got there sorts last (its limit is above any time reached), so
         # the median is a reached time exactly when more than half the seeds got there
         exact = bool(reached.sum() * 2 > len(part))
-        out.append({"recipe": recipe, "seeds": len(part), "reached": int(reached.sum()),
-                    "median_minutes": med, "exact": exact})
+        out.append(
+            {
+                "recipe": recipe,
+                "seeds": len(part),
+                "reached": int(reached.sum()),
+                "median_minutes": med,
+                "exact": exact,
+            }
+        )
     res = pd.DataFrame(out)
     base = res[res["recipe"] == baseline]
     if len(base):
         b, b_exact = float(base["median_minutes"].iloc[0]), bool(base["exact"].iloc[0])
         res["speedup"] = [
             (f"{b / m:.2f}" if b_exact and e else f"> {b / m:.2f}" if not b_exact and e else "n/a")
-            if not math.isnan(m) and m > 0 else "n/a"
-            for m, e in zip(res["median_minutes"], res["exact"], strict=True)]
-    res["median_minutes"] = [f"{m:.1f}" if e else f"> {m:.1f}" for m, e in
-                             zip(res["median_minutes"], res["exact"], strict=True)]
+            if not math.isnan(m) and m > 0
+            else "n/a"
+            for m, e in zip(res["median_minutes"], res["exact"], strict=True)
+        ]
+    res["median_minutes"] = [
+        f"{m:.1f}" if e else f"> {m:.1f}"
+        for m, e in zip(res["median_minutes"], res["exact"], strict=True)
+    ]
     return res
 
 

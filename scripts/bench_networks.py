@@ -80,8 +80,14 @@ def bench_train(networks: tuple[str, ...], episodes: int) -> tuple[float, float]
 
     base = TrainConfig()
     env = base.env.replace(networks=networks, scenario=None) if len(networks) > 1 else base.env
-    cfg = base.replace(env=env, episodes=episodes, schedule="simultaneous", validate_every=0,
-                       checkpoint_every=episodes, dqn=base.dqn.replace(network_width=0.5))
+    cfg = base.replace(
+        env=env,
+        episodes=episodes,
+        schedule="simultaneous",
+        validate_every=0,
+        checkpoint_every=episodes,
+        dqn=base.dqn.replace(network_width=0.5),
+    )
     with tempfile.TemporaryDirectory(prefix="bench_networks_") as tmp:
         run = Path(tmp) / "run"
         t0 = time.perf_counter()
@@ -111,12 +117,24 @@ def copies_of_merge_paper(k: int, root: Path) -> tuple[str, ...]:
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--pool", nargs="+", default=["merge_paper", "merge_2lane", "merge_curve", "gen:0-4"],
-                   help="the pool's --networks entries (default: the shipped three and generator seeds 0-4)")
-    p.add_argument("--copies", type=int, default=4,
-                   help="copies of merge_paper in the third arm (default 4; 0 leaves the arm out)")
-    p.add_argument("--env-episodes", type=int, default=40, help="env episodes per measurement (default 40)")
-    p.add_argument("--train-episodes", type=int, default=40, help="training episodes per run (default 40)")
+    p.add_argument(
+        "--pool",
+        nargs="+",
+        default=["merge_paper", "merge_2lane", "merge_curve", "gen:0-4"],
+        help="the pool's --networks entries (default: the shipped three and generator seeds 0-4)",
+    )
+    p.add_argument(
+        "--copies",
+        type=int,
+        default=4,
+        help="copies of merge_paper in the third arm (default 4; 0 leaves the arm out)",
+    )
+    p.add_argument(
+        "--env-episodes", type=int, default=40, help="env episodes per measurement (default 40)"
+    )
+    p.add_argument(
+        "--train-episodes", type=int, default=40, help="training episodes per run (default 40)"
+    )
     p.add_argument("--rounds", type=int, default=2, help="alternations of the arms (default 2)")
     args = p.parse_args()
 
@@ -125,7 +143,9 @@ def main() -> None:
     if args.copies < 0 or args.rounds < 1 or args.env_episodes < 1 or args.train_episodes < 0:
         p.error("--copies and --train-episodes must be >= 0, --rounds and --env-episodes >= 1")
     pool = expand_networks(args.pool)
-    print(f"pool of {len(pool)} networks: {', '.join(Path(n).stem.removesuffix('.net') for n in pool)}")
+    print(
+        f"pool of {len(pool)} networks: {', '.join(Path(n).stem.removesuffix('.net') for n in pool)}"
+    )
     print(f"analysis: {analysis_ms(pool):.0f} ms per network, once per process")
     with tempfile.TemporaryDirectory(prefix="bench_copies_") as tmp:
         arms = {"single": SINGLE, "pool": pool}
@@ -136,14 +156,21 @@ def main() -> None:
             for label, nets in arms.items():
                 figures.setdefault(("env", label), []).append(bench_env(nets, args.env_episodes))
                 if args.train_episodes:
-                    figures.setdefault(("train", label), []).append(bench_train(nets, args.train_episodes))
+                    figures.setdefault(("train", label), []).append(
+                        bench_train(nets, args.train_episodes)
+                    )
                 print(f"round {r + 1}: {label} done", flush=True)
     others = [a for a in arms if a != "single"]
     print()
     print("| what | single | " + " | ".join(f"{a} | ratio {a} / single" for a in others) + " |")
     print("|---|---|" + "---|---|" * len(others))
-    rows = (("env", "per episode", 0, "ms"), ("env", "per policy step (reset apart)", 1, "ms"),
-            ("env", "per reset", 2, "ms"), ("train", "per episode", 0, "s"), ("train", "per policy step", 1, "s"))
+    rows = (
+        ("env", "per episode", 0, "ms"),
+        ("env", "per policy step (reset apart)", 1, "ms"),
+        ("env", "per reset", 2, "ms"),
+        ("train", "per episode", 0, "s"),
+        ("train", "per policy step", 1, "s"),
+    )
     for key, what, i, unit in rows:
         if (key, "single") not in figures:
             continue
@@ -152,11 +179,17 @@ def main() -> None:
         for a in others:
             value = statistics.median(x[i] for x in figures[(key, a)])
             cells.append(f"{value:.3g} {unit} | {value / single:.2f}")
-        name = "env (idle AVs, VelocityMaps)" if key == "env" else "training (sim_w05, learning included)"
+        name = (
+            "env (idle AVs, VelocityMaps)"
+            if key == "env"
+            else "training (sim_w05, learning included)"
+        )
         print(f"| {name}, {what} | {single:.3g} {unit} | " + " | ".join(cells) + " |")
-    print(f"\nmedians of {args.rounds} rounds; env {args.env_episodes} episodes, training "
-          f"{args.train_episodes} episodes per measurement"
-          + (f"; copies: {args.copies} copies of merge_paper" if args.copies else ""))
+    print(
+        f"\nmedians of {args.rounds} rounds; env {args.env_episodes} episodes, training "
+        f"{args.train_episodes} episodes per measurement"
+        + (f"; copies: {args.copies} copies of merge_paper" if args.copies else "")
+    )
 
 
 if __name__ == "__main__":

@@ -40,23 +40,36 @@ def bench(size: int, repeats: int, batch: int = 32) -> dict[str, float]:
         idx_new = tree.find(r * tree.total)
         _ = p[idx_new] / tree.min
     tree_us = (time.perf_counter() - t0) / repeats * 1e6
-    return {"size": size, "cumsum_us": cumsum_us, "sum_tree_us": tree_us, "ratio": cumsum_us / tree_us,
-            "add_us": add_us}
+    return {
+        "size": size,
+        "cumsum_us": cumsum_us,
+        "sum_tree_us": tree_us,
+        "ratio": cumsum_us / tree_us,
+        "add_us": add_us,
+    }
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sizes", type=int, nargs="+", default=[5_000, 50_000, 500_000], help="replay sizes")
-    ap.add_argument("--repeats", type=int, default=1000, help="mini-batches drawn per method and size")
+    ap.add_argument(
+        "--sizes", type=int, nargs="+", default=[5_000, 50_000, 500_000], help="replay sizes"
+    )
+    ap.add_argument(
+        "--repeats", type=int, default=1000, help="mini-batches drawn per method and size"
+    )
     args = ap.parse_args()
     if min(args.sizes) < 1 or args.repeats < 1:
         print("bench_replay.py: --sizes and --repeats: expected integers >= 1", file=sys.stderr)
         return 2
-    print("| replay size | cumulative sum us/batch | sum tree us/batch | speed-up | sum tree us/add |")
+    print(
+        "| replay size | cumulative sum us/batch | sum tree us/batch | speed-up | sum tree us/add |"
+    )
     print("|---|---|---|---|---|")
     for size in args.sizes:
         r = bench(size, args.repeats)
-        print(f"| {size:,} | {r['cumsum_us']:.1f} | {r['sum_tree_us']:.1f} | {r['ratio']:.2f}x | {r['add_us']:.1f} |")
+        print(
+            f"| {size:,} | {r['cumsum_us']:.1f} | {r['sum_tree_us']:.1f} | {r['ratio']:.2f}x | {r['add_us']:.1f} |"
+        )
     return 0
 
 

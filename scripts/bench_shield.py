@@ -65,10 +65,14 @@ def main() -> None:
         t = time.perf_counter()
         for _ in range(args.calls):
             for snap, rows in states:
-                safe_requests(snap, rows, cfg.speed_levels_mps, cfg.policy_period_s, cfg.shield_margin_m)
+                safe_requests(
+                    snap, rows, cfg.speed_levels_mps, cfg.policy_period_s, cfg.shield_margin_m
+                )
         rule_s.append((time.perf_counter() - t) / (args.calls * len(states)))
     off, on, rule = (statistics.median(x) * 1e6 for x in (off_s, on_s, rule_s))
-    print(f"{args.scenario}, random AVs, {args.episodes} episodes x {args.rounds} rounds (medians):")
+    print(
+        f"{args.scenario}, random AVs, {args.episodes} episodes x {args.rounds} rounds (medians):"
+    )
     print(f"  safe_requests alone      {rule:8.0f} us per policy step")
     print(f"  env step, shield off     {off:8.0f} us per policy step")
     print(f"  env step, shield on      {on:8.0f} us per policy step   ({on / off:.2f}x)")

@@ -54,7 +54,9 @@ def main() -> None:
             sps = measure(pool, spec, agent, args.episodes, n)
         close_worker()
         base = base or sps
-        print(f"{f'{n} worker process(es)' if n > 1 else '1 (in-process)':<28}{sps:>14.1f}{sps / base:>10.2f}")
+        print(
+            f"{f'{n} worker process(es)' if n > 1 else '1 (in-process)':<28}{sps:>14.1f}{sps / base:>10.2f}"
+        )
     if args.ray:
         n = max(args.workers)
         with WorkerPool(n, ray="local") as pool:

@@ -64,7 +64,9 @@ def _spec(name: str) -> dict:
         ramp_y = -(LANE_WIDTH_M * 2 + 6.5)
     else:
         raise SystemExit(f"unknown network {name!r}; expected one of {', '.join(NAMES)}")
-    return dict(main_lanes=main_lanes, before=before, merge_len=merge_len, after=after, ramp_y=ramp_y)
+    return dict(
+        main_lanes=main_lanes, before=before, merge_len=merge_len, after=after, ramp_y=ramp_y
+    )
 
 
 def write_sources(name: str, out_dir: Path) -> list[Path]:
@@ -92,30 +94,42 @@ def write_sources(name: str, out_dir: Path) -> list[Path]:
         "end": (x_end, top),
         "ramp_start": ramp[0],
     }
-    nod = ['<nodes>']
+    nod = ["<nodes>"]
     for nid, (x, y) in nodes.items():
         nod.append(f'    <node id="{nid}" x="{x}" y="{y}" type="priority"/>')
-    nod.append('</nodes>')
+    nod.append("</nodes>")
 
     speed = SPEED_LIMIT_MPS
-    edg = ['<edges>']
-    edg.append(f'    <edge id="main_in" from="start" to="merge" numLanes="{n}" speed="{speed}" '
-               f'width="{LANE_WIDTH_M}" spreadType="right"/>')
-    edg.append(f'    <edge id="main_merge" from="merge" to="merge_end" numLanes="{n + 1}" '
-               f'speed="{speed}" width="{LANE_WIDTH_M}" spreadType="right"/>')
-    edg.append(f'    <edge id="main_out" from="merge_end" to="end" numLanes="{n}" speed="{speed}" '
-               f'width="{LANE_WIDTH_M}" spreadType="right"/>')
+    edg = ["<edges>"]
+    edg.append(
+        f'    <edge id="main_in" from="start" to="merge" numLanes="{n}" speed="{speed}" '
+        f'width="{LANE_WIDTH_M}" spreadType="right"/>'
+    )
+    edg.append(
+        f'    <edge id="main_merge" from="merge" to="merge_end" numLanes="{n + 1}" '
+        f'speed="{speed}" width="{LANE_WIDTH_M}" spreadType="right"/>'
+    )
+    edg.append(
+        f'    <edge id="main_out" from="merge_end" to="end" numLanes="{n}" speed="{speed}" '
+        f'width="{LANE_WIDTH_M}" spreadType="right"/>'
+    )
     # The ramp's shape is its lane centre line (one lane, spreadType center).
-    edg.append(f'    <edge id="ramp" from="ramp_start" to="merge" numLanes="1" speed="{speed}" '
-               f'width="{LANE_WIDTH_M}" spreadType="center" shape="{_shape(ramp)}"/>')
-    edg.append('</edges>')
+    edg.append(
+        f'    <edge id="ramp" from="ramp_start" to="merge" numLanes="1" speed="{speed}" '
+        f'width="{LANE_WIDTH_M}" spreadType="center" shape="{_shape(ramp)}"/>'
+    )
+    edg.append("</edges>")
 
-    con = ['<connections>']
+    con = ["<connections>"]
     for i in range(n):  # main lanes keep their lanes; lane 0 of main_merge is the accel lane
-        con.append(f'    <connection from="main_in" to="main_merge" fromLane="{i}" toLane="{i + 1}"/>')
-        con.append(f'    <connection from="main_merge" to="main_out" fromLane="{i + 1}" toLane="{i}"/>')
+        con.append(
+            f'    <connection from="main_in" to="main_merge" fromLane="{i}" toLane="{i + 1}"/>'
+        )
+        con.append(
+            f'    <connection from="main_merge" to="main_out" fromLane="{i + 1}" toLane="{i}"/>'
+        )
     con.append('    <connection from="ramp" to="main_merge" fromLane="0" toLane="0"/>')
-    con.append('</connections>')
+    con.append("</connections>")
     return _write(name, out_dir, nod, edg, con)
 
 
@@ -133,7 +147,10 @@ def _write(name: str, out_dir: Path, nod: list[str], edg: list[str], con: list[s
 # merge_curve: a curved two-lane motorway with a slow on-ramp, ids in an OSM-like style
 CURVE_SPEED_MPS = 36.11  # 130 km/h on the motorway
 CURVE_RAMP_SPEED_MPS = 22.22  # 80 km/h on the ramp: below the mission's 25 m/s
-CURVE_R1_M, CURVE_R2_M = 900.0, 1200.0  # left-hand curve up to the merge lane's end, then right-hand
+CURVE_R1_M, CURVE_R2_M = (
+    900.0,
+    1200.0,
+)  # left-hand curve up to the merge lane's end, then right-hand
 
 
 def _curve_frame(u: float) -> tuple[float, float, float]:
@@ -159,9 +176,19 @@ def _curve_sources() -> tuple[list[str], list[str], list[str]]:
     w = LANE_WIDTH_M
     # distances along the left border [m]: 300 m before the merge in two edges, the
     # acceleration lane over 120 + 85.5 m (5.5 m of it the junction where it ends), 900 m after
-    u = {"J12": 0.0, "J12.5": 150.0, "J#13": 300.0, "J#13b": 420.0, "-J14": 505.5, "J15/end": 1405.5}
+    u = {
+        "J12": 0.0,
+        "J12.5": 150.0,
+        "J#13": 300.0,
+        "J#13b": 420.0,
+        "-J14": 505.5,
+        "J15/end": 1405.5,
+    }
     ramp_start_u, ramp_curve_u = 20.0, 80.0  # the ramp: 60 m straight, then a 220 m half-cosine
-    ramp_far_m, accel_m = 45.0, 2 * w + w / 2  # its offset right of the left border; the accel lane's
+    ramp_far_m, accel_m = (
+        45.0,
+        2 * w + w / 2,
+    )  # its offset right of the left border; the accel lane's
 
     def border(u0: float, u1: float, step: float = 10.0) -> list[tuple[float, float]]:
         n = max(1, int(math.ceil((u1 - u0) / step)))
@@ -171,30 +198,47 @@ def _curve_sources() -> tuple[list[str], list[str], list[str]]:
     for i in range(1, 25):
         t = i / 24
         uu = ramp_curve_u + (u["J#13"] - ramp_curve_u) * t
-        ramp.append(_curve_point(uu, ramp_far_m + (accel_m - ramp_far_m) * (1 - math.cos(math.pi * t)) / 2))
+        ramp.append(
+            _curve_point(uu, ramp_far_m + (accel_m - ramp_far_m) * (1 - math.cos(math.pi * t)) / 2)
+        )
 
     nodes = {nid: _curve_point(uu) for nid, uu in u.items()} | {"ramp_src": ramp[0]}
-    nod = ['<nodes>'] + [f'    <node id="{nid}" x="{x}" y="{y}" type="priority"/>' for nid, (x, y) in nodes.items()]
-    nod.append('</nodes>')
+    nod = ["<nodes>"] + [
+        f'    <node id="{nid}" x="{x}" y="{y}" type="priority"/>' for nid, (x, y) in nodes.items()
+    ]
+    nod.append("</nodes>")
     v, vr = CURVE_SPEED_MPS, CURVE_RAMP_SPEED_MPS
-    main = [("A12_north.2", "J12", "J12.5", 2), ("A12_north.3", "J12.5", "J#13", 2),
-            ("-4711#0", "J#13", "J#13b", 3), ("-4711#1", "J#13b", "-J14", 3), ("-4711#2", "-J14", "J15/end", 2)]
-    edg = ['<edges>']
+    main = [
+        ("A12_north.2", "J12", "J12.5", 2),
+        ("A12_north.3", "J12.5", "J#13", 2),
+        ("-4711#0", "J#13", "J#13b", 3),
+        ("-4711#1", "J#13b", "-J14", 3),
+        ("-4711#2", "-J14", "J15/end", 2),
+    ]
+    edg = ["<edges>"]
     for eid, a, b, lanes in main:
-        edg.append(f'    <edge id="{eid}" from="{a}" to="{b}" numLanes="{lanes}" speed="{v}" width="{w}" '
-                   f'spreadType="right" shape="{_shape(border(u[a], u[b]))}"/>')
-    edg.append(f'    <edge id="ramp:exit-9" from="ramp_src" to="J#13" numLanes="1" speed="{vr}" width="{w}" '
-               f'spreadType="center" shape="{_shape(ramp)}"/>')
-    edg.append('</edges>')
-    con = ['<connections>']
+        edg.append(
+            f'    <edge id="{eid}" from="{a}" to="{b}" numLanes="{lanes}" speed="{v}" width="{w}" '
+            f'spreadType="right" shape="{_shape(border(u[a], u[b]))}"/>'
+        )
+    edg.append(
+        f'    <edge id="ramp:exit-9" from="ramp_src" to="J#13" numLanes="1" speed="{vr}" width="{w}" '
+        f'spreadType="center" shape="{_shape(ramp)}"/>'
+    )
+    edg.append("</edges>")
+    con = ["<connections>"]
     for i in range(2):
-        con.append(f'    <connection from="A12_north.2" to="A12_north.3" fromLane="{i}" toLane="{i}"/>')
-        con.append(f'    <connection from="A12_north.3" to="-4711#0" fromLane="{i}" toLane="{i + 1}"/>')
+        con.append(
+            f'    <connection from="A12_north.2" to="A12_north.3" fromLane="{i}" toLane="{i}"/>'
+        )
+        con.append(
+            f'    <connection from="A12_north.3" to="-4711#0" fromLane="{i}" toLane="{i + 1}"/>'
+        )
         con.append(f'    <connection from="-4711#1" to="-4711#2" fromLane="{i + 1}" toLane="{i}"/>')
     for i in range(3):  # lane 0 of -4711#0/#1 is the acceleration lane; it ends with -4711#1
         con.append(f'    <connection from="-4711#0" to="-4711#1" fromLane="{i}" toLane="{i}"/>')
     con.append('    <connection from="ramp:exit-9" to="-4711#0" fromLane="0" toLane="0"/>')
-    con.append('</connections>')
+    con.append("</connections>")
     return nod, edg, con
 
 
@@ -207,15 +251,27 @@ def build(name: str) -> Path:
     net = out_dir / f"{name}.net.xml"
     cmd = [
         sumolib.checkBinary("netconvert"),
-        "--node-files", str(nod), "--edge-files", str(edg), "--connection-files", str(con),
-        "--output-file", str(net),
-        "--no-turnarounds", "true",
-        "--offset.disable-normalization", "true",
+        "--node-files",
+        str(nod),
+        "--edge-files",
+        str(edg),
+        "--connection-files",
+        str(con),
+        "--output-file",
+        str(net),
+        "--no-turnarounds",
+        "true",
+        "--offset.disable-normalization",
+        "true",
         # Keep the lane-end of the acceleration lane a dead end (no automatic connection).
-        "--no-internal-links", "false",
-        "--junctions.corner-detail", "0",
-        "--output.street-names", "false",
-        "--no-warnings", "true",
+        "--no-internal-links",
+        "false",
+        "--junctions.corner-detail",
+        "0",
+        "--output.street-names",
+        "false",
+        "--no-warnings",
+        "true",
     ]
     subprocess.run(cmd, check=True)
     print(f"wrote {net.relative_to(ROOT)}")
@@ -224,8 +280,13 @@ def build(name: str) -> Path:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("names", nargs="*", default=list(NAMES), choices=NAMES,
-                        help="networks to build (default: all)")
+    parser.add_argument(
+        "names",
+        nargs="*",
+        default=list(NAMES),
+        choices=NAMES,
+        help="networks to build (default: all)",
+    )
     args = parser.parse_args(argv)
     for name in args.names:
         build(name)

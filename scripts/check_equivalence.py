@@ -67,12 +67,16 @@ def compare(a: Path, b: Path) -> int:
         same = list(da.columns) == list(db.columns) and da[cols].equals(db[cols])
         print(f"{'same' if same else 'DIFFERENT':9s} {rel} ({len(da)} rows, {len(cols)} columns)")
         bad += not same
-    print(f"{len(files) - bad} of {len(files)} CSV files identical (ignoring {sorted(WALL_COLUMNS)})")
+    print(
+        f"{len(files) - bad} of {len(files)} CSV files identical (ignoring {sorted(WALL_COLUMNS)})"
+    )
     return 1 if bad else 0
 
 
 def main() -> int:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     p.add_argument("out", nargs="?", help="directory to run the commands into")
     p.add_argument("--compare", nargs=2, metavar=("A", "B"), help="compare two such directories")
     args = p.parse_args()

@@ -20,10 +20,17 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("run", type=Path, help="run directory with train_log.csv")
     parser.add_argument("out", type=Path, help="PNG to write")
-    parser.add_argument("--window", type=int, default=50, help="rolling window in episodes (default 50)")
+    parser.add_argument(
+        "--window", type=int, default=50, help="rolling window in episodes (default 50)"
+    )
     args = parser.parse_args()
     log = pd.read_csv(args.run / "train_log.csv")
-    roll = log[["return", "crashed", "merged", "merge_failed"]].astype(float).rolling(args.window, min_periods=1).mean()
+    roll = (
+        log[["return", "crashed", "merged", "merge_failed"]]
+        .astype(float)
+        .rolling(args.window, min_periods=1)
+        .mean()
+    )
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 3.6))
     a.plot(log["episode"], roll["return"], color="k")
     a.set_xlabel("episode")
@@ -35,19 +42,38 @@ def main() -> None:
     vpath = args.run / "validation_log.csv"
     if vpath.exists():
         val = pd.read_csv(vpath)
-        b.plot(val["episode"], 100 * val["crashed"], "v", color="tab:red", ms=4,
-               label="crashed %, greedy validation")
-        b.plot(val["episode"], 100 * val["merge_failed"], "^", color="tab:blue", ms=4,
-               label="merge failed %, greedy validation")
+        b.plot(
+            val["episode"],
+            100 * val["crashed"],
+            "v",
+            color="tab:red",
+            ms=4,
+            label="crashed %, greedy validation",
+        )
+        b.plot(
+            val["episode"],
+            100 * val["merge_failed"],
+            "^",
+            color="tab:blue",
+            ms=4,
+            label="merge failed %, greedy validation",
+        )
         best = args.run / "best.json"
         if best.exists():
-            b.axvline(pd.read_json(best, typ="series")["episode"], color="k", lw=0.8, ls=":",
-                      label="best.pt")
+            b.axvline(
+                pd.read_json(best, typ="series")["episode"],
+                color="k",
+                lw=0.8,
+                ls=":",
+                label="best.pt",
+            )
     b.set_xlabel("episode")
     b.set_ylim(0, 100)
     b.legend(fontsize=7)
     b.grid(alpha=0.3)
-    fig.suptitle(f"training {args.run.name}: {len(log)} episodes, {log['wall_s'].iloc[-1] / 60:.0f} min")
+    fig.suptitle(
+        f"training {args.run.name}: {len(log)} episodes, {log['wall_s'].iloc[-1] / 60:.0f} min"
+    )
     fig.tight_layout()
     args.out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(args.out, dpi=100)

@@ -46,7 +46,9 @@ from symco_sumo.rollout import scripted
 from symco_sumo.search import NOISY_TRIES, candidates, find_merge, play
 
 
-def probe(randomness: float, episodes: int, seed: int, noisy_tries: int, env_options: dict) -> pd.DataFrame:
+def probe(
+    randomness: float, episodes: int, seed: int, noisy_tries: int, env_options: dict
+) -> pd.DataFrame:
     env = parallel_env(randomness=randomness, **env_options)
     rows = []
     try:
@@ -55,12 +57,20 @@ def probe(randomness: float, episodes: int, seed: int, noisy_tries: int, env_opt
             env.reset(seed=seed + k)
             slot, dist, speed = arrival_slot(env)
             crashed, failed = play(env, scripted(CooperativePolicy()), seed + k)
-            row = {"seed": seed + k, "arrival_slot": slot, "mission_to_merge_m": dist, "mission_speed_mps": speed,
-                   "formation_crashed": crashed, "formation_merge_failed": failed, "tries": 1,
-                   "solved_by": "formation" if not (crashed or failed) else ""}
+            row = {
+                "seed": seed + k,
+                "arrival_slot": slot,
+                "mission_to_merge_m": dist,
+                "mission_speed_mps": speed,
+                "formation_crashed": crashed,
+                "formation_merge_failed": failed,
+                "tries": 1,
+                "solved_by": "formation" if not (crashed or failed) else "",
+            }
             if row["solved_by"] == "":
-                found, row["tries"] = find_merge(env, seed + k,
-                                                 tries=candidates(len(env.possible_agents), noisy_tries))
+                found, row["tries"] = find_merge(
+                    env, seed + k, tries=candidates(len(env.possible_agents), noisy_tries)
+                )
                 row["solved_by"] = found.name if found is not None else ""
             rows.append(row)
     finally:
@@ -73,19 +83,25 @@ def probe(randomness: float, episodes: int, seed: int, noisy_tries: int, env_opt
 def markdown(df: pd.DataFrame, randomness: float, n_candidates: int, args: str) -> str:
     """Per arrival slot: episodes, formation merged (no crash), the search merged, and the
     candidates that merged the formation's failures."""
-    lines = [f"Made by `python scripts/probe_feasibility.py {args}`.", "",
-             f"Randomness {randomness:g}, seeds {df['seed'].min()}..{df['seed'].max()}; {n_candidates} candidates, the "
-             "formation first. \"Merged\": the mission vehicle merged and no vehicle crashed.", "",
-             "| arrival slot | episodes | formation merged % | search merged % | none merged % | candidates that did it |",
-             "|---|---|---|---|---|---|"]
+    lines = [
+        f"Made by `python scripts/probe_feasibility.py {args}`.",
+        "",
+        f"Randomness {randomness:g}, seeds {df['seed'].min()}..{df['seed'].max()}; {n_candidates} candidates, the "
+        'formation first. "Merged": the mission vehicle merged and no vehicle crashed.',
+        "",
+        "| arrival slot | episodes | formation merged % | search merged % | none merged % | candidates that did it |",
+        "|---|---|---|---|---|---|",
+    ]
 
     def line(label, part):
         ok_f = ~(part["formation_crashed"] | part["formation_merge_failed"])
         ok_any = part["solved_by"] != ""
         by = part.loc[ok_any & ~ok_f, "solved_by"].value_counts()
         named = ", ".join(f"{name} ({n})" for name, n in by.items()) or "—"
-        return (f"| {label} | {len(part)} | {100 * ok_f.mean():.1f} | {100 * ok_any.mean():.1f} | "
-                f"{100 * (~ok_any).mean():.1f} | {named} |")
+        return (
+            f"| {label} | {len(part)} | {100 * ok_f.mean():.1f} | {100 * ok_any.mean():.1f} | "
+            f"{100 * (~ok_any).mean():.1f} | {named} |"
+        )
 
     for slot, part in df.groupby("arrival_slot"):
         lines.append(line(str(slot), part))
@@ -94,14 +110,35 @@ def markdown(df: pd.DataFrame, randomness: float, n_candidates: int, args: str) 
 
 
 def main() -> int:
-    p = argparse.ArgumentParser(prog="python scripts/probe_feasibility.py", description=__doc__.splitlines()[0])
-    p.add_argument("--randomness", default="high", metavar="LEVEL", help="low, medium, high or a number (default high)")
+    p = argparse.ArgumentParser(
+        prog="python scripts/probe_feasibility.py", description=__doc__.splitlines()[0]
+    )
+    p.add_argument(
+        "--randomness",
+        default="high",
+        metavar="LEVEL",
+        help="low, medium, high or a number (default high)",
+    )
     p.add_argument("--episodes", type=int, default=200, metavar="N", help="episodes (default 200)")
-    p.add_argument("--seed", type=int, default=10000, metavar="S", help="first episode seed (default 10000)")
-    p.add_argument("--noisy-tries", type=int, default=NOISY_TRIES, metavar="N",
-                   help=f"noisy formations tried after the formation, before the plans (default {NOISY_TRIES})")
-    p.add_argument("--scenario", default=None, metavar="NAME", help="a shipped scenario (default: the default one)")
-    p.add_argument("--out", type=Path, default=None, metavar="CSV", help="per-episode rows (optional)")
+    p.add_argument(
+        "--seed", type=int, default=10000, metavar="S", help="first episode seed (default 10000)"
+    )
+    p.add_argument(
+        "--noisy-tries",
+        type=int,
+        default=NOISY_TRIES,
+        metavar="N",
+        help=f"noisy formations tried after the formation, before the plans (default {NOISY_TRIES})",
+    )
+    p.add_argument(
+        "--scenario",
+        default=None,
+        metavar="NAME",
+        help="a shipped scenario (default: the default one)",
+    )
+    p.add_argument(
+        "--out", type=Path, default=None, metavar="CSV", help="per-episode rows (optional)"
+    )
     args = p.parse_args()
     if args.episodes < 1:
         p.error(f"--episodes: expected a positive integer, got {args.episodes}")

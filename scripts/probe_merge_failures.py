@@ -53,7 +53,9 @@ def label(path: Path) -> str:
     return path.stem
 
 
-def run(name: str, policy, env_options: dict, randomness: float, episodes: int, seed: int) -> list[dict]:
+def run(
+    name: str, policy, env_options: dict, randomness: float, episodes: int, seed: int
+) -> list[dict]:
     env = parallel_env(randomness=randomness, **env_options)
     rows = []
     try:
@@ -63,9 +65,17 @@ def run(name: str, policy, env_options: dict, randomness: float, episodes: int, 
             while env.agents:
                 obs, *_ = env.step(policy(env, obs))
             m = env.last_metrics
-            rows.append({"policy": name, "seed": seed + k, "arrival_slot": slot, "mission_to_merge_m": dist,
-                         "mission_speed_mps": speed, "crashed": bool(m["crashed"]),
-                         "merge_failed": bool(m["merge_failed"])})
+            rows.append(
+                {
+                    "policy": name,
+                    "seed": seed + k,
+                    "arrival_slot": slot,
+                    "mission_to_merge_m": dist,
+                    "mission_speed_mps": speed,
+                    "crashed": bool(m["crashed"]),
+                    "merge_failed": bool(m["merge_failed"]),
+                }
+            )
     finally:
         env.close()
     return rows
@@ -74,21 +84,37 @@ def run(name: str, policy, env_options: dict, randomness: float, episodes: int, 
 def markdown(df: pd.DataFrame, randomness: float, args: str) -> str:
     """Crashed % / merge failed % per arrival slot (rows) and policy (columns)."""
     policies = list(dict.fromkeys(df["policy"]))
-    lines = [f"Made by `python scripts/probe_merge_failures.py {args}`.", "",
-             f"Randomness {randomness:g}, seeds {df['seed'].min()}..{df['seed'].max()}; crashed % / merge failed % "
-             "by the mission vehicle's arrival slot (main-road vehicles reaching the merge point before it).", "",
-             ""]
+    lines = [
+        f"Made by `python scripts/probe_merge_failures.py {args}`.",
+        "",
+        f"Randomness {randomness:g}, seeds {df['seed'].min()}..{df['seed'].max()}; crashed % / merge failed % "
+        "by the mission vehicle's arrival slot (main-road vehicles reaching the merge point before it).",
+        "",
+        "",
+    ]
 
     def rates(part: pd.DataFrame) -> list[str]:
-        return [f"{100 * part.loc[part['policy'] == n, 'crashed'].mean():.1f} / "
-                f"{100 * part.loc[part['policy'] == n, 'merge_failed'].mean():.1f}" for n in policies]
+        return [
+            f"{100 * part.loc[part['policy'] == n, 'crashed'].mean():.1f} / "
+            f"{100 * part.loc[part['policy'] == n, 'merge_failed'].mean():.1f}"
+            for n in policies
+        ]
 
-    rows = [[str(slot), str(len(part) // len(policies)), *rates(part)] for slot, part in df.groupby("arrival_slot")]
+    rows = [
+        [str(slot), str(len(part) // len(policies)), *rates(part)]
+        for slot, part in df.groupby("arrival_slot")
+    ]
     rows.append(["all", str(len(df) // len(policies)), *rates(df)])
-    lines = [*lines[:-1], table(pd.DataFrame(rows, columns=["arrival slot", "episodes", *policies]))]
+    lines = [
+        *lines[:-1],
+        table(pd.DataFrame(rows, columns=["arrival slot", "episodes", *policies])),
+    ]
     failed = df.pivot(index="seed", columns="policy", values="merge_failed").all(axis=1)
-    lines += ["", f"Episodes whose merge failed under every policy: {int(failed.sum())} of {len(failed)} "
-                  f"({100 * failed.mean():.1f} %)."]
+    lines += [
+        "",
+        f"Episodes whose merge failed under every policy: {int(failed.sum())} of {len(failed)} "
+        f"({100 * failed.mean():.1f} %).",
+    ]
     return "\n".join(lines) + "\n"
 
 
@@ -103,15 +129,38 @@ def report(df: pd.DataFrame, table: str, out: Path | None) -> None:
 
 
 def main() -> int:
-    p = argparse.ArgumentParser(prog="python scripts/probe_merge_failures.py", description=__doc__.splitlines()[0])
-    p.add_argument("--policy", action="append", default=[], metavar="NAME",
-                   help="a scripted policy (idle, cooperative, careful, yield_K); repeat for several")
-    p.add_argument("--checkpoint", action="append", default=[], metavar="PATH",
-                   help="a run directory or weights file, greedy in every AV; repeat for several")
-    p.add_argument("--randomness", default="high", metavar="LEVEL", help="low, medium, high or a number (default high)")
-    p.add_argument("--episodes", type=int, default=200, metavar="N", help="episodes per policy (default 200)")
-    p.add_argument("--seed", type=int, default=10000, metavar="S", help="first episode seed (default 10000)")
-    p.add_argument("--out", type=Path, default=None, metavar="CSV", help="per-episode rows (optional)")
+    p = argparse.ArgumentParser(
+        prog="python scripts/probe_merge_failures.py", description=__doc__.splitlines()[0]
+    )
+    p.add_argument(
+        "--policy",
+        action="append",
+        default=[],
+        metavar="NAME",
+        help="a scripted policy (idle, cooperative, careful, yield_K); repeat for several",
+    )
+    p.add_argument(
+        "--checkpoint",
+        action="append",
+        default=[],
+        metavar="PATH",
+        help="a run directory or weights file, greedy in every AV; repeat for several",
+    )
+    p.add_argument(
+        "--randomness",
+        default="high",
+        metavar="LEVEL",
+        help="low, medium, high or a number (default high)",
+    )
+    p.add_argument(
+        "--episodes", type=int, default=200, metavar="N", help="episodes per policy (default 200)"
+    )
+    p.add_argument(
+        "--seed", type=int, default=10000, metavar="S", help="first episode seed (default 10000)"
+    )
+    p.add_argument(
+        "--out", type=Path, default=None, metavar="CSV", help="per-episode rows (optional)"
+    )
     args = p.parse_args()
     if not args.policy and not args.checkpoint:
         p.error("give at least one --policy or --checkpoint")
@@ -125,7 +174,14 @@ def main() -> int:
         for path in args.checkpoint:
             ckpt = policy_file(path)
             policy, _ = greedy_policy(ckpt, device="cpu")
-            rows += run(label(Path(path)), policy, checkpoint_env(ckpt), randomness, args.episodes, args.seed)
+            rows += run(
+                label(Path(path)),
+                policy,
+                checkpoint_env(ckpt),
+                randomness,
+                args.episodes,
+                args.seed,
+            )
     except (SymcoError, OSError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

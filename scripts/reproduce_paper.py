@@ -42,15 +42,35 @@ def write_cost(dirs: list[Path], out: Path, cores: int) -> Path:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--out", default="results/paper", metavar="DIR",
-                   help="root directory: one experiment directory per experiment (default results/paper)")
-    p.add_argument("--only", default=",".join(EXPERIMENTS), metavar="LIST",
-                   help=f"comma-separated subset of {','.join(EXPERIMENTS)}")
-    p.add_argument("--cost-of", nargs="+", default=None, metavar="DIR",
-                   help="train nothing: write OUT/cost.md for these experiment folders")
-    p.add_argument("--cores", type=int, default=2, metavar="N",
-                   help="trials run at once, for the wall time in cost.md (default 2)")
+    p = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    p.add_argument(
+        "--out",
+        default="results/paper",
+        metavar="DIR",
+        help="root directory: one experiment directory per experiment (default results/paper)",
+    )
+    p.add_argument(
+        "--only",
+        default=",".join(EXPERIMENTS),
+        metavar="LIST",
+        help=f"comma-separated subset of {','.join(EXPERIMENTS)}",
+    )
+    p.add_argument(
+        "--cost-of",
+        nargs="+",
+        default=None,
+        metavar="DIR",
+        help="train nothing: write OUT/cost.md for these experiment folders",
+    )
+    p.add_argument(
+        "--cores",
+        type=int,
+        default=2,
+        metavar="N",
+        help="trials run at once, for the wall time in cost.md (default 2)",
+    )
     args, rest = p.parse_known_args(argv)
     if args.cores < 1:
         p.error(f"--cores: expected a whole number of at least 1, got {args.cores}")
@@ -71,7 +91,11 @@ def main(argv: list[str] | None = None) -> int:
         if name not in EXPERIMENTS:
             p.error(f"--only: unknown experiment {name!r}")
     for name in names:
-        reuse = ["--reuse", str(out / "settings")] if name != "settings" and (out / "settings" / "trials").is_dir() else []
+        reuse = (
+            ["--reuse", str(out / "settings")]
+            if name != "settings" and (out / "settings" / "trials").is_dir()
+            else []
+        )
         rc = symco(["experiment", name, *rest, *reuse, "--out", str(out / name)])
         if rc:
             return rc

@@ -60,16 +60,22 @@ def report(label: str, episodes_done: int, t0: float, write=print) -> float:
     kids = sumo_children()
     rss = rss_mib()
     rate = episodes_done / (time.perf_counter() - t0) if episodes_done else 0.0
-    write(f"{label:>6}  episodes {episodes_done:6d}  RSS {rss:8.1f} MiB  fds {open_fds():4d}  "
-          f"sumo children {len(kids)}{' ' + ', '.join(kids) if kids else ''}  ({rate:.1f} episodes/s)")
+    write(
+        f"{label:>6}  episodes {episodes_done:6d}  RSS {rss:8.1f} MiB  fds {open_fds():4d}  "
+        f"sumo children {len(kids)}{' ' + ', '.join(kids) if kids else ''}  ({rate:.1f} episodes/s)"
+    )
     return rss
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--episodes", type=int, default=5000, help="episodes to run (default 5000)")
-    parser.add_argument("--backend", choices=("libsumo", "traci"), default="libsumo", help="default libsumo")
-    parser.add_argument("--policy", choices=("idle", "cooperative"), default="idle", help="default idle")
+    parser.add_argument(
+        "--backend", choices=("libsumo", "traci"), default="libsumo", help="default libsumo"
+    )
+    parser.add_argument(
+        "--policy", choices=("idle", "cooperative"), default="idle", help="default idle"
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = parser.parse_args()
     if args.episodes < 1:
@@ -84,7 +90,9 @@ def main() -> None:
     env = MergeParallelEnv(observation="kinematics", backend=args.backend)
     policy = scripted(make_policy(args.policy, seed=0))
     every = max(1, args.episodes // 10)
-    print(f"soak: {args.episodes} episodes, {args.backend}, policy {args.policy}, pid {os.getpid()}")
+    print(
+        f"soak: {args.episodes} episodes, {args.backend}, policy {args.policy}, pid {os.getpid()}"
+    )
     t0 = time.perf_counter()
     report("start", 0, t0)
     bar = tqdm(range(args.episodes), unit="ep", disable=args.no_progress, dynamic_ncols=True)
@@ -104,8 +112,10 @@ def main() -> None:
     finally:
         env.close()
     wall = time.perf_counter() - t0
-    print(f"{steps} policy steps in {wall:.0f} s ({steps / wall:.0f} steps/s); RSS growth since the first "
-          f"episode {end - warm:+.1f} MiB; after close: fds {open_fds()}, sumo children {len(sumo_children())}")
+    print(
+        f"{steps} policy steps in {wall:.0f} s ({steps / wall:.0f} steps/s); RSS growth since the first "
+        f"episode {end - warm:+.1f} MiB; after close: fds {open_fds()}, sumo children {len(sumo_children())}"
+    )
 
 
 if __name__ == "__main__":

@@ -49,6 +49,7 @@ def parse_randomness(value) -> float:
         raise ConfigError(f"randomness: expected a positive number, got {value}")
     return value
 
+
 FCD_FORMATS = ("xml", "xml.gz", "csv", "parquet")  # EnvConfig.fcd_format (symco_sumo.fcd)
 
 
@@ -77,16 +78,22 @@ class TrafficConfig:
     speed_std_mps: float = 2.0 / 3.0  # the authors' code: ±2 m/s at 3σ (docs/paper.md)
     mission_speed_mps: float = 25.0
     mission_offset_m: float = 5.0  # [m] extra head start of the mission vehicle (+ = ahead)
-    mission_position_std_m: float = 5.0 / 3.0  # the authors' code: N(0, 5/3) clipped ±5 m (docs/paper.md)
+    mission_position_std_m: float = (
+        5.0 / 3.0
+    )  # the authors' code: N(0, 5/3) clipped ±5 m (docs/paper.md)
     clip_sigmas: float = 3.0
 
     def __post_init__(self):
         name = "TrafficConfig"
         if not self.platoon or set(self.platoon) - {"A", "H"}:
-            raise ConfigError(f"{name}.platoon: expected a string of 'A' (AV) and 'H' (HV), got {self.platoon!r}")
+            raise ConfigError(
+                f"{name}.platoon: expected a string of 'A' (AV) and 'H' (HV), got {self.platoon!r}"
+            )
         check_number(f"{name}.mission_slot", self.mission_slot, nonneg=True, integer=True)
         if self.mission_slot >= len(self.platoon):
-            raise ConfigError(f"{name}.mission_slot: expected < {len(self.platoon)} (platoon length), got {self.mission_slot}")
+            raise ConfigError(
+                f"{name}.mission_slot: expected < {len(self.platoon)} (platoon length), got {self.mission_slot}"
+            )
         for f in ("head_position_m", "spacing_m", "platoon_speed_mps", "mission_speed_mps"):
             check_number(f"{name}.{f}", getattr(self, f), positive=True)
         for f in ("spacing_std_m", "speed_std_mps", "mission_position_std_m", "clip_sigmas"):
@@ -164,7 +171,9 @@ class RewardConfig:
         """``E``, ``C``, ``S`` or ``SC``, with optional overrides of any field."""
         key = setting.upper()
         if key not in SETTINGS:
-            raise ConfigError(f"reward setting: expected one of {sorted(SETTINGS)}, got {setting!r}")
+            raise ConfigError(
+                f"reward setting: expected one of {sorted(SETTINGS)}, got {setting!r}"
+            )
         return cls(**(SETTINGS[key] | overrides))
 
 
@@ -218,28 +227,50 @@ class EnvConfig:
 
     def __post_init__(self):
         name = "EnvConfig"
-        if isinstance(self.networks, str) or not all(isinstance(n, str) and n for n in self.networks):
-            raise ConfigError(f"{name}.networks: expected a list of network names or paths, got {self.networks!r}")
+        if isinstance(self.networks, str) or not all(
+            isinstance(n, str) and n for n in self.networks
+        ):
+            raise ConfigError(
+                f"{name}.networks: expected a list of network names or paths, got {self.networks!r}"
+            )
         object.__setattr__(self, "networks", tuple(self.networks))
         weights = self.network_weights
         if isinstance(weights, (str, int, float)) or not all(
-                not isinstance(w, bool) and isinstance(w, (int, float)) and 0 < w < math.inf for w in weights):
-            raise ConfigError(f"{name}.network_weights: expected a list of finite numbers > 0, got {weights!r}")
+            not isinstance(w, bool) and isinstance(w, (int, float)) and 0 < w < math.inf
+            for w in weights
+        ):
+            raise ConfigError(
+                f"{name}.network_weights: expected a list of finite numbers > 0, got {weights!r}"
+            )
         object.__setattr__(self, "network_weights", tuple(float(w) for w in weights))
         if self.network_weights and len(self.network_weights) != len(self.networks):
-            raise ConfigError(f"{name}.network_weights: expected one weight per entry of networks "
-                              f"({len(self.networks)}), got {len(self.network_weights)}")
+            raise ConfigError(
+                f"{name}.network_weights: expected one weight per entry of networks "
+                f"({len(self.networks)}), got {len(self.network_weights)}"
+            )
         if self.networks:
-            clash = [f for f in ("net_path", "main_route", "ramp_edge", "routes_path") if getattr(self, f) is not None]
+            clash = [
+                f
+                for f in ("net_path", "main_route", "ramp_edge", "routes_path")
+                if getattr(self, f) is not None
+            ]
             if clash:
-                raise ConfigError(f"{name}.networks: give either a pool of networks or {clash[0]}, not both "
-                                  "(a pooled network takes its overrides from a scenario.toml beside it)")
+                raise ConfigError(
+                    f"{name}.networks: give either a pool of networks or {clash[0]}, not both "
+                    "(a pooled network takes its overrides from a scenario.toml beside it)"
+                )
         elif self.scenario is None and self.net_path is None:
             raise ConfigError(f"{name}: give a scenario name or a net_path")
         if self.mission not in MISSIONS:
             raise ConfigError(f"{name}.mission: expected 'hv' or 'av', got {self.mission!r}")
         object.__setattr__(self, "randomness", parse_randomness(self.randomness))
-        for f in ("episode_s", "policy_period_s", "step_length_s", "perception_range_m", "fcd_period_s"):
+        for f in (
+            "episode_s",
+            "policy_period_s",
+            "step_length_s",
+            "perception_range_m",
+            "fcd_period_s",
+        ):
             check_number(f"{name}.{f}", getattr(self, f), positive=True)
         if not isinstance(self.shield, bool):
             raise ConfigError(f"{name}.shield: expected true or false, got {self.shield!r}")
@@ -250,19 +281,31 @@ class EnvConfig:
                 f"{name}.policy_period_s: expected a multiple of step_length_s ({self.step_length_s}), got {self.policy_period_s}"
             )
         levels = tuple(float(v) for v in self.speed_levels_mps)
-        if len(levels) < 2 or any(b <= a for a, b in zip(levels, levels[1:], strict=False)) or levels[0] < 0:
-            raise ConfigError(f"{name}.speed_levels_mps: expected >= 2 increasing non-negative speeds, got {self.speed_levels_mps}")
+        if (
+            len(levels) < 2
+            or any(b <= a for a, b in zip(levels, levels[1:], strict=False))
+            or levels[0] < 0
+        ):
+            raise ConfigError(
+                f"{name}.speed_levels_mps: expected >= 2 increasing non-negative speeds, got {self.speed_levels_mps}"
+            )
         object.__setattr__(self, "speed_levels_mps", levels)
         if self.fcd_format not in FCD_FORMATS:
-            raise ConfigError(f"{name}.fcd_format: expected one of {', '.join(FCD_FORMATS)}, got {self.fcd_format!r}")
+            raise ConfigError(
+                f"{name}.fcd_format: expected one of {', '.join(FCD_FORMATS)}, got {self.fcd_format!r}"
+            )
         if self.backend not in ("libsumo", "traci"):
-            raise ConfigError(f"{name}.backend: expected 'libsumo' or 'traci', got {self.backend!r}")
+            raise ConfigError(
+                f"{name}.backend: expected 'libsumo' or 'traci', got {self.backend!r}"
+            )
         if self.sumo_reader not in ("auto", "subscription", "calls"):
             raise ConfigError(
                 f"{name}.sumo_reader: expected 'auto', 'subscription' or 'calls', got {self.sumo_reader!r}"
             )
         if self.gui and self.backend != "traci":
-            raise ConfigError(f"{name}.gui: sumo-gui needs backend='traci', got backend={self.backend!r}")
+            raise ConfigError(
+                f"{name}.gui: sumo-gui needs backend='traci', got backend={self.backend!r}"
+            )
         if isinstance(self.observation, str):
             object.__setattr__(self, "observation", default_observation(self.observation))
         elif isinstance(self.observation, dict):
@@ -298,7 +341,8 @@ class EnvConfig:
         data = dict(data)
         if "observation_options" in data:
             data["observation"] = observation_from_options(
-                data.get("observation", "velocity_map"), data.pop("observation_options"))
+                data.get("observation", "velocity_map"), data.pop("observation_options")
+            )
         known = {f.name for f in dataclasses.fields(cls)}
         unknown = set(data) - known
         if unknown:
@@ -335,5 +379,7 @@ def _from_dict(cls, data: dict, where: str):
     known = {f.name for f in dataclasses.fields(cls)}
     unknown = set(data) - known
     if unknown:
-        raise ConfigError(f"{where}: unknown fields {sorted(unknown)}; expected some of {sorted(known)}")
+        raise ConfigError(
+            f"{where}: unknown fields {sorted(unknown)}; expected some of {sorted(known)}"
+        )
     return cls(**data)

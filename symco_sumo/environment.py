@@ -74,8 +74,11 @@ def _available_render_modes() -> list[str]:
     why it cannot start)."""
     import sys
 
-    headless = sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+    headless = sys.platform.startswith("linux") and not (
+        os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+    )
     return ["rgb_array"] if headless else list(RENDER_MODES)
+
 
 PART = ".part"  # FCD files SUMO is still writing: episode_K.<format>.part
 SUMO_SEED_LIMIT = 2**31 - 1  # SUMO parses --seed as a signed 32-bit integer
@@ -95,6 +98,7 @@ def check_seed(seed) -> int:
         raise ConfigError(f"seed: expected an integer >= 0, got {seed!r}")
     return int(seed)
 
+
 _NETWORK_CACHE: dict = {}
 
 
@@ -113,7 +117,8 @@ def make_config(config: EnvConfig | None = None, **options) -> EnvConfig:
     setting = options.pop("setting", None)
     if "observation_options" in options:
         options["observation"] = observation_from_options(
-            options.get("observation", base.observation), options.pop("observation_options"))
+            options.get("observation", base.observation), options.pop("observation_options")
+        )
     if isinstance(options.get("traffic"), dict):
         options["traffic"] = TrafficConfig(**options["traffic"])
     if isinstance(options.get("reward"), dict):
@@ -123,14 +128,18 @@ def make_config(config: EnvConfig | None = None, **options) -> EnvConfig:
         if isinstance(options.get("reward"), RewardConfig):
             from dataclasses import asdict
 
-            overrides = {k: v for k, v in asdict(options["reward"]).items() if not k.startswith("lambda_")}
+            overrides = {
+                k: v for k, v in asdict(options["reward"]).items() if not k.startswith("lambda_")
+            }
         options["reward"] = RewardConfig.preset(setting, **overrides)
     if "net_path" in options and options["net_path"] is not None and "scenario" not in options:
         options["scenario"] = None
     known = set(EnvConfig.__dataclass_fields__)
     unknown = sorted(set(options) - known)
     if unknown:
-        raise ConfigError(f"environment options: unknown {unknown}; expected some of {sorted(known)}")
+        raise ConfigError(
+            f"environment options: unknown {unknown}; expected some of {sorted(known)}"
+        )
     return base.replace(**options)
 
 
@@ -146,17 +155,25 @@ def _check_speeds(cfg: EnvConfig, info) -> None:
     t = cfg.traffic
     car = max(vmax.get("HV", math.inf), vmax.get("AV", math.inf))
     if t.platoon_speed_mps > car:
-        raise ConfigError(f"TrafficConfig.platoon_speed_mps: expected <= {car:g} m/s (the fastest vehicle's "
-                          f"maxSpeed), got {t.platoon_speed_mps:g}")
+        raise ConfigError(
+            f"TrafficConfig.platoon_speed_mps: expected <= {car:g} m/s (the fastest vehicle's "
+            f"maxSpeed), got {t.platoon_speed_mps:g}"
+        )
     mission = vmax.get(f"mission_{cfg.mission.upper()}", math.inf)
     if t.mission_speed_mps > mission:
-        raise ConfigError(f"TrafficConfig.mission_speed_mps: expected <= {mission:g} m/s (the mission vehicle's "
-                          f"maxSpeed), got {t.mission_speed_mps:g}")
+        raise ConfigError(
+            f"TrafficConfig.mission_speed_mps: expected <= {mission:g} m/s (the mission vehicle's "
+            f"maxSpeed), got {t.mission_speed_mps:g}"
+        )
     speeds = info.lane_speeds_mps
     main = max((v for e in info.main_route for v in speeds.get(e, ())), default=math.inf)
     if t.platoon_speed_mps > main:
-        warnings.warn(f"platoon speed {t.platoon_speed_mps:g} m/s is above every speed limit of the main road "
-                      f"({main:g} m/s): departures are capped at the limit", UserWarning, stacklevel=3)
+        warnings.warn(
+            f"platoon speed {t.platoon_speed_mps:g} m/s is above every speed limit of the main road "
+            f"({main:g} m/s): departures are capped at the limit",
+            UserWarning,
+            stacklevel=3,
+        )
 
 
 def _scratch_root() -> str | None:
@@ -206,12 +223,20 @@ class MergeParallelEnv(ParallelEnv):
     requests it replaced in the episode.
     """
 
-    metadata = {"name": "symco_merge_v0", "render_modes": _available_render_modes(), "render_fps": 1,
-                "is_parallelizable": True}
+    metadata = {
+        "name": "symco_merge_v0",
+        "render_modes": _available_render_modes(),
+        "render_fps": 1,
+        "is_parallelizable": True,
+    }
 
-    def __init__(self, config: EnvConfig | None = None, *, render_mode: str | None = None, **options):
+    def __init__(
+        self, config: EnvConfig | None = None, *, render_mode: str | None = None, **options
+    ):
         if render_mode is not None and render_mode not in RENDER_MODES:
-            raise ConfigError(f"render_mode: expected one of {RENDER_MODES} or None, got {render_mode!r}")
+            raise ConfigError(
+                f"render_mode: expected one of {RENDER_MODES} or None, got {render_mode!r}"
+            )
         if render_mode == "human":  # sumo-gui draws the simulation itself (traci)
             options.update(backend="traci", gui=True)
         self.render_mode = render_mode
@@ -222,7 +247,9 @@ class MergeParallelEnv(ParallelEnv):
             sources = [network_source(n) for n in cfg.networks]
             self.network_names = cfg.networks
         else:
-            src = resolve(cfg.scenario, cfg.net_path, cfg.main_route, cfg.ramp_edge, cfg.routes_path)
+            src = resolve(
+                cfg.scenario, cfg.net_path, cfg.main_route, cfg.ramp_edge, cfg.routes_path
+            )
             sources = [src]
             name = cfg.scenario if cfg.net_path is None else str(cfg.net_path)
             assert name is not None  # EnvConfig asks for a scenario or a net_path
@@ -234,7 +261,9 @@ class MergeParallelEnv(ParallelEnv):
             _check_speeds(cfg, info)
         self._observers: dict[int, Observer] = {}
         n_avs = cfg.traffic.n_avs
-        self.possible_agents = [f"av_{i}" for i in range(n_avs)] + (["mission"] if cfg.mission == "av" else [])
+        self.possible_agents = [f"av_{i}" for i in range(n_avs)] + (
+            ["mission"] if cfg.mission == "av" else []
+        )
         self.agents: list[str] = []
         self._use(0)
         self._obs_space = self.observer.space()
@@ -261,8 +290,10 @@ class MergeParallelEnv(ParallelEnv):
         if k not in self._observers:
             observer = make_observer(self.config.observation, self.network.road)
             if hasattr(self, "_obs_space") and observer.space().shape != self._obs_space.shape:
-                raise ConfigError(f"networks: {self.network_name} gives observations of shape "
-                                  f"{observer.space().shape}, the pool's first network {self._obs_space.shape}")
+                raise ConfigError(
+                    f"networks: {self.network_name} gives observations of shape "
+                    f"{observer.space().shape}, the pool's first network {self._obs_space.shape}"
+                )
             self._observers[k] = observer
         self.observer: Observer = self._observers[k]
 
@@ -275,12 +306,16 @@ class MergeParallelEnv(ParallelEnv):
         want = options["network"]
         if isinstance(want, (int, np.integer)) and not isinstance(want, bool):
             if not 0 <= want < n:
-                raise ConfigError(f"reset options['network']: expected an index in [0, {n}), got {want}")
+                raise ConfigError(
+                    f"reset options['network']: expected an index in [0, {n}), got {want}"
+                )
             return int(want)
         if want in self.network_names:
             return self.network_names.index(want)
-        raise ConfigError(f"reset options['network']: {want!r} is not in this env's networks "
-                          f"({', '.join(self.network_names)})")
+        raise ConfigError(
+            f"reset options['network']: {want!r} is not in this env's networks "
+            f"({', '.join(self.network_names)})"
+        )
 
     # PettingZoo wants the same space object on every call: all agents share one.
     def observation_space(self, agent):
@@ -298,10 +333,16 @@ class MergeParallelEnv(ParallelEnv):
 
             cfg = self.config
             self._backend = SumoBackend(
-                self.network, vtypes=VTYPES_PATH, step_length_s=cfg.step_length_s,
-                backend=cfg.backend, gui=cfg.gui, extra_routes=self.source.routes_path,
-                fcd_period_s=cfg.fcd_period_s, reader=cfg.sumo_reader,
-                speed_levels_mps=cfg.speed_levels_mps, hold_s=cfg.policy_period_s,
+                self.network,
+                vtypes=VTYPES_PATH,
+                step_length_s=cfg.step_length_s,
+                backend=cfg.backend,
+                gui=cfg.gui,
+                extra_routes=self.source.routes_path,
+                fcd_period_s=cfg.fcd_period_s,
+                reader=cfg.sumo_reader,
+                speed_levels_mps=cfg.speed_levels_mps,
+                hold_s=cfg.policy_period_s,
             )
         return self._backend
 
@@ -328,7 +369,9 @@ class MergeParallelEnv(ParallelEnv):
         if self._backend is not None:
             self._backend.use_network(self.network, self.source.routes_path)
         rng = np.random.default_rng(seed)
-        specs = spawn(self.network, cfg.traffic, mission=cfg.mission, randomness=randomness, rng=rng)
+        specs = spawn(
+            self.network, cfg.traffic, mission=cfg.mission, randomness=randomness, rng=rng
+        )
         routes = write_routes(specs, self._tmp / "episode.rou.xml")
         fcd = None
         if cfg.fcd_dir is not None:
@@ -364,8 +407,10 @@ class MergeParallelEnv(ParallelEnv):
         obs = self.observer.reset(snap, rows, masks)
         observations = {a: obs[r] for a, r in zip(self.agents, rows, strict=True)}
         allowed = self._masks(snap, rows)
-        infos = {a: {"seed": seed, "network": self.network_name, "action_mask": m}
-                 for a, m in zip(self.agents, allowed, strict=True)}
+        infos = {
+            a: {"seed": seed, "network": self.network_name, "action_mask": m}
+            for a, m in zip(self.agents, allowed, strict=True)
+        }
         return observations, infos
 
     def _masks(self, snap: Snapshot, rows: list[int]) -> np.ndarray:
@@ -390,11 +435,18 @@ class MergeParallelEnv(ParallelEnv):
         cfg, snap = self.config, self.snapshot
         assert snap is not None  # step() runs after reset()
         agents = list(requested)
-        safe = safe_requests(snap, [snap.index(a) for a in agents], cfg.speed_levels_mps,
-                             cfg.policy_period_s, cfg.shield_margin_m)
+        safe = safe_requests(
+            snap,
+            [snap.index(a) for a in agents],
+            cfg.speed_levels_mps,
+            cfg.policy_period_s,
+            cfg.shield_margin_m,
+        )
         applied, replaced = shield_actions([check_action(a, requested[a]) for a in agents], safe)
-        return (dict(zip(agents, applied.tolist(), strict=True)),
-                dict(zip(agents, replaced.tolist(), strict=True)))
+        return (
+            dict(zip(agents, applied.tolist(), strict=True)),
+            dict(zip(agents, replaced.tolist(), strict=True)),
+        )
 
     def step(self, actions: dict):
         if not self.agents:
@@ -429,9 +481,13 @@ class MergeParallelEnv(ParallelEnv):
             rewards[a] = float(t["total"])
             terminations[a] = crashed
             truncations[a] = truncated and not crashed
-            infos[a] = {"reward_terms": t, "target_speed_mps": float(snap.target_speed_mps[r]),
-                        "merge_distance_m": float(snap.s[r] - self.network.merge_s),
-                        "collided": bool(snap.collided[r]), "action_mask": m}
+            infos[a] = {
+                "reward_terms": t,
+                "target_speed_mps": float(snap.target_speed_mps[r]),
+                "merge_distance_m": float(snap.s[r] - self.network.merge_s),
+                "collided": bool(snap.collided[r]),
+                "action_mask": m,
+            }
             if shielded is not None:
                 infos[a] |= {"shielded": shielded[a], "applied_action": applied[a]}
         # agents whose vehicle left the network (reached the end of the road)
@@ -500,7 +556,9 @@ class MergeParallelEnv(ParallelEnv):
         if self._renderer is None:
             obs = self.config.observation
             vm = obs if obs.kind == "velocity_map" else VelocityMapConfig.cpu()
-            self._renderer = EpisodeRenderer(self.network, VelocityMapRasterizer(vm, self.network.road))
+            self._renderer = EpisodeRenderer(
+                self.network, VelocityMapRasterizer(vm, self.network.road)
+            )
         agents = [a for a in self.possible_agents if a in snap.ids]
         if not agents:
             return self._renderer.animation_frame(snap, "", None, self.step_count, "")
@@ -537,12 +595,21 @@ class MergeGymEnv(gym.Env):
 
     metadata = {"render_modes": _available_render_modes(), "render_fps": 1}
 
-    def __init__(self, agent: str = "av_0", other_policy="idle", config: EnvConfig | None = None, *,
-                 render_mode: str | None = None, **options):
+    def __init__(
+        self,
+        agent: str = "av_0",
+        other_policy="idle",
+        config: EnvConfig | None = None,
+        *,
+        render_mode: str | None = None,
+        **options,
+    ):
         self.parallel = MergeParallelEnv(config, render_mode=render_mode, **options)
         self.render_mode = render_mode
         if agent not in self.parallel.possible_agents:
-            raise ConfigError(f"agent: expected one of {self.parallel.possible_agents}, got {agent!r}")
+            raise ConfigError(
+                f"agent: expected one of {self.parallel.possible_agents}, got {agent!r}"
+            )
         self.agent = agent
         self.others = make_policy(other_policy) if isinstance(other_policy, str) else other_policy
         self.observation_space = self.parallel.observation_space(agent)

@@ -61,8 +61,11 @@ def is_int(value: Any, *, numpy: bool = True) -> bool:
 
 def is_number(value: Any) -> bool:
     """A finite int or float (numpy scalars included), not a bool."""
-    return (isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool)
-            and math.isfinite(float(value)))
+    return (
+        isinstance(value, (int, float, np.integer, np.floating))
+        and not isinstance(value, bool)
+        and math.isfinite(float(value))
+    )
 
 
 def is_real(value: Any) -> bool:
@@ -87,8 +90,9 @@ def field_checker(obj: Any, owner: str) -> Callable[[bool, str, str], None]:
     return need_field
 
 
-def check_number(where: str, value: Any, *, positive: bool = False, nonneg: bool = False,
-                 integer: bool = False) -> None:
+def check_number(
+    where: str, value: Any, *, positive: bool = False, nonneg: bool = False, integer: bool = False
+) -> None:
     """A finite int or float (not a bool); optionally whole, > 0 or >= 0."""
     need(not isinstance(value, bool) and isinstance(value, (int, float)), where, "a number", value)
     need(math.isfinite(value), where, "a finite number", value, show=str)
@@ -118,7 +122,9 @@ def drop_removed(values: dict[str, Any], removed: dict[str, Any], owner: str) ->
         if name in out:
             value = out.pop(name)
             if value != default and not (isinstance(default, tuple) and list(default) == value):
-                raise ConfigError(f"{owner}.{name}: removed after commit {REMOVED_IN} "
-                                  f"(docs/journal/README.md, \"Removed features\"); this config sets it to "
-                                  f"{value!r}: train it with that commit")
+                raise ConfigError(
+                    f"{owner}.{name}: removed after commit {REMOVED_IN} "
+                    f'(docs/journal/README.md, "Removed features"); this config sets it to '
+                    f"{value!r}: train it with that commit"
+                )
     return out

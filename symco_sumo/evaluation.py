@@ -33,9 +33,18 @@ def outcome_row(label: str, randomness: str, df) -> dict[str, Any]:
 
     c, c_lo, c_hi = wilson_pct(df["crashed"].astype(float))
     f, f_lo, f_hi = wilson_pct(df["merge_failed"].astype(float))
-    return {"policy": label, "randomness": randomness, "episodes": len(df), "crashed_pct": c, "crashed_ci_low": c_lo,
-            "crashed_ci_high": c_hi, "merge_failed_pct": f, "merge_failed_ci_low": f_lo,
-            "merge_failed_ci_high": f_hi, "distance_travelled_m": mean_ci(df["distance_travelled_m"])[0]}
+    return {
+        "policy": label,
+        "randomness": randomness,
+        "episodes": len(df),
+        "crashed_pct": c,
+        "crashed_ci_low": c_lo,
+        "crashed_ci_high": c_hi,
+        "merge_failed_pct": f,
+        "merge_failed_ci_low": f_lo,
+        "merge_failed_ci_high": f_hi,
+        "distance_travelled_m": mean_ci(df["distance_travelled_m"])[0],
+    }
 
 
 def outcome_table(rows: Sequence[dict], *, episodes: bool = False) -> str:
@@ -43,12 +52,23 @@ def outcome_table(rows: Sequence[dict], *, episodes: bool = False) -> str:
     the episode count), crashed % and merge failed % with their intervals, distance."""
     from symco_sumo.markdown import table
 
-    return table([{"policy": r["policy"], "randomness": r["randomness"],
-                   **({"episodes": str(int(r["episodes"]))} if episodes else {}),
-                   "crashed % [95 % CI]": ci_cell(r["crashed_pct"], r["crashed_ci_low"], r["crashed_ci_high"]),
-                   "merge failed % [95 % CI]": ci_cell(r["merge_failed_pct"], r["merge_failed_ci_low"],
-                                                       r["merge_failed_ci_high"]),
-                   "distance m": f"{r['distance_travelled_m']:.0f}"} for r in rows])
+    return table(
+        [
+            {
+                "policy": r["policy"],
+                "randomness": r["randomness"],
+                **({"episodes": str(int(r["episodes"]))} if episodes else {}),
+                "crashed % [95 % CI]": ci_cell(
+                    r["crashed_pct"], r["crashed_ci_low"], r["crashed_ci_high"]
+                ),
+                "merge failed % [95 % CI]": ci_cell(
+                    r["merge_failed_pct"], r["merge_failed_ci_low"], r["merge_failed_ci_high"]
+                ),
+                "distance m": f"{r['distance_travelled_m']:.0f}",
+            }
+            for r in rows
+        ]
+    )
 
 
 # ---------------------------------------------------------------------- per network
@@ -87,7 +107,9 @@ def per_network(df, trained: dict | None):
     for name, part in df.groupby("network", sort=False):
         row = {"network": name, "role": network_role(name, trained), "episodes": len(part)}
         for col in ("crashed", "merge_failed"):
-            row[f"{col}_pct"], row[f"{col}_ci95_low"], row[f"{col}_ci95_high"] = wilson_pct(part[col].astype(float))
+            row[f"{col}_pct"], row[f"{col}_ci95_low"], row[f"{col}_ci95_high"] = wilson_pct(
+                part[col].astype(float)
+            )
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -96,11 +118,25 @@ def per_network_markdown(rows) -> str:
     """The Markdown table of :func:`per_network`."""
     from symco_sumo.markdown import table
 
-    return table([{"network": r.network, "role": r.role, "episodes": str(r.episodes),
-                   "crashed % [95 % CI]": ci_cell(r.crashed_pct, r.crashed_ci95_low, r.crashed_ci95_high),
-                   "merge failed % [95 % CI]": ci_cell(r.merge_failed_pct, r.merge_failed_ci95_low,
-                                                       r.merge_failed_ci95_high)}
-                  for r in rows.itertuples(index=False)]) + "\n"
+    return (
+        table(
+            [
+                {
+                    "network": r.network,
+                    "role": r.role,
+                    "episodes": str(r.episodes),
+                    "crashed % [95 % CI]": ci_cell(
+                        r.crashed_pct, r.crashed_ci95_low, r.crashed_ci95_high
+                    ),
+                    "merge failed % [95 % CI]": ci_cell(
+                        r.merge_failed_pct, r.merge_failed_ci95_low, r.merge_failed_ci95_high
+                    ),
+                }
+                for r in rows.itertuples(index=False)
+            ]
+        )
+        + "\n"
+    )
 
 
 # ---------------------------------------------------------------------- cross-network table
@@ -114,7 +150,11 @@ def premise(net: str) -> str:
     if not q.is_file():
         return ""
     try:
-        return "qualified" if json.loads(q.read_text(encoding="utf-8")).get("qualified") else "rejected"
+        return (
+            "qualified"
+            if json.loads(q.read_text(encoding="utf-8")).get("qualified")
+            else "rejected"
+        )
     except (OSError, ValueError, AttributeError):
         return ""
 
@@ -142,20 +182,35 @@ def _read_rows(csv: Path) -> list[dict]:
     try:
         done = pd.read_csv(csv)
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-        raise ConfigError(f"{csv}: not a cross-network table ({type(exc).__name__}); move it away") from None
+        raise ConfigError(
+            f"{csv}: not a cross-network table ({type(exc).__name__}); move it away"
+        ) from None
     if "shield" not in done:  # a table from before the shield: every row ran without it
         done["shield"] = "off"
     if missing := [c for c in _ROW_KEY if c not in done]:
-        raise ConfigError(f"{csv}: not a cross-network table (no column {missing[0]!r}); move it away")
+        raise ConfigError(
+            f"{csv}: not a cross-network table (no column {missing[0]!r}); move it away"
+        )
     return done.to_dict("records")
 
 
-def cross_network(checkpoints: Sequence[str], networks: Sequence[str], out: Path, *, episodes: int = 200,
-                  seed: int = TEST_SEED, randomness: str = "low", weights: str = "auto",
-                  env: dict | None = None, reward=None, scripted_rows: bool = True,
-                  scripted_shield: bool = False, shield: bool | None = None,
-                  shield_margin_m: float | None = None,
-                  log: Callable[[str], None] | None = None) -> tuple[Path, Path]:
+def cross_network(
+    checkpoints: Sequence[str],
+    networks: Sequence[str],
+    out: Path,
+    *,
+    episodes: int = 200,
+    seed: int = TEST_SEED,
+    randomness: str = "low",
+    weights: str = "auto",
+    env: dict | None = None,
+    reward=None,
+    scripted_rows: bool = True,
+    scripted_shield: bool = False,
+    shield: bool | None = None,
+    shield_margin_m: float | None = None,
+    log: Callable[[str], None] | None = None,
+) -> tuple[Path, Path]:
     """Each checkpoint (a run directory or weights file, ``weights`` picking a run's file)
     greedy in every AV on each network, beside idle AVs and the scripted cooperative
     formation (``scripted_rows``) on the same seeds: ``out/cross_scenario.csv`` (one row per
@@ -186,31 +241,58 @@ def cross_network(checkpoints: Sequence[str], networks: Sequence[str], out: Path
         ckpt = policy_file(c, weights)
         learned.append((ckpt, checkpoint_env(ckpt) | checkpoint_networks(ckpt)))
     if not learned:
-        raise ConfigError("the cross-network table needs at least one checkpoint (--checkpoint PATH)")
+        raise ConfigError(
+            "the cross-network table needs at least one checkpoint (--checkpoint PATH)"
+        )
     reward = learned[0][1]["reward"] if reward is None else reward
     if Path(out).exists() and not Path(out).is_dir():
         raise ConfigError(f"{out}: --out is a file, not a directory")
     csv = Path(out) / CROSS_CSV
     rows = _read_rows(csv)
     have = {(r["network"], r["policy"], r["shield"]) for r in rows}
-    scripted_env = {"shield": scripted_shield} | ({"shield_margin_m": shield_margin_m}
-                                                   if shield_margin_m is not None else {})
-    policies: list[tuple[str, Callable, Any, dict | None, dict]] = [] if not scripted_rows else [
-        ("idle", lambda: scripted(make_policy("idle")), "kinematics", None, scripted_env),
-        ("cooperative (scripted)", lambda: scripted(make_policy("cooperative")), "kinematics", None, scripted_env)]
+    scripted_env = {"shield": scripted_shield} | (
+        {"shield_margin_m": shield_margin_m} if shield_margin_m is not None else {}
+    )
+    policies: list[tuple[str, Callable, Any, dict | None, dict]] = (
+        []
+        if not scripted_rows
+        else [
+            ("idle", lambda: scripted(make_policy("idle")), "kinematics", None, scripted_env),
+            (
+                "cooperative (scripted)",
+                lambda: scripted(make_policy("cooperative")),
+                "kinematics",
+                None,
+                scripted_env,
+            ),
+        ]
+    )
     for ckpt, trained in learned:
         on = trained["shield"] if shield is None else shield
         margin = trained["shield_margin_m"] if shield_margin_m is None else shield_margin_m
-        policies.append((learned_label(ckpt), lambda ckpt=ckpt: greedy_policy(ckpt, device="cpu")[0],
-                         trained["observation"], trained, {"shield": on, "shield_margin_m": margin}))
+        policies.append(
+            (
+                learned_label(ckpt),
+                lambda ckpt=ckpt: greedy_policy(ckpt, device="cpu")[0],
+                trained["observation"],
+                trained,
+                {"shield": on, "shield_margin_m": margin},
+            )
+        )
     Path(out).mkdir(parents=True, exist_ok=True)
     for net in networks:
         for label, make, obs, run_networks, shielding in policies:
             on = "on" if shielding["shield"] else "off"
             if (net, label, on) in have:
                 continue
-            fields: dict[str, Any] = env | {"networks": (net,), "scenario": None, "net_path": None,
-                                            "observation": obs, "reward": reward, "randomness": randomness}
+            fields: dict[str, Any] = env | {
+                "networks": (net,),
+                "scenario": None,
+                "net_path": None,
+                "observation": obs,
+                "reward": reward,
+                "randomness": randomness,
+            }
             play = MergeParallelEnv(**(fields | shielding))
             try:
                 df = run_episodes(play, make(), episodes, seed, progress=False)
@@ -219,28 +301,58 @@ def cross_network(checkpoints: Sequence[str], networks: Sequence[str], out: Path
             crashed, c_lo, c_hi = wilson_pct(df["crashed"].astype(float))
             failed, f_lo, f_hi = wilson_pct(df["merge_failed"].astype(float))
             dist, _, _ = mean_ci(df["distance_travelled_m"])
-            rows.append({"network": net, "premise": premise(net), "policy": label, "shield": on,
-                         "role": "" if run_networks is None else network_role(net, run_networks),
-                         "episodes": len(df), "crashed_pct": crashed,
-                         "crashed_ci_low": c_lo, "crashed_ci_high": c_hi, "merge_failed_pct": failed,
-                         "merge_failed_ci_low": f_lo, "merge_failed_ci_high": f_hi,
-                         "distance_travelled_m": dist,
-                         "shield_replaced_per_episode": df["shield_replaced"].mean() if "shield_replaced" in df else ""})
+            rows.append(
+                {
+                    "network": net,
+                    "premise": premise(net),
+                    "policy": label,
+                    "shield": on,
+                    "role": "" if run_networks is None else network_role(net, run_networks),
+                    "episodes": len(df),
+                    "crashed_pct": crashed,
+                    "crashed_ci_low": c_lo,
+                    "crashed_ci_high": c_hi,
+                    "merge_failed_pct": failed,
+                    "merge_failed_ci_low": f_lo,
+                    "merge_failed_ci_high": f_hi,
+                    "distance_travelled_m": dist,
+                    "shield_replaced_per_episode": df["shield_replaced"].mean()
+                    if "shield_replaced" in df
+                    else "",
+                }
+            )
             write_csv(csv, pd.DataFrame(rows))
             if log is not None:
-                log(f"{Path(net).name:22s} {label:36s} shield {on:3s} crashed {crashed:5.1f} %  "
-                    f"merge failed {failed:5.1f} %")
+                log(
+                    f"{Path(net).name:22s} {label:36s} shield {on:3s} crashed {crashed:5.1f} %  "
+                    f"merge failed {failed:5.1f} %"
+                )
     cells = pd.DataFrame(rows).astype(object).fillna("").to_dict("records")
     names = ", ".join(f"`{c}`" for c in checkpoints)
-    header = (f"Policies {names} on each network, {episodes} episodes each (seeds {seed}–{seed + episodes - 1}), "
-              f"{randomness} randomness, {str(env.get('mission', 'hv')).upper()} mission. "
-              "Role: what the policy's training run did with the network; shield: the safety shield "
-              "(docs/scenario.md) on or off; replaced: the requests it replaced per episode.")
-    md = table([{"network": Path(str(r["network"])).name.removesuffix(".net.xml"), "premise": str(r["premise"]),
-                 "policy": str(r["policy"]), "shield": str(r["shield"]), "role": str(r["role"]),
-                 "crashed % [95 % CI]": ci_cell(r["crashed_pct"], r["crashed_ci_low"], r["crashed_ci_high"]),
-                 "merge failed % [95 % CI]": ci_cell(r["merge_failed_pct"], r["merge_failed_ci_low"],
-                                                     r["merge_failed_ci_high"]),
-                 "distance m": f"{r['distance_travelled_m']:.0f}",
-                 "replaced": _count(r.get("shield_replaced_per_episode", ""))} for r in cells])
+    header = (
+        f"Policies {names} on each network, {episodes} episodes each (seeds {seed}–{seed + episodes - 1}), "
+        f"{randomness} randomness, {str(env.get('mission', 'hv')).upper()} mission. "
+        "Role: what the policy's training run did with the network; shield: the safety shield "
+        "(docs/scenario.md) on or off; replaced: the requests it replaced per episode."
+    )
+    md = table(
+        [
+            {
+                "network": Path(str(r["network"])).name.removesuffix(".net.xml"),
+                "premise": str(r["premise"]),
+                "policy": str(r["policy"]),
+                "shield": str(r["shield"]),
+                "role": str(r["role"]),
+                "crashed % [95 % CI]": ci_cell(
+                    r["crashed_pct"], r["crashed_ci_low"], r["crashed_ci_high"]
+                ),
+                "merge failed % [95 % CI]": ci_cell(
+                    r["merge_failed_pct"], r["merge_failed_ci_low"], r["merge_failed_ci_high"]
+                ),
+                "distance m": f"{r['distance_travelled_m']:.0f}",
+                "replaced": _count(r.get("shield_replaced_per_episode", "")),
+            }
+            for r in cells
+        ]
+    )
     return csv, write_text(Path(out) / CROSS_MD, f"{header}\n\n{md}\n")

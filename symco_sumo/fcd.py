@@ -98,21 +98,29 @@ def read_fcd(path) -> pd.DataFrame:
     name = path.name
     if name.endswith(".csv"):
         try:
-            df = pd.read_csv(path, dtype={c: str for c in STRING_COLUMNS}, keep_default_na=False, na_values=[""])
+            df = pd.read_csv(
+                path, dtype={c: str for c in STRING_COLUMNS}, keep_default_na=False, na_values=[""]
+            )
         except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
             raise ValueError(f"{path}: not a readable FCD CSV file ({exc})") from None
         # this tool's CSV has every FCD_COLUMNS column, each row whole
         missing = sorted({"time", *FCD_COLUMNS} - set(df.columns))
         if missing or df[["time", "id", "x", "y", "speed"]].isna().any().any():
-            raise ValueError(f"{path}: not a readable FCD CSV file (cut short, or without the columns "
-                             f"{missing or 'time, id, x, y, speed'} filled)")
+            raise ValueError(
+                f"{path}: not a readable FCD CSV file (cut short, or without the columns "
+                f"{missing or 'time, id, x, y, speed'} filled)"
+            )
     elif name.endswith(".parquet"):
         try:
             df = pd.read_parquet(path)
         except ImportError:
-            raise ValueError(f"{path}: reading Parquet needs pyarrow (pip install 'symco-sumo[parquet]')") from None
+            raise ValueError(
+                f"{path}: reading Parquet needs pyarrow (pip install 'symco-sumo[parquet]')"
+            ) from None
         except Exception as exc:  # pyarrow's own errors: a cut or foreign file
-            raise ValueError(f"{path}: not a readable FCD Parquet file ({type(exc).__name__})") from None
+            raise ValueError(
+                f"{path}: not a readable FCD Parquet file ({type(exc).__name__})"
+            ) from None
     else:
         try:
             rows = _vehicle_rows(path)

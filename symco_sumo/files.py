@@ -62,7 +62,11 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO]:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with (os.fdopen(fd, mode) if "b" in mode else os.fdopen(fd, mode, encoding="utf-8", newline="")) as f:
+        with (
+            os.fdopen(fd, mode)
+            if "b" in mode
+            else os.fdopen(fd, mode, encoding="utf-8", newline="")
+        ) as f:
             yield f
             f.flush()
             os.fsync(f.fileno())
@@ -75,7 +79,9 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO]:
     _fsync_dir(path.parent)
 
 
-def atomic_write(path: str | os.PathLike[str], write: Callable[[IO], Any], binary: bool = False) -> Path:
+def atomic_write(
+    path: str | os.PathLike[str], write: Callable[[IO], Any], binary: bool = False
+) -> Path:
     """``write(f)`` into a temporary file that then replaces ``path`` atomically."""
     with atomic_open(path, "wb" if binary else "w") as f:
         write(f)
@@ -204,12 +210,24 @@ def git_commit(path: str | os.PathLike[str] | None = None) -> str:
 
     cwd = Path(path) if path is not None else Path(__file__).resolve().parent
     try:
-        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=cwd, capture_output=True,
-                              text=True, timeout=10)
+        head = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"],
+            cwd=cwd,
+            capture_output=True,
+            text=True,
+            timeout=10,
+        )
         if head.returncode != 0 or not head.stdout.strip():
             return "unknown"
-        dirty = subprocess.run(["git", "diff", "--quiet", "HEAD", "--", "."], cwd=cwd, capture_output=True,
-                               timeout=10).returncode == 1
+        dirty = (
+            subprocess.run(
+                ["git", "diff", "--quiet", "HEAD", "--", "."],
+                cwd=cwd,
+                capture_output=True,
+                timeout=10,
+            ).returncode
+            == 1
+        )
     except (OSError, subprocess.SubprocessError):
         return "unknown"
     return head.stdout.strip() + ("-dirty" if dirty else "")

@@ -19,7 +19,9 @@ from typing import Any
 import pandas as pd
 
 
-def table(rows: pd.DataFrame | Iterable[dict[str, Any]], columns: Sequence[str] | None = None) -> str:
+def table(
+    rows: pd.DataFrame | Iterable[dict[str, Any]], columns: Sequence[str] | None = None
+) -> str:
     """A Markdown table of ``rows`` (a DataFrame or dicts), in ``columns`` order when given
     (a missing cell is empty); the index is not written."""
     df = rows if isinstance(rows, pd.DataFrame) else pd.DataFrame(list(rows))

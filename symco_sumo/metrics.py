@@ -21,8 +21,17 @@ import numpy as np
 
 from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
 
-METRIC_COLUMNS = ("crashed", "merged", "merge_failed", "time_to_merge_s", "distance_travelled_m",
-                  "mean_speed_av_mps", "mean_speed_hv_mps", "mean_speed_mission_mps", "episode_length_s")
+METRIC_COLUMNS = (
+    "crashed",
+    "merged",
+    "merge_failed",
+    "time_to_merge_s",
+    "distance_travelled_m",
+    "mean_speed_av_mps",
+    "mean_speed_hv_mps",
+    "mean_speed_mission_mps",
+    "episode_length_s",
+)
 
 
 @dataclass
@@ -57,7 +66,8 @@ class EpisodeMetrics:
         crashed = self.crash_time_s is not None
         merged = self.merge_time_s is not None
         crashed_after_merge = (
-            self.crash_time_s is not None and self.merge_time_s is not None
+            self.crash_time_s is not None
+            and self.merge_time_s is not None
             and self.crash_time_s - self.merge_time_s <= self.merge_crash_window_s
         )
         dist = list(self._odometer_m.values())
@@ -71,7 +81,9 @@ class EpisodeMetrics:
             "crashed": crashed,
             "merged": merged,
             "merge_failed": (not merged) or crashed_after_merge,
-            "time_to_merge_s": (self.merge_time_s - self.start_time_s) if self.merge_time_s is not None else None,
+            "time_to_merge_s": (self.merge_time_s - self.start_time_s)
+            if self.merge_time_s is not None
+            else None,
             "distance_travelled_m": mean(dist),
             "mean_speed_av_mps": mean(self._speeds[AV]),
             "mean_speed_hv_mps": mean(self._speeds[HV]),

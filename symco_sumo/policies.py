@@ -26,7 +26,9 @@ def bumper_gap(snap: Snapshot, back: int, front: int) -> float:
     return float(snap.s[front] - snap.s[back] - 0.5 * (snap.length[front] + snap.length[back]))
 
 
-def leader_gap(snap: Snapshot, row: int, lane_halfwidth_m: float = SAME_LANE_M) -> tuple[float, float]:
+def leader_gap(
+    snap: Snapshot, row: int, lane_halfwidth_m: float = SAME_LANE_M
+) -> tuple[float, float]:
     """Bumper-to-bumper gap [m] to the nearest vehicle ahead in the same lane, and its
     Frenet speed; ``(inf, inf)`` when nobody is ahead."""
     same = np.abs(snap.d - snap.d[row]) < lane_halfwidth_m
@@ -85,13 +87,16 @@ def lane_gaps(snap: Snapshot, row: int, offset_m: float) -> tuple[float, float, 
     return float(gap_a), float(gap_b), float(v_a), float(v_b)
 
 
-def _lane_room(gap_a: float, gap_b: float, v: float, v_a: float, v_b: float,
-               headway_s: float) -> tuple[bool, bool]:
+def _lane_room(
+    gap_a: float, gap_b: float, v: float, v_a: float, v_b: float, headway_s: float
+) -> tuple[bool, bool]:
     """Whether the gaps ahead and behind in a target lane allow a change at speed ``v``:
     ``headway_s`` of the changer's speed (ahead) or the follower's (behind, at most 40 m/s)
     plus 2 m and 2 m per m/s of closing speed. A side with no vehicle (gap inf) has room."""
     ok_ahead = not np.isfinite(gap_a) or gap_a > headway_s * v + 2.0 + 2.0 * max(0.0, v - v_a)
-    ok_behind = not np.isfinite(gap_b) or gap_b > headway_s * min(v_b, 40.0) + 2.0 + 2.0 * max(0.0, v_b - v)
+    ok_behind = not np.isfinite(gap_b) or gap_b > headway_s * min(v_b, 40.0) + 2.0 + 2.0 * max(
+        0.0, v_b - v
+    )
     return ok_ahead, ok_behind
 
 
@@ -131,7 +136,9 @@ class IdlePolicy:
 
     name = "idle"
 
-    def __call__(self, snap: Snapshot, rows: list[int], levels: list[int] | None = None) -> list[int]:
+    def __call__(
+        self, snap: Snapshot, rows: list[int], levels: list[int] | None = None
+    ) -> list[int]:
         return [IDLE] * len(rows)
 
 
@@ -143,7 +150,9 @@ class RandomPolicy:
     def __init__(self, seed: int | None = None):
         self.rng = np.random.default_rng(seed)
 
-    def __call__(self, snap: Snapshot, rows: list[int], levels: list[int] | None = None) -> list[int]:
+    def __call__(
+        self, snap: Snapshot, rows: list[int], levels: list[int] | None = None
+    ) -> list[int]:
         return [int(a) for a in self.rng.integers(0, N_ACTIONS, size=len(rows))]
 
 
@@ -167,7 +176,9 @@ class CooperativePolicy:
         self.headway_s = headway_s
         self.middle_level = middle_level
 
-    def __call__(self, snap: Snapshot, rows: list[int], levels: list[int] | None = None) -> list[int]:
+    def __call__(
+        self, snap: Snapshot, rows: list[int], levels: list[int] | None = None
+    ) -> list[int]:
         levels = levels if levels is not None else [self.middle_level] * len(rows)
         mission = np.flatnonzero(snap.role == MISSION)
         s_m = snap.s[mission[0]] if len(mission) else None
@@ -211,7 +222,9 @@ class CarefulPolicy:
             return mission_merge_action(snap, row, safe)
         return toward_level(level, self.middle_level, safe)
 
-    def __call__(self, snap: Snapshot, rows: list[int], levels: list[int] | None = None) -> list[int]:
+    def __call__(
+        self, snap: Snapshot, rows: list[int], levels: list[int] | None = None
+    ) -> list[int]:
         levels = levels if levels is not None else [self.middle_level] * len(rows)
         return [int(self.action(snap, r, lv)) for r, lv in zip(rows, levels, strict=True)]
 
@@ -226,7 +239,9 @@ class SingleYieldPolicy(CarefulPolicy):
         self.k = int(k)
         self.name = f"yield_{self.k}"
 
-    def __call__(self, snap: Snapshot, rows: list[int], levels: list[int] | None = None) -> list[int]:
+    def __call__(
+        self, snap: Snapshot, rows: list[int], levels: list[int] | None = None
+    ) -> list[int]:
         actions = super().__call__(snap, rows, levels)
         if not snap.mission_merged and self.k < len(rows):
             actions[self.k] = int(DECELERATE)
@@ -249,24 +264,45 @@ class PlanPolicy:
     BEHIND = ("keep", "next", "all")
     AHEAD = ("accelerate", "idle", "decelerate")
 
-    def __init__(self, guide: int, start_s: float = 0.0, behind: str = "keep", ahead: str = "accelerate",
-                 headway_s: float = 0.5, middle_level: int = 1):
+    def __init__(
+        self,
+        guide: int,
+        start_s: float = 0.0,
+        behind: str = "keep",
+        ahead: str = "accelerate",
+        headway_s: float = 0.5,
+        middle_level: int = 1,
+    ):
         from symco_sumo.errors import ConfigError
 
         if behind not in self.BEHIND:
-            raise ConfigError(f"PlanPolicy.behind: expected one of {', '.join(self.BEHIND)}, got {behind!r}")
+            raise ConfigError(
+                f"PlanPolicy.behind: expected one of {', '.join(self.BEHIND)}, got {behind!r}"
+            )
         if ahead not in self.AHEAD:
-            raise ConfigError(f"PlanPolicy.ahead: expected one of {', '.join(self.AHEAD)}, got {ahead!r}")
-        self.guide, self.start_s, self.behind, self.ahead = int(guide), float(start_s), behind, ahead
+            raise ConfigError(
+                f"PlanPolicy.ahead: expected one of {', '.join(self.AHEAD)}, got {ahead!r}"
+            )
+        self.guide, self.start_s, self.behind, self.ahead = (
+            int(guide),
+            float(start_s),
+            behind,
+            ahead,
+        )
         self.headway_s, self.middle_level = headway_s, middle_level
         self.name = f"av_{self.guide}@{self.start_s:g}s,behind={behind},ahead={ahead}"
 
     def yields(self, i: int) -> bool:
         """Whether agent ``i`` (front to back) is one of the plan's decelerating AVs."""
-        return (i == self.guide or (self.behind == "next" and i == self.guide + 1)
-                or (self.behind == "all" and i > self.guide))
+        return (
+            i == self.guide
+            or (self.behind == "next" and i == self.guide + 1)
+            or (self.behind == "all" and i > self.guide)
+        )
 
-    def __call__(self, snap: Snapshot, rows: list[int], levels: list[int] | None = None) -> list[int]:
+    def __call__(
+        self, snap: Snapshot, rows: list[int], levels: list[int] | None = None
+    ) -> list[int]:
         levels = levels if levels is not None else [self.middle_level] * len(rows)
         mission = np.flatnonzero(snap.role == MISSION)
         s_m = float(snap.s[mission[0]]) if len(mission) else None
@@ -299,9 +335,14 @@ def plan_family(n_avs: int, starts_s: tuple[float, ...] = PLAN_STARTS_S) -> list
     ``ahead``, in the order the merge search tries them: single guides and early starts
     first. A ``behind`` that names no AV (the last AV as guide) is left out: it repeats
     ``keep``."""
-    return [PlanPolicy(g, t, behind, ahead)
-            for behind in PlanPolicy.BEHIND for t in starts_s for g in range(n_avs) for ahead in PlanPolicy.AHEAD
-            if behind == "keep" or g + 1 < n_avs]
+    return [
+        PlanPolicy(g, t, behind, ahead)
+        for behind in PlanPolicy.BEHIND
+        for t in starts_s
+        for g in range(n_avs)
+        for ahead in PlanPolicy.AHEAD
+        if behind == "keep" or g + 1 < n_avs
+    ]
 
 
 SPEED_ACTIONS = (ACCELERATE, IDLE, DECELERATE)
@@ -326,7 +367,9 @@ class PerturbedPolicy:
         self.rng = np.random.default_rng(seed)
         self.name = f"{base.name}+noise{self.epsilon:g}#{seed}"
 
-    def __call__(self, snap: Snapshot, rows: list[int], levels: list[int] | None = None) -> list[int]:
+    def __call__(
+        self, snap: Snapshot, rows: list[int], levels: list[int] | None = None
+    ) -> list[int]:
         return speed_noise(self.rng, self.base(snap, rows, levels), self.epsilon)
 
 

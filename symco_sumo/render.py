@@ -29,17 +29,25 @@ from symco_sumo.files import atomic_write
 from symco_sumo.observe.velocity_map import channel_names
 from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
 
-CHANNEL_TITLES = {"layout": "layout", "av": "AVs", "hv": "HVs", "mission": "mission", "attention": "attention",
-                  "speed": "speed (own)"}
+CHANNEL_TITLES = {
+    "layout": "layout",
+    "av": "AVs",
+    "hv": "HVs",
+    "mission": "mission",
+    "attention": "attention",
+    "speed": "speed (own)",
+}
 ROLE_COLOURS = {HV: "#1f77b4", AV: "#2ca02c", MISSION: "#ff7f0e"}  # top view
 # Composite VelocityMap: one RGB colour per channel (layout is grey, drawn first).
-MAP_COLOURS = np.array([
-    [0.25, 0.25, 0.25],  # layout
-    [0.15, 0.90, 0.15],  # AVs
-    [0.25, 0.45, 1.00],  # HVs
-    [1.00, 0.15, 0.15],  # mission
-    [1.00, 1.00, 0.20],  # attention (the ego), when enabled
-])
+MAP_COLOURS = np.array(
+    [
+        [0.25, 0.25, 0.25],  # layout
+        [0.15, 0.90, 0.15],  # AVs
+        [0.25, 0.45, 1.00],  # HVs
+        [1.00, 0.15, 0.15],  # mission
+        [1.00, 1.00, 0.20],  # attention (the ego), when enabled
+    ]
+)
 DEFAULT_STEPS = (0, 4, 8, 12)
 COMPOSITE_MIN_BRIGHTNESS = 0.5  # of a vehicle pixel in the animation's composite map
 
@@ -69,8 +77,9 @@ def _unit(frame: np.ndarray) -> np.ndarray:
     return frame.astype(np.float32, copy=False)
 
 
-def composite(frame: np.ndarray, min_brightness: float = COMPOSITE_MIN_BRIGHTNESS,
-              speed_channel: bool = False) -> np.ndarray:
+def composite(
+    frame: np.ndarray, min_brightness: float = COMPOSITE_MIN_BRIGHTNESS, speed_channel: bool = False
+) -> np.ndarray:
     """A ``(C, H, W)`` frame in [0, 1] as one RGB image ``(H, W, 3)``: per pixel the
     brightest of the channels' colours, scaled by ``b + (1 - b) * Z`` where a vehicle
     channel has value Z > 0 (``b = min_brightness``), so that a vehicle whose relative
@@ -91,7 +100,9 @@ def _lane_polygon(lane) -> np.ndarray:
     d = np.asarray(lane.d, dtype=float)
     if s.size < 2:
         return np.empty((0, 2))
-    slope = np.gradient(d, s) if s.size > 2 else np.full(s.size, (d[1] - d[0]) / max(s[1] - s[0], 1e-9))
+    slope = (
+        np.gradient(d, s) if s.size > 2 else np.full(s.size, (d[1] - d[0]) / max(s[1] - s[0], 1e-9))
+    )
     half = 0.5 * lane.width_m * np.sqrt(1.0 + slope**2)
     return np.concatenate([np.stack([s, d - half], 1), np.stack([s[::-1], (d + half)[::-1]], 1)])
 
@@ -114,7 +125,11 @@ class EpisodeRenderer:
         self.dpi = dpi
         self.lanes = [(lane, _lane_polygon(lane)) for lane in network.road.lanes]
         road = network.road
-        d_all = np.concatenate([p[:, 1] for _, p in self.lanes if len(p)]) if self.lanes else np.zeros(1)
+        d_all = (
+            np.concatenate([p[:, 1] for _, p in self.lanes if len(p)])
+            if self.lanes
+            else np.zeros(1)
+        )
         self.d_lim = (float(d_all.min()) - 2.0, float(d_all.max()) + 2.0)
         self.s_lim = (road.s_min, road.s_max)
         self._fig = None
@@ -127,7 +142,9 @@ class EpisodeRenderer:
         return s0, s0 + self.cfg.length_m, d0, d0 + self.cfg.width_m
 
     # ------------------------------------------------------------- channel PNG
-    def channels_png(self, frame: np.ndarray, snap: Snapshot, row: int, title: str, path: Path) -> Path:
+    def channels_png(
+        self, frame: np.ndarray, snap: Snapshot, row: int, title: str, path: Path
+    ) -> Path:
         """All channels of one frame side by side, the road driving up the page."""
         import matplotlib.pyplot as plt
 
@@ -140,8 +157,16 @@ class EpisodeRenderer:
         fig, axes = plt.subplots(1, c, figsize=(c * panel_w + 0.8, 7.8), sharey=True, squeeze=False)
         names = channel_names(self.cfg)
         for k, ax in enumerate(axes[0]):
-            im = ax.imshow(frame[k], origin="lower", cmap="gray", vmin=0.0, vmax=1.0,
-                           extent=extent, interpolation="nearest", aspect="auto")
+            im = ax.imshow(
+                frame[k],
+                origin="lower",
+                cmap="gray",
+                vmin=0.0,
+                vmax=1.0,
+                extent=extent,
+                interpolation="nearest",
+                aspect="auto",
+            )
             ax.invert_xaxis()  # d grows to the left of the driving direction
             ax.set_title(CHANNEL_TITLES[names[k]], fontsize=10)
             ax.set_xlabel("d - d_ego [m]", fontsize=8)
@@ -160,13 +185,22 @@ class EpisodeRenderer:
 
         if self._fig is None:
             fig = plt.figure(figsize=(10.0, 5.0), dpi=self.dpi)
-            grid = fig.add_gridspec(2, 1, height_ratios=(1.5, 1.0), hspace=0.45,
-                                    left=0.07, right=0.98, top=0.88, bottom=0.1)
+            grid = fig.add_gridspec(
+                2,
+                1,
+                height_ratios=(1.5, 1.0),
+                hspace=0.45,
+                left=0.07,
+                right=0.98,
+                top=0.88,
+                bottom=0.1,
+            )
             self._fig = (fig, fig.add_subplot(grid[0]), fig.add_subplot(grid[1]))
         return self._fig
 
-    def animation_frame(self, snap: Snapshot, agent: str, frame: np.ndarray | None, step: int,
-                        policy: str) -> np.ndarray:
+    def animation_frame(
+        self, snap: Snapshot, agent: str, frame: np.ndarray | None, step: int, policy: str
+    ) -> np.ndarray:
         """One animation frame as an RGB uint8 array ``(height, width, 3)``."""
         from matplotlib.patches import Polygon, Rectangle
 
@@ -189,8 +223,16 @@ class EpisodeRenderer:
 
         for lane, poly in self.lanes:
             if len(poly):
-                top.add_patch(Polygon(poly, closed=True, facecolor="#d9d9d9" if lane.is_main else "#e8e0cc",
-                                      edgecolor="#8c8c8c", linewidth=0.6, zorder=1))
+                top.add_patch(
+                    Polygon(
+                        poly,
+                        closed=True,
+                        facecolor="#d9d9d9" if lane.is_main else "#e8e0cc",
+                        edgecolor="#8c8c8c",
+                        linewidth=0.6,
+                        zorder=1,
+                    )
+                )
         top.axvline(self.network.merge_s, color="#8c8c8c", linestyle=":", linewidth=1.0, zorder=1)
         for i, vid in enumerate(snap.ids):
             s, d = float(snap.s[i]), float(snap.d[i])
@@ -198,43 +240,99 @@ class EpisodeRenderer:
                 continue
             length, width = float(snap.length[i]), float(snap.width[i])
             is_agent = vid == agent
-            top.add_patch(Rectangle((s - length / 2, d - width / 2), length, width,
-                                    angle=float(np.degrees(snap.heading[i])), rotation_point="center",
-                                    facecolor=ROLE_COLOURS[int(snap.role[i])],
-                                    edgecolor="black" if is_agent or snap.collided[i] else "none",
-                                    linewidth=1.5 if is_agent else 0.8, zorder=3))
+            top.add_patch(
+                Rectangle(
+                    (s - length / 2, d - width / 2),
+                    length,
+                    width,
+                    angle=float(np.degrees(snap.heading[i])),
+                    rotation_point="center",
+                    facecolor=ROLE_COLOURS[int(snap.role[i])],
+                    edgecolor="black" if is_agent or snap.collided[i] else "none",
+                    linewidth=1.5 if is_agent else 0.8,
+                    zorder=3,
+                )
+            )
             if snap.role[i] != HV:
-                top.annotate(vid, (s, d + width / 2 + 0.4), ha="center", va="bottom", fontsize=6,
-                             zorder=4, annotation_clip=True)
+                top.annotate(
+                    vid,
+                    (s, d + width / 2 + 0.4),
+                    ha="center",
+                    va="bottom",
+                    fontsize=6,
+                    zorder=4,
+                    annotation_clip=True,
+                )
         if row is not None:
-            top.add_patch(Rectangle((s0, d0), s1 - s0, d1 - d0, fill=False, edgecolor="#2ca02c",
-                                    linestyle="--", linewidth=1.0, zorder=2))
+            top.add_patch(
+                Rectangle(
+                    (s0, d0),
+                    s1 - s0,
+                    d1 - d0,
+                    fill=False,
+                    edgecolor="#2ca02c",
+                    linestyle="--",
+                    linewidth=1.0,
+                    zorder=2,
+                )
+            )
         top.set_xlim(lo, hi)
         top.set_ylim(*self.d_lim)
         top.set_xlabel("s [m]", fontsize=8)
         top.set_ylabel("d [m]", fontsize=8)
         top.tick_params(labelsize=7)
-        merged = "merged" if snap.mission_merged else ("on the ramp" if snap.mission_present else "absent")
-        top.set_title(f"t = {snap.time_s:4.1f} s   step {step}   policy {policy}   mission vehicle {merged}",
-                      fontsize=10, loc="left")
+        merged = (
+            "merged"
+            if snap.mission_merged
+            else ("on the ramp" if snap.mission_present else "absent")
+        )
+        top.set_title(
+            f"t = {snap.time_s:4.1f} s   step {step}   policy {policy}   mission vehicle {merged}",
+            fontsize=10,
+            loc="left",
+        )
         handles = [Rectangle((0, 0), 1, 1, facecolor=ROLE_COLOURS[r]) for r in (HV, AV, MISSION)]
-        top.legend(handles, ["HV", "AV", "mission"], loc="lower right", bbox_to_anchor=(1.0, 1.0),
-                   fontsize=7, ncol=3, frameon=False, borderaxespad=0.2)
+        top.legend(
+            handles,
+            ["HV", "AV", "mission"],
+            loc="lower right",
+            bbox_to_anchor=(1.0, 1.0),
+            fontsize=7,
+            ncol=3,
+            frameon=False,
+            borderaxespad=0.2,
+        )
 
         if frame is not None and row is not None:
-            rgb = composite(frame, speed_channel=self.cfg.speed_channel)  # (H, W, 3): rows along s, columns along d
-            bottom.imshow(np.transpose(rgb, (1, 0, 2)), origin="lower", extent=(s0, s1, d0, d1),
-                          interpolation="nearest", aspect="auto")
+            rgb = composite(
+                frame, speed_channel=self.cfg.speed_channel
+            )  # (H, W, 3): rows along s, columns along d
+            bottom.imshow(
+                np.transpose(rgb, (1, 0, 2)),
+                origin="lower",
+                extent=(s0, s1, d0, d1),
+                interpolation="nearest",
+                aspect="auto",
+            )
             bottom.set_xlim(s0, s1)
-            bottom.set_title(f"{agent}'s VelocityMap: layout grey, AVs green, HVs blue, mission red; "
-                             f"brightness {COMPOSITE_MIN_BRIGHTNESS:g} + {1 - COMPOSITE_MIN_BRIGHTNESS:g} Z",
-                             fontsize=9)
+            bottom.set_title(
+                f"{agent}'s VelocityMap: layout grey, AVs green, HVs blue, mission red; "
+                f"brightness {COMPOSITE_MIN_BRIGHTNESS:g} + {1 - COMPOSITE_MIN_BRIGHTNESS:g} Z",
+                fontsize=9,
+            )
         else:
             bottom.set_facecolor("black")
             bottom.set_xticks([])
             bottom.set_yticks([])
-            bottom.text(0.5, 0.5, f"{agent} has left the network", color="white", ha="center",
-                        va="center", transform=bottom.transAxes)
+            bottom.text(
+                0.5,
+                0.5,
+                f"{agent} has left the network",
+                color="white",
+                ha="center",
+                va="center",
+                transform=bottom.transAxes,
+            )
         bottom.set_xlabel("s [m]", fontsize=8)
         bottom.set_ylabel("d [m]", fontsize=8)
         bottom.tick_params(labelsize=7)
@@ -253,15 +351,30 @@ def write_animation(frames: list[np.ndarray], path: Path, fps: float) -> Path:
     import imageio.v3 as iio
 
     if path.suffix == ".gif":
-        return _atomic(path, lambda p: iio.imwrite(p, np.stack(frames), extension=".gif",
-                                                   duration=1000.0 / fps, loop=0))
+        return _atomic(
+            path,
+            lambda p: iio.imwrite(
+                p, np.stack(frames), extension=".gif", duration=1000.0 / fps, loop=0
+            ),
+        )
     return _atomic(path, lambda p: iio.imwrite(p, np.stack(frames), extension=".mp4", fps=fps))
 
 
 # ---------------------------------------------------------------------- episode
-def render_episode(env, policy, out: Path, *, steps=DEFAULT_STEPS, agent: str | None = None,
-                   seed: int = 0, fmt: str = "gif", fps: float = 3.0, dpi: int = 100,
-                   progress: bool = True, policy_name: str = "") -> dict:
+def render_episode(
+    env,
+    policy,
+    out: Path,
+    *,
+    steps=DEFAULT_STEPS,
+    agent: str | None = None,
+    seed: int = 0,
+    fmt: str = "gif",
+    fps: float = 3.0,
+    dpi: int = 100,
+    progress: bool = True,
+    policy_name: str = "",
+) -> dict:
     """Run one episode of ``env`` (a velocity_map MergeParallelEnv) and write the pictures.
     ``policy`` is a rollout policy ``(env, observations) -> {agent: action}``
     (:mod:`symco_sumo.rollout`: a scripted policy wrapped by ``scripted``, or a checkpoint's
@@ -273,13 +386,17 @@ def render_episode(env, policy, out: Path, *, steps=DEFAULT_STEPS, agent: str | 
     from tqdm.auto import tqdm
 
     if agent is not None and agent not in env.possible_agents:
-        raise ConfigError(f"--agent: {agent!r} is not an agent of this environment; "
-                         f"choose from {', '.join(env.possible_agents)}")
+        raise ConfigError(
+            f"--agent: {agent!r} is not an agent of this environment; "
+            f"choose from {', '.join(env.possible_agents)}"
+        )
     last = env.config.max_policy_steps
     late = [k for k in steps if k > last]
     if late:
-        raise ConfigError(f"--steps: {', '.join(map(str, late))} past the episode's last policy step {last} "
-                         f"(raise --episode-seconds)")
+        raise ConfigError(
+            f"--steps: {', '.join(map(str, late))} past the episode's last policy step {last} "
+            f"(raise --episode-seconds)"
+        )
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     anim_path = out / f"episode.{fmt}"
@@ -299,18 +416,36 @@ def render_episode(env, policy, out: Path, *, steps=DEFAULT_STEPS, agent: str | 
     pngs: list[Path] = []
     frames: list[np.ndarray] = []
     step = 0
-    bar = tqdm(total=last, desc=f"render {policy_name or 'episode'}", unit="step", disable=not progress,
-               dynamic_ncols=True)
+    bar = tqdm(
+        total=last,
+        desc=f"render {policy_name or 'episode'}",
+        unit="step",
+        disable=not progress,
+        dynamic_ncols=True,
+    )
     try:
         while True:
-            current = {a: o[:, -1] for a, o in obs.items() if a in snap.ids}  # newest frame (C, H, W)
+            current = {
+                a: o[:, -1] for a, o in obs.items() if a in snap.ids
+            }  # newest frame (C, H, W)
             if step in wanted:
                 for a in sorted(current):
-                    title = (f"{a}'s VelocityMap at step {step} (t = {snap.time_s:.1f} s), "
-                             f"{net_name}, seed {seed}")
-                    pngs.append(renderer.channels_png(current[a], snap, snap.index(a), title,
-                                                      out / f"velocity_map_{a}_step{step}.png"))
-            frames.append(renderer.animation_frame(snap, agent, current.get(agent), step, policy_name))
+                    title = (
+                        f"{a}'s VelocityMap at step {step} (t = {snap.time_s:.1f} s), "
+                        f"{net_name}, seed {seed}"
+                    )
+                    pngs.append(
+                        renderer.channels_png(
+                            current[a],
+                            snap,
+                            snap.index(a),
+                            title,
+                            out / f"velocity_map_{a}_step{step}.png",
+                        )
+                    )
+            frames.append(
+                renderer.animation_frame(snap, agent, current.get(agent), step, policy_name)
+            )
             if not env.agents:
                 break
             obs, _, _, _, _ = env.step(policy(env, obs))
@@ -324,5 +459,11 @@ def render_episode(env, policy, out: Path, *, steps=DEFAULT_STEPS, agent: str | 
     import imageio.v3 as iio
 
     _atomic(preview_path, lambda p: iio.imwrite(p, frames[len(frames) // 2], extension=".png"))
-    return {"agent": agent, "pngs": pngs, "animation": anim_path, "preview": preview_path,
-            "steps_run": step, "missing_steps": sorted(k for k in wanted if k > step)}
+    return {
+        "agent": agent,
+        "pngs": pngs,
+        "animation": anim_path,
+        "preview": preview_path,
+        "steps_run": step,
+        "missing_steps": sorted(k for k in wanted if k > step),
+    }

@@ -25,8 +25,17 @@ import numpy as np
 from symco_sumo.config import RewardConfig
 from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
 
-TERMS = ("speed", "collision", "lane_change", "accel_change", "egoistic", "cooperative",
-         "sympathetic", "mission", "total")
+TERMS = (
+    "speed",
+    "collision",
+    "lane_change",
+    "accel_change",
+    "egoistic",
+    "cooperative",
+    "sympathetic",
+    "mission",
+    "total",
+)
 
 
 def visibility(snap: Snapshot, agent_rows: Sequence[int], range_m: float, v2v: bool) -> np.ndarray:
@@ -96,7 +105,9 @@ def compute_rewards(
     np.multiply(u[rows], cfg.w_speed, out=speed_t)
     np.multiply(snap.collided[rows], cfg.w_collision, out=collision_t)
     np.multiply(changed, cfg.w_lane_change, out=lane_t)
-    np.multiply(np.abs(snap.accel[rows] - prev), cfg.w_accel_change / cfg.accel_range_mps2, out=accel_t)
+    np.multiply(
+        np.abs(snap.accel[rows] - prev), cfg.w_accel_change / cfg.accel_range_mps2, out=accel_t
+    )
     mission_t[:] = r_m[rows]  # the mission AV's own merge counts for itself (not in its own rS)
     egoistic[:] = speed_t + collision_t + lane_t + accel_t + mission_t
     cooperative[:] = (vis & is_ally) @ (u + r_m)

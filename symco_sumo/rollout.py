@@ -32,8 +32,17 @@ def scripted(policy) -> Policy:
     return act
 
 
-def run_episodes(env, policy: Policy, episodes: int, seed: int, *, randomness=None, network=None,
-                 progress: bool = True, desc: str = "episodes") -> pd.DataFrame:
+def run_episodes(
+    env,
+    policy: Policy,
+    episodes: int,
+    seed: int,
+    *,
+    randomness=None,
+    network=None,
+    progress: bool = True,
+    desc: str = "episodes",
+) -> pd.DataFrame:
     """``episodes`` episodes with seeds ``seed, seed + 1, …``; one metrics row each, with
     the network it ran on. ``network``: a name of the env's pool for every episode (None:
     each episode's draw).
@@ -50,7 +59,9 @@ def run_episodes(env, policy: Policy, episodes: int, seed: int, *, randomness=No
     bar = tqdm(range(episodes), desc=desc, disable=not progress, unit="ep", dynamic_ncols=True)
     merges = crashes = 0
     for k in bar:
-        options = {k: v for k, v in (("randomness", randomness), ("network", network)) if v is not None} or None
+        options = {
+            k: v for k, v in (("randomness", randomness), ("network", network)) if v is not None
+        } or None
         obs, _ = env.reset(seed=seed + k, options=options)
         ret = 0.0
         terms = np.zeros(len(TERM_COLUMNS))
@@ -63,10 +74,16 @@ def run_episodes(env, policy: Policy, episodes: int, seed: int, *, randomness=No
         m = dict(env.last_metrics)
         if env.config.fcd_dir is not None:
             m["fcd_file"] = str(env.flush_fcd())
-        row = {"episode": k, "seed": seed + k, "network": env.network_name, **m, "mean_return": ret,
-               **dict(zip(TERM_COLUMNS, terms.tolist(), strict=True))}
+        row = {
+            "episode": k,
+            "seed": seed + k,
+            "network": env.network_name,
+            **m,
+            "mean_return": ret,
+            **dict(zip(TERM_COLUMNS, terms.tolist(), strict=True)),
+        }
         rows.append(row)
-        merges += (not m["merge_failed"])
+        merges += not m["merge_failed"]
         crashes += m["crashed"]
         bar.set_postfix(merged=f"{merges / (k + 1):.0%}", crashed=f"{crashes / (k + 1):.0%}")
     return pd.DataFrame(rows)
@@ -95,10 +112,16 @@ def mean_ci(x: pd.Series) -> tuple[float, float, float]:
     return m, m - half, m + half
 
 
-_SUMMARY = (("crashed", "crashed %", True), ("merge_failed", "merge failed %", True),
-            ("merged", "merged %", True), ("distance_travelled_m", "distance travelled m", False),
-            ("time_to_merge_s", "time to merge s", False), ("mean_speed_av_mps", "AV speed m/s", False),
-            ("mean_speed_hv_mps", "HV speed m/s", False), ("mean_speed_mission_mps", "mission speed m/s", False))
+_SUMMARY = (
+    ("crashed", "crashed %", True),
+    ("merge_failed", "merge failed %", True),
+    ("merged", "merged %", True),
+    ("distance_travelled_m", "distance travelled m", False),
+    ("time_to_merge_s", "time to merge s", False),
+    ("mean_speed_av_mps", "AV speed m/s", False),
+    ("mean_speed_hv_mps", "HV speed m/s", False),
+    ("mean_speed_mission_mps", "mission speed m/s", False),
+)
 
 
 def summarize(df: pd.DataFrame) -> pd.DataFrame:
@@ -116,7 +139,17 @@ def summary_markdown(summary: pd.DataFrame) -> str:
     """The :func:`summarize` table as Markdown (numbers to 2 decimals)."""
     from symco_sumo.markdown import table
 
-    cells = summary.astype(object).map(lambda v: ("" if math.isnan(v) else f"{v:.2f}") if isinstance(v, float) else str(v))
+    cells = summary.astype(object).map(
+        lambda v: ("" if math.isnan(v) else f"{v:.2f}") if isinstance(v, float) else str(v)
+    )
     return table(cells) + "\n"
 
-__all__ = ["METRIC_COLUMNS", "TERM_COLUMNS", "run_episodes", "scripted", "summarize", "summary_markdown"]
+
+__all__ = [
+    "METRIC_COLUMNS",
+    "TERM_COLUMNS",
+    "run_episodes",
+    "scripted",
+    "summarize",
+    "summary_markdown",
+]

@@ -88,14 +88,21 @@ class QNetworkExtractor(BaseFeaturesExtractor):
             unknown network name.
     """
 
-    def __init__(self, observation_space: spaces.Box, network: str = "conv3d",
-                 features_dim: int | None = None, **network_kwargs: Any) -> None:
+    def __init__(
+        self,
+        observation_space: spaces.Box,
+        network: str = "conv3d",
+        features_dim: int | None = None,
+        **network_kwargs: Any,
+    ) -> None:
         shape = _stack_shape(observation_space)
         if features_dim is not None:
             network_kwargs["hidden"] = int(features_dim)
         # n_actions is a placeholder: the layer it sizes is dropped below
         net = make_network(network, shape, n_actions=1, **network_kwargs)
-        *trunk, _q_layer = cast(torch.nn.Sequential, net.head)  # Flatten, Linear(flat, hidden), ReLU | Linear(hidden, n)
+        *trunk, _q_layer = cast(
+            torch.nn.Sequential, net.head
+        )  # Flatten, Linear(flat, hidden), ReLU | Linear(hidden, n)
         net.head = torch.nn.Sequential(*trunk)
         super().__init__(observation_space, cast(torch.nn.Linear, trunk[1]).out_features)
         self.network_name = network
@@ -110,8 +117,9 @@ class QNetworkExtractor(BaseFeaturesExtractor):
         return self.network(observations)  # a uint8 tensor the network scales itself
 
 
-def replay_bytes_per_transition(observation_space: spaces.Box, action_space: spaces.Space,
-                                optimize_memory_usage: bool = False) -> int:
+def replay_bytes_per_transition(
+    observation_space: spaces.Box, action_space: spaces.Space, optimize_memory_usage: bool = False
+) -> int:
     """Bytes one transition takes in SB3's ``ReplayBuffer`` (DQN), to size ``buffer_size``.
 
     The buffer keeps the observation and the next observation in the observation

@@ -33,8 +33,9 @@ def shipped_scenarios() -> list[str]:
     return sorted(p.name for p in NETWORKS_DIR.iterdir() if (p / f"{p.name}.net.xml").exists())
 
 
-def resolve(scenario: str | None = None, net_path=None, main_route=None, ramp_edge=None,
-            routes_path=None) -> ScenarioSource:
+def resolve(
+    scenario: str | None = None, net_path=None, main_route=None, ramp_edge=None, routes_path=None
+) -> ScenarioSource:
     """Turn a scenario name, a ``.net.xml`` or a ``scenario.toml`` into a source."""
     toml: dict = {}
     if net_path is not None:
@@ -63,7 +64,9 @@ def resolve(scenario: str | None = None, net_path=None, main_route=None, ramp_ed
             raise ScenarioError(f"{routes}: route file not found")
     return ScenarioSource(
         net_path=Path(net),
-        main_route=tuple(main_route) if main_route else (tuple(toml["main_route"]) if toml.get("main_route") else None),
+        main_route=tuple(main_route)
+        if main_route
+        else (tuple(toml["main_route"]) if toml.get("main_route") else None),
         ramp_edge=ramp_edge or toml.get("ramp_edge"),
         routes_path=routes,
         description=toml.get("description", ""),
@@ -105,11 +108,15 @@ def _directory(folder: Path) -> list[str]:
         with table.open(newline="", encoding="utf-8") as f:
             rows = list(csv.DictReader(f))
         if rows and not {"net", "status"} <= set(rows[0]):
-            raise ScenarioError(f"{table}: expected the columns 'net' and 'status' of `symco generate`")
+            raise ScenarioError(
+                f"{table}: expected the columns 'net' and 'status' of `symco generate`"
+            )
         nets = [str(folder / r["net"]) for r in rows if r["status"] == "qualified"]
         if not nets:
-            raise ScenarioError(f"{table}: no network there qualified (status 'qualified'); list the .net.xml "
-                                "files to train on them anyway, or generate more")
+            raise ScenarioError(
+                f"{table}: no network there qualified (status 'qualified'); list the .net.xml "
+                "files to train on them anyway, or generate more"
+            )
         return nets
     nets = sorted({str(p) for p in (*folder.glob("*.net.xml"), *folder.glob("*/*.net.xml"))})
     if not nets:
@@ -142,9 +149,13 @@ def expand_networks(specs, generated_dir: Path | str = GENERATED_DIR) -> tuple[s
             try:
                 a, b = int(first), int(last) if sep else int(first)
             except ValueError:
-                raise ScenarioError(f"networks: {text!r}: expected gen:A-B with generator seeds A <= B") from None
+                raise ScenarioError(
+                    f"networks: {text!r}: expected gen:A-B with generator seeds A <= B"
+                ) from None
             if a < 0 or b < a:
-                raise ScenarioError(f"networks: {text!r}: expected gen:A-B with generator seeds 0 <= A <= B")
+                raise ScenarioError(
+                    f"networks: {text!r}: expected gen:A-B with generator seeds 0 <= A <= B"
+                )
             found = _generated(a, b, Path(generated_dir))
         elif text in names:
             found = [text]
@@ -155,31 +166,39 @@ def expand_networks(specs, generated_dir: Path | str = GENERATED_DIR) -> tuple[s
             elif path.is_file():
                 found = [text]
             else:
-                raise ScenarioError(f"networks: {text!r} is not a shipped scenario ({', '.join(sorted(names))}), "
-                                    "a .net.xml, a scenario.toml, a folder of networks or gen:A-B")
+                raise ScenarioError(
+                    f"networks: {text!r} is not a shipped scenario ({', '.join(sorted(names))}), "
+                    "a .net.xml, a scenario.toml, a folder of networks or gen:A-B"
+                )
         out.extend(n for n in found if n not in out)
     if not out:
         raise ScenarioError("networks: expected at least one network")
     return tuple(out)
 
 
-def expand_weighted(specs, weights, generated_dir: Path | str = GENERATED_DIR
-                    ) -> tuple[tuple[str, ...], tuple[float, ...]]:
+def expand_weighted(
+    specs, weights, generated_dir: Path | str = GENERATED_DIR
+) -> tuple[tuple[str, ...], tuple[float, ...]]:
     """:func:`expand_networks` with one draw weight per item (``--network-weights``): each
     network an item names gets the item's weight. Returns the pool and its weights."""
     specs, weights = list(specs), list(weights)
     if len(weights) != len(specs):
-        raise ScenarioError(f"network weights: expected one per --networks item ({len(specs)}), "
-                            f"got {len(weights)}")
+        raise ScenarioError(
+            f"network weights: expected one per --networks item ({len(specs)}), got {len(weights)}"
+        )
     pool: list[str] = []
     out: list[float] = []
     for item, w in zip(specs, weights, strict=True):
         if not (isinstance(w, (int, float)) and 0 < w < float("inf")):
-            raise ScenarioError(f"network weights: {item!r}: expected a finite number > 0, got {w!r}")
+            raise ScenarioError(
+                f"network weights: {item!r}: expected a finite number > 0, got {w!r}"
+            )
         for net in expand_networks([item], generated_dir):
             if net in pool:
-                raise ScenarioError(f"networks: {net} is named by two items; with --network-weights "
-                                    "each network takes one weight")
+                raise ScenarioError(
+                    f"networks: {net} is named by two items; with --network-weights "
+                    "each network takes one weight"
+                )
             pool.append(net)
             out.append(float(w))
     return tuple(pool), tuple(out)

@@ -44,7 +44,9 @@ def candidates(n_avs: int, noisy_tries: int = NOISY_TRIES) -> Iterator[Candidate
     of :func:`plan_family`, in this order."""
     yield Candidate("formation", lambda: scripted(CooperativePolicy()))
     for k in range(noisy_tries):
-        yield Candidate(f"formation+noise{NOISE_EPSILON:g}#{k}", functools.partial(_noisy_formation, k))
+        yield Candidate(
+            f"formation+noise{NOISE_EPSILON:g}#{k}", functools.partial(_noisy_formation, k)
+        )
     for plan in plan_family(n_avs):
         yield Candidate(plan.name, functools.partial(scripted, plan))
 
@@ -61,7 +63,9 @@ def noisy(act: Policy, epsilon: float, seed: int) -> Policy:
     def wrapped(env, observations):
         actions = act(env, observations)
         agents = list(actions)
-        return dict(zip(agents, speed_noise(rng, [actions[a] for a in agents], epsilon), strict=True))
+        return dict(
+            zip(agents, speed_noise(rng, [actions[a] for a in agents], epsilon), strict=True)
+        )
 
     return wrapped
 
@@ -71,7 +75,9 @@ def noisy_candidates(name: str, act: Policy, noisy_tries: int = NOISY_TRIES) -> 
     must not keep state between episodes."""
     yield Candidate(name, lambda: act)
     for k in range(noisy_tries):
-        yield Candidate(f"{name}+noise{NOISE_EPSILON:g}#{k}", functools.partial(noisy, act, NOISE_EPSILON, k))
+        yield Candidate(
+            f"{name}+noise{NOISE_EPSILON:g}#{k}", functools.partial(noisy, act, NOISE_EPSILON, k)
+        )
 
 
 def play(env, act: Policy, seed: int, options: dict | None = None) -> tuple[bool, bool]:
@@ -83,8 +89,13 @@ def play(env, act: Policy, seed: int, options: dict | None = None) -> tuple[bool
     return bool(m["crashed"]), bool(m["merge_failed"])
 
 
-def find_merge(env, seed: int, options: dict | None = None, max_tries: int | None = None,
-               tries: Iterable[Candidate] | None = None) -> tuple[Candidate | None, int]:
+def find_merge(
+    env,
+    seed: int,
+    options: dict | None = None,
+    max_tries: int | None = None,
+    tries: Iterable[Candidate] | None = None,
+) -> tuple[Candidate | None, int]:
     """The first candidate of ``tries`` (default :func:`candidates`) that merges episode
     ``seed`` with no crash, and how many were played (``None`` when none of the first
     ``max_tries`` did). ``options``: the reset options (randomness, network) that fix the

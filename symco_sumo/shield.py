@@ -42,10 +42,12 @@ def travel(v: float, a: float, period_s: float) -> tuple[float, float]:
     from speed ``v``, stopping at 0 rather than reversing."""
     if a < 0 and v + a * period_s < 0:
         return v * v / (-2.0 * a), 0.0
-    return v * period_s + 0.5 * a * period_s ** 2, v + a * period_s
+    return v * period_s + 0.5 * a * period_s**2, v + a * period_s
 
 
-def approach(v: float, goal: float, accel: float, decel: float, period_s: float) -> tuple[float, float]:
+def approach(
+    v: float, goal: float, accel: float, decel: float, period_s: float
+) -> tuple[float, float]:
     """Distance [m] and speed [m/s] after ``period_s`` of moving from ``v`` towards
     ``goal`` at ``accel`` (up) or ``decel`` (down), then holding ``goal``."""
     rate = accel if goal > v else -decel
@@ -62,18 +64,35 @@ def _neighbours(snap: Snapshot, rows: np.ndarray) -> dict[tuple[float, bool], li
     dd = snap.d[None, :] - snap.d[rows, None]
     dd[np.arange(len(rows)), rows] = np.inf  # never one's own neighbour
     out = {}
-    for offset, ahead in ((0.0, True), (LANE_OFFSET_M, True), (LANE_OFFSET_M, False),
-                          (-LANE_OFFSET_M, True), (-LANE_OFFSET_M, False)):
-        key = np.where((np.abs(dd - offset) < SAME_LANE_M) & ((ds > 0) if ahead else (ds <= 0)),
-                       ds if ahead else -ds, np.inf)
+    for offset, ahead in (
+        (0.0, True),
+        (LANE_OFFSET_M, True),
+        (LANE_OFFSET_M, False),
+        (-LANE_OFFSET_M, True),
+        (-LANE_OFFSET_M, False),
+    ):
+        key = np.where(
+            (np.abs(dd - offset) < SAME_LANE_M) & ((ds > 0) if ahead else (ds <= 0)),
+            ds if ahead else -ds,
+            np.inf,
+        )
         nearest = key.argmin(axis=1)
         found = np.isfinite(key.min(axis=1))
-        out[offset, ahead] = [int(j) if f else None for j, f in zip(nearest.tolist(), found.tolist(), strict=True)]
+        out[offset, ahead] = [
+            int(j) if f else None for j, f in zip(nearest.tolist(), found.tolist(), strict=True)
+        ]
     return out
 
 
-def _behind_ok(snap: Snapshot, row: int, leader: int | None, x1: float, v1: float,
-               period_s: float, margin_m: float) -> bool:
+def _behind_ok(
+    snap: Snapshot,
+    row: int,
+    leader: int | None,
+    x1: float,
+    v1: float,
+    period_s: float,
+    margin_m: float,
+) -> bool:
     """Whether ``row``, driving ``x1`` to speed ``v1`` over the period, can still brake
     behind ``leader`` (see the module's rule)."""
     if leader is None:
@@ -84,8 +103,15 @@ def _behind_ok(snap: Snapshot, row: int, leader: int | None, x1: float, v1: floa
     return gap >= margin_m and gap + x_l - x1 >= need
 
 
-def _follower_ok(snap: Snapshot, row: int, follower: int | None, x1: float, v1: float,
-                 period_s: float, margin_m: float) -> bool:
+def _follower_ok(
+    snap: Snapshot,
+    row: int,
+    follower: int | None,
+    x1: float,
+    v1: float,
+    period_s: float,
+    margin_m: float,
+) -> bool:
     """Whether ``follower`` (not reacting during the period) can brake behind ``row``
     after ``row`` drove ``x1`` to ``v1``."""
     if follower is None:
@@ -96,7 +122,9 @@ def _follower_ok(snap: Snapshot, row: int, follower: int | None, x1: float, v1: 
     return gap >= margin_m and gap + x1 - v_f * period_s >= need
 
 
-def safe_requests(snap: Snapshot, rows, levels_mps, period_s: float, margin_m: float = 2.0) -> np.ndarray:
+def safe_requests(
+    snap: Snapshot, rows, levels_mps, period_s: float, margin_m: float = 2.0
+) -> np.ndarray:
     """Which meta-actions the shield lets through for each controlled vehicle ``rows``:
     bool ``(len(rows), N_ACTIONS)``; DECELERATE is always True. ``levels_mps``: the
     controller's speed levels; ``period_s``: the policy period."""
@@ -108,8 +136,14 @@ def safe_requests(snap: Snapshot, rows, levels_mps, period_s: float, margin_m: f
         return out
     near = _neighbours(snap, rows)
     own = near[0.0, True]
-    sides = {LANE_LEFT: (snap.can_change_left, near[LANE_OFFSET_M, True], near[LANE_OFFSET_M, False]),
-             LANE_RIGHT: (snap.can_change_right, near[-LANE_OFFSET_M, True], near[-LANE_OFFSET_M, False])}
+    sides = {
+        LANE_LEFT: (snap.can_change_left, near[LANE_OFFSET_M, True], near[LANE_OFFSET_M, False]),
+        LANE_RIGHT: (
+            snap.can_change_right,
+            near[-LANE_OFFSET_M, True],
+            near[-LANE_OFFSET_M, False],
+        ),
+    }
     for k, row in enumerate(rows):
         v = max(0.0, float(snap.v_s[row]))
         accel, decel = float(snap.max_accel_mps2[row]), float(snap.max_decel_mps2[row])
@@ -121,9 +155,13 @@ def safe_requests(snap: Snapshot, rows, levels_mps, period_s: float, margin_m: f
         out[k, ACCELERATE] = _behind_ok(snap, row, own[k], *up, period_s, margin_m)
         for action, (can, leaders, followers) in sides.items():
             # a change that is carried out needs the target lane's leader and follower too
-            out[k, action] = idle and (not can[row] or (
-                _behind_ok(snap, row, leaders[k], *hold, period_s, margin_m)
-                and _follower_ok(snap, row, followers[k], *hold, period_s, margin_m)))
+            out[k, action] = idle and (
+                not can[row]
+                or (
+                    _behind_ok(snap, row, leaders[k], *hold, period_s, margin_m)
+                    and _follower_ok(snap, row, followers[k], *hold, period_s, margin_m)
+                )
+            )
     return out
 
 

@@ -90,7 +90,9 @@ class Snapshot:
     # int8: the highest speed level a controlled vehicle's Accelerate reaches under its
     # lane's limit (Controller.top_level); -1 else
     speed_level_top: np.ndarray
-    speed_limit_mps: np.ndarray  # [m/s] a controlled vehicle's lane speed limit (SUMO's allowed speed); NaN else
+    speed_limit_mps: (
+        np.ndarray
+    )  # [m/s] a controlled vehicle's lane speed limit (SUMO's allowed speed); NaN else
     mission_merged: bool = False  # the mission vehicle drives on a main lane past merge_s
     mission_present: bool = True  # the mission vehicle is in the simulation
     extras: dict = field(default_factory=dict)

@@ -9,7 +9,10 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-NETS = {name: ROOT / "networks" / name / f"{name}.net.xml" for name in ("merge_paper", "merge_2lane", "merge_curve")}
+NETS = {
+    name: ROOT / "networks" / name / f"{name}.net.xml"
+    for name in ("merge_paper", "merge_2lane", "merge_curve")
+}
 
 
 @pytest.fixture

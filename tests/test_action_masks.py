@@ -21,25 +21,32 @@ from symco_sumo.snapshot import AV, Snapshot
 DEAD = frozenset({"m1_0"})  # an acceleration lane that ends
 
 
-@pytest.mark.parametrize("lane, count, action, want", [
-    ("m1_1", 3, LANE_LEFT, 2),
-    ("m1_2", 3, LANE_LEFT, None),  # no lane further left
-    ("m1_1", 3, LANE_RIGHT, None),  # into the lane that ends
-    ("m1_2", 3, LANE_RIGHT, 1),
-    ("main_in_0", 1, LANE_LEFT, None),
-    ("my_long_edge_id_0", 2, LANE_LEFT, 1),  # underscores in the edge id
-    (":J0_0_0", 2, LANE_LEFT, None),  # inside a junction
-    ("", 2, LANE_LEFT, None),
-])
+@pytest.mark.parametrize(
+    "lane, count, action, want",
+    [
+        ("m1_1", 3, LANE_LEFT, 2),
+        ("m1_2", 3, LANE_LEFT, None),  # no lane further left
+        ("m1_1", 3, LANE_RIGHT, None),  # into the lane that ends
+        ("m1_2", 3, LANE_RIGHT, 1),
+        ("main_in_0", 1, LANE_LEFT, None),
+        ("my_long_edge_id_0", 2, LANE_LEFT, 1),  # underscores in the edge id
+        (":J0_0_0", 2, LANE_LEFT, None),  # inside a junction
+        ("", 2, LANE_LEFT, None),
+    ],
+)
 def test_lane_change_target_rule(lane, count, action, want):
     assert lane_change_target(lane, count, DEAD, action) == want
 
 
 def test_masks_from_the_snapshot_columns_and_speed_levels():
-    snap = Snapshot.from_rows(ids=["a", "b", "c", "d"], role=[AV] * 4, speed_level=[0, 1, 2, 2],
-                              speed_level_top=[2, 2, 2, 1],
-                              can_change_left=[True, False, False, False],
-                              can_change_right=[False, True, False, False])
+    snap = Snapshot.from_rows(
+        ids=["a", "b", "c", "d"],
+        role=[AV] * 4,
+        speed_level=[0, 1, 2, 2],
+        speed_level_top=[2, 2, 2, 1],
+        can_change_left=[True, False, False, False],
+        can_change_right=[False, True, False, False],
+    )
     got = action_masks(snap, [0, 1, 2, 3])
     assert got.dtype == bool and got.shape == (4, N_ACTIONS)
     assert got[:, IDLE].all()
@@ -54,7 +61,14 @@ def test_the_top_level_is_the_first_at_or_above_the_limit():
     from symco_sumo.sim.control import Controller
 
     ctl = Controller((15.0, 25.0, 35.0), frozenset())
-    assert [ctl.top_level(v) for v in (80 / 3.6, 25.0, 27.8, 35.0, 40.0, 10.0)] == [1, 1, 2, 2, 2, 0]
+    assert [ctl.top_level(v) for v in (80 / 3.6, 25.0, 27.8, 35.0, 40.0, 10.0)] == [
+        1,
+        1,
+        2,
+        2,
+        2,
+        0,
+    ]
 
 
 def test_on_an_80_kmh_road_a_step_up_from_25_mps_is_closed_and_one_down_slows(tmp_path, make_env):
@@ -71,7 +85,10 @@ def test_on_an_80_kmh_road_a_step_up_from_25_mps_is_closed_and_one_down_slows(tm
     rows = [snap.index(a) for a in env.agents]
     assert (snap.speed_level_top[rows] == 1).all()
     # the snapshot says what SUMO is told: the 25 m/s level capped at the 22.2 m/s limit
-    assert np.allclose(snap.speed_limit_mps[rows], 80 / 3.6, atol=0.01) and np.isnan(np.delete(snap.speed_limit_mps, rows)).all()
+    assert (
+        np.allclose(snap.speed_limit_mps[rows], 80 / 3.6, atol=0.01)
+        and np.isnan(np.delete(snap.speed_limit_mps, rows)).all()
+    )
     assert np.allclose(snap.target_speed_mps[rows], 80 / 3.6, atol=0.01)
     _, _, _, _, infos = env.step({a: ACCELERATE for a in env.agents})
     snap = env.snapshot
@@ -94,8 +111,9 @@ def test_an_open_action_changes_something_and_a_closed_one_nothing(make_env, sce
         while env.agents:
             masks = {a: infos[a]["action_mask"] for a in env.agents}
             assert all(m.dtype == np.int8 and m.shape == (N_ACTIONS,) for m in masks.values())
-            assert {a: m.tolist() for a, m in env.action_masks().items()} == \
-                {a: m.astype(bool).tolist() for a, m in masks.items()}
+            assert {a: m.tolist() for a, m in env.action_masks().items()} == {
+                a: m.astype(bool).tolist() for a, m in masks.items()
+            }
             before = env.snapshot
             levels = {a: int(before.speed_level[before.index(a)]) for a in env.agents}
             actions = {a: int(rng.integers(N_ACTIONS)) for a in env.agents}
@@ -140,7 +158,9 @@ def test_training_episode_acts_among_open_actions(mask):
 
     env = TrainConfig().env.replace(observation="kinematics")
     _, space, n = env_spaces(env)
-    worker = RolloutWorker(WorkerSpec(env.to_dict(), "mlp", tuple(space.shape), n, 0, action_mask=mask))
+    worker = RolloutWorker(
+        WorkerSpec(env.to_dict(), "mlp", tuple(space.shape), n, 0, action_mask=mask)
+    )
     try:
         weights = {k: v.numpy() for k, v in worker.net.state_dict().items()}
         closed = checked = 0
@@ -174,7 +194,9 @@ def test_greedy_policy_masks_when_the_agent_was_trained_with_masks():
         obs, _ = env.reset(seed=0)
         shape = stack_shape(env.observation_space("av_0").shape)
         for masked in (False, True):
-            agent = DQNAgent(DQNConfig(network="mlp", device="cpu", action_mask=masked), shape, N_ACTIONS, seed=0)
+            agent = DQNAgent(
+                DQNConfig(network="mlp", device="cpu", action_mask=masked), shape, N_ACTIONS, seed=0
+            )
             bias = agent.q_network.output_bias()
             with torch.no_grad():
                 for p in agent.q_network.parameters():
@@ -204,10 +226,17 @@ def test_network_weights_config_and_cli(tmp_path):
     from symco_sumo.training.config import TrainConfig
 
     def parse(*extra):
-        return config_from_args(build_parser().parse_args(["train", "--out", str(tmp_path / "r"), *extra]))
+        return config_from_args(
+            build_parser().parse_args(["train", "--out", str(tmp_path / "r"), *extra])
+        )
 
-    cfg = parse("--networks", "merge_paper", "merge_2lane", "--network-weights", "3", "1", "--action-mask")
-    assert cfg.train_networks == ("merge_paper", "merge_2lane") and cfg.network_weights == (3.0, 1.0)
+    cfg = parse(
+        "--networks", "merge_paper", "merge_2lane", "--network-weights", "3", "1", "--action-mask"
+    )
+    assert cfg.train_networks == ("merge_paper", "merge_2lane") and cfg.network_weights == (
+        3.0,
+        1.0,
+    )
     assert cfg.dqn.action_mask
     back = TrainConfig.from_dict(cfg.to_dict())
     assert back.network_weights == (3.0, 1.0) and back.dqn.action_mask

@@ -54,7 +54,11 @@ def test_same_seed_same_episode(make_env):
         t = 0
         while env.agents:
             obs, rew, *_ = env.step({a: int(actions[t, i]) for i, a in enumerate(env.agents)})
-            out.append(np.concatenate([obs[a].ravel() for a in sorted(obs)] + [np.array(list(rew.values()))]))
+            out.append(
+                np.concatenate(
+                    [obs[a].ravel() for a in sorted(obs)] + [np.array(list(rew.values()))]
+                )
+            )
             t += 1
         return out, env.last_metrics
 
@@ -148,9 +152,14 @@ def test_a_second_simulation_in_a_process_runs_over_traci(make_env, recwarn):
     b, c = make_env(), make_env()
     b.reset(seed=0)
     c.reset(seed=0)
-    assert (a.backend.backend, b.backend.backend, c.backend.backend) == ("libsumo", "traci", "traci")
+    assert (a.backend.backend, b.backend.backend, c.backend.backend) == (
+        "libsumo",
+        "traci",
+        "traci",
+    )
     assert [str(w.message) for w in recwarn if "TraCI instead" in str(w.message)] and len(
-        [w for w in recwarn if "TraCI instead" in str(w.message)]) == 1
+        [w for w in recwarn if "TraCI instead" in str(w.message)]
+    ) == 1
     while a.agents:
         a.step({x: IDLE for x in a.agents})
         b.step({x: IDLE for x in b.agents})
@@ -177,7 +186,9 @@ def test_traci_backend_runs_beside_libsumo(make_env):
 
 def test_both_sumo_readers_see_the_same_world(make_env):
     a = make_env(sumo_reader="subscription")
-    assert a.backend.reader == "subscription" and make_env().backend.reader == "calls"  # auto + libsumo
+    assert (
+        a.backend.reader == "subscription" and make_env().backend.reader == "calls"
+    )  # auto + libsumo
     a.reset(seed=5)
     for _ in range(4):
         a.step({x: IDLE for x in a.agents})
@@ -191,9 +202,13 @@ def test_both_sumo_readers_see_the_same_world(make_env):
     assert set(snap_a.ids) == set(snap_b.ids)
     for vid in snap_a.ids:
         i, j = snap_a.index(vid), snap_b.index(vid)
-        assert snap_a.s[i] == pytest.approx(snap_b.s[j]) and snap_a.speed[i] == pytest.approx(snap_b.speed[j])
+        assert snap_a.s[i] == pytest.approx(snap_b.s[j]) and snap_a.speed[i] == pytest.approx(
+            snap_b.speed[j]
+        )
         assert snap_a.role[i] == snap_b.role[j] and snap_a.on_main[i] == snap_b.on_main[j]
-        assert snap_a.accel[i] == pytest.approx(snap_b.accel[j]) and snap_a.d[i] == pytest.approx(snap_b.d[j])
+        assert snap_a.accel[i] == pytest.approx(snap_b.accel[j]) and snap_a.d[i] == pytest.approx(
+            snap_b.d[j]
+        )
         assert snap_a.lane_index[i] == snap_b.lane_index[j] and snap_a.length[i] == snap_b.length[j]
         assert snap_a.odometer_m[i] == pytest.approx(snap_b.odometer_m[j])
         assert snap_a.speed_level[i] == snap_b.speed_level[j]
@@ -202,8 +217,12 @@ def test_both_sumo_readers_see_the_same_world(make_env):
 def test_render_mode_rgb_array_gives_the_top_view():
     import gymnasium
 
-    env = gymnasium.make("symco_sumo/Merge-v0", observation="kinematics", render_mode="rgb_array",
-                         disable_env_checker=True)
+    env = gymnasium.make(
+        "symco_sumo/Merge-v0",
+        observation="kinematics",
+        render_mode="rgb_array",
+        disable_env_checker=True,
+    )
     try:
         env.reset(seed=0)
         frame = env.render()
@@ -238,8 +257,9 @@ def test_episode_metrics_live_under_their_own_info_key():
     import gymnasium
     from gymnasium.wrappers import RecordEpisodeStatistics
 
-    env = RecordEpisodeStatistics(gymnasium.make("symco_sumo/Merge-v0", observation="kinematics",
-                                                 disable_env_checker=True))
+    env = RecordEpisodeStatistics(
+        gymnasium.make("symco_sumo/Merge-v0", observation="kinematics", disable_env_checker=True)
+    )
     try:
         for seed in (0, 1):  # two episode ends through Gymnasium's own wrapper
             env.reset(seed=seed)
@@ -292,8 +312,13 @@ def test_gym_episode_metrics_are_whole_when_the_learning_av_leaves_first():
 
     # merge_2lane: 150 m of road after the merge, so av_0 (near the head) leaves the network
     # while the others still drive
-    env = gymnasium.make("symco_sumo/Merge-v0", agent="av_0", scenario="merge_2lane", observation="kinematics",
-                         disable_env_checker=True)
+    env = gymnasium.make(
+        "symco_sumo/Merge-v0",
+        agent="av_0",
+        scenario="merge_2lane",
+        observation="kinematics",
+        disable_env_checker=True,
+    )
     try:
         env.reset(seed=0)
         done, info = False, {}
@@ -318,9 +343,19 @@ def test_episode_rows_carry_the_raw_reward_terms_that_make_up_the_return(make_en
     env = make_env(mission="av", reward=reward)
     df = run_episodes(env, scripted(CooperativePolicy()), 3, seed=7, progress=False)
     assert set(TERM_COLUMNS) <= set(df.columns)
-    weighted = df["return_egoistic"] + 0.5 * df["return_cooperative"] + 0.0 * df["return_sympathetic"]
+    weighted = (
+        df["return_egoistic"] + 0.5 * df["return_cooperative"] + 0.0 * df["return_sympathetic"]
+    )
     assert np.allclose(weighted, df["mean_return"])
-    parts = df[["return_speed", "return_collision", "return_lane_change", "return_accel_change", "return_mission"]]
+    parts = df[
+        [
+            "return_speed",
+            "return_collision",
+            "return_lane_change",
+            "return_accel_change",
+            "return_mission",
+        ]
+    ]
     assert np.allclose(parts.sum(axis=1), df["return_egoistic"])
     assert (df["return_sympathetic"] > 0).all() and (df["return_cooperative"] > 0).all()
 

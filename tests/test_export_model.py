@@ -17,16 +17,48 @@ ROOT = Path(__file__).resolve().parents[1]
 def tiny_run(tmp_path_factory):
     """A 2-episode run with a validation check each episode (best.pt, validation_log.csv)."""
     run = tmp_path_factory.mktemp("export") / "run"
-    r = run_symco("train", "--observation", "kinematics", "--schedule", "simultaneous", "--episodes", 2,
-                  "--checkpoint-every", 1, "--validate-every", 1, "--validate-episodes", 1, "--quiet", "--out", run)
+    r = run_symco(
+        "train",
+        "--observation",
+        "kinematics",
+        "--schedule",
+        "simultaneous",
+        "--episodes",
+        2,
+        "--checkpoint-every",
+        1,
+        "--validate-every",
+        1,
+        "--validate-episodes",
+        1,
+        "--quiet",
+        "--out",
+        run,
+    )
     assert r.returncode == 0, r.stderr
     return run
 
 
 def export(run, tmp_path, *extra, name="tiny"):
-    return run_symco("export", run, "--name", name, "--command", "symco train --episodes 2", "--commit", "abc1234",
-                     "--episodes", 1, "--levels", "low", "--models", tmp_path / "models",
-                     "--results", tmp_path / "results", *extra)
+    return run_symco(
+        "export",
+        run,
+        "--name",
+        name,
+        "--command",
+        "symco train --episodes 2",
+        "--commit",
+        "abc1234",
+        "--episodes",
+        1,
+        "--levels",
+        "low",
+        "--models",
+        tmp_path / "models",
+        "--results",
+        tmp_path / "results",
+        *extra,
+    )
 
 
 def test_export_writes_the_model_its_card_and_its_test_table(tiny_run, tmp_path):
@@ -40,29 +72,47 @@ def test_export_writes_the_model_its_card_and_its_test_table(tiny_run, tmp_path)
     assert set(test["randomness"]) == {"low"} and set(test["episodes"]) == {1}
     card = (tmp_path / "models" / "tiny.md").read_text()
     assert card.startswith("# Model `tiny`\n\n- file: `models/tiny.pt`")
-    for needle in ("- command: `symco train --episodes 2`", "- commit: `abc1234`; seed 0; trained 2 episodes",
-                   "Made by `symco export` (this card)", "## Selection", "(symco select)",
-                   "## Validation history", "network mlp on kinematics"):
+    for needle in (
+        "- command: `symco train --episodes 2`",
+        "- commit: `abc1234`; seed 0; trained 2 episodes",
+        "Made by `symco export` (this card)",
+        "## Selection",
+        "(symco select)",
+        "## Validation history",
+        "network mlp on kinematics",
+    ):
         assert needle in card, needle
     tests, picked, history = md_tables(card)
     assert [row["policy"] for row in tests] == list(test["policy"])
-    assert tests[0]["crashed % [95 % CI]"] == (f"{test['crashed_pct'][0]:.1f} [{test['crashed_ci_low'][0]:.1f}, "
-                                              f"{test['crashed_ci_high'][0]:.1f}]")
+    assert tests[0]["crashed % [95 % CI]"] == (
+        f"{test['crashed_pct'][0]:.1f} [{test['crashed_ci_low'][0]:.1f}, "
+        f"{test['crashed_ci_high'][0]:.1f}]"
+    )
     assert picked == [{"rank": "1", "episode": "2"}]
     assert [row["episode"] for row in history] == ["1", "2"]
     # the shipped file plays as a model: symco evaluate reads its training config
-    r = run_symco("evaluate", "--checkpoint", tmp_path / "models" / "tiny.pt", "--episodes", 1, "--quiet",
-                  "--out", tmp_path / "ev")
+    r = run_symco(
+        "evaluate",
+        "--checkpoint",
+        tmp_path / "models" / "tiny.pt",
+        "--episodes",
+        1,
+        "--quiet",
+        "--out",
+        tmp_path / "ev",
+    )
     assert r.returncode == 0, r.stderr
 
 
 def test_bad_input_is_one_line_and_writes_nothing(tiny_run, tmp_path):
     (tmp_path / "file").write_text("x")
-    for extra, needle in ((("--selection", tmp_path / "none.md"), "none.md: --selection file not found"),
-                          (("--weights", "policies/policy_000650.pt"), "no such weights file"),
-                          (("--weights", "sideways"), "no such weights file"),
-                          (("--models", tmp_path / "file"), "--models is a file"),
-                          (("--levels", "low,extreme"), "extreme")):
+    for extra, needle in (
+        (("--selection", tmp_path / "none.md"), "none.md: --selection file not found"),
+        (("--weights", "policies/policy_000650.pt"), "no such weights file"),
+        (("--weights", "sideways"), "no such weights file"),
+        (("--models", tmp_path / "file"), "--models is a file"),
+        (("--levels", "low,extreme"), "extreme"),
+    ):
         r = export(tiny_run, tmp_path, *extra)
         assert r.returncode == 2 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
         assert not (tmp_path / "models").exists() and not (tmp_path / "results").exists()
@@ -73,15 +123,31 @@ def test_bad_input_is_one_line_and_writes_nothing(tiny_run, tmp_path):
     r = run_symco("export", tiny_run, "--name", "x")
     assert r.returncode == 2 and "--command, --commit: required" in r.stderr
     r = run_symco("export", tiny_run, "--table")
-    assert r.returncode == 2 and "--table: writes the models table; RUN are for exporting" in r.stderr
+    assert (
+        r.returncode == 2 and "--table: writes the models table; RUN are for exporting" in r.stderr
+    )
     assert not (tmp_path / "models").exists()
 
 
 def test_help_explains_every_option():
     r = run_symco("export", "--help")
     assert r.returncode == 0, r.stderr
-    for opt in ("RUN", "--name", "--weights", "--command", "--commit", "--selection", "--networks-table",
-                "--models", "--table", "--model", "--no-baselines", "--episodes", "--levels", "--results"):
+    for opt in (
+        "RUN",
+        "--name",
+        "--weights",
+        "--command",
+        "--commit",
+        "--selection",
+        "--networks-table",
+        "--models",
+        "--table",
+        "--model",
+        "--no-baselines",
+        "--episodes",
+        "--levels",
+        "--results",
+    ):
         assert opt in r.stdout, opt
 
 
@@ -95,26 +161,49 @@ def test_card_names_warm_start_relative_to_the_repository(tmp_path):
 
 def test_card_says_which_network_is_deployed_and_why():
     best = {"episode": 1150, "crashed": 0.0, "merge_failed": 0.267, "episodes": 30}
-    vlog = pd.DataFrame({"episode": [650, 1150], "crashed": [0.0, 0.0], "merge_failed": [0.4, 0.267],
-                         "episodes": [30, 30]})
+    vlog = pd.DataFrame(
+        {
+            "episode": [650, 1150],
+            "crashed": [0.0, 0.0],
+            "merge_failed": [0.4, 0.267],
+            "episodes": [30, 30],
+        }
+    )
     line = cards.deployed_line(Path("runs/r/best.pt"), best, vlog, None)
     assert "the best validation check, episode 1150" in line and "merge failed 27 %" in line
     line = cards.deployed_line(Path("runs/r/policies/policy_000650.pt"), best, vlog, "docs/rs.md")
     assert "the network of episode 650 (`policies/policy_000650.pt`)" in line
-    assert "chosen by re-selection on more networks (`docs/rs.md`" in line and "merge failed 40 % on 30" in line
-    assert "re-selection" not in cards.deployed_line(Path("runs/r/policies/policy_000650.pt"), best, vlog, None)
+    assert (
+        "chosen by re-selection on more networks (`docs/rs.md`" in line
+        and "merge failed 40 % on 30" in line
+    )
+    assert "re-selection" not in cards.deployed_line(
+        Path("runs/r/policies/policy_000650.pt"), best, vlog, None
+    )
 
 
 def test_card_names_an_ensembles_members():
-    members = [{"file": str(ROOT / "runs" / "a" / "policies" / "policy_000650.pt"), "train_networks": ["x", "y"]},
-               {"file": "runs/b/best.pt", "train_networks": ["x"]}]
+    members = [
+        {
+            "file": str(ROOT / "runs" / "a" / "policies" / "policy_000650.pt"),
+            "train_networks": ["x", "y"],
+        },
+        {"file": "runs/b/best.pt", "train_networks": ["x"]},
+    ]
     line = cards.ensemble_line(members, "normalized", "docs/rs.md")
-    assert line.startswith("- deployed network: an ensemble of 2 networks acting on their normalized Q-values")
-    assert "`runs/a/policies/policy_000650.pt` (trained over 2 networks); `runs/b/best.pt` (trained over 1" in line
+    assert line.startswith(
+        "- deployed network: an ensemble of 2 networks acting on their normalized Q-values"
+    )
+    assert (
+        "`runs/a/policies/policy_000650.pt` (trained over 2 networks); `runs/b/best.pt` (trained over 1"
+        in line
+    )
     assert "chosen by re-selection (`docs/rs.md`" in line
     assert "re-selection" not in cards.ensemble_line(members, "mean", None)
 
 
 def test_a_card_is_a_title_its_facts_and_sections():
-    text = cards.card_text("Model `m`", ["- a", "- b"], [("Test", ["| x |", "|---|", "| 1 |"]), ("More", ["c"])])
+    text = cards.card_text(
+        "Model `m`", ["- a", "- b"], [("Test", ["| x |", "|---|", "| 1 |"]), ("More", ["c"])]
+    )
     assert text == "# Model `m`\n\n- a\n- b\n\n## Test\n\n| x |\n|---|\n| 1 |\n\n## More\n\nc\n"

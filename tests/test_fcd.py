@@ -149,7 +149,9 @@ def test_columns_always_present_and_errors(tmp_path):
     df = read_fcd(empty)
     assert list(df.columns) == ["time", *FCD_COLUMNS] and df.empty
     minimal = tmp_path / "minimal.xml"
-    minimal.write_text('<fcd-export><timestep time="1.00"><vehicle id="7" x="1" y="2"/></timestep></fcd-export>')
+    minimal.write_text(
+        '<fcd-export><timestep time="1.00"><vehicle id="7" x="1" y="2"/></timestep></fcd-export>'
+    )
     df = read_fcd(minimal)
     assert df["id"].tolist() == ["7"]  # ids stay strings even when numeric
     assert df["acceleration"].isna().all() and set(FCD_COLUMNS) <= set(df.columns)

@@ -8,18 +8,40 @@ import pandas as pd
 from tests.conftest import run_symco
 
 ROOT = Path(__file__).resolve().parents[1]
-V3, V2 = ROOT / "models" / "generalist_shield_v3.pt", ROOT / "models" / "archive" / "generalist_shield_v2.pt"
+V3, V2 = (
+    ROOT / "models" / "generalist_shield_v3.pt",
+    ROOT / "models" / "archive" / "generalist_shield_v2.pt",
+)
 
 
 def evaluate(model, out, generated):
-    return run_symco("evaluate", "--checkpoint", model, "--networks", "gen:14", "--generated-dir", generated,
-                     "--episodes", 2, "--out", out, cwd=ROOT)
+    return run_symco(
+        "evaluate",
+        "--checkpoint",
+        model,
+        "--networks",
+        "gen:14",
+        "--generated-dir",
+        generated,
+        "--episodes",
+        2,
+        "--out",
+        out,
+        cwd=ROOT,
+    )
 
 
 def test_the_card_says_how_it_was_made():
     card = (ROOT / "models" / "generalist_shield_v3.md").read_text(encoding="utf-8")
-    for needle in ("commit: `05b3625`", "seed 2", "--networks merge_paper", "selection4_protocol.md",
-                   "## Test per network", "gen_14", "## Validation history"):
+    for needle in (
+        "commit: `05b3625`",
+        "seed 2",
+        "--networks merge_paper",
+        "selection4_protocol.md",
+        "## Test per network",
+        "gen_14",
+        "## Validation history",
+    ):
         assert needle in card, needle
     assert V3.stat().st_size < 5e6
 

@@ -20,10 +20,20 @@ def test_models_table_from_a_shipped_model(tmp_path):
     r = models_table("--model", MODEL, "--episodes", 2, "--levels", "low", "--results", tmp_path)
     assert r.returncode == 0, r.stderr
     table = pd.read_csv(tmp_path / "models_table.csv")
-    assert list(table["policy"]) == ["sc_hv_simultaneous_v2", "idle (scripted)", "cooperative formation (scripted)"]
+    assert list(table["policy"]) == [
+        "sc_hv_simultaneous_v2",
+        "idle (scripted)",
+        "cooperative formation (scripted)",
+    ]
     assert set(table["randomness"]) == {"low"} and set(table["episodes"]) == {2}
-    for col in ("crashed_pct", "crashed_ci_low", "crashed_ci_high", "merge_failed_pct", "merge_failed_ci_low",
-                "merge_failed_ci_high"):
+    for col in (
+        "crashed_pct",
+        "crashed_ci_low",
+        "crashed_ci_high",
+        "merge_failed_pct",
+        "merge_failed_ci_low",
+        "merge_failed_ci_high",
+    ):
         assert table[col].between(0, 100).all(), col
     assert (table["crashed_ci_low"] <= table["crashed_pct"]).all()
     assert (table["crashed_pct"] <= table["crashed_ci_high"]).all()
@@ -33,13 +43,26 @@ def test_models_table_from_a_shipped_model(tmp_path):
     assert "symco export --table --model" in first and "--episodes 2 --levels low" in first
     assert "commit `" in first
     assert [(row["policy"], row["randomness"], row["episodes"]) for row in md_rows(md)] == [
-        (label, "low", "2") for label in table["policy"]]
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["models_table.csv", "models_table.md"]  # no temp files
+        (label, "low", "2") for label in table["policy"]
+    ]
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "models_table.csv",
+        "models_table.md",
+    ]  # no temp files
 
 
 def test_models_table_missing_model_is_one_line_error(tmp_path):
     out = tmp_path / "out"
-    r = models_table("--model", tmp_path / "no_such_model.pt", "--episodes", 2, "--levels", "low", "--results", out)
+    r = models_table(
+        "--model",
+        tmp_path / "no_such_model.pt",
+        "--episodes",
+        2,
+        "--levels",
+        "low",
+        "--results",
+        out,
+    )
     assert r.returncode == 2
     assert "no_such_model.pt" in r.stderr
     assert "Traceback" not in r.stderr
@@ -59,7 +82,11 @@ def test_models_table_unloadable_model_is_one_line_error(tmp_path):
 
 def test_models_table_options_of_an_export_are_refused(tmp_path):
     r = models_table("--name", "x", "--results", tmp_path / "out")
-    assert r.returncode == 2 and "--name are for exporting a RUN" in r.stderr and "Traceback" not in r.stderr
+    assert (
+        r.returncode == 2
+        and "--name are for exporting a RUN" in r.stderr
+        and "Traceback" not in r.stderr
+    )
     r = run_symco("export", "--model", MODEL, "--results", tmp_path / "out")
     assert r.returncode == 2 and "--model and --no-baselines: only with --table" in r.stderr
     assert not (tmp_path / "out").exists()

@@ -20,28 +20,44 @@ PAPER = str(NETWORKS_DIR / "merge_paper" / "merge_paper.net.xml")
 
 
 def test_entries_expand_to_names_and_files_in_order_without_repeats(tmp_path):
-    assert expand_networks(["merge_2lane", "merge_paper", "merge_2lane"]) == ("merge_2lane", "merge_paper")
+    assert expand_networks(["merge_2lane", "merge_paper", "merge_2lane"]) == (
+        "merge_2lane",
+        "merge_paper",
+    )
     assert expand_networks([PAPER]) == (PAPER,)
     # any folder: every .net.xml in it and one level below, sorted
     (tmp_path / "a").mkdir()
     for p in (tmp_path / "b.net.xml", tmp_path / "a" / "c.net.xml"):
         p.write_text("<net/>")
     (tmp_path / "a" / "notes.txt").write_text("")
-    assert expand_networks([tmp_path]) == tuple(sorted([str(tmp_path / "b.net.xml"), str(tmp_path / "a" / "c.net.xml")]))
+    assert expand_networks([tmp_path]) == tuple(
+        sorted([str(tmp_path / "b.net.xml"), str(tmp_path / "a" / "c.net.xml")])
+    )
     # a `symco generate` folder: its qualified networks only
     gen = tmp_path / "gen"
     gen.mkdir()
-    pd.DataFrame({"seed": [1, 2, 3], "net": ["gen_1/gen_1.net.xml", "gen_2/gen_2.net.xml", "gen_3/gen_3.net.xml"],
-                  "status": ["qualified", "rejected", "qualified"]}).to_csv(gen / "generated.csv", index=False)
-    assert expand_networks([gen]) == (str(gen / "gen_1/gen_1.net.xml"), str(gen / "gen_3/gen_3.net.xml"))
+    pd.DataFrame(
+        {
+            "seed": [1, 2, 3],
+            "net": ["gen_1/gen_1.net.xml", "gen_2/gen_2.net.xml", "gen_3/gen_3.net.xml"],
+            "status": ["qualified", "rejected", "qualified"],
+        }
+    ).to_csv(gen / "generated.csv", index=False)
+    assert expand_networks([gen]) == (
+        str(gen / "gen_1/gen_1.net.xml"),
+        str(gen / "gen_3/gen_3.net.xml"),
+    )
 
 
-@pytest.mark.parametrize(("entry", "needle"), [
-    ("no_such_scenario", "is not a shipped scenario"),
-    ("gen:5-2", "expected gen:A-B with generator seeds 0 <= A <= B"),
-    ("gen:x", "expected gen:A-B"),
-    ("", "an empty entry"),
-])
+@pytest.mark.parametrize(
+    ("entry", "needle"),
+    [
+        ("no_such_scenario", "is not a shipped scenario"),
+        ("gen:5-2", "expected gen:A-B with generator seeds 0 <= A <= B"),
+        ("gen:x", "expected gen:A-B"),
+        ("", "an empty entry"),
+    ],
+)
 def test_bad_entries_say_what_was_expected(entry, needle):
     with pytest.raises(ScenarioError, match=needle):
         expand_networks([entry])
@@ -50,14 +66,19 @@ def test_bad_entries_say_what_was_expected(entry, needle):
 def test_folders_without_networks_are_refused(tmp_path):
     with pytest.raises(ScenarioError, match="no .net.xml"):
         expand_networks([tmp_path])
-    pd.DataFrame({"net": ["g/g.net.xml"], "status": ["rejected"]}).to_csv(tmp_path / "generated.csv", index=False)
+    pd.DataFrame({"net": ["g/g.net.xml"], "status": ["rejected"]}).to_csv(
+        tmp_path / "generated.csv", index=False
+    )
     with pytest.raises(ScenarioError, match="no network there qualified"):
         expand_networks([tmp_path])
 
 
 def test_generator_seeds_are_built_once_and_reused(tmp_path):
     nets = expand_networks(["gen:3-4"], generated_dir=tmp_path)
-    assert nets == (str(tmp_path / "gen_3" / "gen_3.net.xml"), str(tmp_path / "gen_4" / "gen_4.net.xml"))
+    assert nets == (
+        str(tmp_path / "gen_3" / "gen_3.net.xml"),
+        str(tmp_path / "gen_4" / "gen_4.net.xml"),
+    )
     stamp = os.stat(nets[0]).st_mtime_ns
     assert expand_networks(["gen:3"], generated_dir=tmp_path) == nets[:1]
     assert os.stat(nets[0]).st_mtime_ns == stamp  # not rebuilt
@@ -68,7 +89,9 @@ def test_a_pool_excludes_single_network_overrides():
         EnvConfig(networks=("merge_paper",), net_path=PAPER)
     with pytest.raises(ConfigError, match="networks: expected a list"):
         EnvConfig(networks="merge_paper")
-    assert EnvConfig.from_dict(EnvConfig(networks=("merge_paper",)).to_dict()).networks == ("merge_paper",)
+    assert EnvConfig.from_dict(EnvConfig(networks=("merge_paper",)).to_dict()).networks == (
+        "merge_paper",
+    )
 
 
 def test_draws_depend_on_the_seed_only():
@@ -133,9 +156,14 @@ def test_a_pool_env_draws_by_its_weights(make_env):
     assert TrainConfig(env=cfg).network_weights == weights
     with pytest.raises(ConfigError, match="not two different lists"):
         TrainConfig(env=cfg, network_weights=(2.0, 1.0))
-    with pytest.raises(ConfigError, match=r"EnvConfig.network_weights: expected one weight per entry of networks \(2\), got 1"):
+    with pytest.raises(
+        ConfigError,
+        match=r"EnvConfig.network_weights: expected one weight per entry of networks \(2\), got 1",
+    ):
         EnvConfig(networks=("merge_paper", "merge_2lane"), network_weights=(1.0,))
-    with pytest.raises(ConfigError, match="EnvConfig.network_weights: expected a list of finite numbers > 0"):
+    with pytest.raises(
+        ConfigError, match="EnvConfig.network_weights: expected a list of finite numbers > 0"
+    ):
         EnvConfig(networks=("merge_paper",), network_weights=(0.0,))
 
 
@@ -145,8 +173,16 @@ def test_training_draws_from_the_pool_and_validates_apart(tmp_path):
 
     env = EnvConfig(networks=("merge_paper", "merge_2lane"), scenario=None)
     dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu", network_width=0.25)
-    cfg = TrainConfig(env=env, dqn=dqn, episodes=6, checkpoint_every=6, validate_every=6,
-                             validate_episodes=2, schedule="simultaneous", validate_networks=("merge_curve",))
+    cfg = TrainConfig(
+        env=env,
+        dqn=dqn,
+        episodes=6,
+        checkpoint_every=6,
+        validate_every=6,
+        validate_episodes=2,
+        schedule="simultaneous",
+        validate_networks=("merge_curve",),
+    )
     assert TrainConfig.from_dict(cfg.to_dict()) == cfg
     assert cfg.worker_env.networks == ("merge_paper", "merge_2lane", "merge_curve")
     Trainer(cfg, tmp_path / "run", progress=False).run()
@@ -165,26 +201,66 @@ def test_training_draws_from_the_pool_and_validates_apart(tmp_path):
 
 def test_cli_trains_over_networks_and_evaluates_each(tmp_path):
     run = tmp_path / "run"
-    r = run_symco("train", "--schedule", "simultaneous", "--network-width", "0.25",
-                  "--networks", "merge_paper", "merge_2lane", "--validate-networks", "merge_curve",
-                  "--episodes", "2", "--validate-every", "2", "--validate-episodes", "1", "--out", run, "--quiet")
+    r = run_symco(
+        "train",
+        "--schedule",
+        "simultaneous",
+        "--network-width",
+        "0.25",
+        "--networks",
+        "merge_paper",
+        "merge_2lane",
+        "--validate-networks",
+        "merge_curve",
+        "--episodes",
+        "2",
+        "--validate-every",
+        "2",
+        "--validate-episodes",
+        "1",
+        "--out",
+        run,
+        "--quiet",
+    )
     assert r.returncode == 0, r.stderr
     config = json.loads((run / "config.json").read_text())
     config = config.get("config", config)
-    assert config["env"]["networks"] == ["merge_paper", "merge_2lane"] and config["validate_networks"] == ["merge_curve"]
+    assert config["env"]["networks"] == ["merge_paper", "merge_2lane"] and config[
+        "validate_networks"
+    ] == ["merge_curve"]
     out = tmp_path / "eval"
-    r = run_symco("evaluate", "--checkpoint", run, "--networks", "merge_2lane", "merge_curve", PAPER,
-                  "--episodes", "2", "--out", out, "--quiet")
+    r = run_symco(
+        "evaluate",
+        "--checkpoint",
+        run,
+        "--networks",
+        "merge_2lane",
+        "merge_curve",
+        PAPER,
+        "--episodes",
+        "2",
+        "--out",
+        out,
+        "--quiet",
+    )
     assert r.returncode == 0, r.stderr
     table = pd.read_csv(out / "networks.csv")
-    assert list(table["role"]) == ["train", "validate", "train"] and list(table["episodes"]) == [2, 2, 2]
+    assert list(table["role"]) == ["train", "validate", "train"] and list(table["episodes"]) == [
+        2,
+        2,
+        2,
+    ]
     episodes = pd.read_csv(out / "episodes.csv")
     assert list(episodes["seed"]) == [10000, 10001] * 3
     assert "| merge_curve | validate | 2 |" in squash((out / "networks.md").read_text())
     # bad input: one line, exit 2, nothing written
-    for args, needle in ((("--networks", "nowhere"), "'nowhere' is not a shipped scenario"),
-                         (("--networks", "merge_paper", "--ramp-edge", "x"), "--networks: --routes")):
-        r = run_symco("evaluate", "--policy", "idle", *args, "--episodes", "1", "--out", tmp_path / "bad")
+    for args, needle in (
+        (("--networks", "nowhere"), "'nowhere' is not a shipped scenario"),
+        (("--networks", "merge_paper", "--ramp-edge", "x"), "--networks: --routes"),
+    ):
+        r = run_symco(
+            "evaluate", "--policy", "idle", *args, "--episodes", "1", "--out", tmp_path / "bad"
+        )
         assert r.returncode == 2 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
         assert not (tmp_path / "bad").exists()
 
@@ -196,39 +272,92 @@ def test_cross_scenario_table_has_a_row_per_network_and_policy_and_resumes(tmp_p
 
     from tests.markdown_rows import md_rows
 
-    model = Path(__file__).resolve().parents[1] / "models" / "archive" / "sc_hv_sim_w05_polyak_v2.pt"
-    args = ("evaluate", "--baselines", "--checkpoint", model, "--networks", "merge_2lane", "merge_paper",
-            "--episodes", "1", "--out", tmp_path)
+    model = (
+        Path(__file__).resolve().parents[1] / "models" / "archive" / "sc_hv_sim_w05_polyak_v2.pt"
+    )
+    args = (
+        "evaluate",
+        "--baselines",
+        "--checkpoint",
+        model,
+        "--networks",
+        "merge_2lane",
+        "merge_paper",
+        "--episodes",
+        "1",
+        "--out",
+        tmp_path,
+    )
     r = run_symco(*args)
     assert r.returncode == 0, r.stderr
     table = pd.read_csv(tmp_path / "cross_scenario.csv")
     assert list(table["network"]) == ["merge_2lane"] * 3 + ["merge_paper"] * 3
     assert list(table["role"].fillna("")) == ["", "", "held out", "", "", "train"]
-    assert list(table.columns) == ["network", "premise", "policy", "shield", "role", "episodes", "crashed_pct",
-                                   "crashed_ci_low", "crashed_ci_high", "merge_failed_pct", "merge_failed_ci_low",
-                                   "merge_failed_ci_high", "distance_travelled_m", "shield_replaced_per_episode"]
+    assert list(table.columns) == [
+        "network",
+        "premise",
+        "policy",
+        "shield",
+        "role",
+        "episodes",
+        "crashed_pct",
+        "crashed_ci_low",
+        "crashed_ci_high",
+        "merge_failed_pct",
+        "merge_failed_ci_low",
+        "merge_failed_ci_high",
+        "distance_travelled_m",
+        "shield_replaced_per_episode",
+    ]
     rows = md_rows((tmp_path / "cross_scenario.md").read_text())
     assert [(row["network"], row["policy"], row["role"]) for row in rows] == [
-        (net, policy, role) for net, role in (("merge_2lane", "held out"), ("merge_paper", "train"))
-        for policy, role in (("idle", ""), ("cooperative (scripted)", ""),
-                             ("learned sc_hv_sim_w05_polyak_v2.pt", role))]
-    assert list(rows[0]) == ["network", "premise", "policy", "shield", "role", "crashed % [95 % CI]",
-                             "merge failed % [95 % CI]", "distance m", "replaced"]
+        (net, policy, role)
+        for net, role in (("merge_2lane", "held out"), ("merge_paper", "train"))
+        for policy, role in (
+            ("idle", ""),
+            ("cooperative (scripted)", ""),
+            ("learned sc_hv_sim_w05_polyak_v2.pt", role),
+        )
+    ]
+    assert list(rows[0]) == [
+        "network",
+        "premise",
+        "policy",
+        "shield",
+        "role",
+        "crashed % [95 % CI]",
+        "merge failed % [95 % CI]",
+        "distance m",
+        "replaced",
+    ]
     r = run_symco(*args)  # every row is there: nothing is rerun
     assert r.returncode == 0, r.stderr
     assert "crashed" not in r.stdout.replace("crashed %", "")
     assert len(pd.read_csv(tmp_path / "cross_scenario.csv")) == 6
     # bad input: one line, exit 2, nothing written
-    for extra, needle in ((("--policy", "idle"), "not allowed with argument --checkpoint"),
-                          (("--fcd-output", tmp_path / "fcd"), "--fcd-output"),
-                          (("--networks", "nowhere"), "nowhere")):
-        r = run_symco("evaluate", "--baselines", "--checkpoint", model, *extra, "--episodes", "1",
-                      "--out", tmp_path / "bad")
+    for extra, needle in (
+        (("--policy", "idle"), "not allowed with argument --checkpoint"),
+        (("--fcd-output", tmp_path / "fcd"), "--fcd-output"),
+        (("--networks", "nowhere"), "nowhere"),
+    ):
+        r = run_symco(
+            "evaluate",
+            "--baselines",
+            "--checkpoint",
+            model,
+            *extra,
+            "--episodes",
+            "1",
+            "--out",
+            tmp_path / "bad",
+        )
         assert r.returncode == 2 and needle in r.stderr and "Traceback" not in r.stderr, r.stderr
         assert not (tmp_path / "bad").exists()
     r = run_symco("evaluate", "--baselines", "--policy", "idle", "--out", tmp_path / "bad")
     assert r.returncode == 2 and "--baselines: give one or more --checkpoint" in r.stderr
-    r = run_symco("evaluate", "--checkpoint", model, "--checkpoint", model, "--out", tmp_path / "bad")
+    r = run_symco(
+        "evaluate", "--checkpoint", model, "--checkpoint", model, "--out", tmp_path / "bad"
+    )
     assert r.returncode == 2 and "--checkpoint: one without --baselines" in r.stderr
     assert not (tmp_path / "bad").exists()
 

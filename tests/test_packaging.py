@@ -22,7 +22,15 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 # what a wheel is built from (the sdist's content, see MANIFEST.in)
-SOURCES = ("pyproject.toml", "setup.py", "MANIFEST.in", "README.md", "symco_sumo", "networks", "routes")
+SOURCES = (
+    "pyproject.toml",
+    "setup.py",
+    "MANIFEST.in",
+    "README.md",
+    "symco_sumo",
+    "networks",
+    "routes",
+)
 
 EPISODE = textwrap.dedent(
     """
@@ -48,9 +56,12 @@ EPISODE = textwrap.dedent(
 
 
 def _pip(*args: str, cwd: Path) -> None:
-    r = subprocess.run([sys.executable, "-m", "pip", *args], cwd=cwd, capture_output=True,
-                       text=True, timeout=300)
-    assert r.returncode == 0, f"pip {' '.join(args)} failed:\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}"
+    r = subprocess.run(
+        [sys.executable, "-m", "pip", *args], cwd=cwd, capture_output=True, text=True, timeout=300
+    )
+    assert r.returncode == 0, (
+        f"pip {' '.join(args)} failed:\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}"
+    )
 
 
 @pytest.fixture(scope="module")
@@ -67,15 +78,32 @@ def wheel(tmp_path_factory) -> Path:
             shutil.copytree(ROOT / name, src / name, ignore=ignore)
         else:
             shutil.copy2(ROOT / name, src / name)
-    r = subprocess.run([sys.executable, "-c", "from setuptools import build_meta as b; "
-                        f"print(b.build_sdist({str(tmp / 'sdist')!r}))"],
-                       cwd=src, capture_output=True, text=True, timeout=300)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            f"from setuptools import build_meta as b; print(b.build_sdist({str(tmp / 'sdist')!r}))",
+        ],
+        cwd=src,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert r.returncode == 0, r.stderr[-3000:]
     with tarfile.open(tmp / "sdist" / r.stdout.split()[-1]) as tar:
         tar.extractall(tmp / "unpacked", filter="data")
     (unpacked,) = (tmp / "unpacked").iterdir()
-    _pip("wheel", "--no-deps", "--no-build-isolation", "--no-index", "-q", "-w", str(tmp / "dist"),
-         str(unpacked), cwd=tmp)
+    _pip(
+        "wheel",
+        "--no-deps",
+        "--no-build-isolation",
+        "--no-index",
+        "-q",
+        "-w",
+        str(tmp / "dist"),
+        str(unpacked),
+        cwd=tmp,
+    )
     (whl,) = (tmp / "dist").glob("symco_sumo-*.whl")
     return whl
 
@@ -84,10 +112,14 @@ def test_wheel_holds_the_data_folders(wheel):
     zf = zipfile.ZipFile(wheel)
     names = set(zf.namelist())
     for folder in ("networks", "routes"):
-        shipped = {p.relative_to(ROOT).as_posix() for p in (ROOT / folder).rglob("*") if p.is_file()}
+        shipped = {
+            p.relative_to(ROOT).as_posix() for p in (ROOT / folder).rglob("*") if p.is_file()
+        }
         assert shipped, folder
         assert {f"symco_sumo/data/{p}" for p in shipped} <= names
-    presets = {f"symco_sumo/presets/{p.name}" for p in (ROOT / "symco_sumo" / "presets").glob("*.toml")}
+    presets = {
+        f"symco_sumo/presets/{p.name}" for p in (ROOT / "symco_sumo" / "presets").glob("*.toml")
+    }
     assert "symco_sumo/presets/default.toml" in presets and presets <= names
     (meta,) = (n for n in names if n.endswith(".dist-info/METADATA"))
     meta = zf.read(meta).decode()
@@ -97,12 +129,20 @@ def test_wheel_holds_the_data_folders(wheel):
 
 def test_installed_wheel_runs_an_episode_outside_the_checkout(wheel, tmp_path):
     site = tmp_path / "site"
-    _pip("install", "--no-deps", "--no-index", "-q", "--target", str(site), str(wheel), cwd=tmp_path)
+    _pip(
+        "install", "--no-deps", "--no-index", "-q", "--target", str(site), str(wheel), cwd=tmp_path
+    )
     run_dir = tmp_path / "elsewhere"
     run_dir.mkdir()
     env = {**os.environ, "PYTHONPATH": str(site)}
-    r = subprocess.run([sys.executable, "-c", EPISODE], cwd=run_dir, env=env, capture_output=True,
-                       text=True, timeout=120)
+    r = subprocess.run(
+        [sys.executable, "-c", EPISODE],
+        cwd=run_dir,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert r.returncode == 0, r.stderr[-3000:]
     out = json.loads(r.stdout.strip().splitlines()[-1])
     site = site.resolve()

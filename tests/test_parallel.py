@@ -31,13 +31,17 @@ def test_local_ray_workers_keep_the_drivers_niceness():
     """Ray's default runs task workers at nice 15, which starves a trial beside any busy
     process; a local Ray started by symco keeps the driver's priority."""
     pytest.importorskip("ray")
-    code = ("import os\n"
-            "from symco_sumo.parallel import start_ray\n"
-            "ray = start_ray('local')\n"
-            "nice = ray.get(ray.remote(num_cpus=1)(lambda: os.nice(0)).remote())\n"
-            "print(os.nice(0), nice); ray.shutdown()\n")
+    code = (
+        "import os\n"
+        "from symco_sumo.parallel import start_ray\n"
+        "ray = start_ray('local')\n"
+        "nice = ray.get(ray.remote(num_cpus=1)(lambda: os.nice(0)).remote())\n"
+        "print(os.nice(0), nice); ray.shutdown()\n"
+    )
     env = {k: v for k, v in os.environ.items() if k != "RAY_worker_niceness"}
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=240, env=env)
+    r = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=240, env=env
+    )
     assert r.returncode == 0, r.stderr
     driver, worker = r.stdout.split()[-2:]
     assert worker == driver, r.stdout

@@ -19,14 +19,21 @@ def test_shipped_presets_and_their_descriptions():
     for name in PRESETS:
         assert description(name)
         assert TrainConfig.preset(name) == TrainConfig().with_changes(preset_changes(name))
-    with pytest.raises(ConfigError, match=r"preset: expected one of \('default', 'paper'\), got 'cpu'"):
+    with pytest.raises(
+        ConfigError, match=r"preset: expected one of \('default', 'paper'\), got 'cpu'"
+    ):
         TrainConfig.preset("cpu")
 
 
 def test_symco_train_with_no_options_is_the_default_preset(tmp_path):
     cfg = _cli("--out", str(tmp_path / "r"))
     assert cfg == TrainConfig.preset("default")
-    assert (cfg.schedule, cfg.dqn.loss, cfg.dqn.network_width, cfg.dqn.target_tau) == ("simultaneous", "mse", 0.5, 0.005)
+    assert (cfg.schedule, cfg.dqn.loss, cfg.dqn.network_width, cfg.dqn.target_tau) == (
+        "simultaneous",
+        "mse",
+        0.5,
+        0.005,
+    )
     assert cfg.env.observation.history == 5 and cfg.dqn.replay_capacity == 50_000
     assert _cli("--preset", "paper", "--out", "x") == TrainConfig.preset("paper")
     # a flag changes the preset, nothing else
@@ -35,12 +42,20 @@ def test_symco_train_with_no_options_is_the_default_preset(tmp_path):
 
 def test_a_preset_file_of_your_own_extends_a_shipped_one(tmp_path):
     own = tmp_path / "mine.toml"
-    own.write_text('extends = "default"\nepisodes = 900\n[dqn]\nlr = 0.0001\n[env]\nmission = "av"\n'
-                   '[env.reward]\nlambda_s = 0.5\n')
+    own.write_text(
+        'extends = "default"\nepisodes = 900\n[dqn]\nlr = 0.0001\n[env]\nmission = "av"\n'
+        "[env.reward]\nlambda_s = 0.5\n"
+    )
     cfg = _cli("--config", str(own), "--out", "x")
     default = TrainConfig.preset("default")
-    assert cfg.episodes == 900 and cfg.dqn.lr == 1e-4 and cfg.dqn.loss == "mse"  # the rest is the default's
-    assert cfg.env.mission == "av" and cfg.env.reward.lambda_s == 0.5 and cfg.env.reward.lambda_c == 1.0
+    assert (
+        cfg.episodes == 900 and cfg.dqn.lr == 1e-4 and cfg.dqn.loss == "mse"
+    )  # the rest is the default's
+    assert (
+        cfg.env.mission == "av"
+        and cfg.env.reward.lambda_s == 0.5
+        and cfg.env.reward.lambda_c == 1.0
+    )
     assert cfg.env.observation == default.env.observation
     # without extends a file changes the base config, as the shipped presets do
     base = tmp_path / "base.toml"
@@ -48,13 +63,16 @@ def test_a_preset_file_of_your_own_extends_a_shipped_one(tmp_path):
     assert _cli("--config", str(base), "--out", "x") == TrainConfig(episodes=7)
 
 
-@pytest.mark.parametrize(("text", "message"), [
-    ("epsiodes = 3\n", "unknown field 'epsiodes' of TrainConfig"),
-    ("[dqn]\nlrr = 3\n", "dqn: unknown field 'lrr' of DQNConfig"),
-    ('extends = "fast"\n', "extends: expected one of"),
-    ("[observation]\nsize = \"huge\"\n", "observation.size: expected \"paper\""),
-    ("episodes = \n", "not a valid TOML"),
-])
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("epsiodes = 3\n", "unknown field 'epsiodes' of TrainConfig"),
+        ("[dqn]\nlrr = 3\n", "dqn: unknown field 'lrr' of DQNConfig"),
+        ('extends = "fast"\n', "extends: expected one of"),
+        ('[observation]\nsize = "huge"\n', 'observation.size: expected "paper"'),
+        ("episodes = \n", "not a valid TOML"),
+    ],
+)
 def test_a_bad_preset_file_is_one_line_naming_the_file_and_field(tmp_path, text, message):
     bad = tmp_path / "bad.toml"
     bad.write_text(text)

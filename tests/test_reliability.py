@@ -37,8 +37,14 @@ def _env(scratch: Path) -> dict:
 
 
 def symco(*args, scratch: Path, timeout: float = 300) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "symco_sumo.commands", *map(str, args)], capture_output=True,
-                          text=True, timeout=timeout, env=_env(scratch), cwd=ROOT)
+    return subprocess.run(
+        [sys.executable, "-m", "symco_sumo.commands", *map(str, args)],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env=_env(scratch),
+        cwd=ROOT,
+    )
 
 
 def symco_here(*args, scratch: Path) -> subprocess.CompletedProcess:
@@ -55,8 +61,14 @@ def start(*args, scratch: Path, log: Path) -> subprocess.Popen:
     """A `symco` subprocess in the background; its stdout and stderr go to ``log``.out/.err."""
     with open(log.with_suffix(".out"), "w") as out, open(log.with_suffix(".err"), "w") as err:
         # a session of its own: signals below go to the one process; _reap kills the group
-        proc = subprocess.Popen([sys.executable, "-m", "symco_sumo.commands", *map(str, args)],
-                                stdout=out, stderr=err, env=_env(scratch), cwd=ROOT, start_new_session=True)
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "symco_sumo.commands", *map(str, args)],
+            stdout=out,
+            stderr=err,
+            env=_env(scratch),
+            cwd=ROOT,
+            start_new_session=True,
+        )
     _STARTED.append(proc)
     return proc
 
@@ -135,7 +147,8 @@ def same_learner(a: dict, b: dict) -> bool:
     import torch
 
     return (a["steps"], a["grad_steps"]) == (b["steps"], b["grad_steps"]) and all(
-        torch.equal(a["q"][k], b["q"][k]) for k in a["q"])
+        torch.equal(a["q"][k], b["q"][k]) for k in a["q"]
+    )
 
 
 @pytest.fixture(scope="module")
@@ -147,8 +160,11 @@ def reference(tmp_path_factory):
 
     d = tmp_path_factory.mktemp("reference")
     # a light network: what is compared is the learner's state, not what it learned
-    small = TrainConfig(dqn=DQNConfig.cpu().replace(network_width=0.25, learning_starts=8, batch_size=8,
-                                                    device="cpu"))
+    small = TrainConfig(
+        dqn=DQNConfig.cpu().replace(
+            network_width=0.25, learning_starts=8, batch_size=8, device="cpu"
+        )
+    )
     (d / "small.json").write_text(json.dumps(small.to_dict()))
     train = (*TRAIN, "--config", d / "small.json")
     r = symco(*train, "--out", d / "run", scratch=d / "scratch")
@@ -187,8 +203,11 @@ def test_kill_9_after_a_checkpoint_then_resume(tmp_path, reference):
     train, expected = reference
     args = (*train, "--checkpoint-every", 5, "--out", run)
     proc = start(*args, scratch=scratch, log=tmp_path / "first")
-    wait_until(proc, lambda: (run / "trainer_state.json").exists() and log_rows(run / "train_log.csv") >= 7,
-               "a checkpoint and 7 logged episodes")
+    wait_until(
+        proc,
+        lambda: (run / "trainer_state.json").exists() and log_rows(run / "train_log.csv") >= 7,
+        "a checkpoint and 7 logged episodes",
+    )
     proc.kill()
     proc.wait()
     saved = json.loads((run / "trainer_state.json").read_text())
@@ -243,18 +262,37 @@ def test_output_paths_that_cannot_be_written(tmp_path, capsys, monkeypatch):
     monkeypatch.setattr(tempfile, "tempdir", str(scratch))
     a_file = tmp_path / "a_file"
     a_file.write_text("not a directory")
-    for out, needle in ((a_file, "is a file"), (a_file / "sub", "cannot create"), ("/proc/symco-test", "cannot"),
-                        ("/proc", "cannot write")):
-        one_line_error(cli("simulate", "--episodes", 1, "--out", out, "--quiet", capsys=capsys), str(out), needle)
+    for out, needle in (
+        (a_file, "is a file"),
+        (a_file / "sub", "cannot create"),
+        ("/proc/symco-test", "cannot"),
+        ("/proc", "cannot write"),
+    ):
+        one_line_error(
+            cli("simulate", "--episodes", 1, "--out", out, "--quiet", capsys=capsys),
+            str(out),
+            needle,
+        )
     o = tmp_path / "o"
-    one_line_error(cli("simulate", "--out", o, "--fcd-output", a_file, capsys=capsys), "--fcd-output is a file")
-    one_line_error(cli("simulate", "--out", o, "--fcd-output", a_file / "fcd", capsys=capsys),
-                   "--fcd-output", "cannot create")
-    one_line_error(cli("simulate", "--out", o, "--fcd-format", "csv", capsys=capsys),
-                   "--fcd-format needs --fcd-output")
-    one_line_error(cli("evaluate", "--policy", "idle", "--out", a_file / "sub", capsys=capsys), "cannot create")
+    one_line_error(
+        cli("simulate", "--out", o, "--fcd-output", a_file, capsys=capsys), "--fcd-output is a file"
+    )
+    one_line_error(
+        cli("simulate", "--out", o, "--fcd-output", a_file / "fcd", capsys=capsys),
+        "--fcd-output",
+        "cannot create",
+    )
+    one_line_error(
+        cli("simulate", "--out", o, "--fcd-format", "csv", capsys=capsys),
+        "--fcd-format needs --fcd-output",
+    )
+    one_line_error(
+        cli("evaluate", "--policy", "idle", "--out", a_file / "sub", capsys=capsys), "cannot create"
+    )
     one_line_error(cli("render", "--out", a_file, "--quiet", capsys=capsys), "is a file")
-    one_line_error(cli("experiment", "svo", "--budget", "tiny", "--out", a_file, capsys=capsys), "is a file")
+    one_line_error(
+        cli("experiment", "svo", "--budget", "tiny", "--out", a_file, capsys=capsys), "is a file"
+    )
     for out, needle in ((a_file, "is a file"), ("/proc/symco-test", "cannot")):
         one_line_error(cli("train", "--episodes", 1, "--out", out, capsys=capsys), str(out), needle)
     assert a_file.read_text() == "not a directory"
@@ -274,8 +312,13 @@ def finished_runs(tmp_path_factory):
     d = tmp_path_factory.mktemp("runs")
     runs = {}
     for net in ("conv3d", "toghi2021"):
-        cfg = TrainConfig(episodes=2, checkpoint_every=2, validate_every=1, validate_episodes=1,
-                                 dqn=DQNConfig.cpu().replace(network=net, device="cpu"))
+        cfg = TrainConfig(
+            episodes=2,
+            checkpoint_every=2,
+            validate_every=1,
+            validate_episodes=1,
+            dqn=DQNConfig.cpu().replace(network=net, device="cpu"),
+        )
         Trainer(cfg, d / net, progress=False).run()
         runs[net] = d / net
     return runs
@@ -288,8 +331,18 @@ def _copy(src: Path, dst: Path) -> Path:
     return dst
 
 
-@pytest.mark.parametrize("damage", ["config_json", "config_list", "empty_state", "bad_status",
-                                    "truncated_checkpoint", "other_network", "torn_log"])
+@pytest.mark.parametrize(
+    "damage",
+    [
+        "config_json",
+        "config_list",
+        "empty_state",
+        "bad_status",
+        "truncated_checkpoint",
+        "other_network",
+        "torn_log",
+    ],
+)
 def test_resume_refuses_a_broken_run_directory(tmp_path, finished_runs, damage):
     """Item 3: one line naming the file, exit 2, nothing changed. (A log whose last line
     was cut short is the one damage --resume repairs: the line is dropped.)"""
@@ -320,7 +373,9 @@ def test_resume_refuses_a_broken_run_directory(tmp_path, finished_runs, damage):
         with open(path, "ab") as f:
             f.write(b"2,-1.5,Fal")  # a power loss in the middle of a row
     before = {p.name: p.read_bytes() for p in run.iterdir() if p.is_file()}
-    r = symco_here("train", "--episodes", 3, "--out", run, "--resume", "--quiet", scratch=tmp_path / "scratch")
+    r = symco_here(
+        "train", "--episodes", 3, "--out", run, "--resume", "--quiet", scratch=tmp_path / "scratch"
+    )
     if needle is None:
         assert r.returncode == 0, r.stderr
         assert list(pd.read_csv(path)["episode"]) == [0, 1, 2]
@@ -333,12 +388,18 @@ def test_resume_refuses_a_broken_run_directory(tmp_path, finished_runs, damage):
 def test_a_binary_config_file_is_one_line(tmp_path):
     binary = tmp_path / "config.json"
     binary.write_bytes(bytes(range(256)) * 4)
-    one_line_error(symco_here("train", "--config", binary, "--out", tmp_path / "run", scratch=tmp_path / "s"),
-                   str(binary), "not a readable config file")
+    one_line_error(
+        symco_here("train", "--config", binary, "--out", tmp_path / "run", scratch=tmp_path / "s"),
+        str(binary),
+        "not a readable config file",
+    )
     binary = binary.with_suffix(".toml")
     binary.write_bytes(bytes(range(256)) * 4)
-    one_line_error(symco_here("train", "--config", binary, "--out", tmp_path / "run", scratch=tmp_path / "s"),
-                   str(binary), "not a valid TOML config")
+    one_line_error(
+        symco_here("train", "--config", binary, "--out", tmp_path / "run", scratch=tmp_path / "s"),
+        str(binary),
+        "not a valid TOML config",
+    )
     assert not (tmp_path / "run").exists()
 
 
@@ -362,8 +423,17 @@ def test_every_run_file_is_0644_and_whole(finished_runs):
     os.umask(mask)
     run = finished_runs["conv3d"]
     files = [p for p in run.rglob("*") if p.is_file()]
-    assert {"checkpoint.pt", "policy.pt", "disseminated.pt", "best.pt", "best.json", "config.json",
-            "train_log.csv", "validation_log.csv", "trainer_state.json"} <= {p.name for p in files}
+    assert {
+        "checkpoint.pt",
+        "policy.pt",
+        "disseminated.pt",
+        "best.pt",
+        "best.json",
+        "config.json",
+        "train_log.csv",
+        "validation_log.csv",
+        "trainer_state.json",
+    } <= {p.name for p in files}
     for p in files:
         assert stat.S_IMODE(p.stat().st_mode) == 0o644 & ~mask, p
     assert not [p for p in files if p.name.endswith(".tmp")]
@@ -389,7 +459,7 @@ def test_atomic_write_keeps_the_old_file_on_a_failure(tmp_path):
     append_csv_row(log, {"episode": 1, "x": 2.5})
     assert log.read_text() == "episode,x\n0,1.5\n1,2.5\n"
     for k in range(2, 50):  # a resume rewrites the log from what it read: byte for byte
-        append_csv_row(log, {"episode": k, "x": 1 / 3 * k ** 0.5})
+        append_csv_row(log, {"episode": k, "x": 1 / 3 * k**0.5})
     text = log.read_bytes()
     write_csv(log, read_csv_log(log))
     assert log.read_bytes() == text
@@ -425,7 +495,14 @@ def test_a_failed_start_leaves_nothing_behind(tmp_path, monkeypatch):
     with pytest.raises(SimulationError):
         Trainer(cfg, tmp_path / "existing", progress=False).run()
     assert list((tmp_path / "existing").iterdir()) == []
-    r = symco("train", "--net", tmp_path / "missing.net.xml", "--out", tmp_path / "cli", scratch=tmp_path / "s")
+    r = symco(
+        "train",
+        "--net",
+        tmp_path / "missing.net.xml",
+        "--out",
+        tmp_path / "cli",
+        scratch=tmp_path / "s",
+    )
     one_line_error(r, "missing.net.xml", "not found")
     assert not (tmp_path / "cli").exists() and scratch_dirs(tmp_path / "s") == []
 
@@ -436,8 +513,19 @@ def test_sigterm_during_simulate_and_evaluate(tmp_path, command):
     cut episode (complete episodes keep theirs)."""
     out, scratch = tmp_path / "out", tmp_path / "scratch"
     policy = ("--policy", "idle")
-    proc = start(command, *policy, "--episodes", 500, "--out", out, "--fcd-output", out / "fcd", "--quiet",
-                 scratch=scratch, log=tmp_path / "run")
+    proc = start(
+        command,
+        *policy,
+        "--episodes",
+        500,
+        "--out",
+        out,
+        "--fcd-output",
+        out / "fcd",
+        "--quiet",
+        scratch=scratch,
+        log=tmp_path / "run",
+    )
     wait_until(proc, lambda: len(list((out / "fcd").glob("*.xml"))) >= 2, "two FCD files")
     proc.send_signal(signal.SIGTERM)
     assert proc.wait(timeout=60) == 130
@@ -454,10 +542,31 @@ def test_sigterm_during_an_experiment_checkpoints_every_trial(tmp_path, workers)
     trials in spawned processes it is passed on, so every trial stops with a checkpoint
     instead of running to its end; exit 130; no scratch left."""
     out, scratch = tmp_path / "x", tmp_path / "scratch"
-    proc = start("experiment", "svo", "--budget", "tiny", "--episodes", 200, "--ratios", "0,1", "--workers",
-                 workers, "--randomness-levels", "low", "--quiet", "--out", out, scratch=scratch, log=tmp_path / "run")
+    proc = start(
+        "experiment",
+        "svo",
+        "--budget",
+        "tiny",
+        "--episodes",
+        200,
+        "--ratios",
+        "0,1",
+        "--workers",
+        workers,
+        "--randomness-levels",
+        "low",
+        "--quiet",
+        "--out",
+        out,
+        scratch=scratch,
+        log=tmp_path / "run",
+    )
     logs = [out / "trials" / f"svo{r}-s0" / "train" / "train_log.csv" for r in ("0", "1")][:workers]
-    wait_until(proc, lambda: all(log_rows(p) >= 2 for p in logs), "two logged episodes in every running trial")
+    wait_until(
+        proc,
+        lambda: all(log_rows(p) >= 2 for p in logs),
+        "two logged episodes in every running trial",
+    )
     proc.send_signal(signal.SIGTERM)
     assert proc.wait(timeout=60) == 130, (tmp_path / "run.err").read_text()
     assert "Traceback" not in (tmp_path / "run.err").read_text()
@@ -470,9 +579,19 @@ def test_sigterm_during_an_experiment_checkpoints_every_trial(tmp_path, workers)
 
 def test_sigterm_during_render_discards_its_pictures(tmp_path):
     out, scratch = tmp_path / "out", tmp_path / "scratch"
-    proc = start("render", "--out", out, "--steps", "0,1,2,3,4,5,6,7,8,9,10,11,12", "--quiet",
-                 scratch=scratch, log=tmp_path / "run")
-    wait_until(proc, lambda: len(list(out.glob("velocity_map_*.png"))) >= 2, "the first channel PNGs")
+    proc = start(
+        "render",
+        "--out",
+        out,
+        "--steps",
+        "0,1,2,3,4,5,6,7,8,9,10,11,12",
+        "--quiet",
+        scratch=scratch,
+        log=tmp_path / "run",
+    )
+    wait_until(
+        proc, lambda: len(list(out.glob("velocity_map_*.png"))) >= 2, "the first channel PNGs"
+    )
     proc.send_signal(signal.SIGTERM)
     assert proc.wait(timeout=60) == 130
     assert (tmp_path / "run.err").read_text().strip() == "symco render: interrupted"
@@ -484,8 +603,18 @@ def test_kill_9_during_simulate_leaves_no_complete_looking_fcd(tmp_path):
     """Item 6: SUMO writes episode_K.xml.part; only an ended episode's file gets its name,
     so every episode_*.xml is whole XML."""
     out, scratch = tmp_path / "out", tmp_path / "scratch"
-    proc = start("simulate", "--episodes", 500, "--out", out, "--fcd-output", out / "fcd", "--quiet",
-                 scratch=scratch, log=tmp_path / "run")
+    proc = start(
+        "simulate",
+        "--episodes",
+        500,
+        "--out",
+        out,
+        "--fcd-output",
+        out / "fcd",
+        "--quiet",
+        scratch=scratch,
+        log=tmp_path / "run",
+    )
     wait_until(proc, lambda: len(list((out / "fcd").glob("*.xml"))) >= 3, "three FCD files")
     time.sleep(0.1)  # somewhere in the middle of an episode
     proc.kill()
@@ -508,16 +637,40 @@ def test_a_rerun_with_fewer_episodes_leaves_only_its_own_fcd(tmp_path):
     """Item 4: 3 episodes, then 1 into the same --fcd-output: one file, and the same seed
     gives byte-identical results."""
     out, fcd, scratch = tmp_path / "out", tmp_path / "fcd", tmp_path / "scratch"
-    r = symco_here("simulate", "--episodes", 3, "--out", out, "--fcd-output", fcd, "--fcd-format", "csv", "--quiet",
-                   scratch=scratch)
+    r = symco_here(
+        "simulate",
+        "--episodes",
+        3,
+        "--out",
+        out,
+        "--fcd-output",
+        fcd,
+        "--fcd-format",
+        "csv",
+        "--quiet",
+        scratch=scratch,
+    )
     assert r.returncode == 0, r.stderr
     assert sorted(p.name for p in fcd.iterdir()) == [f"episode_{k:05d}.csv" for k in range(3)]
     first = (fcd / "episode_00000.csv").read_bytes()
-    r = symco_here("simulate", "--episodes", 1, "--out", out, "--fcd-output", fcd, "--quiet", scratch=scratch)
+    r = symco_here(
+        "simulate", "--episodes", 1, "--out", out, "--fcd-output", fcd, "--quiet", scratch=scratch
+    )
     assert r.returncode == 0, r.stderr
     assert sorted(p.name for p in fcd.iterdir()) == ["episode_00000.xml"]
-    r = symco_here("simulate", "--episodes", 1, "--out", out, "--fcd-output", fcd, "--fcd-format", "csv", "--quiet",
-                   scratch=scratch)
+    r = symco_here(
+        "simulate",
+        "--episodes",
+        1,
+        "--out",
+        out,
+        "--fcd-output",
+        fcd,
+        "--fcd-format",
+        "csv",
+        "--quiet",
+        scratch=scratch,
+    )
     assert (fcd / "episode_00000.csv").read_bytes() == first
     assert len(pd.read_csv(out / "episodes.csv")) == 1
     assert scratch_dirs(scratch) == []
@@ -529,10 +682,22 @@ def test_plot_names_the_unfinished_trials(tmp_path):
     trials = tmp_path / "trials"
     done = trials / "HV_SC-s0"
     (done / "eval_low").mkdir(parents=True)
-    pd.DataFrame({"episode": [0, 1], "crashed": [False, True], "merge_failed": [True, False],
-                  "merged": [False, True], "distance_travelled_m": [300.0, 320.0], "group": "HV+SC",
-                  "experiment": "settings", "mission": "hv", "setting": "SC", "network": "conv3d",
-                  "trial_seed": 0, "randomness": "low"}).to_csv(done / "eval_low" / "episodes.csv", index=False)
+    pd.DataFrame(
+        {
+            "episode": [0, 1],
+            "crashed": [False, True],
+            "merge_failed": [True, False],
+            "merged": [False, True],
+            "distance_travelled_m": [300.0, 320.0],
+            "group": "HV+SC",
+            "experiment": "settings",
+            "mission": "hv",
+            "setting": "SC",
+            "network": "conv3d",
+            "trial_seed": 0,
+            "randomness": "low",
+        }
+    ).to_csv(done / "eval_low" / "episodes.csv", index=False)
     (done / "DONE.json").write_text("{}")
     (trials / "HV_E-s0" / "train").mkdir(parents=True)
     r = symco_here("plot", tmp_path, "--quiet", scratch=tmp_path / "s")
@@ -543,21 +708,50 @@ def test_plot_names_the_unfinished_trials(tmp_path):
 
 def test_evaluate_says_a_run_is_unfinished_and_refuses_an_unreadable_state(tmp_path, finished_runs):
     run = _copy(finished_runs["conv3d"], tmp_path / "run")
-    (run / "trainer_state.json").write_text(json.dumps({"episode": 1, "status": "interrupted", "episodes": 5}))
-    r = symco_here("evaluate", "--checkpoint", run, "--episodes", 1, "--out", tmp_path / "e", "--quiet",
-                   scratch=tmp_path / "s")
+    (run / "trainer_state.json").write_text(
+        json.dumps({"episode": 1, "status": "interrupted", "episodes": 5})
+    )
+    r = symco_here(
+        "evaluate",
+        "--checkpoint",
+        run,
+        "--episodes",
+        1,
+        "--out",
+        tmp_path / "e",
+        "--quiet",
+        scratch=tmp_path / "s",
+    )
     assert r.returncode == 0, r.stderr
     assert "unfinished run (interrupted at episode 1 of 5)" in r.stdout
     (run / "trainer_state.json").write_text("{")
-    one_line_error(symco_here("evaluate", "--checkpoint", run, "--episodes", 1, "--out", tmp_path / "e", "--quiet",
-                              scratch=tmp_path / "s"), "trainer_state.json")
+    one_line_error(
+        symco_here(
+            "evaluate",
+            "--checkpoint",
+            run,
+            "--episodes",
+            1,
+            "--out",
+            tmp_path / "e",
+            "--quiet",
+            scratch=tmp_path / "s",
+        ),
+        "trainer_state.json",
+    )
     assert scratch_dirs(tmp_path / "s") == []
 
 
 # ---------------------------------------------------------------------- soak script
 def test_soak_script_reports_resources(tmp_path):
-    r = subprocess.run([sys.executable, "scripts/soak.py", "--episodes", "3", "--no-progress"], cwd=ROOT,
-                       capture_output=True, text=True, timeout=300, env=_env(tmp_path / "s"))
+    r = subprocess.run(
+        [sys.executable, "scripts/soak.py", "--episodes", "3", "--no-progress"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=_env(tmp_path / "s"),
+    )
     assert r.returncode == 0, r.stderr
     assert "RSS" in r.stdout and "fds" in r.stdout and "sumo children 0" in r.stdout
     assert scratch_dirs(tmp_path / "s") == []
@@ -568,9 +762,16 @@ def test_scratch_of_live_processes_and_foreign_names_is_left_alone(tmp_path):
 
     dead = subprocess.Popen([sys.executable, "-c", "pass"])
     dead.wait()
-    for name in (f"symco-{dead.pid}-abc", f"symco-{os.getpid()}-def", "symco-1-ghi", "symco-xyz", "other-5-x"):
+    for name in (
+        f"symco-{dead.pid}-abc",
+        f"symco-{os.getpid()}-def",
+        "symco-1-ghi",
+        "symco-xyz",
+        "other-5-x",
+    ):
         (tmp_path / name).mkdir()
     _remove_orphaned_scratch(str(tmp_path))
     # pid 1 runs (init); a name with no pid is not ours to judge
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
-        [f"symco-{os.getpid()}-def", "symco-1-ghi", "symco-xyz", "other-5-x"])
+        [f"symco-{os.getpid()}-def", "symco-1-ghi", "symco-xyz", "other-5-x"]
+    )

@@ -1,6 +1,5 @@
 """`symco render` in a subprocess: a short episode's pictures, and bad input."""
 
-
 import imageio.v3 as iio
 import pytest
 
@@ -13,8 +12,22 @@ def symco(*args):
 
 def test_render_writes_channel_pngs_animation_and_preview(tmp_path):
     out = tmp_path / "render"
-    r = symco("render", "--seed", 0, "--out", out, "--steps", "0,2", "--preset", "cpu",
-              "--episode-seconds", 6, "--dpi", 50, "--quiet")
+    r = symco(
+        "render",
+        "--seed",
+        0,
+        "--out",
+        out,
+        "--steps",
+        "0,2",
+        "--preset",
+        "cpu",
+        "--episode-seconds",
+        6,
+        "--dpi",
+        50,
+        "--quiet",
+    )
     assert r.returncode == 0, r.stderr
     assert "animation shows av_1" in r.stdout  # the guide AV: nearest behind the mission vehicle
     for agent in ("av_0", "av_1", "av_2", "av_3"):
@@ -28,13 +41,18 @@ def test_render_writes_channel_pngs_animation_and_preview(tmp_path):
     preview = iio.imread(out / "preview.png")
     assert preview.shape[:2] == gif.shape[1:3]
     assert sorted(p.name for p in out.iterdir() if not p.name.startswith("velocity_map_")) == [
-        "episode.gif", "preview.png"]  # no temporary files left
+        "episode.gif",
+        "preview.png",
+    ]  # no temporary files left
 
 
-@pytest.mark.parametrize("args, needles", [
-    (("--agent", "av_9"), ("av_9", "av_0")),
-    (("--steps", "0,40"), ("40", "--steps")),
-])
+@pytest.mark.parametrize(
+    "args, needles",
+    [
+        (("--agent", "av_9"), ("av_9", "av_0")),
+        (("--steps", "0,40"), ("40", "--steps")),
+    ],
+)
 def test_render_bad_input_is_one_line_error(tmp_path, args, needles):
     r = symco("render", "--out", tmp_path / "x", "--preset", "cpu", "--quiet", *args)
     assert r.returncode == 2
@@ -51,12 +69,26 @@ def test_render_a_shipped_model(tmp_path):
 
     model = sorted((Path(__file__).parents[1] / "models").glob("*.pt"))[0]
     out = tmp_path / "render"
-    r = symco("render", "--checkpoint", model, "--out", out, "--steps", "0", "--episode-seconds", 3,
-              "--dpi", 40, "--quiet")
+    r = symco(
+        "render",
+        "--checkpoint",
+        model,
+        "--out",
+        out,
+        "--steps",
+        "0",
+        "--episode-seconds",
+        3,
+        "--dpi",
+        40,
+        "--quiet",
+    )
     assert r.returncode == 0, r.stderr
     assert f"policy=checkpoint {model.name}" in r.stdout
     assert iio.imread(out / "episode.gif").shape[0] == 4
-    r = symco("render", "--checkpoint", model, "--preset", "paper", "--out", tmp_path / "x", "--quiet")
+    r = symco(
+        "render", "--checkpoint", model, "--preset", "paper", "--out", tmp_path / "x", "--quiet"
+    )
     assert r.returncode == 2 and "Traceback" not in r.stderr and "leave --preset out" in r.stderr
     r = symco("render", "--checkpoint", tmp_path / "none.pt", "--out", tmp_path / "y", "--quiet")
     assert r.returncode != 0 and "Traceback" not in r.stderr and "none.pt" in r.stderr
@@ -84,6 +116,7 @@ def test_speed_channel_pictures(tmp_path):
     for cfg in (VelocityMapConfig.cpu(), raster.config):
         r = VelocityMapRasterizer(cfg, road)
         png = EpisodeRenderer(SimpleNamespace(road=road), r, dpi=30).channels_png(
-            r.render(snap, 0), snap, 0, "speed", tmp_path / f"{cfg.n_channels}.png")
+            r.render(snap, 0), snap, 0, "speed", tmp_path / f"{cfg.n_channels}.png"
+        )
         widths.append(iio.imread(png).shape[1])
     assert widths[1] > widths[0]  # one panel more

@@ -25,7 +25,9 @@ def state(merged=False, collided=(False, False, False, False)):
 
 def test_utility_is_the_authors_lmap():
     cfg = RewardConfig()
-    np.testing.assert_allclose(utility(np.array([10.0, 15.0, 25.0, 35.0, 40.0]), cfg), [0, 0, 0.5, 1, 1])
+    np.testing.assert_allclose(
+        utility(np.array([10.0, 15.0, 25.0, 35.0, 40.0]), cfg), [0, 0, 0.5, 1, 1]
+    )
 
 
 def test_terms_match_hand_computation():
@@ -85,7 +87,9 @@ def test_mission_av_is_an_ally_not_a_human():
 
 
 def test_visibility_v2v_union_and_local():
-    snap = Snapshot.from_rows(ids=["a", "b", "h1", "h2"], role=[AV, AV, HV, HV], s=[0, 200, 50, 260])
+    snap = Snapshot.from_rows(
+        ids=["a", "b", "h1", "h2"], role=[AV, AV, HV, HV], s=[0, 200, 50, 260]
+    )
     local = visibility(snap, [0, 1], range_m=100, v2v=False)
     np.testing.assert_array_equal(local[0], [True, False, True, False])
     shared = visibility(snap, [0, 1], range_m=100, v2v=True)

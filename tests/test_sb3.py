@@ -14,7 +14,9 @@ import textwrap
 import numpy as np
 import pytest
 
-VM_CPU_UINT8 = dict(observation="velocity_map", observation_options={"preset": "cpu", "dtype": "uint8"})
+VM_CPU_UINT8 = dict(
+    observation="velocity_map", observation_options={"preset": "cpu", "dtype": "uint8"}
+)
 IMAGE_NETWORKS = ("conv3d", "mnih2013", "egorov2016", "toghi2021")
 
 
@@ -57,8 +59,11 @@ def gym_env():
 def _policy_kwargs(network="conv3d"):
     from symco_sumo.sb3 import QNetworkExtractor
 
-    return dict(features_extractor_class=QNetworkExtractor,
-                features_extractor_kwargs=dict(network=network), net_arch=[])
+    return dict(
+        features_extractor_class=QNetworkExtractor,
+        features_extractor_kwargs=dict(network=network),
+        net_arch=[],
+    )
 
 
 def test_import_without_sb3_says_how_to_install():
@@ -85,7 +90,9 @@ def test_extractor_is_the_networks_trunk(sb3, network):
     full = make_network(network, shape, n_actions=5)
     assert ex8.features_dim == full.head[1].out_features
     full.load_state_dict(ex8.network.state_dict(), strict=False)  # all but the last layer
-    x = torch.randint(0, 256, (3, *shape), dtype=torch.uint8, generator=torch.Generator().manual_seed(0))
+    x = torch.randint(
+        0, 256, (3, *shape), dtype=torch.uint8, generator=torch.Generator().manual_seed(0)
+    )
     with torch.no_grad():
         f = ex8(x.float())  # SB3's preprocess_obs: a 4-D uint8 Box is cast, not scaled
         np.testing.assert_allclose(f, ex8(x), rtol=1e-6, atol=1e-6)
@@ -112,9 +119,19 @@ def test_ppo_learns_on_velocity_maps(sb3, gym_env):
     from stable_baselines3 import PPO
 
     env = gym_env(**VM_CPU_UINT8)
-    assert env.observation_space.shape == (4, 10, 64, 16) and env.observation_space.dtype == np.uint8
-    model = PPO("CnnPolicy", env, n_steps=128, batch_size=64, n_epochs=1, device="cpu", seed=0,
-                policy_kwargs=_policy_kwargs("conv3d"))
+    assert (
+        env.observation_space.shape == (4, 10, 64, 16) and env.observation_space.dtype == np.uint8
+    )
+    model = PPO(
+        "CnnPolicy",
+        env,
+        n_steps=128,
+        batch_size=64,
+        n_epochs=1,
+        device="cpu",
+        seed=0,
+        policy_kwargs=_policy_kwargs("conv3d"),
+    )
     before = [p.detach().clone() for p in model.policy.features_extractor.parameters()]
     model.learn(total_timesteps=256)
     assert model.num_timesteps == 256
@@ -128,9 +145,20 @@ def test_dqn_learns_on_velocity_maps(sb3, gym_env):
     from stable_baselines3 import DQN
 
     env = gym_env(**VM_CPU_UINT8)
-    model = DQN("CnnPolicy", env, buffer_size=512, learning_starts=64, batch_size=32, train_freq=4,
-                target_update_interval=100, device="cpu", seed=0, policy_kwargs=_policy_kwargs("conv3d"),
-                optimize_memory_usage=True, replay_buffer_kwargs=dict(handle_timeout_termination=False))
+    model = DQN(
+        "CnnPolicy",
+        env,
+        buffer_size=512,
+        learning_starts=64,
+        batch_size=32,
+        train_freq=4,
+        target_update_interval=100,
+        device="cpu",
+        seed=0,
+        policy_kwargs=_policy_kwargs("conv3d"),
+        optimize_memory_usage=True,
+        replay_buffer_kwargs=dict(handle_timeout_termination=False),
+    )
     model.learn(total_timesteps=256)
     assert model.num_timesteps == 256
     assert model._n_updates == (256 - 64) // 4  # gradient steps happened
@@ -151,11 +179,19 @@ def test_replay_bytes_per_transition_match_sb3(sb3):
     cpu = spaces.Box(0, 255, VelocityMapConfig.cpu().stack_shape, np.uint8)
     assert cpu.shape == (4, 10, 64, 16)
     for optimize in (False, True):
-        buf = ReplayBuffer(16, cpu, actions, device="cpu", optimize_memory_usage=optimize,
-                           handle_timeout_termination=not optimize)
+        buf = ReplayBuffer(
+            16,
+            cpu,
+            actions,
+            device="cpu",
+            optimize_memory_usage=optimize,
+            handle_timeout_termination=not optimize,
+        )
         arrays = [buf.observations, buf.actions, buf.rewards, buf.dones, buf.timeouts]
         arrays += [] if optimize else [buf.next_observations]
-        assert sum(a.nbytes for a in arrays) == 16 * replay_bytes_per_transition(cpu, actions, optimize)
+        assert sum(a.nbytes for a in arrays) == 16 * replay_bytes_per_transition(
+            cpu, actions, optimize
+        )
     # the figures docs/sb3.md quotes
     assert replay_bytes_per_transition(cpu, actions) == 2 * 40_960 + 20
     paper = spaces.Box(0, 255, VelocityMapConfig.paper().stack_shape, np.uint8)
@@ -244,8 +280,9 @@ SUBPROC_SCRIPT = textwrap.dedent(
 def test_ppo_on_subproc_vec_env(sb3, tmp_path):
     script = tmp_path / "train.py"
     script.write_text(SUBPROC_SCRIPT)
-    r = subprocess.run([sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True,
-                       timeout=240)
+    r = subprocess.run(
+        [sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True, timeout=240
+    )
     assert r.returncode == 0, r.stderr[-3000:]
     words = r.stdout.split()
     assert words[:2] == ["timesteps", "256"]  # 2 envs x 128 steps
@@ -264,7 +301,9 @@ def test_maskable_ppo_reads_the_envs_action_masks(sb3, gym_env):
     from sb3_contrib.common.maskable.utils import get_action_masks
 
     env = gym_env(observation="kinematics")
-    model = contrib.MaskablePPO("MlpPolicy", env, n_steps=64, batch_size=32, n_epochs=1, device="cpu", seed=0)
+    model = contrib.MaskablePPO(
+        "MlpPolicy", env, n_steps=64, batch_size=32, n_epochs=1, device="cpu", seed=0
+    )
     model.learn(total_timesteps=64)
     assert model.num_timesteps == 64
     obs, info = env.reset(seed=0)

@@ -26,8 +26,13 @@ def _road(time_s=0.0, merged=False):
     s = [200.0, 170.0, 140.0, 80.0, 50.0, 110.0]
     role = [AV, AV, HV, AV, AV, MISSION]
     d = [0.0] * 5 + [-4.0]
-    snap = Snapshot.from_rows(ids=["av_0", "av_1", "hv_0", "av_2", "av_3", "mission"], role=role, s=s, d=d,
-                              speed=[25.0] * 6)
+    snap = Snapshot.from_rows(
+        ids=["av_0", "av_1", "hv_0", "av_2", "av_3", "mission"],
+        role=role,
+        s=s,
+        d=d,
+        speed=[25.0] * 6,
+    )
     snap.time_s = time_s
     snap.mission_merged = merged
     return snap, [0, 1, 3, 4]
@@ -46,20 +51,41 @@ def test_plan_guide_brakes_from_its_start_and_the_others_hold():
     early = PlanPolicy(2, start_s=3.0, behind="keep", ahead="idle")(snap, rows, [1, 1, 1, 1])
     assert early == [IDLE, IDLE, IDLE, IDLE]  # before 3 s nobody brakes
     snap.time_s = 3.0
-    assert PlanPolicy(2, 3.0, "keep", "idle")(snap, rows, [1, 1, 1, 1]) == [IDLE, IDLE, DECELERATE, IDLE]
-    assert PlanPolicy(2, 3.0, "all", "idle")(snap, rows, [1, 1, 1, 1]) == [IDLE, IDLE, DECELERATE, DECELERATE]
-    assert PlanPolicy(1, 3.0, "next", "accelerate")(snap, rows, [1, 1, 1, 1]) == \
-        [ACCELERATE, DECELERATE, DECELERATE, IDLE]
+    assert PlanPolicy(2, 3.0, "keep", "idle")(snap, rows, [1, 1, 1, 1]) == [
+        IDLE,
+        IDLE,
+        DECELERATE,
+        IDLE,
+    ]
+    assert PlanPolicy(2, 3.0, "all", "idle")(snap, rows, [1, 1, 1, 1]) == [
+        IDLE,
+        IDLE,
+        DECELERATE,
+        DECELERATE,
+    ]
+    assert PlanPolicy(1, 3.0, "next", "accelerate")(snap, rows, [1, 1, 1, 1]) == [
+        ACCELERATE,
+        DECELERATE,
+        DECELERATE,
+        IDLE,
+    ]
     # an AV ahead of the mission vehicle decelerates under ahead=decelerate
-    assert PlanPolicy(3, 3.0, "keep", "decelerate")(snap, rows, [1, 1, 1, 1])[:2] == [DECELERATE, DECELERATE]
+    assert PlanPolicy(3, 3.0, "keep", "decelerate")(snap, rows, [1, 1, 1, 1])[:2] == [
+        DECELERATE,
+        DECELERATE,
+    ]
     # a slowed AV that is not yielding goes back to the middle level (the formation's does not)
     assert PlanPolicy(3, 0.0, "keep", "idle")(snap, rows, [1, 1, 0, 1])[2] == ACCELERATE
 
 
 def test_plan_after_the_merge_everyone_returns_to_the_middle_level():
     snap, rows = _road(time_s=5.0, merged=True)
-    assert PlanPolicy(1, 0.0, "all", "decelerate")(snap, rows, [0, 2, 1, 0]) == [ACCELERATE, DECELERATE, IDLE,
-                                                                                  ACCELERATE]
+    assert PlanPolicy(1, 0.0, "all", "decelerate")(snap, rows, [0, 2, 1, 0]) == [
+        ACCELERATE,
+        DECELERATE,
+        IDLE,
+        ACCELERATE,
+    ]
 
 
 def test_plan_rejects_unknown_modes():
@@ -94,7 +120,10 @@ def test_find_merge_returns_a_candidate_that_merges_on_replay():
         assert play(env, scripted(CooperativePolicy()), HARD_SEED)[1]  # the formation fails it
         found, tries = find_merge(env, HARD_SEED)
         assert found is not None and found.name != "formation" and tries > 1
-        assert play(env, found.make(), HARD_SEED) == (False, False)  # the same episode, merged, no crash
+        assert play(env, found.make(), HARD_SEED) == (
+            False,
+            False,
+        )  # the same episode, merged, no crash
         none, tried = find_merge(env, HARD_SEED, max_tries=1)  # only the formation: none
         assert none is None and tried == 1
         easy, one = find_merge(env, 10000, {"randomness": 1.0})
@@ -105,16 +134,41 @@ def test_find_merge_returns_a_candidate_that_merges_on_replay():
 
 def test_probe_feasibility_script(tmp_path):
     out = tmp_path / "feas.csv"
-    r = subprocess.run([sys.executable, "scripts/probe_feasibility.py", "--episodes", "2", "--seed", str(HARD_SEED),
-                        "--noisy-tries", "3", "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "scripts/probe_feasibility.py",
+            "--episodes",
+            "2",
+            "--seed",
+            str(HARD_SEED),
+            "--noisy-tries",
+            "3",
+            "--out",
+            str(out),
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr
     import pandas as pd
 
     df = pd.read_csv(out, keep_default_na=False)
     assert df["seed"].tolist() == [HARD_SEED, HARD_SEED + 1]
     first = df.iloc[0]
-    assert first["formation_merge_failed"] and first["solved_by"] not in ("", "formation") and first["tries"] > 1
-    assert "| all | 2 |" in squash(out.with_suffix(".md").read_text()) and "| all | 2 |" in squash(r.stdout)
-    bad = subprocess.run([sys.executable, "scripts/probe_feasibility.py", "--episodes", "0"], cwd=ROOT,
-                         capture_output=True, text=True)
+    assert (
+        first["formation_merge_failed"]
+        and first["solved_by"] not in ("", "formation")
+        and first["tries"] > 1
+    )
+    assert "| all | 2 |" in squash(out.with_suffix(".md").read_text()) and "| all | 2 |" in squash(
+        r.stdout
+    )
+    bad = subprocess.run(
+        [sys.executable, "scripts/probe_feasibility.py", "--episodes", "0"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
     assert bad.returncode == 2 and "--episodes" in bad.stderr

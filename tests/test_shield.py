@@ -23,8 +23,16 @@ def _road(*vehicles, levels=(1,)):
     ids, s, d, v = zip(*vehicles, strict=True)
     role = [AV] * len(levels) + [HV] * (n - len(levels))
     level = list(levels) + [-1] * (n - len(levels))
-    return Snapshot.from_rows(ids=ids, s=s, d=d, speed=v, role=role, speed_level=level,
-                              can_change_left=[True] * n, can_change_right=[True] * n)
+    return Snapshot.from_rows(
+        ids=ids,
+        s=s,
+        d=d,
+        speed=v,
+        role=role,
+        speed_level=level,
+        can_change_left=[True] * n,
+        can_change_right=[True] * n,
+    )
 
 
 def test_travel_stops_at_zero_and_approach_holds_the_goal():
@@ -68,9 +76,16 @@ def test_a_braking_leader_is_taken_to_keep_braking():
 
 
 def _columns(snap):
-    return dict(ids=snap.ids, s=snap.s, d=snap.d, speed=snap.speed, role=snap.role,
-                speed_level=snap.speed_level, can_change_left=snap.can_change_left,
-                can_change_right=snap.can_change_right)
+    return dict(
+        ids=snap.ids,
+        s=snap.s,
+        d=snap.d,
+        speed=snap.speed,
+        role=snap.role,
+        speed_level=snap.speed_level,
+        can_change_left=snap.can_change_left,
+        can_change_right=snap.can_change_right,
+    )
 
 
 def test_a_lane_change_needs_room_ahead_and_behind_in_the_target_lane():
@@ -99,9 +114,16 @@ def test_the_margin_and_the_vtype_limits_count():
     assert not safe_requests(snap, [0], LEVELS, 1.0, margin_m=25.0)[0, IDLE]
     # at the top level an Accelerate is an Idle
     top = Snapshot.from_rows(**{**_columns(snap), "speed_level_top": [1, 2]})
-    assert safe_requests(top, [0], LEVELS, 1.0)[0, ACCELERATE] == safe_requests(top, [0], LEVELS, 1.0)[0, IDLE]
-    weak = Snapshot.from_rows(**{**_columns(_road(("av", 0.0, 0.0, 25.0), ("hv", 45.0, 0.0, 15.0))),
-                                 "max_decel_mps2": [2.0, 5.0]})
+    assert (
+        safe_requests(top, [0], LEVELS, 1.0)[0, ACCELERATE]
+        == safe_requests(top, [0], LEVELS, 1.0)[0, IDLE]
+    )
+    weak = Snapshot.from_rows(
+        **{
+            **_columns(_road(("av", 0.0, 0.0, 25.0), ("hv", 45.0, 0.0, 15.0))),
+            "max_decel_mps2": [2.0, 5.0],
+        }
+    )
     strong = Snapshot.from_rows(**{**_columns(weak), "max_decel_mps2": [9.0, 5.0]})
     assert not safe_requests(weak, [0], LEVELS, 1.0)[0, IDLE]  # (25² - 15²) / 4 = 100 m to match
     assert safe_requests(strong, [0], LEVELS, 1.0)[0, IDLE]
@@ -117,9 +139,13 @@ def test_the_lane_limit_caps_the_level_speed():
 
 
 def test_unsafe_requests_become_idle_or_decelerate():
-    safe = np.array([[True, True, True, True, True],      # all safe: unchanged
-                     [False, True, False, False, True],   # only idle and decelerate
-                     [False, False, False, False, True]])  # only decelerate
+    safe = np.array(
+        [
+            [True, True, True, True, True],  # all safe: unchanged
+            [False, True, False, False, True],  # only idle and decelerate
+            [False, False, False, False, True],
+        ]
+    )  # only decelerate
     for requested, want, replaced in (
         ([LANE_LEFT, LANE_LEFT, LANE_LEFT], [LANE_LEFT, IDLE, DECELERATE], [False, True, True]),
         ([ACCELERATE, ACCELERATE, IDLE], [ACCELERATE, IDLE, DECELERATE], [False, True, True]),
@@ -199,7 +225,10 @@ def test_the_env_reports_shielded_actions_only_with_the_shield_on(make_env):
     env = make_env(scenario="merge_paper", shield=True)
     env.reset(seed=0)
     _, _, _, _, infos = env.step({a: IDLE for a in env.agents})
-    assert all(isinstance(i["shielded"], bool) and 0 <= i["applied_action"] < N_ACTIONS for i in infos.values())
+    assert all(
+        isinstance(i["shielded"], bool) and 0 <= i["applied_action"] < N_ACTIONS
+        for i in infos.values()
+    )
     with pytest.raises(ValueError, match=r"actions\['av_0'\]: expected an integer in 0..4"):
         env.step({a: 7 for a in env.agents})
 
@@ -212,16 +241,27 @@ def test_cli_flags_reach_the_train_config_and_evaluate_follows_the_checkpoint(tm
     from symco_sumo.commands.train import config_from_args
 
     parser = build_parser()
-    args = parser.parse_args(["train", "--shield", "--shield-margin-m", "3", "--out", str(tmp_path / "r")])
+    args = parser.parse_args(
+        ["train", "--shield", "--shield-margin-m", "3", "--out", str(tmp_path / "r")]
+    )
     env = config_from_args(args).env
     assert env.shield is True and env.shield_margin_m == 3.0
-    assert config_from_args(parser.parse_args(["train", "--out", str(tmp_path / "r")])).env.shield is False
+    assert (
+        config_from_args(parser.parse_args(["train", "--out", str(tmp_path / "r")])).env.shield
+        is False
+    )
     trained = {"shield": True, "shield_margin_m": 3.0}
     ns = argparse.Namespace
     assert shield_options(ns(shield=None, shield_margin_m=None), trained) == trained
-    assert shield_options(ns(shield=False, shield_margin_m=None), trained) == {"shield": False, "shield_margin_m": 3.0}
+    assert shield_options(ns(shield=False, shield_margin_m=None), trained) == {
+        "shield": False,
+        "shield_margin_m": 3.0,
+    }
     assert shield_options(ns(shield=None, shield_margin_m=1.0), None) == {"shield_margin_m": 1.0}
-    assert shield_options(ns(shield=None, shield_margin_m=None), trained | {"observation": "x"}) == trained
+    assert (
+        shield_options(ns(shield=None, shield_margin_m=None), trained | {"observation": "x"})
+        == trained
+    )
 
 
 def test_gymnasium_env_takes_the_shield_too():
@@ -242,9 +282,27 @@ def test_simulate_and_evaluate_say_when_the_shield_is_on(tmp_path):
     from tests.conftest import run_symco
 
     for cmd in ("simulate", "evaluate"):
-        res = run_symco(cmd, "--policy", "idle", "--shield", "--episodes", "1", "--quiet",
-                        "--out", str(tmp_path / cmd))
+        res = run_symco(
+            cmd,
+            "--policy",
+            "idle",
+            "--shield",
+            "--episodes",
+            "1",
+            "--quiet",
+            "--out",
+            str(tmp_path / cmd),
+        )
         assert res.returncode == 0, res.stderr
         assert "shield on (margin 2 m)" in res.stdout
-        res = run_symco(cmd, "--policy", "idle", "--episodes", "1", "--quiet", "--out", str(tmp_path / f"{cmd}_off"))
+        res = run_symco(
+            cmd,
+            "--policy",
+            "idle",
+            "--episodes",
+            "1",
+            "--quiet",
+            "--out",
+            str(tmp_path / f"{cmd}_off"),
+        )
         assert res.returncode == 0 and "shield on" not in res.stdout

@@ -13,8 +13,16 @@ ROOT = Path(__file__).resolve().parents[1]
 def test_mypy_finds_no_error_in_the_package():
     api = pytest.importorskip("mypy.api")
     # the default cache folder (.mypy_cache, git-ignored): a rerun checks only what changed
-    stdout, stderr, status = api.run(["--config-file", str(ROOT / "pyproject.toml"),
-                                      "--cache-dir", str(ROOT / ".mypy_cache"),
-                                      "--no-error-summary", "--show-error-codes", str(ROOT / "symco_sumo")])
+    stdout, stderr, status = api.run(
+        [
+            "--config-file",
+            str(ROOT / "pyproject.toml"),
+            "--cache-dir",
+            str(ROOT / ".mypy_cache"),
+            "--no-error-summary",
+            "--show-error-codes",
+            str(ROOT / "symco_sumo"),
+        ]
+    )
     errors = [line for line in stdout.splitlines() if ": error:" in line]
     assert status == 0 and not errors, "\n".join(errors) or stdout + stderr

@@ -23,16 +23,28 @@ from symco_sumo.errors import (
 from symco_sumo.observe.config import VelocityMapConfig
 
 
-@pytest.mark.parametrize("make, message", [
-    (lambda: TrafficConfig(spacing_m=-1), "TrafficConfig.spacing_m: expected > 0, got -1"),
-    (lambda: TrafficConfig(mission_slot=1.5), "TrafficConfig.mission_slot: expected an integer, got 1.5"),
-    (lambda: RewardConfig(eta="x"), "RewardConfig.eta: expected a number, got 'x'"),
-    (lambda: RewardConfig(psi=float("nan")), "RewardConfig.psi: expected a finite number, got nan"),
-    (lambda: DQNConfig(lr=0), "DQNConfig.lr: expected > 0, got 0"),
-    (lambda: DQNConfig(batch_size=True), "DQNConfig.batch_size: expected an int > 0, got True"),
-    (lambda: VelocityMapConfig(history=0), "history must be an integer >= 1, actual value: 0"),
-    (lambda: VelocityMapConfig(length_m=0.0), "length_m must be a finite number > 0, actual value: 0.0"),
-])
+@pytest.mark.parametrize(
+    "make, message",
+    [
+        (lambda: TrafficConfig(spacing_m=-1), "TrafficConfig.spacing_m: expected > 0, got -1"),
+        (
+            lambda: TrafficConfig(mission_slot=1.5),
+            "TrafficConfig.mission_slot: expected an integer, got 1.5",
+        ),
+        (lambda: RewardConfig(eta="x"), "RewardConfig.eta: expected a number, got 'x'"),
+        (
+            lambda: RewardConfig(psi=float("nan")),
+            "RewardConfig.psi: expected a finite number, got nan",
+        ),
+        (lambda: DQNConfig(lr=0), "DQNConfig.lr: expected > 0, got 0"),
+        (lambda: DQNConfig(batch_size=True), "DQNConfig.batch_size: expected an int > 0, got True"),
+        (lambda: VelocityMapConfig(history=0), "history must be an integer >= 1, actual value: 0"),
+        (
+            lambda: VelocityMapConfig(length_m=0.0),
+            "length_m must be a finite number > 0, actual value: 0.0",
+        ),
+    ],
+)
 def test_config_messages(make, message):
     with pytest.raises(ConfigError, match=f"^{re.escape(message)}$"):
         make()

@@ -22,7 +22,12 @@ CLIP_MODES = ("value", "norm", "none")
 REPLAYS = ("uniform", "merge_aware")
 # learner options that did not pay, removed (docs/journal/README.md, "Removed features"),
 # with the defaults that saved configs hold them at
-REMOVED_FIELDS = {"value_init": False, "return_bound": 0.0, "demo_margin_weight": 0.0, "demo_margin": 5.0}
+REMOVED_FIELDS = {
+    "value_init": False,
+    "return_bound": 0.0,
+    "demo_margin_weight": 0.0,
+    "demo_margin": 5.0,
+}
 DEVICES = ("auto", "cpu", "cuda")
 ENSEMBLE_COMBINES = ("normalized", "mean", "vote")
 
@@ -125,16 +130,34 @@ class DQNConfig:
         need = field_checker(self, "DQNConfig")
 
         need(self.network in NETWORK_NAMES, "network", f"one of {sorted(NETWORK_NAMES)}")
-        need(is_number(self.network_width) and 0 < self.network_width <= 8, "network_width", "a number in (0, 8]")
+        need(
+            is_number(self.network_width) and 0 < self.network_width <= 8,
+            "network_width",
+            "a number in (0, 8]",
+        )
         need(is_number(self.lr) and self.lr > 0, "lr", "> 0")
         need(is_number(self.gamma) and 0 <= self.gamma < 1, "gamma", "in [0, 1)")
         need(is_number(self.target_tau) and 0 <= self.target_tau <= 1, "target_tau", "in [0, 1]")
-        need(is_int(self.lr_warmup_steps) and self.lr_warmup_steps >= 0, "lr_warmup_steps", "an int >= 0")
-        need(is_int(self.lr_decay_steps) and self.lr_decay_steps >= 0, "lr_decay_steps", "an int >= 0")
-        need(self.lr_end is None or (is_number(self.lr_end) and 0 < self.lr_end < math.inf), "lr_end",
-             "a finite number > 0 or None")
-        need((self.lr_end is None) == (self.lr_decay_steps == 0), "lr_decay_steps",
-             "> 0 exactly when lr_end is set (a decay needs both)")
+        need(
+            is_int(self.lr_warmup_steps) and self.lr_warmup_steps >= 0,
+            "lr_warmup_steps",
+            "an int >= 0",
+        )
+        need(
+            is_int(self.lr_decay_steps) and self.lr_decay_steps >= 0,
+            "lr_decay_steps",
+            "an int >= 0",
+        )
+        need(
+            self.lr_end is None or (is_number(self.lr_end) and 0 < self.lr_end < math.inf),
+            "lr_end",
+            "a finite number > 0 or None",
+        )
+        need(
+            (self.lr_end is None) == (self.lr_decay_steps == 0),
+            "lr_decay_steps",
+            "> 0 exactly when lr_end is set (a decay needs both)",
+        )
         for name in ("batch_size", "replay_capacity", "target_period", "eps_decay_steps", "n_step"):
             need(is_int(getattr(self, name)) and getattr(self, name) > 0, name, "an int > 0")
         need(
@@ -160,7 +183,11 @@ class DQNConfig:
         need(isinstance(self.dueling, bool), "dueling", "a bool")
         need(isinstance(self.action_mask, bool), "action_mask", "a bool")
         need(is_number(self.grad_clip) and self.grad_clip > 0, "grad_clip", "> 0")
-        need(is_number(self.reward_scale) and 0 < self.reward_scale < math.inf, "reward_scale", "a finite number > 0")
+        need(
+            is_number(self.reward_scale) and 0 < self.reward_scale < math.inf,
+            "reward_scale",
+            "a finite number > 0",
+        )
         need(self.grad_clip_mode in CLIP_MODES, "grad_clip_mode", f"one of {CLIP_MODES}")
         need(self.replay in REPLAYS, "replay", f"one of {REPLAYS}")
         need(is_number(self.merge_alpha) and self.merge_alpha >= 0, "merge_alpha", ">= 0")
@@ -172,7 +199,11 @@ class DQNConfig:
         need(is_number(self.merge_eps) and self.merge_eps > 0, "merge_eps", "> 0")
         need(self.device in DEVICES, "device", f"one of {DEVICES}")
         need(is_int(self.ensemble) and self.ensemble >= 1, "ensemble", "an int >= 1")
-        need(self.ensemble_combine in ENSEMBLE_COMBINES, "ensemble_combine", f"one of {ENSEMBLE_COMBINES}")
+        need(
+            self.ensemble_combine in ENSEMBLE_COMBINES,
+            "ensemble_combine",
+            f"one of {ENSEMBLE_COMBINES}",
+        )
 
     @classmethod
     def paper(cls) -> DQNConfig:
@@ -187,8 +218,13 @@ class DQNConfig:
         preset (4 x 10 x 64 x 16): shorter warm-up (200) and epsilon decay (3,000), a 5,000
         transition buffer, and double DQN with the Huber loss (the plain-DQN/MSE run
         collapsed late in training, docs/learning.md); everything else as the paper."""
-        return cls(replay_capacity=5_000, learning_starts=200, eps_decay_steps=3_000,
-                   double_dqn=True, loss="huber")
+        return cls(
+            replay_capacity=5_000,
+            learning_starts=200,
+            eps_decay_steps=3_000,
+            double_dqn=True,
+            loss="huber",
+        )
 
     def replace(self, **changes: Any) -> DQNConfig:
         """A copy with ``changes`` applied (and validated)."""
@@ -205,7 +241,9 @@ class DQNConfig:
         known = {f.name for f in dataclasses.fields(cls)}
         unknown = sorted(set(values) - known)
         if unknown:
-            raise ConfigError(f"DQNConfig: unknown fields {unknown}; expected some of {sorted(known)}")
+            raise ConfigError(
+                f"DQNConfig: unknown fields {unknown}; expected some of {sorted(known)}"
+            )
         return cls(**values)
 
 

@@ -42,6 +42,7 @@ from symco_sumo.errors import CheckpointError, ConfigError
 
 _FORMAT = 1  # checkpoint layout version
 
+
 def epsilon_greedy(
     q_values: np.ndarray,
     epsilon: float,
@@ -98,7 +99,9 @@ def resolve_device(name: str) -> torch.device:
     if name == "auto":
         return torch.device("cuda" if torch.cuda.is_available() else "cpu")
     if name == "cuda" and not torch.cuda.is_available():
-        raise ConfigError("DQNConfig.device: 'cuda' requested but torch.cuda.is_available() is False")
+        raise ConfigError(
+            "DQNConfig.device: 'cuda' requested but torch.cuda.is_available() is False"
+        )
     return torch.device(name)
 
 
@@ -146,8 +149,13 @@ def _added_channels(theirs: tuple[int, ...], mine: tuple[int, ...]) -> int | Non
     return mine[0] - theirs[0]
 
 
-def _pad_input_channels(saved: dict[str, torch.Tensor], fresh: dict[str, torch.Tensor], old_c: int,
-                        new_c: int, where: str) -> dict[str, torch.Tensor]:
+def _pad_input_channels(
+    saved: dict[str, torch.Tensor],
+    fresh: dict[str, torch.Tensor],
+    old_c: int,
+    new_c: int,
+    where: str,
+) -> dict[str, torch.Tensor]:
     """``saved`` weights fitted to a network whose input has ``new_c`` channels, not
     ``old_c``: a tensor that differs from ``fresh``'s only in its input axis (1), in the
     ratio of the channel counts (a Conv3d's ``C``, or a Conv2d's ``C * T`` with frames
@@ -157,10 +165,16 @@ def _pad_input_channels(saved: dict[str, torch.Tensor], fresh: dict[str, torch.T
         theirs = saved.get(key)
         if theirs is None or theirs.shape == mine.shape:
             continue
-        if (theirs.dim() < 2 or theirs.shape[:1] != mine.shape[:1] or theirs.shape[2:] != mine.shape[2:]
-                or theirs.shape[1] * new_c != mine.shape[1] * old_c):
-            raise CheckpointError(f"{where}: weights {key} of shape {tuple(theirs.shape)} do not fit this "
-                                  f"network's {tuple(mine.shape)}")
+        if (
+            theirs.dim() < 2
+            or theirs.shape[:1] != mine.shape[:1]
+            or theirs.shape[2:] != mine.shape[2:]
+            or theirs.shape[1] * new_c != mine.shape[1] * old_c
+        ):
+            raise CheckpointError(
+                f"{where}: weights {key} of shape {tuple(theirs.shape)} do not fit this "
+                f"network's {tuple(mine.shape)}"
+            )
         pad = torch.zeros_like(mine)
         pad[:, : theirs.shape[1]] = theirs
         out[key] = pad
@@ -203,12 +217,22 @@ class DQNAgent:
         # A private torch RNG: building an agent neither depends on nor disturbs global state.
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(torch_seed)
-            nets = [make_network(config.network, self.obs_shape, self.n_actions, width=float(config.network_width),
-                                 dueling=config.dueling) for _ in range(config.ensemble)]
+            nets = [
+                make_network(
+                    config.network,
+                    self.obs_shape,
+                    self.n_actions,
+                    width=float(config.network_width),
+                    dueling=config.dueling,
+                )
+                for _ in range(config.ensemble)
+            ]
         q = nets[0] if config.ensemble == 1 else QEnsemble(nets, config.ensemble_combine)
         # an ensemble (config.ensemble > 1) only acts: it is loaded, never trained
         self.q_network: QNetwork | QEnsemble = q.to(self.device)
-        self.target_network: QNetwork | QEnsemble = copy.deepcopy(self.q_network).requires_grad_(False)
+        self.target_network: QNetwork | QEnsemble = copy.deepcopy(self.q_network).requires_grad_(
+            False
+        )
         self.optimizer = torch.optim.Adam(self.q_network.parameters(), lr=config.lr)
         self._rng = np.random.Generator(np.random.PCG64(act_ss))
         replay_seed = int(replay_ss.generate_state(1, np.uint64)[0])
@@ -253,8 +277,9 @@ class DQNAgent:
         """``(B, n_actions)`` float32 Q-values of the online network."""
         return self.q_network(_as_obs_tensor(obs, self.device)).float().cpu().numpy()
 
-    def act(self, obs: np.ndarray | torch.Tensor, greedy: bool = False,
-            mask: np.ndarray | None = None) -> np.ndarray:
+    def act(
+        self, obs: np.ndarray | torch.Tensor, greedy: bool = False, mask: np.ndarray | None = None
+    ) -> np.ndarray:
         """Epsilon-greedy (or greedy) actions for a batch, one row per agent.
 
         Args:
@@ -338,7 +363,9 @@ class DQNAgent:
             clipping), ``epsilon`` and ``grad_steps``.
         """
         if self.config.ensemble > 1:
-            raise ConfigError(f"an ensemble of {self.config.ensemble} networks acts but does not train")
+            raise ConfigError(
+                f"an ensemble of {self.config.ensemble} networks acts but does not train"
+            )
         if not self.ready:
             return {}
         cfg = self.config
@@ -372,8 +399,11 @@ class DQNAgent:
         self.grad_steps += 1
         if cfg.target_tau > 0:
             with torch.no_grad():
-                torch._foreach_lerp_(list(self.target_network.parameters()), list(self.q_network.parameters()),
-                                     cfg.target_tau)
+                torch._foreach_lerp_(
+                    list(self.target_network.parameters()),
+                    list(self.q_network.parameters()),
+                    cfg.target_tau,
+                )
         elif self.grad_steps % cfg.target_period == 0:
             self.sync_target()
 
@@ -469,23 +499,30 @@ class DQNAgent:
         """
         saved = state.get("config") or {}
         if int(saved.get("ensemble", 1)) > 1:
-            raise CheckpointError(f"{where}: an ensemble of {saved['ensemble']} networks acts but does not train; "
-                                  "warm-start from one of its members")
+            raise CheckpointError(
+                f"{where}: an ensemble of {saved['ensemble']} networks acts but does not train; "
+                "warm-start from one of its members"
+            )
         for key, default in (("network", None), ("network_width", 1.0), ("dueling", False)):
             theirs, mine = saved.get(key, default), getattr(self.config, key)
             if theirs != mine:
-                raise CheckpointError(f"{where}: holds a network with {key} {theirs!r}; this run trains "
-                                      f"{key} {mine!r} (match --network, --network-width, --dueling)")
+                raise CheckpointError(
+                    f"{where}: holds a network with {key} {theirs!r}; this run trains "
+                    f"{key} {mine!r} (match --network, --network-width, --dueling)"
+                )
         theirs = tuple(state.get("obs_shape", ()))
         added = _added_channels(theirs, self.obs_shape)
         if added is None or state.get("n_actions") != self.n_actions:
             raise CheckpointError(
                 f"{where}: made for observations {theirs} / "
                 f"{state.get('n_actions')} actions; this run's are {self.obs_shape} / {self.n_actions} "
-                "(same observation preset and frames needed; only channels may be added)")
+                "(same observation preset and frames needed; only channels may be added)"
+            )
         q = {k: (v.float() if v.is_floating_point() else v) for k, v in state["q"].items()}
         if added:
-            q = _pad_input_channels(q, self.q_network.state_dict(), theirs[0], self.obs_shape[0], where)
+            q = _pad_input_channels(
+                q, self.q_network.state_dict(), theirs[0], self.obs_shape[0], where
+            )
         self.q_network.load_state_dict(q)
         self.target_network.load_state_dict(q)
 
@@ -494,9 +531,21 @@ class DQNAgent:
         by default: what a shipped model holds (``models/*.pt``). :meth:`load` reads it
         back as an agent that acts greedily; it cannot resume training."""
         state = self.state_dict(include_replay=False)
-        q = {k: (v.half() if half and v.is_floating_point() else v).cpu() for k, v in state["q"].items()}
-        keep = ("format", "config", "obs_shape", "n_actions", "seed", "obs_dtype", "quantize_obs",
-                "steps", "grad_steps")
+        q = {
+            k: (v.half() if half and v.is_floating_point() else v).cpu()
+            for k, v in state["q"].items()
+        }
+        keep = (
+            "format",
+            "config",
+            "obs_shape",
+            "n_actions",
+            "seed",
+            "obs_dtype",
+            "quantize_obs",
+            "steps",
+            "grad_steps",
+        )
         return {k: state[k] for k in keep} | {"q": q, "deployed": True}
 
     def save(self, file: str | os.PathLike[str] | IO[bytes], include_replay: bool = True):
@@ -522,7 +571,9 @@ class DQNAgent:
         return cls.from_state(read_checkpoint(path), device=device, where=str(path))
 
     @classmethod
-    def from_state(cls, state: dict[str, Any], device: str | None = None, where: str = "checkpoint") -> DQNAgent:
+    def from_state(
+        cls, state: dict[str, Any], device: str | None = None, where: str = "checkpoint"
+    ) -> DQNAgent:
         """Rebuild an agent from a state already read (:func:`read_checkpoint`), so a caller
         that also needs the file's other keys reads it once."""
         path = where

@@ -48,7 +48,11 @@ def combine_q(member_q: torch.Tensor, how: str = "normalized") -> torch.Tensor:
     if how == "normalized":
         return normalized
     n_actions = member_q.shape[-1]
-    votes = torch.nn.functional.one_hot(member_q.argmax(dim=-1), n_actions).sum(dim=0).to(member_q.dtype)
+    votes = (
+        torch.nn.functional.one_hot(member_q.argmax(dim=-1), n_actions)
+        .sum(dim=0)
+        .to(member_q.dtype)
+    )
     # a standardised value is at most sqrt(A - 1) from 0, so this term stays inside
     # (-1/2, 1/2): two actions' tie-breaks differ by less than one vote
     return votes + normalized / (2.0 * n_actions**0.5)
@@ -62,7 +66,9 @@ class QEnsemble(nn.Module):
         if len(members) < 2:
             raise ConfigError(f"an ensemble needs at least 2 members, got {len(members)}")
         if combine not in ENSEMBLE_COMBINES:
-            raise ConfigError(f"ensemble combine: expected one of {ENSEMBLE_COMBINES}, got {combine!r}")
+            raise ConfigError(
+                f"ensemble combine: expected one of {ENSEMBLE_COMBINES}, got {combine!r}"
+            )
         self.members = nn.ModuleList(members)
         self.combine = combine
 
@@ -93,21 +99,41 @@ def ensemble_agent(paths: Sequence[str | os.PathLike[str]], combine: str = "norm
     states = [read_checkpoint(p) for p in paths]
     first = states[0]
     same = ("network", "network_width", "dueling", "action_mask")
-    configs = [_config(p, s) for p, s in zip(paths, states, strict=True)]  # absent keys: their defaults
+    configs = [
+        _config(p, s) for p, s in zip(paths, states, strict=True)
+    ]  # absent keys: their defaults
     for path, state, cfg in zip(paths, states, configs, strict=True):
         if cfg.ensemble > 1:
             raise CheckpointError(f"{path}: already an ensemble; list its members instead")
         for key in same:
             if getattr(cfg, key) != getattr(configs[0], key):
-                raise CheckpointError(f"{path}: {key} {getattr(cfg, key)!r}, unlike {paths[0]}'s "
-                                      f"{getattr(configs[0], key)!r}; an ensemble's members share {', '.join(same)}")
-        if tuple(state["obs_shape"]) != tuple(first["obs_shape"]) or state["n_actions"] != first["n_actions"]:
-            raise CheckpointError(f"{path}: made for observations {tuple(state['obs_shape'])} / {state['n_actions']} "
-                                  f"actions, unlike {paths[0]}'s {tuple(first['obs_shape'])} / {first['n_actions']}")
-    members = [DQNAgent.from_state(s, device="cpu", where=str(p)) for p, s in zip(paths, states, strict=True)]
-    config = members[0].config.replace(ensemble=len(members), ensemble_combine=combine, device="cpu")
-    agent = DQNAgent(config, members[0].obs_shape, members[0].n_actions, members[0].seed, members[0].obs_dtype,
-                     members[0].quantize_obs)
+                raise CheckpointError(
+                    f"{path}: {key} {getattr(cfg, key)!r}, unlike {paths[0]}'s "
+                    f"{getattr(configs[0], key)!r}; an ensemble's members share {', '.join(same)}"
+                )
+        if (
+            tuple(state["obs_shape"]) != tuple(first["obs_shape"])
+            or state["n_actions"] != first["n_actions"]
+        ):
+            raise CheckpointError(
+                f"{path}: made for observations {tuple(state['obs_shape'])} / {state['n_actions']} "
+                f"actions, unlike {paths[0]}'s {tuple(first['obs_shape'])} / {first['n_actions']}"
+            )
+    members = [
+        DQNAgent.from_state(s, device="cpu", where=str(p))
+        for p, s in zip(paths, states, strict=True)
+    ]
+    config = members[0].config.replace(
+        ensemble=len(members), ensemble_combine=combine, device="cpu"
+    )
+    agent = DQNAgent(
+        config,
+        members[0].obs_shape,
+        members[0].n_actions,
+        members[0].seed,
+        members[0].obs_dtype,
+        members[0].quantize_obs,
+    )
     with torch.no_grad():
         for mine, theirs in zip(cast(QEnsemble, agent.q_network).members, members, strict=True):
             mine.load_state_dict(theirs.q_network.state_dict())

@@ -103,7 +103,9 @@ class QNetwork(nn.Module):
 
     name: ClassVar[str] = ""
 
-    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int, width: float = 1.0) -> None:
+    def __init__(
+        self, obs_shape: Sequence[int], n_actions: int, hidden: int, width: float = 1.0
+    ) -> None:
         super().__init__()
         self.obs_shape: ObsShape = _validate_shape(obs_shape, n_actions)
         self.n_actions = int(n_actions)
@@ -211,7 +213,9 @@ class Conv3DQNet(QNetwork):
 
     name = "conv3d"
 
-    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int = 512, width: float = 1.0) -> None:
+    def __init__(
+        self, obs_shape: Sequence[int], n_actions: int, hidden: int = 512, width: float = 1.0
+    ) -> None:
         super().__init__(obs_shape, n_actions, hidden, width)
 
     def _build_features(self) -> nn.Module:
@@ -226,7 +230,10 @@ class Conv3DQNet(QNetwork):
         in_c = c
         for out_c, kernel, stride in specs:
             k, s, size = fit_conv(kernel, stride, size)
-            layers += [nn.Conv3d(in_c, out_c, kernel_size=(k[0], k[1], k[2]), stride=(s[0], s[1], s[2])), nn.ReLU()]
+            layers += [
+                nn.Conv3d(in_c, out_c, kernel_size=(k[0], k[1], k[2]), stride=(s[0], s[1], s[2])),
+                nn.ReLU(),
+            ]
             in_c = out_c
         return nn.Sequential(*layers)
 
@@ -242,7 +249,9 @@ class Mnih2013QNet(QNetwork):
 
     name = "mnih2013"
 
-    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int = 256, width: float = 1.0) -> None:
+    def __init__(
+        self, obs_shape: Sequence[int], n_actions: int, hidden: int = 256, width: float = 1.0
+    ) -> None:
         super().__init__(obs_shape, n_actions, hidden, width)
 
     def _build_features(self) -> nn.Module:
@@ -278,7 +287,11 @@ class Egorov2016QNet(QNetwork):
     name = "egorov2016"
 
     def __init__(
-        self, obs_shape: Sequence[int], n_actions: int, hidden: int = 256, n_frames: int = 2,
+        self,
+        obs_shape: Sequence[int],
+        n_actions: int,
+        hidden: int = 256,
+        n_frames: int = 2,
         width: float = 1.0,
     ) -> None:
         if int(n_frames) <= 0:
@@ -288,7 +301,11 @@ class Egorov2016QNet(QNetwork):
 
     def _build_features(self) -> nn.Module:
         c, _, h, w = self.obs_shape
-        return _conv2d_stack(c * self.n_frames, (h, w), [(self._ch(32), 5, 2), (self._ch(64), 3, 2), (self._ch(64), 3, 2)])
+        return _conv2d_stack(
+            c * self.n_frames,
+            (h, w),
+            [(self._ch(32), 5, 2), (self._ch(64), 3, 2), (self._ch(64), 3, 2)],
+        )
 
     def _select(self, x: torch.Tensor) -> torch.Tensor:
         return x[:, :, -self.n_frames :].flatten(1, 2)
@@ -308,12 +325,16 @@ class Toghi2021QNet(QNetwork):
 
     name = "toghi2021"
 
-    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int = 512, width: float = 1.0) -> None:
+    def __init__(
+        self, obs_shape: Sequence[int], n_actions: int, hidden: int = 512, width: float = 1.0
+    ) -> None:
         super().__init__(obs_shape, n_actions, hidden, width)
 
     def _build_features(self) -> nn.Module:
         c, _, h, w = self.obs_shape
-        return _conv2d_stack(c, (h, w), [(self._ch(32), 8, 4), (self._ch(64), 4, 2), (self._ch(64), 3, 1)])
+        return _conv2d_stack(
+            c, (h, w), [(self._ch(32), 8, 4), (self._ch(64), 4, 2), (self._ch(64), 3, 1)]
+        )
 
     def _select(self, x: torch.Tensor) -> torch.Tensor:
         return x[:, :, -1]  # newest frame, (B, C, H, W)
@@ -328,7 +349,9 @@ class MLPQNet(QNetwork):
 
     name = "mlp"
 
-    def __init__(self, obs_shape: Sequence[int], n_actions: int, hidden: int = 256, width: float = 1.0) -> None:
+    def __init__(
+        self, obs_shape: Sequence[int], n_actions: int, hidden: int = 256, width: float = 1.0
+    ) -> None:
         super().__init__(obs_shape, n_actions, hidden, width)
 
     def _build_features(self) -> nn.Module:
@@ -352,8 +375,9 @@ def stack_shape(obs_shape: Sequence[int]) -> ObsShape:
     raise ConfigError(f"obs_shape: expected (C, T, H, W) or (rows, features), got {shape}")
 
 
-def make_network(name: str, obs_shape: Sequence[int], n_actions: int, dueling: bool = False,
-                 **kwargs: Any) -> QNetwork:
+def make_network(
+    name: str, obs_shape: Sequence[int], n_actions: int, dueling: bool = False, **kwargs: Any
+) -> QNetwork:
     """Build a registered Q-network.
 
     Args:

@@ -85,7 +85,11 @@ def mask_bits(mask) -> int:
 
 def bits_mask(bits: np.ndarray, n_actions: int) -> np.ndarray:
     """``(B,)`` uint8 bits -> bool ``(B, n_actions)`` masks."""
-    return ((np.asarray(bits, dtype=np.uint8)[:, None] >> np.arange(n_actions, dtype=np.uint8)) & 1).astype(bool)
+    return (
+        (np.asarray(bits, dtype=np.uint8)[:, None] >> np.arange(n_actions, dtype=np.uint8)) & 1
+    ).astype(bool)
+
+
 # Streams whose last transition was not terminal keep a cursor (T frame references) and a
 # link to that transition. A stream that ends by truncation never says so, so only the
 # most recent MAX_STREAMS streams are kept: an older one that goes on costs a full stack
@@ -478,8 +482,9 @@ class UniformReplay:
             next_masks=self._next_mask[last].copy(),  # the state the target bootstraps from
         )
 
-    def _follow(self, idx: np.ndarray, max_steps: int | None,
-                dtype: type) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def _follow(
+        self, idx: np.ndarray, max_steps: int | None, dtype: type
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Walk each transition's stream links at most ``max_steps`` steps on (None: to the
         end), stopping at a termination, the stream's last stored step or a link broken by
         eviction. Returns ``(sum_k gamma^k r_{t+k}, gamma^m, last slot, done)`` per row, the
@@ -616,12 +621,12 @@ class SumTree:
         n, s, m = len(values), self._sum, self._min
         s[:] = 0.0
         m[:] = np.inf
-        s[self.leaves: self.leaves + n] = m[self.leaves: self.leaves + n] = values
+        s[self.leaves : self.leaves + n] = m[self.leaves : self.leaves + n] = values
         lo = self.leaves
         while lo > 1:
             lo //= 2
-            s[lo: 2 * lo] = s[2 * lo: 4 * lo: 2] + s[2 * lo + 1: 4 * lo: 2]
-            m[lo: 2 * lo] = np.minimum(m[2 * lo: 4 * lo: 2], m[2 * lo + 1: 4 * lo: 2])
+            s[lo : 2 * lo] = s[2 * lo : 4 * lo : 2] + s[2 * lo + 1 : 4 * lo : 2]
+            m[lo : 2 * lo] = np.minimum(m[2 * lo : 4 * lo : 2], m[2 * lo + 1 : 4 * lo : 2])
 
     @property
     def total(self) -> float:

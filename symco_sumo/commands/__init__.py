@@ -53,12 +53,27 @@ def build_parser() -> argparse.ArgumentParser:
         prog="symco",
         description="SymCoDrive on SUMO: altruistic AVs merging a mission vehicle into mixed traffic.",
     )
-    parser.add_argument("--version", action="version", version=version(),
-                        help="print symco-sumo and its version, and exit")
+    parser.add_argument(
+        "--version",
+        action="version",
+        version=version(),
+        help="print symco-sumo and its version, and exit",
+    )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
-    for module in (scenarios, inspect, generate, simulate, render, train, evaluate, select, ensemble, export,
-                   experiment):
+    for module in (
+        scenarios,
+        inspect,
+        generate,
+        simulate,
+        render,
+        train,
+        evaluate,
+        select,
+        ensemble,
+        export,
+        experiment,
+    ):
         module.register(sub)
     return parser
 

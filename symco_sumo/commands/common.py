@@ -85,57 +85,141 @@ def edge_list(text: str) -> tuple[str, ...]:
 
 
 # ---------------------------------------------------------------------- shared options
-def add_scenario_args(p: argparse.ArgumentParser, networks_help: str | None = None,
-                      shield_note: str = "default off") -> None:
+def add_scenario_args(
+    p: argparse.ArgumentParser, networks_help: str | None = None, shield_note: str = "default off"
+) -> None:
     """The scenario options; ``networks_help`` adds ``--networks`` (a pool) with that help,
     ``shield_note`` ends ``--shield``'s help (what its default is)."""
     g = p.add_argument_group("scenario")
     x = g.add_mutually_exclusive_group()
-    x.add_argument("--scenario", default=None, metavar="NAME",
-                   help="a shipped scenario (see `symco scenarios`); default merge_paper")
-    x.add_argument("--net", default=None, metavar="PATH",
-                   help="any SUMO .net.xml with an on-ramp (or a scenario .toml)")
+    x.add_argument(
+        "--scenario",
+        default=None,
+        metavar="NAME",
+        help="a shipped scenario (see `symco scenarios`); default merge_paper",
+    )
+    x.add_argument(
+        "--net",
+        default=None,
+        metavar="PATH",
+        help="any SUMO .net.xml with an on-ramp (or a scenario .toml)",
+    )
     if networks_help:
         x.add_argument("--networks", nargs="+", default=None, metavar="NET", help=networks_help)
-        g.add_argument("--generated-dir", dest="generated_dir", default="runs/generated", metavar="DIR",
-                       help="where gen:A-B networks are built and found (default runs/generated)")
-    g.add_argument("--routes", default=None, metavar="FILE",
-                   help="extra background demand (.rou.xml) loaded beside the episode's vehicles")
-    g.add_argument("--main-route", type=edge_list, default=None, metavar="EDGES",
-                   help="override the detected main road: edge ids, comma- or space-separated")
-    g.add_argument("--ramp-edge", default=None, metavar="EDGE", help="override the detected on-ramp edge")
-    g.add_argument("--mission", choices=MISSIONS, default="hv",
-                   help="mission vehicle human-driven (hv) or autonomous (av); default hv")
-    g.add_argument("--randomness", default="low", metavar="LEVEL",
-                   help="spawn spread: low (1x), medium (2x), high (4x) or a positive number; default low")
-    g.add_argument("--episode-seconds", type=positive_float, default=18.0, metavar="S",
-                   help="episode length in simulated seconds; default 18")
-    g.add_argument("--platoon", default=None, metavar="PATTERN",
-                   help="platoon front to back, A = AV, H = HV (default HHAHAHAHAHHHHHHHHHHHHHHH)")
-    g.add_argument("--mission-slot", type=nonneg_int, default=None, metavar="I",
-                   help="platoon slot (0 = head) the mission vehicle meets at the merge point (default 6)")
-    g.add_argument("--spacing-m", type=positive_float, default=None, metavar="M",
-                   help="platoon centre-to-centre spacing in metres (default 21.5)")
-    g.add_argument("--platoon-speed", type=positive_float, default=None, metavar="MPS",
-                   help="initial platoon speed in m/s (default 25)")
-    g.add_argument("--perception-range-m", type=positive_float, default=100.0, metavar="M",
-                   help="V2V perception range of each AV in metres (default 100)")
-    g.add_argument("--no-v2v", action="store_true", help="each AV sees only its own perception range")
-    g.add_argument("--backend", choices=BACKENDS, default="libsumo",
-                   help="libsumo (in-process, fast; default) or traci (socket; needed for --gui)")
-    g.add_argument("--gui", action="store_true", help="run sumo-gui (needs --backend traci and a display)")
+        g.add_argument(
+            "--generated-dir",
+            dest="generated_dir",
+            default="runs/generated",
+            metavar="DIR",
+            help="where gen:A-B networks are built and found (default runs/generated)",
+        )
+    g.add_argument(
+        "--routes",
+        default=None,
+        metavar="FILE",
+        help="extra background demand (.rou.xml) loaded beside the episode's vehicles",
+    )
+    g.add_argument(
+        "--main-route",
+        type=edge_list,
+        default=None,
+        metavar="EDGES",
+        help="override the detected main road: edge ids, comma- or space-separated",
+    )
+    g.add_argument(
+        "--ramp-edge", default=None, metavar="EDGE", help="override the detected on-ramp edge"
+    )
+    g.add_argument(
+        "--mission",
+        choices=MISSIONS,
+        default="hv",
+        help="mission vehicle human-driven (hv) or autonomous (av); default hv",
+    )
+    g.add_argument(
+        "--randomness",
+        default="low",
+        metavar="LEVEL",
+        help="spawn spread: low (1x), medium (2x), high (4x) or a positive number; default low",
+    )
+    g.add_argument(
+        "--episode-seconds",
+        type=positive_float,
+        default=18.0,
+        metavar="S",
+        help="episode length in simulated seconds; default 18",
+    )
+    g.add_argument(
+        "--platoon",
+        default=None,
+        metavar="PATTERN",
+        help="platoon front to back, A = AV, H = HV (default HHAHAHAHAHHHHHHHHHHHHHHH)",
+    )
+    g.add_argument(
+        "--mission-slot",
+        type=nonneg_int,
+        default=None,
+        metavar="I",
+        help="platoon slot (0 = head) the mission vehicle meets at the merge point (default 6)",
+    )
+    g.add_argument(
+        "--spacing-m",
+        type=positive_float,
+        default=None,
+        metavar="M",
+        help="platoon centre-to-centre spacing in metres (default 21.5)",
+    )
+    g.add_argument(
+        "--platoon-speed",
+        type=positive_float,
+        default=None,
+        metavar="MPS",
+        help="initial platoon speed in m/s (default 25)",
+    )
+    g.add_argument(
+        "--perception-range-m",
+        type=positive_float,
+        default=100.0,
+        metavar="M",
+        help="V2V perception range of each AV in metres (default 100)",
+    )
+    g.add_argument(
+        "--no-v2v", action="store_true", help="each AV sees only its own perception range"
+    )
+    g.add_argument(
+        "--backend",
+        choices=BACKENDS,
+        default="libsumo",
+        help="libsumo (in-process, fast; default) or traci (socket; needed for --gui)",
+    )
+    g.add_argument(
+        "--gui", action="store_true", help="run sumo-gui (needs --backend traci and a display)"
+    )
     add_shield_args(g, shield_note)
 
 
 def add_shield_args(g, default_note: str = "default off", short: bool = False) -> None:
     """``--shield`` / ``--no-shield`` and ``--shield-margin-m`` (EnvConfig.shield, shield_margin_m)."""
-    what = ("the safety shield: unsafe AV requests become Idle or Decelerate (docs/scenario.md)" if short else
-            "the safety shield: an AV request that would leave it unable to brake behind its "
-            "leader (or, for a lane change, its new follower unable to brake behind it) is "
-            "replaced by Idle or Decelerate before it reaches SUMO (docs/scenario.md)")
-    g.add_argument("--shield", action=argparse.BooleanOptionalAction, default=None, help=f"{what}; {default_note}")
-    g.add_argument("--shield-margin-m", dest="shield_margin_m", type=nonneg_float, default=None, metavar="M",
-                   help="gap in metres the shield keeps (default 2)")
+    what = (
+        "the safety shield: unsafe AV requests become Idle or Decelerate (docs/scenario.md)"
+        if short
+        else "the safety shield: an AV request that would leave it unable to brake behind its "
+        "leader (or, for a lane change, its new follower unable to brake behind it) is "
+        "replaced by Idle or Decelerate before it reaches SUMO (docs/scenario.md)"
+    )
+    g.add_argument(
+        "--shield",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help=f"{what}; {default_note}",
+    )
+    g.add_argument(
+        "--shield-margin-m",
+        dest="shield_margin_m",
+        type=nonneg_float,
+        default=None,
+        metavar="M",
+        help="gap in metres the shield keeps (default 2)",
+    )
 
 
 def shield_note(config) -> str:
@@ -156,13 +240,36 @@ def shield_options(args, default: dict | None = None) -> dict:
 
 def add_reward_args(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("reward (Toghi et al. 2021, Eq. 2-4)")
-    g.add_argument("--setting", type=str.upper, choices=tuple(SETTINGS), default="SC",
-                   help="reward preset: egoistic, cooperative, sympathetic, sympathetic-cooperative; default SC")
-    g.add_argument("--lambda-e", type=finite_float, default=None, metavar="X", help="override lambda_E")
-    g.add_argument("--lambda-c", type=finite_float, default=None, metavar="X", help="override lambda_C")
-    g.add_argument("--lambda-s", type=finite_float, default=None, metavar="X", help="override lambda_S")
-    g.add_argument("--eta", type=positive_float, default=None, metavar="X", help="override eta (sympathy distance scale)")
-    g.add_argument("--psi", type=finite_float, default=None, metavar="X", help="override psi (sympathy distance exponent)")
+    g.add_argument(
+        "--setting",
+        type=str.upper,
+        choices=tuple(SETTINGS),
+        default="SC",
+        help="reward preset: egoistic, cooperative, sympathetic, sympathetic-cooperative; default SC",
+    )
+    g.add_argument(
+        "--lambda-e", type=finite_float, default=None, metavar="X", help="override lambda_E"
+    )
+    g.add_argument(
+        "--lambda-c", type=finite_float, default=None, metavar="X", help="override lambda_C"
+    )
+    g.add_argument(
+        "--lambda-s", type=finite_float, default=None, metavar="X", help="override lambda_S"
+    )
+    g.add_argument(
+        "--eta",
+        type=positive_float,
+        default=None,
+        metavar="X",
+        help="override eta (sympathy distance scale)",
+    )
+    g.add_argument(
+        "--psi",
+        type=finite_float,
+        default=None,
+        metavar="X",
+        help="override psi (sympathy distance exponent)",
+    )
 
 
 def env_options(args) -> dict:
@@ -171,19 +278,36 @@ def env_options(args) -> dict:
 
     if args.gui and args.backend != "traci":
         raise ConfigError("--gui needs --backend traci")
-    overrides = {k: getattr(args, a) for k, a in (("lambda_e", "lambda_e"), ("lambda_c", "lambda_c"),
-                                                   ("lambda_s", "lambda_s"), ("eta", "eta"), ("psi", "psi"))
-                 if getattr(args, a, None) is not None}
-    traffic = {k: v for k, v in (("platoon", args.platoon), ("mission_slot", args.mission_slot),
-                                 ("spacing_m", args.spacing_m), ("platoon_speed_mps", args.platoon_speed))
-               if v is not None}
+    overrides = {
+        k: getattr(args, a)
+        for k, a in (
+            ("lambda_e", "lambda_e"),
+            ("lambda_c", "lambda_c"),
+            ("lambda_s", "lambda_s"),
+            ("eta", "eta"),
+            ("psi", "psi"),
+        )
+        if getattr(args, a, None) is not None
+    }
+    traffic = {
+        k: v
+        for k, v in (
+            ("platoon", args.platoon),
+            ("mission_slot", args.mission_slot),
+            ("spacing_m", args.spacing_m),
+            ("platoon_speed_mps", args.platoon_speed),
+        )
+        if v is not None
+    }
     networks = getattr(args, "networks", None)
     if networks:
         from symco_sumo.scenarios import expand_networks
 
         if args.routes or args.main_route or args.ramp_edge:
-            raise ConfigError("--networks: --routes, --main-route and --ramp-edge apply to one network; put "
-                              "them in a scenario.toml beside each .net.xml instead")
+            raise ConfigError(
+                "--networks: --routes, --main-route and --ramp-edge apply to one network; put "
+                "them in a scenario.toml beside each .net.xml instead"
+            )
         networks = expand_networks(networks, args.generated_dir)
     opts = dict(
         networks=networks or (),
@@ -208,12 +332,20 @@ def env_options(args) -> dict:
 
 
 def add_fcd_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--fcd-output", default=None, metavar="DIR",
-                   help="write SUMO's FCD trajectories, one file per episode (DIR/episode_00000.xml, ...)")
-    p.add_argument("--fcd-format", choices=FCD_FORMATS, default=None,
-                   help="the format SUMO writes each FCD file in: xml (default), xml.gz (the same XML, "
-                        "~1/10 of the size), csv or parquet (SUMO's tabular output, columns named as the "
-                        "XML attributes; symco_sumo.fcd.read_fcd reads all four); needs --fcd-output")
+    p.add_argument(
+        "--fcd-output",
+        default=None,
+        metavar="DIR",
+        help="write SUMO's FCD trajectories, one file per episode (DIR/episode_00000.xml, ...)",
+    )
+    p.add_argument(
+        "--fcd-format",
+        choices=FCD_FORMATS,
+        default=None,
+        help="the format SUMO writes each FCD file in: xml (default), xml.gz (the same XML, "
+        "~1/10 of the size), csv or parquet (SUMO's tabular output, columns named as the "
+        "XML attributes; symco_sumo.fcd.read_fcd reads all four); needs --fcd-output",
+    )
 
 
 def fcd_options(args) -> tuple[str | None, str]:
@@ -235,12 +367,16 @@ def make_dir(path, option: str = "--out") -> Path:
     try:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise ConfigError(f"{path}: cannot create the {option} directory ({exc.strerror})") from None
+        raise ConfigError(
+            f"{path}: cannot create the {option} directory ({exc.strerror})"
+        ) from None
     try:  # root passes os.access everywhere, /proc included: try a real file
         with tempfile.TemporaryFile(dir=path):
             pass
     except OSError as exc:
-        raise ConfigError(f"{path}: cannot write in the {option} directory ({exc.strerror})") from None
+        raise ConfigError(
+            f"{path}: cannot write in the {option} directory ({exc.strerror})"
+        ) from None
     return path
 
 
@@ -251,7 +387,9 @@ def clear_fcd_dir(path) -> None:
     if not path.is_dir():
         return
     for f in path.iterdir():
-        if f.name.startswith("episode_") and f.name.endswith((".xml", ".xml.gz", ".csv", ".parquet", ".part")):
+        if f.name.startswith("episode_") and f.name.endswith(
+            (".xml", ".xml.gz", ".csv", ".parquet", ".part")
+        ):
             f.unlink()
 
 

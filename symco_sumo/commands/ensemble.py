@@ -19,18 +19,36 @@ def register(sub) -> None:
         "and `symco export OUT --weights policy.pt` treat it as a run's network. --recombine writes the "
         "members of an existing ensemble file again with another --combine (weights unchanged).",
     )
-    p.add_argument("members", nargs="*", type=Path, metavar="WEIGHTS",
-                   help="two or more weights files (a run's best.pt or policies/policy_N.pt, or models/NAME.pt)")
-    p.add_argument("--recombine", type=Path, metavar="ENSEMBLE",
-                   help="instead of WEIGHTS: an ensemble file (say a shipped models/*.pt whose members' files "
-                        "are gone), written again with --combine; its weights, configs and members are copied "
-                        "unchanged")
-    p.add_argument("--combine", choices=ENSEMBLE_COMBINES, default="normalized",
-                   help="normalized (default): each member's Q-values standardised over the actions, then "
-                        "averaged; mean: averaged as they are; vote: each member's greedy action one vote, "
-                        "ties broken by the normalized average")
-    p.add_argument("--out", required=True, type=Path, metavar="DIR",
-                   help="folder for policy.pt and config.json (made if missing)")
+    p.add_argument(
+        "members",
+        nargs="*",
+        type=Path,
+        metavar="WEIGHTS",
+        help="two or more weights files (a run's best.pt or policies/policy_N.pt, or models/NAME.pt)",
+    )
+    p.add_argument(
+        "--recombine",
+        type=Path,
+        metavar="ENSEMBLE",
+        help="instead of WEIGHTS: an ensemble file (say a shipped models/*.pt whose members' files "
+        "are gone), written again with --combine; its weights, configs and members are copied "
+        "unchanged",
+    )
+    p.add_argument(
+        "--combine",
+        choices=ENSEMBLE_COMBINES,
+        default="normalized",
+        help="normalized (default): each member's Q-values standardised over the actions, then "
+        "averaged; mean: averaged as they are; vote: each member's greedy action one vote, "
+        "ties broken by the normalized average",
+    )
+    p.add_argument(
+        "--out",
+        required=True,
+        type=Path,
+        metavar="DIR",
+        help="folder for policy.pt and config.json (made if missing)",
+    )
     p.set_defaults(func=run)
 
 
@@ -45,5 +63,7 @@ def run(args) -> int:
         print(f"wrote {policy} ({args.recombine} with combine {args.combine}) and {config}")
     else:
         policy, config = make(args.members, args.combine, args.out)
-        print(f"wrote {policy} (an ensemble of {len(args.members)} networks, {args.combine}) and {config}")
+        print(
+            f"wrote {policy} (an ensemble of {len(args.members)} networks, {args.combine}) and {config}"
+        )
     return 0

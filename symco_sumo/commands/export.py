@@ -18,7 +18,9 @@ def level_list(text: str) -> list[str]:
     out = [v.strip().lower() for v in text.split(",") if v.strip()]
     bad = [v for v in out if v not in LEVELS]
     if bad or not out:
-        raise argparse.ArgumentTypeError(f"expected some of {', '.join(LEVELS)} (comma-separated), got {text!r}")
+        raise argparse.ArgumentTypeError(
+            f"expected some of {', '.join(LEVELS)} (comma-separated), got {text!r}"
+        )
     return out
 
 
@@ -37,44 +39,107 @@ def register(sub) -> None:
         "(roughly 1 min per model per level at 200 episodes on one core, as much again for the baselines). "
         "One row again: symco evaluate --checkpoint models/NAME.pt --episodes 200 --randomness LEVEL --out DIR.",
     )
-    p.add_argument("run", nargs="?", type=Path, metavar="RUN",
-                   help="a training run directory (the --out of symco train, or of symco ensemble); not with --table")
+    p.add_argument(
+        "run",
+        nargs="?",
+        type=Path,
+        metavar="RUN",
+        help="a training run directory (the --out of symco train, or of symco ensemble); not with --table",
+    )
     card = p.add_argument_group("a model and its card (RUN)")
-    card.add_argument("--name", default=None, metavar="NAME",
-                      help="model name: models/NAME.pt and models/NAME.md (required with RUN)")
-    card.add_argument("--weights", default="auto", metavar="WHICH",
-                      help="which weights of the run: auto (default; = best.pt where the run has it), best, "
-                           "latest, disseminated, or a file of the run such as policies/policy_000650.pt (a "
-                           "network kept by --keep-every)")
-    card.add_argument("--command", default=None, metavar="CMD",
-                      help="the command that trained the run, for the card (required with RUN)")
-    card.add_argument("--commit", default=None, metavar="SHA",
-                      help="the commit the run was trained on, for the card (required with RUN)")
-    card.add_argument("--selection", type=Path, default=None, metavar="MD",
-                      help="the re-selection table that chose --weights (symco select's reselect.md), "
-                           "copied into the card")
-    card.add_argument("--networks-table", type=Path, default=None, metavar="MD",
-                      help="a per-network test table (symco evaluate --baselines' cross_scenario.md), copied "
-                           "into the card, for a model trained over a pool of networks")
-    card.add_argument("--models", type=Path, default=Path("models"), metavar="DIR",
-                      help="output folder of NAME.pt and NAME.md (default models)")
+    card.add_argument(
+        "--name",
+        default=None,
+        metavar="NAME",
+        help="model name: models/NAME.pt and models/NAME.md (required with RUN)",
+    )
+    card.add_argument(
+        "--weights",
+        default="auto",
+        metavar="WHICH",
+        help="which weights of the run: auto (default; = best.pt where the run has it), best, "
+        "latest, disseminated, or a file of the run such as policies/policy_000650.pt (a "
+        "network kept by --keep-every)",
+    )
+    card.add_argument(
+        "--command",
+        default=None,
+        metavar="CMD",
+        help="the command that trained the run, for the card (required with RUN)",
+    )
+    card.add_argument(
+        "--commit",
+        default=None,
+        metavar="SHA",
+        help="the commit the run was trained on, for the card (required with RUN)",
+    )
+    card.add_argument(
+        "--selection",
+        type=Path,
+        default=None,
+        metavar="MD",
+        help="the re-selection table that chose --weights (symco select's reselect.md), "
+        "copied into the card",
+    )
+    card.add_argument(
+        "--networks-table",
+        type=Path,
+        default=None,
+        metavar="MD",
+        help="a per-network test table (symco evaluate --baselines' cross_scenario.md), copied "
+        "into the card, for a model trained over a pool of networks",
+    )
+    card.add_argument(
+        "--models",
+        type=Path,
+        default=Path("models"),
+        metavar="DIR",
+        help="output folder of NAME.pt and NAME.md (default models)",
+    )
     table = p.add_argument_group("the shipped models' table (--table)")
-    table.add_argument("--table", action="store_true",
-                       help="instead of RUN: write RESULTS/models_table.csv and models_table.md, the README's "
-                            "'Does it learn?' table, from the shipped weights")
-    table.add_argument("--model", action="append", type=Path, default=None, metavar="PATH",
-                       help="with --table: a model file (models/NAME.pt, or a run's best.pt / policy.pt); "
-                            "repeatable. Default: every models/*.pt of the current directory")
-    table.add_argument("--no-baselines", action="store_true",
-                       help="with --table: skip the scripted rows idle and cooperative formation")
+    table.add_argument(
+        "--table",
+        action="store_true",
+        help="instead of RUN: write RESULTS/models_table.csv and models_table.md, the README's "
+        "'Does it learn?' table, from the shipped weights",
+    )
+    table.add_argument(
+        "--model",
+        action="append",
+        type=Path,
+        default=None,
+        metavar="PATH",
+        help="with --table: a model file (models/NAME.pt, or a run's best.pt / policy.pt); "
+        "repeatable. Default: every models/*.pt of the current directory",
+    )
+    table.add_argument(
+        "--no-baselines",
+        action="store_true",
+        help="with --table: skip the scripted rows idle and cooperative formation",
+    )
     both = p.add_argument_group("both")
-    both.add_argument("--episodes", type=positive_int, default=200, metavar="N",
-                      help="test episodes per policy and randomness level, seeds 10000..10000+N-1 (default 200)")
-    both.add_argument("--levels", type=level_list, default=list(LEVELS), metavar="LIST",
-                      help="randomness levels of the test table, comma-separated of low, medium, high "
-                           "(default low,medium,high)")
-    both.add_argument("--results", type=Path, default=Path(RESULTS), metavar="DIR",
-                      help=f"folder of NAME_test.csv, or of the models table with --table (default {RESULTS})")
+    both.add_argument(
+        "--episodes",
+        type=positive_int,
+        default=200,
+        metavar="N",
+        help="test episodes per policy and randomness level, seeds 10000..10000+N-1 (default 200)",
+    )
+    both.add_argument(
+        "--levels",
+        type=level_list,
+        default=list(LEVELS),
+        metavar="LIST",
+        help="randomness levels of the test table, comma-separated of low, medium, high "
+        "(default low,medium,high)",
+    )
+    both.add_argument(
+        "--results",
+        type=Path,
+        default=Path(RESULTS),
+        metavar="DIR",
+        help=f"folder of NAME_test.csv, or of the models table with --table (default {RESULTS})",
+    )
     p.set_defaults(func=run)
 
 
@@ -100,29 +165,65 @@ def run(args) -> int:
     if args.table:
         from symco_sumo.cards import models_table
 
-        given = [o for o, v in (("RUN", args.run), ("--name", args.name), ("--command", args.command),
-                                ("--commit", args.commit), ("--selection", args.selection),
-                                ("--networks-table", args.networks_table)) if v is not None]
+        given = [
+            o
+            for o, v in (
+                ("RUN", args.run),
+                ("--name", args.name),
+                ("--command", args.command),
+                ("--commit", args.commit),
+                ("--selection", args.selection),
+                ("--networks-table", args.networks_table),
+            )
+            if v is not None
+        ]
         if given:
-            raise ConfigError(f"--table: writes the models table; {', '.join(given)} are for exporting a RUN")
+            raise ConfigError(
+                f"--table: writes the models table; {', '.join(given)} are for exporting a RUN"
+            )
         paths = args.model or sorted(Path("models").glob("*.pt"))
         if not paths:
             raise ConfigError(f"{Path('models').resolve()}: no *.pt models; give --model PATH")
-        csv, md = models_table(paths, args.results, command=table_command(args), levels=args.levels,
-                               episodes=args.episodes, baselines=not args.no_baselines, log=log)
+        csv, md = models_table(
+            paths,
+            args.results,
+            command=table_command(args),
+            levels=args.levels,
+            episodes=args.episodes,
+            baselines=not args.no_baselines,
+            log=log,
+        )
         print(f"wrote {csv} and {md}")
         return 0
     if args.model or args.no_baselines:
         raise ConfigError("--model and --no-baselines: only with --table")
-    missing = [o for o, v in (("RUN", args.run), ("--name", args.name), ("--command", args.command),
-                              ("--commit", args.commit)) if v is None]
+    missing = [
+        o
+        for o, v in (
+            ("RUN", args.run),
+            ("--name", args.name),
+            ("--command", args.command),
+            ("--commit", args.commit),
+        )
+        if v is None
+    ]
     if missing:
         raise ConfigError(f"{', '.join(missing)}: required to export a run (or give --table)")
     from symco_sumo.cards import export_model
 
-    model, card, csv = export_model(args.run, args.name, command=args.command, commit=args.commit,
-                                    weights=args.weights, selection=args.selection,
-                                    networks_table=args.networks_table, episodes=args.episodes,
-                                    levels=args.levels, models=args.models, results=args.results, log=log)
+    model, card, csv = export_model(
+        args.run,
+        args.name,
+        command=args.command,
+        commit=args.commit,
+        weights=args.weights,
+        selection=args.selection,
+        networks_table=args.networks_table,
+        episodes=args.episodes,
+        levels=args.levels,
+        models=args.models,
+        results=args.results,
+        log=log,
+    )
     print(f"wrote {model}, {card} and {csv}")
     return 0

@@ -13,18 +13,29 @@ from symco_sumo.commands.common import (
 
 def register(sub) -> None:
     p = sub.add_parser(
-        "inspect", help="scenario report: detected geometry and whether the merge needs cooperation",
+        "inspect",
+        help="scenario report: detected geometry and whether the merge needs cooperation",
         description="Print what was detected in a network (main road and its lanes, every on-ramp and "
-                    "the one used, acceleration lane, merge point, speed limits) and a competitiveness "
-                    "table measured with scripted probes on the same seeds: idle AVs; each single AV "
-                    "yielding while the others drive carefully without cooperating; the cooperative "
-                    "formation — merged %, merge failed %, crashed % with 95 % CIs. The paper's "
-                    "premise holds when idle and every single yield fail and the formation merges.")
+        "the one used, acceleration lane, merge point, speed limits) and a competitiveness "
+        "table measured with scripted probes on the same seeds: idle AVs; each single AV "
+        "yielding while the others drive carefully without cooperating; the cooperative "
+        "formation — merged %, merge failed %, crashed % with 95 % CIs. The paper's "
+        "premise holds when idle and every single yield fail and the formation merges.",
+    )
     add_scenario_args(p)
-    p.add_argument("--episodes", type=positive_int, default=30, metavar="N",
-                   help="episodes per probe; default 30")
-    p.add_argument("--seed", type=nonneg_int, default=0, metavar="S", help="first episode seed; default 0")
-    p.add_argument("--out", default=None, metavar="DIR", help="also write DIR/report.json and DIR/report.md")
+    p.add_argument(
+        "--episodes",
+        type=positive_int,
+        default=30,
+        metavar="N",
+        help="episodes per probe; default 30",
+    )
+    p.add_argument(
+        "--seed", type=nonneg_int, default=0, metavar="S", help="first episode seed; default 0"
+    )
+    p.add_argument(
+        "--out", default=None, metavar="DIR", help="also write DIR/report.json and DIR/report.md"
+    )
     add_quiet(p)
     p.set_defaults(func=run)
 

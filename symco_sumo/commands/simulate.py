@@ -20,18 +20,41 @@ from symco_sumo.policies import POLICIES
 
 
 def register(sub) -> None:
-    p = sub.add_parser("simulate", help="run scripted policies headlessly; metrics and FCD logs",
-                       description="Run episodes with a scripted policy in every AV and write DIR/episodes.csv "
-                                   "(one row of metrics per episode), DIR/summary.csv, DIR/config.json and "
-                                   "optional SUMO FCD logs. Results are written only when every episode ran.")
+    p = sub.add_parser(
+        "simulate",
+        help="run scripted policies headlessly; metrics and FCD logs",
+        description="Run episodes with a scripted policy in every AV and write DIR/episodes.csv "
+        "(one row of metrics per episode), DIR/summary.csv, DIR/config.json and "
+        "optional SUMO FCD logs. Results are written only when every episode ran.",
+    )
     add_scenario_args(p)
     add_reward_args(p)
-    p.add_argument("--episodes", type=positive_int, default=10, metavar="N", help="number of episodes; default 10")
-    p.add_argument("--policy", choices=POLICIES, default="idle",
-                   help="scripted policy of every AV; default idle")
-    p.add_argument("--seed", type=nonneg_int, default=0, metavar="S",
-                   help="seed of the first episode (episode k uses S+k); default 0")
-    p.add_argument("--out", default="runs/simulate", metavar="DIR", help="output directory; default runs/simulate")
+    p.add_argument(
+        "--episodes",
+        type=positive_int,
+        default=10,
+        metavar="N",
+        help="number of episodes; default 10",
+    )
+    p.add_argument(
+        "--policy",
+        choices=POLICIES,
+        default="idle",
+        help="scripted policy of every AV; default idle",
+    )
+    p.add_argument(
+        "--seed",
+        type=nonneg_int,
+        default=0,
+        metavar="S",
+        help="seed of the first episode (episode k uses S+k); default 0",
+    )
+    p.add_argument(
+        "--out",
+        default="runs/simulate",
+        metavar="DIR",
+        help="output directory; default runs/simulate",
+    )
     add_fcd_args(p)
     add_quiet(p)
     p.set_defaults(func=run)
@@ -50,18 +73,35 @@ def run(args) -> int:
     env = MergeParallelEnv(observation="kinematics", fcd_dir=fcd_dir, fcd_format=fcd_format, **opts)
     try:
         out = prepare_out(args.out, ["episodes.csv", "summary.csv", "config.json"])
-        df = run_episodes(env, scripted(policy), args.episodes, args.seed, progress=not args.quiet,
-                          desc=f"simulate {args.policy}")
+        df = run_episodes(
+            env,
+            scripted(policy),
+            args.episodes,
+            args.seed,
+            progress=not args.quiet,
+            desc=f"simulate {args.policy}",
+        )
     finally:
         env.close()
         remove_partial_fcd(fcd_dir)
     summary = summarize(df)
     write_csv(out / "summary.csv", summary)
-    write_json(out / "config.json", {"command": "simulate", "policy": args.policy, "seed": args.seed,
-                                     "episodes": args.episodes, "env": env.config.to_dict()})
+    write_json(
+        out / "config.json",
+        {
+            "command": "simulate",
+            "policy": args.policy,
+            "seed": args.seed,
+            "episodes": args.episodes,
+            "env": env.config.to_dict(),
+        },
+    )
     write_csv(out / "episodes.csv", df)
-    print_summary(summary, f"{args.episodes} episodes on {env.network.net_path.name}, policy={args.policy}, "
-                           f"mission={args.mission}, randomness={randomness_name(opts['randomness'])}"
-                           + shield_note(env.config))
+    print_summary(
+        summary,
+        f"{args.episodes} episodes on {env.network.net_path.name}, policy={args.policy}, "
+        f"mission={args.mission}, randomness={randomness_name(opts['randomness'])}"
+        + shield_note(env.config),
+    )
     print(f"wrote {out / 'episodes.csv'}" + (f" and FCD in {fcd_dir}" if fcd_dir else ""))
     return 0

@@ -27,7 +27,9 @@ from symco_sumo.observe.config import OBSERVATIONS
 from symco_sumo.presets import DEFAULT_PRESET, PRESETS
 from symco_sumo.training.config import SCHEDULES
 
-SMOKE_EPISODES = 300  # the default recipe first met the competence bar at episode 420 (docs/training.md)
+SMOKE_EPISODES = (
+    300  # the default recipe first met the competence bar at episode 420 (docs/training.md)
+)
 
 
 def register(sub) -> None:
@@ -46,113 +48,365 @@ def register(sub) -> None:
     )
     g = p.add_argument_group("recipe")
     src = g.add_mutually_exclusive_group()
-    src.add_argument("--preset", choices=PRESETS, default=DEFAULT_PRESET,
-                     help=f"a shipped recipe, symco_sumo/presets/NAME.toml: {DEFAULT_PRESET} (the "
-                          "best-known; default) or paper (the paper's sizes and budget)")
-    src.add_argument("--config", default=None, metavar="FILE",
-                     help="your own preset (TOML, as symco_sumo/presets/*.toml; may say "
-                          "extends = \"default\") or a run's config.json")
+    src.add_argument(
+        "--preset",
+        choices=PRESETS,
+        default=DEFAULT_PRESET,
+        help=f"a shipped recipe, symco_sumo/presets/NAME.toml: {DEFAULT_PRESET} (the "
+        "best-known; default) or paper (the paper's sizes and budget)",
+    )
+    src.add_argument(
+        "--config",
+        default=None,
+        metavar="FILE",
+        help="your own preset (TOML, as symco_sumo/presets/*.toml; may say "
+        'extends = "default") or a run\'s config.json',
+    )
 
     g = p.add_argument_group("scenario and reward")
     x = g.add_mutually_exclusive_group()
-    x.add_argument("--scenario", default=None, metavar="NAME", help="shipped scenario (default merge_paper)")
-    x.add_argument("--net", default=None, metavar="PATH", help="any .net.xml with an on-ramp, or a scenario.toml")
-    x.add_argument("--networks", nargs="+", default=None, metavar="NET",
-                   help="a pool, one drawn per episode: names, files, folders or gen:A-B (generated)")
-    g.add_argument("--network-weights", dest="network_weights", nargs="+", type=positive_float, default=None,
-                   metavar="W", help="one draw weight per --networks item (default all alike)")
-    g.add_argument("--validate-networks", dest="validate_networks", nargs="+", default=None, metavar="NET",
-                   help="checks play these networks instead (the forms of --networks)")
-    g.add_argument("--generated-dir", dest="generated_dir", default="runs/generated", metavar="DIR",
-                   help="where gen:A-B networks are built (default runs/generated)")
+    x.add_argument(
+        "--scenario", default=None, metavar="NAME", help="shipped scenario (default merge_paper)"
+    )
+    x.add_argument(
+        "--net",
+        default=None,
+        metavar="PATH",
+        help="any .net.xml with an on-ramp, or a scenario.toml",
+    )
+    x.add_argument(
+        "--networks",
+        nargs="+",
+        default=None,
+        metavar="NET",
+        help="a pool, one drawn per episode: names, files, folders or gen:A-B (generated)",
+    )
+    g.add_argument(
+        "--network-weights",
+        dest="network_weights",
+        nargs="+",
+        type=positive_float,
+        default=None,
+        metavar="W",
+        help="one draw weight per --networks item (default all alike)",
+    )
+    g.add_argument(
+        "--validate-networks",
+        dest="validate_networks",
+        nargs="+",
+        default=None,
+        metavar="NET",
+        help="checks play these networks instead (the forms of --networks)",
+    )
+    g.add_argument(
+        "--generated-dir",
+        dest="generated_dir",
+        default="runs/generated",
+        metavar="DIR",
+        help="where gen:A-B networks are built (default runs/generated)",
+    )
     g.add_argument("--mission", choices=MISSIONS, default=None, help="mission vehicle (default hv)")
-    g.add_argument("--setting", type=str.upper, choices=tuple(SETTINGS), default=None,
-                   help="reward setting (default SC)")
-    g.add_argument("--collision-reward", dest="collision_reward", type=float, default=None, metavar="R",
-                   help="collision weight of the egoistic reward (default -5)")
-    g.add_argument("--train-randomness", dest="train_randomness", type=randomness_levels, default=None,
-                   metavar="LEVELS", help="levels training episodes cycle through (default low)")
+    g.add_argument(
+        "--setting",
+        type=str.upper,
+        choices=tuple(SETTINGS),
+        default=None,
+        help="reward setting (default SC)",
+    )
+    g.add_argument(
+        "--collision-reward",
+        dest="collision_reward",
+        type=float,
+        default=None,
+        metavar="R",
+        help="collision weight of the egoistic reward (default -5)",
+    )
+    g.add_argument(
+        "--train-randomness",
+        dest="train_randomness",
+        type=randomness_levels,
+        default=None,
+        metavar="LEVELS",
+        help="levels training episodes cycle through (default low)",
+    )
     add_shield_args(g, "default off", short=True)
 
     g = p.add_argument_group("observation and network")
-    g.add_argument("--observation", choices=tuple(OBSERVATIONS), default=None, metavar="KIND",
-                   help="velocity_map (default), occupancy_grid or kinematics (mlp network)")
-    g.add_argument("--history", type=positive_int, default=None, metavar="T",
-                   help="frames stacked in each observation (default 5)")
-    g.add_argument("--speed-channel", dest="speed_channel", action="store_true", default=None,
-                   help="a VelocityMap channel of absolute speeds (not in the paper)")
-    g.add_argument("--ramp-layout-value", dest="ramp_layout_value", type=unit_float, default=None, metavar="X",
-                   help="VelocityMap layout value of the ramp, in (0, 1] (default 1)")
-    g.add_argument("--network", choices=sorted(NETWORK_NAMES), default=None, metavar="NAME",
-                   help=f"Q-network: {', '.join(sorted(NETWORK_NAMES))} (default conv3d; mlp off VelocityMaps)")
-    g.add_argument("--network-width", dest="network_width", type=positive_float, default=None, metavar="W",
-                   help="channel scale (default 0.5; 1 = the published sizes)")
-    g.add_argument("--dueling", action="store_true", default=None,
-                   help="a dueling head (Wang et al. 2016)")
-    g.add_argument("--action-mask", dest="action_mask", action="store_true", default=None,
-                   help="act and learn among info['action_mask']'s open actions only")
+    g.add_argument(
+        "--observation",
+        choices=tuple(OBSERVATIONS),
+        default=None,
+        metavar="KIND",
+        help="velocity_map (default), occupancy_grid or kinematics (mlp network)",
+    )
+    g.add_argument(
+        "--history",
+        type=positive_int,
+        default=None,
+        metavar="T",
+        help="frames stacked in each observation (default 5)",
+    )
+    g.add_argument(
+        "--speed-channel",
+        dest="speed_channel",
+        action="store_true",
+        default=None,
+        help="a VelocityMap channel of absolute speeds (not in the paper)",
+    )
+    g.add_argument(
+        "--ramp-layout-value",
+        dest="ramp_layout_value",
+        type=unit_float,
+        default=None,
+        metavar="X",
+        help="VelocityMap layout value of the ramp, in (0, 1] (default 1)",
+    )
+    g.add_argument(
+        "--network",
+        choices=sorted(NETWORK_NAMES),
+        default=None,
+        metavar="NAME",
+        help=f"Q-network: {', '.join(sorted(NETWORK_NAMES))} (default conv3d; mlp off VelocityMaps)",
+    )
+    g.add_argument(
+        "--network-width",
+        dest="network_width",
+        type=positive_float,
+        default=None,
+        metavar="W",
+        help="channel scale (default 0.5; 1 = the published sizes)",
+    )
+    g.add_argument(
+        "--dueling", action="store_true", default=None, help="a dueling head (Wang et al. 2016)"
+    )
+    g.add_argument(
+        "--action-mask",
+        dest="action_mask",
+        action="store_true",
+        default=None,
+        help="act and learn among info['action_mask']'s open actions only",
+    )
 
     g = p.add_argument_group("learning")
-    g.add_argument("--episodes", type=positive_int, default=None, metavar="N",
-                   help="training episodes (default 600)")
-    g.add_argument("--schedule", choices=SCHEDULES, default=None, metavar="NAME",
-                   help="simultaneous (default) or semi-sequential (the paper's)")
-    g.add_argument("--phase-episodes", dest="phase_episodes", type=positive_int, default=None, metavar="K",
-                   help="semi-sequential: episodes per learner (default 20)")
-    g.add_argument("--init-from", dest="init_from", default=None, metavar="WEIGHTS",
-                   help="warm start from a run directory or weights file (same network)")
+    g.add_argument(
+        "--episodes",
+        type=positive_int,
+        default=None,
+        metavar="N",
+        help="training episodes (default 600)",
+    )
+    g.add_argument(
+        "--schedule",
+        choices=SCHEDULES,
+        default=None,
+        metavar="NAME",
+        help="simultaneous (default) or semi-sequential (the paper's)",
+    )
+    g.add_argument(
+        "--phase-episodes",
+        dest="phase_episodes",
+        type=positive_int,
+        default=None,
+        metavar="K",
+        help="semi-sequential: episodes per learner (default 20)",
+    )
+    g.add_argument(
+        "--init-from",
+        dest="init_from",
+        default=None,
+        metavar="WEIGHTS",
+        help="warm start from a run directory or weights file (same network)",
+    )
     g.add_argument("--loss", choices=("mse", "huber"), default=None, help="TD loss (default mse)")
-    g.add_argument("--lr", type=positive_float, default=None, metavar="LR", help="Adam learning rate (default 5e-4)")
-    g.add_argument("--lr-warmup-steps", dest="lr_warmup_steps", type=nonneg_int, default=None, metavar="N",
-                   help="linear warm-up of the learning rate (default 0)")
-    g.add_argument("--lr-end", dest="lr_end", type=positive_float, default=None, metavar="LR",
-                   help="decay linearly to LR over --lr-decay-steps (default none)")
-    g.add_argument("--lr-decay-steps", dest="lr_decay_steps", type=nonneg_int, default=None, metavar="N",
-                   help="gradient steps of the decay to --lr-end")
-    g.add_argument("--target-tau", dest="target_tau", type=unit_float, default=None, metavar="TAU",
-                   help="Polyak target step (default 0.005; 0: copy every 200)")
-    g.add_argument("--n-step", dest="n_step", type=positive_int, default=None, metavar="N",
-                   help="n-step TD targets (default 1, the paper's)")
-    g.add_argument("--replay-capacity", dest="replay_capacity", type=positive_int, default=None, metavar="N",
-                   help="replay size in transitions (default 50,000)")
-    g.add_argument("--learning-starts", dest="learning_starts", type=nonneg_int, default=None, metavar="N",
-                   help="transitions before the first update (default 200)")
-    g.add_argument("--updates-per-step", dest="updates_per_step", type=nonneg_float, default=None,
-                   metavar="U", help="gradient steps per transition (default 1)")
-    g.add_argument("--reward-scale", dest="reward_scale", type=positive_float, default=None, metavar="K",
-                   help="reward scale in the TD target (default 1)")
-    g.add_argument("--eps-start", dest="eps_start", type=unit_float, default=None, metavar="E",
-                   help="first exploration rate (default 1.0)")
-    g.add_argument("--eps-end", dest="eps_end", type=unit_float, default=None, metavar="E",
-                   help="last exploration rate (default 0.1)")
-    g.add_argument("--eps-decay-steps", dest="eps_decay_steps", type=positive_int, default=None, metavar="N",
-                   help="transitions of its decay (default 3,000)")
+    g.add_argument(
+        "--lr",
+        type=positive_float,
+        default=None,
+        metavar="LR",
+        help="Adam learning rate (default 5e-4)",
+    )
+    g.add_argument(
+        "--lr-warmup-steps",
+        dest="lr_warmup_steps",
+        type=nonneg_int,
+        default=None,
+        metavar="N",
+        help="linear warm-up of the learning rate (default 0)",
+    )
+    g.add_argument(
+        "--lr-end",
+        dest="lr_end",
+        type=positive_float,
+        default=None,
+        metavar="LR",
+        help="decay linearly to LR over --lr-decay-steps (default none)",
+    )
+    g.add_argument(
+        "--lr-decay-steps",
+        dest="lr_decay_steps",
+        type=nonneg_int,
+        default=None,
+        metavar="N",
+        help="gradient steps of the decay to --lr-end",
+    )
+    g.add_argument(
+        "--target-tau",
+        dest="target_tau",
+        type=unit_float,
+        default=None,
+        metavar="TAU",
+        help="Polyak target step (default 0.005; 0: copy every 200)",
+    )
+    g.add_argument(
+        "--n-step",
+        dest="n_step",
+        type=positive_int,
+        default=None,
+        metavar="N",
+        help="n-step TD targets (default 1, the paper's)",
+    )
+    g.add_argument(
+        "--replay-capacity",
+        dest="replay_capacity",
+        type=positive_int,
+        default=None,
+        metavar="N",
+        help="replay size in transitions (default 50,000)",
+    )
+    g.add_argument(
+        "--learning-starts",
+        dest="learning_starts",
+        type=nonneg_int,
+        default=None,
+        metavar="N",
+        help="transitions before the first update (default 200)",
+    )
+    g.add_argument(
+        "--updates-per-step",
+        dest="updates_per_step",
+        type=nonneg_float,
+        default=None,
+        metavar="U",
+        help="gradient steps per transition (default 1)",
+    )
+    g.add_argument(
+        "--reward-scale",
+        dest="reward_scale",
+        type=positive_float,
+        default=None,
+        metavar="K",
+        help="reward scale in the TD target (default 1)",
+    )
+    g.add_argument(
+        "--eps-start",
+        dest="eps_start",
+        type=unit_float,
+        default=None,
+        metavar="E",
+        help="first exploration rate (default 1.0)",
+    )
+    g.add_argument(
+        "--eps-end",
+        dest="eps_end",
+        type=unit_float,
+        default=None,
+        metavar="E",
+        help="last exploration rate (default 0.1)",
+    )
+    g.add_argument(
+        "--eps-decay-steps",
+        dest="eps_decay_steps",
+        type=positive_int,
+        default=None,
+        metavar="N",
+        help="transitions of its decay (default 3,000)",
+    )
 
     g = p.add_argument_group("checks and checkpoints")
-    g.add_argument("--validate-every", dest="validate_every", type=nonneg_int, default=None, metavar="N",
-                   help="a check every N episodes, its best kept as best.pt (default 10)")
-    g.add_argument("--validate-episodes", dest="validate_episodes", type=positive_int, default=None,
-                   metavar="M", help="episodes per check (default 50)")
-    g.add_argument("--validate-screen", dest="validate_screen", type=nonneg_int, default=None, metavar="K",
-                   help="stop a check failing its first K episodes (default 10)")
-    g.add_argument("--validate-screen-rate", dest="validate_screen_rate", type=nonneg_float, default=None,
-                   metavar="R", help="the screen's crash + merge-failed bar (default 0.2)")
-    g.add_argument("--validate-randomness", dest="validate_randomness", type=randomness_levels, default=None,
-                   metavar="LEVELS", help="levels every check plays (default low)")
-    g.add_argument("--checkpoint-every", dest="checkpoint_every", type=positive_int, default=None, metavar="N",
-                   help="episodes between checkpoints (default 50)")
-    g.add_argument("--keep-every", dest="keep_every", type=nonneg_int, default=None, metavar="N",
-                   help="keep every N-th episode's network in policies/ (default 0)")
+    g.add_argument(
+        "--validate-every",
+        dest="validate_every",
+        type=nonneg_int,
+        default=None,
+        metavar="N",
+        help="a check every N episodes, its best kept as best.pt (default 10)",
+    )
+    g.add_argument(
+        "--validate-episodes",
+        dest="validate_episodes",
+        type=positive_int,
+        default=None,
+        metavar="M",
+        help="episodes per check (default 50)",
+    )
+    g.add_argument(
+        "--validate-screen",
+        dest="validate_screen",
+        type=nonneg_int,
+        default=None,
+        metavar="K",
+        help="stop a check failing its first K episodes (default 10)",
+    )
+    g.add_argument(
+        "--validate-screen-rate",
+        dest="validate_screen_rate",
+        type=nonneg_float,
+        default=None,
+        metavar="R",
+        help="the screen's crash + merge-failed bar (default 0.2)",
+    )
+    g.add_argument(
+        "--validate-randomness",
+        dest="validate_randomness",
+        type=randomness_levels,
+        default=None,
+        metavar="LEVELS",
+        help="levels every check plays (default low)",
+    )
+    g.add_argument(
+        "--checkpoint-every",
+        dest="checkpoint_every",
+        type=positive_int,
+        default=None,
+        metavar="N",
+        help="episodes between checkpoints (default 50)",
+    )
+    g.add_argument(
+        "--keep-every",
+        dest="keep_every",
+        type=nonneg_int,
+        default=None,
+        metavar="N",
+        help="keep every N-th episode's network in policies/ (default 0)",
+    )
 
     g = p.add_argument_group("run")
     g.add_argument("--out", required=True, metavar="DIR", help="run directory, e.g. runs/sc_hv")
     g.add_argument("--resume", action="store_true", help="continue the run in --out")
-    g.add_argument("--time-limit", dest="time_limit", type=positive_float, default=None, metavar="MIN",
-                   help="stop after MIN minutes, with a checkpoint")
-    g.add_argument("--seed", type=nonneg_int, default=None, metavar="S", help="run seed (default 0)")
-    g.add_argument("--workers", type=positive_int, default=None, metavar="N", help="rollout processes (default 1)")
-    g.add_argument("--ray", default=None, metavar="auto|ADDRESS|local",
-                   help="rollout workers on Ray (symco-sumo[ray])")
+    g.add_argument(
+        "--time-limit",
+        dest="time_limit",
+        type=positive_float,
+        default=None,
+        metavar="MIN",
+        help="stop after MIN minutes, with a checkpoint",
+    )
+    g.add_argument(
+        "--seed", type=nonneg_int, default=None, metavar="S", help="run seed (default 0)"
+    )
+    g.add_argument(
+        "--workers",
+        type=positive_int,
+        default=None,
+        metavar="N",
+        help="rollout processes (default 1)",
+    )
+    g.add_argument(
+        "--ray",
+        default=None,
+        metavar="auto|ADDRESS|local",
+        help="rollout workers on Ray (symco-sumo[ray])",
+    )
     g.add_argument("--device", choices=DEVICES, default=None, help="torch device (default auto)")
     add_quiet(g)
     p.set_defaults(func=run)
@@ -189,17 +443,37 @@ def config_from_args(args):
                 cfg = TrainConfig.from_dict(data.get("config", data))  # a run's config.json too
         except ConfigError as exc:
             msg = str(exc)
-            raise ConfigError(msg if msg.startswith(args.config) else f"{args.config}: {msg}") from None
+            raise ConfigError(
+                msg if msg.startswith(args.config) else f"{args.config}: {msg}"
+            ) from None
     else:
         cfg = TrainConfig.preset(args.preset)
-    changes = {name: getattr(args, name) for name in
-               ("episodes", "schedule", "phase_episodes", "workers", "ray", "seed", "checkpoint_every", "keep_every",
-                "validate_every", "validate_episodes", "validate_screen", "validate_screen_rate",
-                "validate_randomness", "train_randomness",
-                "updates_per_step") if getattr(args, name, None) is not None}
+    changes = {
+        name: getattr(args, name)
+        for name in (
+            "episodes",
+            "schedule",
+            "phase_episodes",
+            "workers",
+            "ray",
+            "seed",
+            "checkpoint_every",
+            "keep_every",
+            "validate_every",
+            "validate_episodes",
+            "validate_screen",
+            "validate_screen_rate",
+            "validate_randomness",
+            "train_randomness",
+            "updates_per_step",
+        )
+        if getattr(args, name, None) is not None
+    }
     env, dqn = cfg.env, cfg.dqn
     if args.network_weights and not args.networks:
-        raise ConfigError("--network-weights: expected --networks too (one weight per --networks item)")
+        raise ConfigError(
+            "--network-weights: expected --networks too (one weight per --networks item)"
+        )
     if args.net:
         env = env.replace(net_path=args.net, scenario=None, networks=())
     elif args.scenario:
@@ -210,8 +484,9 @@ def config_from_args(args):
         if args.network_weights:
             from symco_sumo.scenarios import expand_weighted
 
-            pool, changes["network_weights"] = expand_weighted(args.networks, args.network_weights,
-                                                               args.generated_dir)
+            pool, changes["network_weights"] = expand_weighted(
+                args.networks, args.network_weights, args.generated_dir
+            )
         else:
             pool = expand_networks(args.networks, args.generated_dir)
         env = env.replace(networks=pool, scenario=None, net_path=None)
@@ -223,7 +498,9 @@ def config_from_args(args):
         env = env.replace(mission=args.mission)
     env = env.replace(**shield_options(args))
     if args.setting:
-        keep = {k: v for k, v in dataclasses.asdict(env.reward).items() if not k.startswith("lambda_")}
+        keep = {
+            k: v for k, v in dataclasses.asdict(env.reward).items() if not k.startswith("lambda_")
+        }
         env = env.replace(reward=RewardConfig.preset(args.setting, **keep))
     if args.collision_reward is not None:
         env = env.replace(reward=dataclasses.replace(env.reward, w_collision=args.collision_reward))
@@ -235,16 +512,22 @@ def config_from_args(args):
             dqn = dqn.replace(network=default_network(args.observation))
     if args.history is not None:
         if not hasattr(env.observation, "history"):
-            raise ConfigError(f"--history: the {env.observation.kind} observation stacks no frames "
-                              f"(use velocity_map or occupancy_grid)")
+            raise ConfigError(
+                f"--history: the {env.observation.kind} observation stacks no frames "
+                f"(use velocity_map or occupancy_grid)"
+            )
         env = env.replace(observation=dataclasses.replace(env.observation, history=args.history))
-    for flag, field, value in (("--speed-channel", "speed_channel", args.speed_channel),
-                               ("--ramp-layout-value", "ramp_layout_value", args.ramp_layout_value)):
+    for flag, field, value in (
+        ("--speed-channel", "speed_channel", args.speed_channel),
+        ("--ramp-layout-value", "ramp_layout_value", args.ramp_layout_value),
+    ):
         if value is None:
             continue
         if env.observation.kind != "velocity_map":
-            raise ConfigError(f"{flag}: the {env.observation.kind} observation has no VelocityMap channels "
-                              f"(use velocity_map)")
+            raise ConfigError(
+                f"{flag}: the {env.observation.kind} observation has no VelocityMap channels "
+                f"(use velocity_map)"
+            )
         env = env.replace(observation=dataclasses.replace(env.observation, **{field: value}))
     if args.network:
         dqn = dqn.replace(network=args.network)
@@ -254,10 +537,26 @@ def config_from_args(args):
         dqn = dqn.replace(network_width=args.network_width)
     if args.reward_scale is not None:
         dqn = dqn.replace(reward_scale=args.reward_scale)
-    learner = {k: getattr(args, k) for k in ("eps_start", "eps_end", "eps_decay_steps", "n_step", "target_tau",
-                                             "dueling", "lr", "loss", "replay_capacity", "lr_warmup_steps",
-                                             "learning_starts", "lr_end", "lr_decay_steps", "action_mask")
-               if getattr(args, k) is not None}
+    learner = {
+        k: getattr(args, k)
+        for k in (
+            "eps_start",
+            "eps_end",
+            "eps_decay_steps",
+            "n_step",
+            "target_tau",
+            "dueling",
+            "lr",
+            "loss",
+            "replay_capacity",
+            "lr_warmup_steps",
+            "learning_starts",
+            "lr_end",
+            "lr_decay_steps",
+            "action_mask",
+        )
+        if getattr(args, k) is not None
+    }
     if learner:
         dqn = dqn.replace(**learner)
     if args.init_from is not None:
@@ -286,13 +585,19 @@ def run(args) -> int:
         dqn = saved.dqn.replace(device=args.device) if args.device else saved.dqn
         cfg = dataclasses.replace(saved, episodes=args.episodes or saved.episodes, dqn=dqn)
     limit = None if args.time_limit is None else 60.0 * args.time_limit
-    result = Trainer(cfg, out, resume=args.resume, progress=not args.quiet, time_limit_s=limit).run()
+    result = Trainer(
+        cfg, out, resume=args.resume, progress=not args.quiet, time_limit_s=limit
+    ).run()
     state = "interrupted; resume with --resume" if result["interrupted"] else "done"
-    print(f"trained {result['episodes']} episodes ({state}): {cfg.dqn.network} on "
-          f"{cfg.env.observation.kind}, setting λ=({cfg.env.reward.lambda_e:g}, {cfg.env.reward.lambda_c:g}, "
-          f"{cfg.env.reward.lambda_s:g}), mission {cfg.env.mission}; checkpoint {result['checkpoint']}")
+    print(
+        f"trained {result['episodes']} episodes ({state}): {cfg.dqn.network} on "
+        f"{cfg.env.observation.kind}, setting λ=({cfg.env.reward.lambda_e:g}, {cfg.env.reward.lambda_c:g}, "
+        f"{cfg.env.reward.lambda_s:g}), mission {cfg.env.mission}; checkpoint {result['checkpoint']}"
+    )
     if cfg.episodes < SMOKE_EPISODES and not cfg.init_from:
-        print(f"note: {cfg.episodes} episodes is a smoke run: the policy has not learned to merge yet. "
-              "A real run is the default recipe, `symco train --out runs/NAME` (600 episodes, about "
-              "25 min on one core; docs/training.md)")
+        print(
+            f"note: {cfg.episodes} episodes is a smoke run: the policy has not learned to merge yet. "
+            "A real run is the default recipe, `symco train --out runs/NAME` (600 episodes, about "
+            "25 min on one core; docs/training.md)"
+        )
     return EXIT_INTERRUPTED if result["signalled"] else 0  # a time limit is a planned stop

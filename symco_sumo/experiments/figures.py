@@ -70,8 +70,10 @@ def _trials(out: Path) -> list[dict]:
 
 def _groups(trials: list[dict]) -> list[str]:
     if trials and all("ratio" in t for t in trials):
-        return [str(g) for g in dict.fromkeys(
-            t["group"] for t in sorted(trials, key=lambda t: t["ratio"]))]
+        return [
+            str(g)
+            for g in dict.fromkeys(t["group"] for t in sorted(trials, key=lambda t: t["ratio"]))
+        ]
     seen = list(dict.fromkeys(t["group"] for t in trials))
     return [g for g in GROUP_ORDER if g in seen] + [g for g in seen if g not in GROUP_ORDER]
 
@@ -82,7 +84,9 @@ def _label(trials: list[dict], group: str) -> str:
 
 def _fcd_files(trial: dict) -> list[Path]:
     d = Path(trial["dir"]) / "eval_low" / "fcd"
-    return sorted(p for p in d.glob("episode_*") if p.name.endswith((".xml", ".xml.gz", ".csv", ".parquet")))
+    return sorted(
+        p for p in d.glob("episode_*") if p.name.endswith((".xml", ".xml.gz", ".csv", ".parquet"))
+    )
 
 
 def _read(path: Path) -> pd.DataFrame:
@@ -106,8 +110,9 @@ def fig_trajectories(trials, figdir: Path) -> list[Path]:
     if not groups:
         return []
     plt = _plt()
-    fig, axes = plt.subplots(len(groups), 1, figsize=(8, 1.6 * len(groups) + 0.6), sharex=True,
-                             squeeze=False)
+    fig, axes = plt.subplots(
+        len(groups), 1, figsize=(8, 1.6 * len(groups) + 0.6), sharex=True, squeeze=False
+    )
     for ax, g in zip(axes[:, 0], groups, strict=True):
         for path in _fcd_files(first[g]):
             df = _read(path)
@@ -134,8 +139,14 @@ def fig_distance(table: pd.DataFrame, figdir: Path) -> list[Path]:
     for i, lv in enumerate(levels):
         t = table[table["randomness"] == lv].set_index("group").reindex(groups)
         err = np.vstack([t["DT m"] - t["DT m lo"], t["DT m hi"] - t["DT m"]])
-        ax.bar(x + (i - (len(levels) - 1) / 2) * width, t["DT m"], width,
-               yerr=np.nan_to_num(err), capsize=3, label=f"{lv} randomness")
+        ax.bar(
+            x + (i - (len(levels) - 1) / 2) * width,
+            t["DT m"],
+            width,
+            yerr=np.nan_to_num(err),
+            capsize=3,
+            label=f"{lv} randomness",
+        )
     ax.set_xticks(x, groups)
     ax.set_ylabel("distance travelled [m]")
     ax.legend(fontsize=8)
@@ -174,8 +185,13 @@ def fig_guide_speed(trials, figdir: Path) -> list[Path]:
     mission = {g: first[g].get("mission", "hv") for g in groups}
     panels = list(dict.fromkeys(mission[g] for g in groups))
     plt = _plt()
-    fig, axes = plt.subplots(1, len(panels), figsize=(7 * len(panels) if len(panels) > 1 else 7, 3.6),
-                             sharey=True, squeeze=False)
+    fig, axes = plt.subplots(
+        1,
+        len(panels),
+        figsize=(7 * len(panels) if len(panels) > 1 else 7, 3.6),
+        sharey=True,
+        squeeze=False,
+    )
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     drawn = False
     for ax, panel in zip(axes[0], panels, strict=True):
@@ -185,9 +201,14 @@ def fig_guide_speed(trials, figdir: Path) -> list[Path]:
                 s = guide_av_speed(_read(path))
                 if s is None:
                     continue
-                ax.plot(s["time"] - s["time"].iloc[0], s["speed"], color=colors[i % len(colors)],
-                        alpha=0.9 if j == 0 else 0.35, lw=1.5 if j == 0 else 0.8,
-                        label=label if j == 0 else None)
+                ax.plot(
+                    s["time"] - s["time"].iloc[0],
+                    s["speed"],
+                    color=colors[i % len(colors)],
+                    alpha=0.9 if j == 0 else 0.35,
+                    lw=1.5 if j == 0 else 0.8,
+                    label=label if j == 0 else None,
+                )
                 drawn = True
         ax.set_xlabel("time [s]")
         ax.legend(fontsize=8)
@@ -224,10 +245,17 @@ def fig_training(trials, figdir: Path, window: int = 50) -> list[Path]:
     for g in [g for g in _groups(trials) if g in logs]:
         runs = logs[g]
         w = max(1, min(window, min(len(r) for r in runs) // 5 or 1))
-        ret = pd.concat([r.set_index("episode")["return"].rolling(w, min_periods=1).mean()
-                         for r in runs], axis=1).mean(axis=1)
-        merge = pd.concat([r.set_index("episode")["merged"].astype(float).rolling(w, min_periods=1).mean()
-                           for r in runs], axis=1).mean(axis=1)
+        ret = pd.concat(
+            [r.set_index("episode")["return"].rolling(w, min_periods=1).mean() for r in runs],
+            axis=1,
+        ).mean(axis=1)
+        merge = pd.concat(
+            [
+                r.set_index("episode")["merged"].astype(float).rolling(w, min_periods=1).mean()
+                for r in runs
+            ],
+            axis=1,
+        ).mean(axis=1)
         a1.plot(ret.index, ret.values, label=str(g))
         a2.plot(merge.index, 100 * merge.values, label=str(g))
     a1.set_xlabel("episode")
@@ -250,10 +278,19 @@ def fig_svo(table: pd.DataFrame, figdir: Path) -> list[Path]:
     for lv in sorted(t["randomness"].unique(), key=_level_key):
         d = t[t["randomness"] == lv].sort_values("ratio")
         for ax, name in zip(axes, ("C %", "MF %", "DT m"), strict=True):
-            ax.errorbar(d["ratio"], d[name],
-                        yerr=np.nan_to_num(np.vstack([d[name] - d[f"{name} lo"], d[f"{name} hi"] - d[name]])),
-                        marker="o", capsize=3, label=f"{lv}")
-    for ax, name in zip(axes, ("crashed %", "merging failed %", "distance travelled [m]"), strict=True):
+            ax.errorbar(
+                d["ratio"],
+                d[name],
+                yerr=np.nan_to_num(
+                    np.vstack([d[name] - d[f"{name} lo"], d[f"{name} hi"] - d[name]])
+                ),
+                marker="o",
+                capsize=3,
+                label=f"{lv}",
+            )
+    for ax, name in zip(
+        axes, ("crashed %", "merging failed %", "distance travelled [m]"), strict=True
+    ):
         ax.set_xlabel("λS / (λC + λE)")
         ax.set_ylabel(name)
     axes[0].legend(title="randomness", fontsize=8)

@@ -57,7 +57,11 @@ FCD_EPISODES = 5  # low-randomness test episodes with FCD, for trajectory figure
 # budget but the paper's trains the default recipe (symco_sumo/presets/default.toml)
 BUDGETS = {
     "paper": (15_000, 3_000, "paper"),
-    "full-cpu": (600, 200, "default"),  # the recipe's own 600 episodes: ~23 min per trial on one core
+    "full-cpu": (
+        600,
+        200,
+        "default",
+    ),  # the recipe's own 600 episodes: ~23 min per trial on one core
     "cpu": (300, 100, "default"),
     "tiny": (3, 2, "default"),
 }
@@ -85,7 +89,9 @@ def scenario_fields(scenario: str | None = None, net=None) -> dict:
     if scenario is not None and net is not None:
         raise ConfigError("give --scenario or --net, not both")
     if net is not None and not Path(net).is_file():
-        raise ConfigError(f"--net: {net}: no such file (expected a SUMO .net.xml or a scenario .toml)")
+        raise ConfigError(
+            f"--net: {net}: no such file (expected a SUMO .net.xml or a scenario .toml)"
+        )
     if net is None and scenario in (None, DEFAULT_SCENARIO):
         return {}
     source = resolve(scenario=scenario, net_path=net)
@@ -163,8 +169,15 @@ def build_trials(
             raise ConfigError(f"--networks: unknown {bad}; expected some of {list(ARCHITECTURES)}")
         for n in nets:
             if n == OCCUPANCY_GROUP:  # the occupancy grid's defaults (one frame, as highway-env)
-                cells.append(dict(group=n, mission=mission, setting=setting, network="mlp",
-                                  observation="occupancy_grid"))
+                cells.append(
+                    dict(
+                        group=n,
+                        mission=mission,
+                        setting=setting,
+                        network="mlp",
+                        observation="occupancy_grid",
+                    )
+                )
             else:
                 cells.append(dict(group=n, mission=mission, setting=setting, network=n))
     else:
@@ -216,8 +229,9 @@ def train_config(trial: dict) -> TrainConfig:
     base = base.with_changes(trial.get("recipe") or {}, f"trial {trial.get('name')}: recipe")
     dqn = base.dqn.replace(network=trial["network"])
     overrides = {"lambda_s": float(trial["lambda_s"])} if "lambda_s" in trial else {}
-    env = base.env.replace(mission=trial["mission"],
-                           reward=RewardConfig.preset(trial["setting"], **overrides))
+    env = base.env.replace(
+        mission=trial["mission"], reward=RewardConfig.preset(trial["setting"], **overrides)
+    )
     if "observation" in trial:
         env = env.replace(observation=observation_config(trial["observation"]))
     if "scenario" in trial:
@@ -238,8 +252,19 @@ def train_config(trial: dict) -> TrainConfig:
 
 # keys whose change makes a finished trial a different trial (besides its TrainConfig, which
 # the preset and recipe make)
-_IDENTITY = ("experiment", "mission", "setting", "network", "observation", "seed", "train_episodes",
-             "test_episodes", "lambda_s", "scenario", "net_path")
+_IDENTITY = (
+    "experiment",
+    "mission",
+    "setting",
+    "network",
+    "observation",
+    "seed",
+    "train_episodes",
+    "test_episodes",
+    "lambda_s",
+    "scenario",
+    "net_path",
+)
 
 
 def _check_same(trial: dict, path: Path) -> None:
@@ -267,8 +292,10 @@ def _check_same_network(trial: dict) -> None:
         old = read_json(path, "trial definition")
         theirs = {k: old.get(k) for k in ("scenario", "net_path")}
         if theirs != mine:
-            raise SymcoError(f"{path.parent}: trained on {_network_label(theirs)}, not {_network_label(mine)}: "
-                             "one folder holds the trials of one network; use another --out")
+            raise SymcoError(
+                f"{path.parent}: trained on {_network_label(theirs)}, not {_network_label(mine)}: "
+                "one folder holds the trials of one network; use another --out"
+            )
 
 
 def is_done(trial: dict) -> bool:
@@ -284,8 +311,10 @@ def _same_run(trial: dict, other: dict) -> bool:
     """Would ``trial`` train and test exactly as the finished ``other`` did? The same
     TrainConfig (network, reward weights, seed, recipe, road network...) and the same
     test episodes; the experiment, the group's name and the folder may differ."""
-    return (train_config(trial).to_dict() == train_config(other).to_dict()
-            and trial["test_episodes"] == other["test_episodes"])
+    return (
+        train_config(trial).to_dict() == train_config(other).to_dict()
+        and trial["test_episodes"] == other["test_episodes"]
+    )
 
 
 def finished_trials(sources) -> list[tuple[dict, Path]]:
@@ -297,7 +326,9 @@ def finished_trials(sources) -> list[tuple[dict, Path]]:
         if not root.is_dir():
             raise SymcoError(f"--reuse {src}: not an experiment directory (no trials/)")
         for path in sorted(root.glob("*/DONE.json")):
-            finished.append((read_json(path.parent / "trial.json", "trial definition"), path.parent))
+            finished.append(
+                (read_json(path.parent / "trial.json", "trial definition"), path.parent)
+            )
     return finished
 
 
@@ -317,7 +348,10 @@ def reuse_trials(trials: list[dict], finished: list[tuple[dict, Path]]) -> list[
         for old, src_dir in finished:
             if Path(src_dir).resolve() == Path(trial["dir"]).resolve():
                 continue
-            if not (_same_run(trial, old) and is_done({**old, "levels": trial["levels"], "dir": str(src_dir)})):
+            if not (
+                _same_run(trial, old)
+                and is_done({**old, "levels": trial["levels"], "dir": str(src_dir)})
+            ):
                 continue
             _copy_trial(trial, old, src_dir)
             reused.append((trial, src_dir))
@@ -334,15 +368,24 @@ def _copy_trial(trial: dict, old: dict, src_dir: Path) -> None:
     if part.exists():
         shutil.rmtree(part)
     # what a results folder keeps of a trial (train/'s checkpoints stay where they are)
-    shutil.copytree(src_dir, part, ignore=shutil.ignore_patterns(
-        "checkpoint.pt", "replay*", "tb", "*.part", "trial.json", "DONE.json"))
+    shutil.copytree(
+        src_dir,
+        part,
+        ignore=shutil.ignore_patterns(
+            "checkpoint.pt", "replay*", "tb", "*.part", "trial.json", "DONE.json"
+        ),
+    )
     origin = {"dir": str(src_dir), "experiment": old["experiment"], "name": old["name"]}
     for csv in part.glob("eval_*/episodes.csv"):
         write_csv(csv, _label(pd.read_csv(csv), trial))
     record = read_json(Path(src_dir) / "DONE.json", "trial record")
-    record |= {"name": trial["name"], "group": trial["group"], "experiment": trial["experiment"],
-               "evaluations": {lv: str(d / f"eval_{lv}" / "episodes.csv") for lv in record["evaluations"]},
-               "reused_from": origin}
+    record |= {
+        "name": trial["name"],
+        "group": trial["group"],
+        "experiment": trial["experiment"],
+        "evaluations": {lv: str(d / f"eval_{lv}" / "episodes.csv") for lv in record["evaluations"]},
+        "reused_from": origin,
+    }
     write_json(part / "trial.json", {**trial, "reused_from": origin})
     write_json(part / "DONE.json", record)
     if d.exists():  # an unfinished start of the same run: the finished one supersedes it
@@ -353,8 +396,14 @@ def _copy_trial(trial: dict, old: dict, src_dir: Path) -> None:
 def _label(df, trial: dict):
     """The trial's identity beside each test episode's row; ``network`` stays the road
     network the episode ran on (run_episodes), the Q-network is ``q_network``."""
-    for k, col in (("group", "group"), ("experiment", "experiment"), ("mission", "mission"),
-                   ("setting", "setting"), ("network", "q_network"), ("seed", "trial_seed")):
+    for k, col in (
+        ("group", "group"),
+        ("experiment", "experiment"),
+        ("mission", "mission"),
+        ("setting", "setting"),
+        ("network", "q_network"),
+        ("seed", "trial_seed"),
+    ):
         df[col] = trial[k]
     if "ratio" in trial:
         df["ratio"] = trial["ratio"]
@@ -369,7 +418,9 @@ def train_seconds(run_dir) -> float | None:
     if not timing.exists():
         return None
     data = read_json(timing, "training timing")  # act_s and env_s are parts of collect_s
-    return float(sum(data.get(k, 0.0) for k in ("collect_s", "learn_s", "validate_s", "checkpoint_s")))
+    return float(
+        sum(data.get(k, 0.0) for k in ("collect_s", "learn_s", "validate_s", "checkpoint_s"))
+    )
 
 
 def run_trial(trial: dict, progress: bool = False) -> dict:
@@ -455,8 +506,9 @@ def _train(cfg: TrainConfig, run_dir: Path, progress: bool) -> Path | None:
     return policy_file(run_dir)
 
 
-def _evaluate(trial: dict, cfg: TrainConfig, policy_path: Path, level: str, d: Path,
-              progress: bool) -> Path:
+def _evaluate(
+    trial: dict, cfg: TrainConfig, policy_path: Path, level: str, d: Path, progress: bool
+) -> Path:
     """``eval_<level>/episodes.csv``; built in ``eval_<level>.part/`` and renamed."""
     import pandas as pd
 
@@ -504,8 +556,14 @@ def _evaluate(trial: dict, cfg: TrainConfig, policy_path: Path, level: str, d: P
     return final / "episodes.csv"
 
 
-def run_trials(trials: list[dict], *, workers: int = 1, ray: str | None = None,
-               progress: bool = True, trial_progress: bool = False) -> list[dict]:
+def run_trials(
+    trials: list[dict],
+    *,
+    workers: int = 1,
+    ray: str | None = None,
+    progress: bool = True,
+    trial_progress: bool = False,
+) -> list[dict]:
     """Run every trial that has no ``DONE.json``; finished ones are reported as skipped.
     In this process (``workers=1``, no Ray) an interrupted trial stops the grid."""
     from tqdm.auto import tqdm
@@ -521,14 +579,22 @@ def run_trials(trials: list[dict], *, workers: int = 1, ray: str | None = None,
         _check_same_network(trials[0])
     for t in trials:
         if is_done(t):
-            results.append({**read_json(Path(t["dir"]) / "DONE.json", "trial record"), "skipped": True})
+            results.append(
+                {**read_json(Path(t["dir"]) / "DONE.json", "trial record"), "skipped": True}
+            )
         else:
             pending.append(t)
     if workers > 1 and not ray:
         # spawned children inherit it: share the cores instead of oversubscribing them
         os.environ.setdefault("SYMCO_TRIAL_THREADS", str(max(1, (os.cpu_count() or 1) // workers)))
-    bar = tqdm(total=len(trials), initial=len(results), desc="trials", unit="trial",
-               disable=not progress, dynamic_ncols=True)
+    bar = tqdm(
+        total=len(trials),
+        initial=len(results),
+        desc="trials",
+        unit="trial",
+        disable=not progress,
+        dynamic_ncols=True,
+    )
     # libsumo runs one simulation per process: every parallel trial gets a fresh process
     pool = WorkerPool(workers, ray=ray, fresh_process=True)
     try:

@@ -50,7 +50,9 @@ def export_models(out, dest) -> list[Path]:
     episodes = load_episodes(out)
     rows = []
     written = []
-    order = [g for g in GROUP_ORDER if g in chosen] + sorted(g for g in chosen if g not in GROUP_ORDER)
+    order = [g for g in GROUP_ORDER if g in chosen] + sorted(
+        g for g in chosen if g not in GROUP_ORDER
+    )
     for group in order:
         seed, d = chosen[group]
         record = read_json(d / "DONE.json", "trial record")
@@ -59,16 +61,33 @@ def export_models(out, dest) -> list[Path]:
         atomic_write(dst, functools.partial(_copy, src), binary=True)
         written.append(dst)
         mine = episodes[episodes["trial"] == d.name] if not episodes.empty else pd.DataFrame()
-        tests = "; ".join(
-            f"{r['randomness']} {r['C %']:.1f} / {r['MF %']:.1f} ({int(r['episodes'])})"
-            for _, r in results_table(mine).iterrows()) if not mine.empty else "not evaluated"
-        rows.append({"file": f"`{dst.name}`", "trial": f"{group} seed {seed}",
-                     "train episodes": str(record.get("train_episodes")),
-                     "commit": str(record.get("commit", "not recorded")), "test C % / MF %": tests})
-    text = card_text(f"Deployed networks of `{out}`", [
-        "Each group's lowest-seed trial, half precision, with its training config "
-        f"(`symco plot {out} --models {dest}` remakes this folder). Test results: crashed % / "
-        "merge failed % of that seed's test episodes at each randomness level.", "", table(rows)])
+        tests = (
+            "; ".join(
+                f"{r['randomness']} {r['C %']:.1f} / {r['MF %']:.1f} ({int(r['episodes'])})"
+                for _, r in results_table(mine).iterrows()
+            )
+            if not mine.empty
+            else "not evaluated"
+        )
+        rows.append(
+            {
+                "file": f"`{dst.name}`",
+                "trial": f"{group} seed {seed}",
+                "train episodes": str(record.get("train_episodes")),
+                "commit": str(record.get("commit", "not recorded")),
+                "test C % / MF %": tests,
+            }
+        )
+    text = card_text(
+        f"Deployed networks of `{out}`",
+        [
+            "Each group's lowest-seed trial, half precision, with its training config "
+            f"(`symco plot {out} --models {dest}` remakes this folder). Test results: crashed % / "
+            "merge failed % of that seed's test episodes at each randomness level.",
+            "",
+            table(rows),
+        ],
+    )
     written.append(write_text(dest / "README.md", text))
     return written
 

@@ -26,8 +26,14 @@ LEVEL_ORDER = {"low": 0, "medium": 1, "high": 2}
 GROUP_TITLE = {"settings": "setting", "architectures": "network", "svo": "λS/(λC+λE)"}
 # groups in the order the experiments define them (settings: HV then AV, E C S SC;
 # architectures: the paper's networks, then the occupancy grid); others as first seen
-GROUP_ORDER = (*(f"{m}+{s}" for m in ("HV", "AV") for s in ("E", "C", "S", "SC")),
-               "conv3d", "mnih2013", "egorov2016", "toghi2021", "occupancy_mlp")
+GROUP_ORDER = (
+    *(f"{m}+{s}" for m in ("HV", "AV") for s in ("E", "C", "S", "SC")),
+    "conv3d",
+    "mnih2013",
+    "egorov2016",
+    "toghi2021",
+    "occupancy_mlp",
+)
 # the paper's architecture table (Toghi et al. 2021, Table I): network -> level -> (C %, MF %, DT m)
 PAPER_ARCHITECTURES = {
     "conv3d": {"low": (3.3, 0.2, 334), "medium": (2.4, 0.4, 373), "high": (4.8, 1.0, 351)},
@@ -56,7 +62,9 @@ def load_episodes(out) -> pd.DataFrame:
 def results_table(episodes: pd.DataFrame) -> pd.DataFrame:
     """Tidy table: one row per experiment × group × randomness."""
     rows = []
-    for (exp, group, level), g in episodes.groupby(["experiment", "group", "randomness"], sort=False):
+    for (exp, group, level), g in episodes.groupby(
+        ["experiment", "group", "randomness"], sort=False
+    ):
         c = wilson_pct(g["crashed"].astype(float))
         mf = wilson_pct(g["merge_failed"].astype(float))
         dt = mean_ci(g["distance_travelled_m"].astype(float))
@@ -110,19 +118,29 @@ def terms_table(episodes: pd.DataFrame) -> pd.DataFrame:
 
 def terms_markdown(terms: pd.DataFrame) -> str:
     """One markdown table per experiment of :func:`terms_table`."""
-    parts = ["## Reward terms\n\nMean over test episodes of each raw reward term (before the λ "
-             "weights), summed over the episode's steps and averaged over the AVs "
-             "(symco_sumo/reward.py): `egoistic` = speed + collision + lane change + accel change "
-             "+ mission; `cooperative` = the allies' speed utilities and merge reward; `sympathetic` "
-             "= the humans' merge reward and speed utility over distance. An AV is paid "
-             "λE·egoistic + λC·cooperative + λS·sympathetic, but every term is measured in every "
-             "setting, so a row shows what its AVs did to the humans whatever they were paid for. "
-             "Test episodes evaluated before the terms were recorded are left out (a trial copied "
-             "or kept from such a run has no row here); `seeds` and `episodes` say what each row pools."]
+    parts = [
+        "## Reward terms\n\nMean over test episodes of each raw reward term (before the λ "
+        "weights), summed over the episode's steps and averaged over the AVs "
+        "(symco_sumo/reward.py): `egoistic` = speed + collision + lane change + accel change "
+        "+ mission; `cooperative` = the allies' speed utilities and merge reward; `sympathetic` "
+        "= the humans' merge reward and speed utility over distance. An AV is paid "
+        "λE·egoistic + λC·cooperative + λS·sympathetic, but every term is measured in every "
+        "setting, so a row shows what its AVs did to the humans whatever they were paid for. "
+        "Test episodes evaluated before the terms were recorded are left out (a trial copied "
+        "or kept from such a run has no row here); `seeds` and `episodes` say what each row pools."
+    ]
     for exp, t in terms.groupby("experiment", sort=False):
         head = [GROUP_TITLE.get(exp, "group"), "randomness", *RAW_TERMS, "seeds", "episodes"]
-        rows = [[str(r["group"]), r["randomness"], *(f"{r[k]:.2f}" for k in RAW_TERMS),
-                 str(int(r["seeds"])), str(int(r["episodes"]))] for _, r in t.iterrows()]
+        rows = [
+            [
+                str(r["group"]),
+                r["randomness"],
+                *(f"{r[k]:.2f}" for k in RAW_TERMS),
+                str(int(r["seeds"])),
+                str(int(r["episodes"])),
+            ]
+            for _, r in t.iterrows()
+        ]
         parts.append(f"### {exp}\n\n" + md_table(pd.DataFrame(rows, columns=head)))
     return "\n\n".join(parts) + "\n"
 
@@ -132,8 +150,17 @@ def to_markdown(table: pd.DataFrame) -> str:
     parts = []
     for exp, t in table.groupby("experiment", sort=False):
         paper = exp == "architectures"  # the paper's row beside ours
-        head = [GROUP_TITLE.get(exp, "group"), "randomness", "C %", "MF %", "DT m",
-                "C % per seed", "MF % per seed", "seeds", "episodes"] + (["paper C / MF / DT"] if paper else [])
+        head = [
+            GROUP_TITLE.get(exp, "group"),
+            "randomness",
+            "C %",
+            "MF %",
+            "DT m",
+            "C % per seed",
+            "MF % per seed",
+            "seeds",
+            "episodes",
+        ] + (["paper C / MF / DT"] if paper else [])
         rows = []
         for _, r in t.iterrows():
             cells = [str(r["group"]), r["randomness"]]
@@ -141,7 +168,12 @@ def to_markdown(table: pd.DataFrame) -> str:
                 lo, hi = r[f"{name} lo"], r[f"{name} hi"]
                 ci = f" [{lo:{fmt}}, {hi:{fmt}}]" if not (math.isnan(lo) or math.isnan(hi)) else ""
                 cells.append(f"{r[name]:{fmt}}{ci}")
-            cells += [r["C % per seed"], r["MF % per seed"], str(int(r["seeds"])), str(int(r["episodes"]))]
+            cells += [
+                r["C % per seed"],
+                r["MF % per seed"],
+                str(int(r["seeds"])),
+                str(int(r["episodes"])),
+            ]
             if paper:
                 ref = PAPER_ARCHITECTURES.get(str(r["group"]), {}).get(r["randomness"])
                 cells.append(f"{ref[0]:g} / {ref[1]:g} / {ref[2]:g}" if ref else "—")
@@ -178,29 +210,45 @@ def checks_table(out) -> pd.DataFrame:
         if v.empty:
             continue
         rec = read_json(done, "trial record")
-        screened = v["screened"].astype(bool) if "screened" in v else pd.Series(False, index=v.index)
+        screened = (
+            v["screened"].astype(bool) if "screened" in v else pd.Series(False, index=v.index)
+        )
         full = v[~screened]
-        bar = full[(full["crashed"] <= COMPETENT_CRASHED) & (full["merge_failed"] <= COMPETENT_MERGE_FAILED)]
+        bar = full[
+            (full["crashed"] <= COMPETENT_CRASHED)
+            & (full["merge_failed"] <= COMPETENT_MERGE_FAILED)
+        ]
         best = None
         for r in v.assign(screened=screened).to_dict("records"):
             r["score"] = list(validation_score([r]))  # a log row holds its check's means
             if replaces_best(r, best):
                 best = r
         assert best is not None  # v has rows: replaces_best takes the first
-        row = {"trial": done.parent.name, "group": str(rec.get("group")), "checks": len(v), "full checks": len(full),
-               "competent at episode": int(bar["episode"].iloc[0]) if len(bar) else None,
-               "deployed episode": int(best["episode"]), "deployed val C %": 100 * best["crashed"],
-               "deployed val MF %": 100 * best["merge_failed"], "deployed val episodes": int(best["episodes"])}
+        row = {
+            "trial": done.parent.name,
+            "group": str(rec.get("group")),
+            "checks": len(v),
+            "full checks": len(full),
+            "competent at episode": int(bar["episode"].iloc[0]) if len(bar) else None,
+            "deployed episode": int(best["episode"]),
+            "deployed val C %": 100 * best["crashed"],
+            "deployed val MF %": 100 * best["merge_failed"],
+            "deployed val episodes": int(best["episodes"]),
+        }
         train = done.parent / "train" / "train_log.csv"
         if train.exists():  # what the exploring AVs did at the end of training
             tail = pd.read_csv(train).tail(TRAIN_TAIL)
-            row |= {"train last C %": 100 * tail["crashed"].astype(float).mean(),
-                    "train last merged %": 100 * tail["merged"].astype(float).mean()}
+            row |= {
+                "train last C %": 100 * tail["crashed"].astype(float).mean(),
+                "train last merged %": 100 * tail["merged"].astype(float).mean(),
+            }
         low = done.parent / "eval_low" / "episodes.csv"
         if low.exists():
             e = pd.read_csv(low)
-            row |= {"test low C %": 100 * e["crashed"].astype(float).mean(),
-                    "test low MF %": 100 * e["merge_failed"].astype(float).mean()}
+            row |= {
+                "test low C %": 100 * e["crashed"].astype(float).mean(),
+                "test low MF %": 100 * e["merge_failed"].astype(float).mean(),
+            }
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -210,14 +258,18 @@ def checks_markdown(checks: pd.DataFrame) -> str:
     from symco_sumo.training.selection import COMPETENT_CRASHED, COMPETENT_MERGE_FAILED
 
     head = list(checks.columns)
-    lines = ["## Validation checks", "",
-             "Per trial: its validation checks (every 10 episodes; a check stops after 10 episodes "
-             f"when those already fail, else plays 50), the first full check with crashed ≤ "
-             f"{COMPETENT_CRASHED:.0%} and merge failed ≤ {COMPETENT_MERGE_FAILED:.0%} (the learning "
-             "benchmark's bar), the check it deployed (the "
-             "trainer's rule: the lowest crashed + merge failed rate, a full check before a screened "
-             f"one), what its last {TRAIN_TAIL} training episodes did (exploring: crashed, and merged "
-             "before any crash) and its test rates at low randomness (200 episodes).", ""]
+    lines = [
+        "## Validation checks",
+        "",
+        "Per trial: its validation checks (every 10 episodes; a check stops after 10 episodes "
+        f"when those already fail, else plays 50), the first full check with crashed ≤ "
+        f"{COMPETENT_CRASHED:.0%} and merge failed ≤ {COMPETENT_MERGE_FAILED:.0%} (the learning "
+        "benchmark's bar), the check it deployed (the "
+        "trainer's rule: the lowest crashed + merge failed rate, a full check before a screened "
+        f"one), what its last {TRAIN_TAIL} training episodes did (exploring: crashed, and merged "
+        "before any crash) and its test rates at low randomness (200 episodes).",
+        "",
+    ]
 
     def cell(k: str, x) -> str:
         if isinstance(x, float):
@@ -228,7 +280,9 @@ def checks_markdown(checks: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n" + md_table(rows, head) + "\n"
 
 
-PAPER_HOURS = 33.0  # Toghi et al. 2021, Sec. V-B: one 15,000-episode training run on a V100 + Xeon 6126
+PAPER_HOURS = (
+    33.0  # Toghi et al. 2021, Sec. V-B: one 15,000-episode training run on a V100 + Xeon 6126
+)
 PAPER_EPISODES = 15_000
 
 
@@ -244,15 +298,24 @@ def cost_table(out) -> pd.DataFrame:
         train_s = rec.get("train_s")
         if train_s is None:  # trials finished before train_s was recorded
             train_s = train_seconds(done.parent / "train")
-        eval_s = sum(rec["eval_s"].values()) if "eval_s" in rec else (
-            rec["wall_s"] - train_s if train_s is not None else None)  # one-invocation trials
-        rows.append({"trial": done.parent.name, "experiment": rec.get("experiment"), "group": str(rec.get("group")),
-                     "train_episodes": rec.get("train_episodes"),
-                     "train_min": None if train_s is None else train_s / 60,
-                     "eval_min": None if eval_s is None else eval_s / 60,
-                     "finished": rec.get("finished"),
-                     # a finished run of another folder copied in (grid.reuse_trials): no new cost
-                     "reused_from": (rec.get("reused_from") or {}).get("dir")})
+        eval_s = (
+            sum(rec["eval_s"].values())
+            if "eval_s" in rec
+            else (rec["wall_s"] - train_s if train_s is not None else None)
+        )  # one-invocation trials
+        rows.append(
+            {
+                "trial": done.parent.name,
+                "experiment": rec.get("experiment"),
+                "group": str(rec.get("group")),
+                "train_episodes": rec.get("train_episodes"),
+                "train_min": None if train_s is None else train_s / 60,
+                "eval_min": None if eval_s is None else eval_s / 60,
+                "finished": rec.get("finished"),
+                # a finished run of another folder copied in (grid.reuse_trials): no new cost
+                "reused_from": (rec.get("reused_from") or {}).get("dir"),
+            }
+        )
     table = pd.DataFrame(rows)
     if not table.empty:
         table["total_min"] = table["train_min"] + table["eval_min"]
@@ -261,25 +324,39 @@ def cost_table(out) -> pd.DataFrame:
 
 def cost_markdown(cost: pd.DataFrame) -> str:
     """Per-trial minutes, their sum, and the paper's cost for the same episodes."""
-    reused = cost["reused_from"].notna() if "reused_from" in cost else pd.Series(False, index=cost.index)
-    rows = [{"trial": f"{r['trial']}" + (f" (run once, in {r['reused_from']})" if copy else ""),
-             "train episodes": str(r["train_episodes"]), "train min": f"{r['train_min']:.1f}",
-             "eval min": f"{r['eval_min']:.1f}", "total min": f"{r['total_min']:.1f}"}
-            for (_, r), copy in zip(cost.iterrows(), reused, strict=True)]
+    reused = (
+        cost["reused_from"].notna() if "reused_from" in cost else pd.Series(False, index=cost.index)
+    )
+    rows = [
+        {
+            "trial": f"{r['trial']}" + (f" (run once, in {r['reused_from']})" if copy else ""),
+            "train episodes": str(r["train_episodes"]),
+            "train min": f"{r['train_min']:.1f}",
+            "eval min": f"{r['eval_min']:.1f}",
+            "total min": f"{r['total_min']:.1f}",
+        }
+        for (_, r), copy in zip(cost.iterrows(), reused, strict=True)
+    ]
     lines = [md_table(rows, ["trial", "train episodes", "train min", "eval min", "total min"])]
     own = cost[~reused]
     total_h = own["total_min"].sum() / 60
     episodes = own["train_episodes"].sum()
     paper_h = PAPER_HOURS * episodes / PAPER_EPISODES
     if reused.any():
-        lines += ["", f"{int(reused.sum())} trials are the same runs as trials of another folder and were "
-                  "copied from it; the sums below leave them out."]
+        lines += [
+            "",
+            f"{int(reused.sum())} trials are the same runs as trials of another folder and were "
+            "copied from it; the sums below leave them out.",
+        ]
     if own.empty:
         return "\n".join(lines) + "\n"
-    lines += ["", f"{len(own)} trials, {episodes} training episodes: **{total_h:.1f} h** of one core "
-              f"(mean {own['total_min'].mean():.1f} min a trial). At the paper's {PAPER_HOURS:g} h per "
-              f"{PAPER_EPISODES:,} episodes on a V100, the same episodes would take {paper_h:.1f} h; the paper "
-              f"trained {PAPER_EPISODES:,} episodes a run, {PAPER_HOURS:g} h a trial."]
+    lines += [
+        "",
+        f"{len(own)} trials, {episodes} training episodes: **{total_h:.1f} h** of one core "
+        f"(mean {own['total_min'].mean():.1f} min a trial). At the paper's {PAPER_HOURS:g} h per "
+        f"{PAPER_EPISODES:,} episodes on a V100, the same episodes would take {paper_h:.1f} h; the paper "
+        f"trained {PAPER_EPISODES:,} episodes a run, {PAPER_HOURS:g} h a trial.",
+    ]
     return "\n".join(lines) + "\n"
 
 
@@ -294,13 +371,25 @@ def reproduction_cost(dirs) -> pd.DataFrame:
             raise SymcoError(f"{d}: no finished trials (trials/*/DONE.json)")
         own = cost[cost["reused_from"].isna()]
         exp = cost["experiment"].dropna()
-        rows.append({"experiment": str(exp.iloc[0]) if len(exp) else Path(d).name, "folder": str(d),
-                     "trials": len(cost), "trained here": len(own), "training episodes": int(own["train_episodes"].sum()),
-                     "core h": own["total_min"].sum() / 60})
+        rows.append(
+            {
+                "experiment": str(exp.iloc[0]) if len(exp) else Path(d).name,
+                "folder": str(d),
+                "trials": len(cost),
+                "trained here": len(own),
+                "training episodes": int(own["train_episodes"].sum()),
+                "core h": own["total_min"].sum() / 60,
+            }
+        )
     table = pd.DataFrame(rows)
-    total = {"experiment": "all", "folder": "", "trials": table["trials"].sum(),
-             "trained here": table["trained here"].sum(), "training episodes": table["training episodes"].sum(),
-             "core h": table["core h"].sum()}
+    total = {
+        "experiment": "all",
+        "folder": "",
+        "trials": table["trials"].sum(),
+        "trained here": table["trained here"].sum(),
+        "training episodes": table["training episodes"].sum(),
+        "core h": table["core h"].sum(),
+    }
     return pd.concat([table, pd.DataFrame([total])], ignore_index=True)
 
 
@@ -309,15 +398,25 @@ def reproduction_cost_markdown(costs: pd.DataFrame, cores: int = 2) -> str:
     rows = []
     for r in costs.to_dict("records"):
         bold = "**" if r["experiment"] == "all" else ""
-        rows.append({"experiment": f"{bold}{r['experiment']}{bold}", "folder": r["folder"], "trials": str(r["trials"]),
-                     "trained there": str(r["trained here"]), "training episodes": f"{r['training episodes']:,}",
-                     "hours of one core": f"{bold}{r['core h']:.1f}{bold}"})
+        rows.append(
+            {
+                "experiment": f"{bold}{r['experiment']}{bold}",
+                "folder": r["folder"],
+                "trials": str(r["trials"]),
+                "trained there": str(r["trained here"]),
+                "training episodes": f"{r['training episodes']:,}",
+                "hours of one core": f"{bold}{r['core h']:.1f}{bold}",
+            }
+        )
     lines = [md_table(rows)]
     total = costs.iloc[-1]
-    lines += ["", f"{total['trained here']} trainings of {total['trials']} trials: {total['core h']:.1f} h of one core, "
-              f"{total['core h'] / cores:.1f} h of wall time with {cores} trials at a time on a {cores}-core machine. "
-              f"The paper trained {PAPER_EPISODES:,} episodes a trial, {PAPER_HOURS:g} h each on a V100: the same "
-              f"{total['trained here']} trainings would take {PAPER_HOURS * total['trained here']:.0f} h there."]
+    lines += [
+        "",
+        f"{total['trained here']} trainings of {total['trials']} trials: {total['core h']:.1f} h of one core, "
+        f"{total['core h'] / cores:.1f} h of wall time with {cores} trials at a time on a {cores}-core machine. "
+        f"The paper trained {PAPER_EPISODES:,} episodes a trial, {PAPER_HOURS:g} h each on a V100: the same "
+        f"{total['trained here']} trainings would take {PAPER_HOURS * total['trained here']:.0f} h there.",
+    ]
     return "\n".join(lines) + "\n"
 
 
@@ -360,5 +459,15 @@ def write_results(out, *, echo: bool = True) -> pd.DataFrame:
     return table
 
 
-__all__ = ["checks_markdown", "checks_table", "cost_markdown", "cost_table", "load_episodes", "results_table", "terms_markdown", "terms_table",
-           "to_markdown", "write_results"]
+__all__ = [
+    "checks_markdown",
+    "checks_table",
+    "cost_markdown",
+    "cost_table",
+    "load_episodes",
+    "results_table",
+    "terms_markdown",
+    "terms_table",
+    "to_markdown",
+    "write_results",
+]

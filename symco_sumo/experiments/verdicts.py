@@ -60,7 +60,10 @@ def judge_h1(r: dict[str, pd.Series]) -> tuple[str, str]:
     why = "HV+SC against " + ", ".join(f"HV+{k}: MF {mf[k]}, C {crash[k]}" for k in ("C", "E"))
     more_crashes = [k for k, v in crash.items() if v == "clearly higher"]
     if more_crashes:
-        return "does not hold", f"HV+SC crashes clearly more than HV+{' and HV+'.join(more_crashes)}; {why}"
+        return (
+            "does not hold",
+            f"HV+SC crashes clearly more than HV+{' and HV+'.join(more_crashes)}; {why}",
+        )
     if all(v == "clearly lower" for v in mf.values()):
         return "holds", why
     if all(v in ("clearly lower", "lower within CIs") for v in mf.values()):
@@ -74,7 +77,9 @@ def _better(a: pd.Series, b: pd.Series) -> str:
     cmp = [compare(a, b, m) for m in ("C %", "MF %")]
     if "clearly higher" not in cmp and "clearly lower" in cmp:
         return "clearly"
-    if not any(c.startswith("higher") or c == "clearly higher" for c in cmp) and any("lower" in c for c in cmp):
+    if not any(c.startswith("higher") or c == "clearly higher" for c in cmp) and any(
+        "lower" in c for c in cmp
+    ):
         return "within CIs"
     return "no"
 
@@ -85,8 +90,11 @@ def judge_h2(r: dict[str, pd.Series]) -> tuple[str, str]:
     unlike = [m for m in ("MF %", "C %") if compare(c, sc, m).startswith("clearly")]
     better = {k: _better(x, e) for k, x in (("AV+C", c), ("AV+SC", sc))}
     why = "; ".join(f"{k} better than AV+E: {v}" for k, v in better.items())
-    why = (f"AV+C and AV+SC differ clearly in {' and '.join(unlike)}; " if unlike else
-           "AV+C and AV+SC alike (intervals overlap); ") + why
+    why = (
+        f"AV+C and AV+SC differ clearly in {' and '.join(unlike)}; "
+        if unlike
+        else "AV+C and AV+SC alike (intervals overlap); "
+    ) + why
     if not unlike and all(v == "clearly" for v in better.values()):
         return "holds", why
     if not unlike and all(v in ("clearly", "within CIs") for v in better.values()):
@@ -107,8 +115,10 @@ def judge_h3(rows: pd.DataFrame) -> tuple[str, str]:
         return "partly: no sympathy is best", f"{at}, the sweep's smallest ratio"
     # too much altruism must *hurt*: the optimum against the largest ratio, by intervals
     last = rows.iloc[-1]
-    why = (f"{at}, inside the sweep ({ratios[0]:g}–{ratios[-1]:g}); at the largest: {score.iloc[-1]:.1f} "
-           f"(C {compare(best, last, 'C %')}, MF {compare(best, last, 'MF %')} at the optimum)")
+    why = (
+        f"{at}, inside the sweep ({ratios[0]:g}–{ratios[-1]:g}); at the largest: {score.iloc[-1]:.1f} "
+        f"(C {compare(best, last, 'C %')}, MF {compare(best, last, 'MF %')} at the optimum)"
+    )
     better = _better(best, last)
     if better == "clearly":
         return "holds", why
@@ -124,26 +134,50 @@ def verdicts(table: pd.DataFrame, per_seed: dict[int, pd.DataFrame] | None = Non
     out = []
     for level in LEVELS:
         r = _rows(table, "settings", level)
-        for h, groups, judge in (("H1", ("HV+SC", "HV+C", "HV+E"), judge_h1),
-                                 ("H2", ("AV+C", "AV+SC", "AV+E"), judge_h2)):
+        for h, groups, judge in (
+            ("H1", ("HV+SC", "HV+C", "HV+E"), judge_h1),
+            ("H2", ("AV+C", "AV+SC", "AV+E"), judge_h2),
+        ):
             if all(g in r for g in groups):
                 verdict, why = judge(r)
                 cells = {f"{g} {m}": _cell(r[g], m) for g in groups for m in ("MF %", "C %")}
                 seeds = min(int(r[g]["seeds"]) for g in groups)
-                out.append({"hypothesis": h, "randomness": level, "verdict": verdict, "why": why,
-                            "seeds": seeds, **cells})
+                out.append(
+                    {
+                        "hypothesis": h,
+                        "randomness": level,
+                        "verdict": verdict,
+                        "why": why,
+                        "seeds": seeds,
+                        **cells,
+                    }
+                )
         svo = table[(table["experiment"] == "svo") & (table["randomness"] == level)]
         if "ratio" in svo and svo["ratio"].nunique() >= 3:
             verdict, why = judge_h3(svo)
-            out.append({"hypothesis": "H3", "randomness": level, "verdict": verdict, "why": why,
-                        "seeds": int(svo["seeds"].min()),
-                        **{f"{r['ratio']:g} C+MF %": f"{r['C %'] + r['MF %']:.1f}" for _, r in svo.iterrows()}})
+            out.append(
+                {
+                    "hypothesis": "H3",
+                    "randomness": level,
+                    "verdict": verdict,
+                    "why": why,
+                    "seeds": int(svo["seeds"].min()),
+                    **{
+                        f"{r['ratio']:g} C+MF %": f"{r['C %'] + r['MF %']:.1f}"
+                        for _, r in svo.iterrows()
+                    },
+                }
+            )
     if per_seed:  # each seed's own verdicts, where its episodes cover the groups compared
-        by_seed = {seed: {(v["hypothesis"], v["randomness"]): v["verdict"] for v in verdicts(t)}
-                   for seed, t in sorted(per_seed.items())}
+        by_seed = {
+            seed: {(v["hypothesis"], v["randomness"]): v["verdict"] for v in verdicts(t)}
+            for seed, t in sorted(per_seed.items())
+        }
         for row in out:
             key = (row["hypothesis"], row["randomness"])
-            row["per seed"] = " · ".join(f"s{seed} {v[key]}" for seed, v in by_seed.items() if key in v)
+            row["per seed"] = " · ".join(
+                f"s{seed} {v[key]}" for seed, v in by_seed.items() if key in v
+            )
     return out
 
 
@@ -152,17 +186,37 @@ def verdicts_markdown(table: pd.DataFrame, per_seed: dict[int, pd.DataFrame] | N
     rows = verdicts(table, per_seed)
     if not rows:
         return ""
-    parts = ["## Verdicts", "", "Intervals are 95 % over all test episodes of all seeds; "
-             "'clearly' means the intervals do not overlap (symco_sumo/experiments/verdicts.py). "
-             "`per seed`: the same rules on each training seed's episodes alone (seeds differ more "
-             "than the pooled intervals say)."]
+    parts = [
+        "## Verdicts",
+        "",
+        "Intervals are 95 % over all test episodes of all seeds; "
+        "'clearly' means the intervals do not overlap (symco_sumo/experiments/verdicts.py). "
+        "`per seed`: the same rules on each training seed's episodes alone (seeds differ more "
+        "than the pooled intervals say).",
+    ]
     for h in ("H1", "H2", "H3"):
         hrows = [r for r in rows if r["hypothesis"] == h]
         if not hrows:
             continue
-        cols = [k for k in hrows[0] if k not in ("hypothesis", "randomness", "verdict", "why", "seeds", "per seed")]
-        head = ["randomness", "verdict", *cols, "seeds", *(["per seed"] if "per seed" in hrows[0] else []), "why"]
-        parts += ["", f"### {h}", "", md_table([{k: str(r.get(k, "")) for k in head} for r in hrows], head)]
+        cols = [
+            k
+            for k in hrows[0]
+            if k not in ("hypothesis", "randomness", "verdict", "why", "seeds", "per seed")
+        ]
+        head = [
+            "randomness",
+            "verdict",
+            *cols,
+            "seeds",
+            *(["per seed"] if "per seed" in hrows[0] else []),
+            "why",
+        ]
+        parts += [
+            "",
+            f"### {h}",
+            "",
+            md_table([{k: str(r.get(k, "")) for k in head} for r in hrows], head),
+        ]
     return "\n".join(parts) + "\n"
 
 

@@ -153,7 +153,9 @@ class VelocityMapConfig:
         if not isinstance(self.speed_channel, bool):
             raise ConfigError(f"speed_channel must be a bool, actual value: {self.speed_channel!r}")
         _check_positive("speed_range_mps", self.speed_range_mps)
-        if not (isinstance(self.ramp_layout_value, numbers.Real) and 0.0 < self.ramp_layout_value <= 1.0):
+        if not (
+            isinstance(self.ramp_layout_value, numbers.Real) and 0.0 < self.ramp_layout_value <= 1.0
+        ):
             raise ConfigError(
                 f"ramp_layout_value must lie in (0, 1], actual value: {self.ramp_layout_value!r}"
             )
@@ -405,7 +407,9 @@ def observation_config(kind: str, preset: str | None = None, **fields: Any) -> O
     known = {f.name for f in dataclasses.fields(cls)}
     unknown = sorted(set(fields) - known)
     if unknown:
-        raise ConfigError(f"{cls.__name__}: unknown fields {unknown}; expected some of {sorted(known)}")
+        raise ConfigError(
+            f"{cls.__name__}: unknown fields {unknown}; expected some of {sorted(known)}"
+        )
     if preset is None:
         return cls(**fields)
     if cls is not VelocityMapConfig or preset not in VELOCITY_MAP_PRESETS:

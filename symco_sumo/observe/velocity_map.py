@@ -375,15 +375,29 @@ class VelocityMapRasterizer:
                 j = int(egos[a])
                 out[a, MISSION_CHANNEL, lo[0, a, j] : hi[0, a, j], lo[1, a, j] : hi[1, a, j]] = 1.0
 
-    def _draw_speeds(self, snap: Snapshot, out: np.ndarray, a_idx: np.ndarray, j_idx: np.ndarray,
-                     lo: np.ndarray, hi: np.ndarray) -> None:
+    def _draw_speeds(
+        self,
+        snap: Snapshot,
+        out: np.ndarray,
+        a_idx: np.ndarray,
+        j_idx: np.ndarray,
+        lo: np.ndarray,
+        hi: np.ndarray,
+    ) -> None:
         """The speed channel: the drawn vehicles (egos ``a_idx``, rows ``j_idx``) again,
         each with its own speed over ``speed_range_mps``, raised to the vehicle floor."""
-        speed = np.minimum(np.maximum(snap.v_s / self.config.speed_range_mps, self.config.vehicle_floor), 1.0)
+        speed = np.minimum(
+            np.maximum(snap.v_s / self.config.speed_range_mps, self.config.vehicle_floor), 1.0
+        )
         c = self._speed_channel
         for a, j, i0, i1, k0, k1 in zip(
-            a_idx.tolist(), j_idx.tolist(), lo[0, a_idx, j_idx].tolist(), hi[0, a_idx, j_idx].tolist(),
-            lo[1, a_idx, j_idx].tolist(), hi[1, a_idx, j_idx].tolist(), strict=True,
+            a_idx.tolist(),
+            j_idx.tolist(),
+            lo[0, a_idx, j_idx].tolist(),
+            hi[0, a_idx, j_idx].tolist(),
+            lo[1, a_idx, j_idx].tolist(),
+            hi[1, a_idx, j_idx].tolist(),
+            strict=True,
         ):
             view = out[a, c, i0:i1, k0:k1]
             np.maximum(view, speed[j], out=view)

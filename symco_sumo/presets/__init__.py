@@ -84,4 +84,3 @@ def resolve_changes(data: dict[str, Any], where: str) -> dict[str, Any]:
         else:
             merged[key] = value
     return merged
-

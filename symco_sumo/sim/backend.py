@@ -89,12 +89,24 @@ class SumoBackend:
     levels ``speed_levels_mps`` they move between.
     """
 
-    def __init__(self, info: NetworkInfo, *, vtypes: Path, step_length_s: float = 0.1,
-                 backend: str = "libsumo", gui: bool = False, extra_routes: Path | None = None,
-                 fcd_period_s: float = 0.1, reader: str = "auto",
-                 speed_levels_mps: tuple[float, ...] = (15.0, 25.0, 35.0), hold_s: float = 1.0):
+    def __init__(
+        self,
+        info: NetworkInfo,
+        *,
+        vtypes: Path,
+        step_length_s: float = 0.1,
+        backend: str = "libsumo",
+        gui: bool = False,
+        extra_routes: Path | None = None,
+        fcd_period_s: float = 0.1,
+        reader: str = "auto",
+        speed_levels_mps: tuple[float, ...] = (15.0, 25.0, 35.0),
+        hold_s: float = 1.0,
+    ):
         self.info = info
-        self.controller = Controller(tuple(speed_levels_mps), frozenset(info.dead_end_lanes), hold_s=hold_s)
+        self.controller = Controller(
+            tuple(speed_levels_mps), frozenset(info.dead_end_lanes), hold_s=hold_s
+        )
         self.vtypes = Path(vtypes)
         self.step_length_s = step_length_s
         self.backend = backend
@@ -127,8 +139,16 @@ class SumoBackend:
         self._mod = _sumo_module(backend)
         m = self._mod if backend == "libsumo" else self._mod.constants
         self._const = m
-        self._vars = (m.VAR_POSITION, m.VAR_ANGLE, m.VAR_SPEED, m.VAR_ACCELERATION,
-                      m.VAR_LANE_ID, m.VAR_LANE_INDEX, m.VAR_DISTANCE, m.VAR_TYPE)
+        self._vars = (
+            m.VAR_POSITION,
+            m.VAR_ANGLE,
+            m.VAR_SPEED,
+            m.VAR_ACCELERATION,
+            m.VAR_LANE_ID,
+            m.VAR_LANE_INDEX,
+            m.VAR_DISTANCE,
+            m.VAR_TYPE,
+        )
         # "auto": getter calls in process (libsumo), one subscription over a socket (traci)
         if self._reader_auto:
             self.reader = "calls" if backend == "libsumo" else "subscription"
@@ -145,7 +165,9 @@ class SumoBackend:
                 "libsumo runs one simulation per process and one is already open here: this "
                 "environment runs SUMO over TraCI instead (the same episodes, slower per step); for "
                 "speed give each environment its own process (SubprocVecEnv, AsyncVectorEnv)",
-                RuntimeWarning, stacklevel=4)
+                RuntimeWarning,
+                stacklevel=4,
+            )
             _FELL_BACK.append(True)
         self._set_module("traci")
 
@@ -165,32 +187,60 @@ class SumoBackend:
     def _args(self, seed: int, routes: Path, fcd_path: Path | None) -> list[str]:
         route_files = [str(routes)] + ([str(self.extra_routes)] if self.extra_routes else [])
         args = [
-            "-n", str(self.info.net_path),
-            "-a", str(self.vtypes),
-            "-r", ",".join(route_files),
-            "--step-length", f"{self.step_length_s}",
-            "--seed", str(int(seed)),
-            "--begin", "0",
+            "-n",
+            str(self.info.net_path),
+            "-a",
+            str(self.vtypes),
+            "-r",
+            ",".join(route_files),
+            "--step-length",
+            f"{self.step_length_s}",
+            "--seed",
+            str(int(seed)),
+            "--begin",
+            "0",
             # A stuck mission vehicle must stay stuck (merge failed), not teleport away.
-            "--time-to-teleport", "-1",
+            "--time-to-teleport",
+            "-1",
             # Physical contact ends an episode: report it, keep vehicles in place.
-            "--collision.action", "warn",
-            "--collision.check-junctions", "true",
-            "--collision.mingap-factor", "0",
-            "--no-step-log", "true",
-            "--no-warnings", "true",
-            "--duration-log.disable", "true",
-            "--xml-validation", "never",
+            "--collision.action",
+            "warn",
+            "--collision.check-junctions",
+            "true",
+            "--collision.mingap-factor",
+            "0",
+            "--no-step-log",
+            "true",
+            "--no-warnings",
+            "true",
+            "--duration-log.disable",
+            "true",
+            "--xml-validation",
+            "never",
         ]
         if fcd_path is not None:
-            args += ["--fcd-output", str(fcd_path), "--device.fcd.period", f"{self.fcd_period_s}",
-                     "--fcd-output.acceleration", "true"]
-            tabular = next((f for f in ("csv", "parquet") if fcd_path.name.split(".")[1:2] == [f]), None)
+            args += [
+                "--fcd-output",
+                str(fcd_path),
+                "--device.fcd.period",
+                f"{self.fcd_period_s}",
+                "--fcd-output.acceleration",
+                "true",
+            ]
+            tabular = next(
+                (f for f in ("csv", "parquet") if fcd_path.name.split(".")[1:2] == [f]), None
+            )
             if tabular:
                 # SUMO's tabular output (SUMO 1.24+; the file's own suffix is .part): columns
                 # named as the XML attributes (time, id, x, ...), comma-separated
-                args += ["--output.format", tabular, "--output.column-header", "plain",
-                         "--output.column-separator", ","]
+                args += [
+                    "--output.format",
+                    tabular,
+                    "--output.column-header",
+                    "plain",
+                    "--output.column-separator",
+                    ",",
+                ]
         return args
 
     def reset(self, seed: int, routes: Path, fcd_path: Path | None = None) -> None:
@@ -205,7 +255,9 @@ class SumoBackend:
             raise
         except Exception as exc:
             self.close()
-            raise SimulationError(f"SUMO could not load {self.info.net_path} with {routes}: {exc}") from None
+            raise SimulationError(
+                f"SUMO could not load {self.info.net_path} with {routes}: {exc}"
+            ) from None
         self._static_ids = None
         self._type_cache.clear()
         self._vtype.clear()
@@ -275,8 +327,12 @@ class SumoBackend:
             row = snap.ids.index(vid)
             level = ctl.states[vid].level
             snap.speed_level[row] = level
-            (snap.can_change_left[row], snap.can_change_right[row], snap.speed_level_top[row],
-             snap.speed_limit_mps[row]) = self._options(vid, self.conn.vehicle.getLaneID(vid))
+            (
+                snap.can_change_left[row],
+                snap.can_change_right[row],
+                snap.speed_level_top[row],
+                snap.speed_limit_mps[row],
+            ) = self._options(vid, self.conn.vehicle.getLaneID(vid))
             snap.target_speed_mps[row] = min(ctl.speed_levels_mps[level], snap.speed_limit_mps[row])
 
     def _options(self, vid: str, lane_id: str) -> tuple[bool, bool, int, float]:
@@ -334,8 +390,14 @@ class SumoBackend:
         network) for the single SUMO step that ends at ``t_end``: SUMO then collects the
         vehicle variables only when the policy reads them, not on the 9 steps between."""
         half = 0.5 * self.step_length_s
-        self.conn.junction.subscribeContext(self._anchor, self._const.CMD_GET_VEHICLE_VARIABLE,
-                                            self._ctx_range, self._vars, t_end - half, t_end + half)
+        self.conn.junction.subscribeContext(
+            self._anchor,
+            self._const.CMD_GET_VEHICLE_VARIABLE,
+            self._ctx_range,
+            self._vars,
+            t_end - half,
+            t_end + half,
+        )
 
     def _read_calls(self) -> dict:
         """The subscribed variables by one getter call each, as a subscription-results dict
@@ -343,11 +405,19 @@ class SumoBackend:
         the subscribed step)."""
         v = self.conn.vehicle
         m = self._const
-        return {vid: {m.VAR_POSITION: v.getPosition(vid), m.VAR_ANGLE: v.getAngle(vid),
-                      m.VAR_SPEED: v.getSpeed(vid), m.VAR_ACCELERATION: v.getAcceleration(vid),
-                      m.VAR_LANE_ID: v.getLaneID(vid), m.VAR_LANE_INDEX: v.getLaneIndex(vid),
-                      m.VAR_DISTANCE: v.getDistance(vid), m.VAR_TYPE: v.getTypeID(vid)}
-                for vid in v.getIDList()}
+        return {
+            vid: {
+                m.VAR_POSITION: v.getPosition(vid),
+                m.VAR_ANGLE: v.getAngle(vid),
+                m.VAR_SPEED: v.getSpeed(vid),
+                m.VAR_ACCELERATION: v.getAcceleration(vid),
+                m.VAR_LANE_ID: v.getLaneID(vid),
+                m.VAR_LANE_INDEX: v.getLaneIndex(vid),
+                m.VAR_DISTANCE: v.getDistance(vid),
+                m.VAR_TYPE: v.getTypeID(vid),
+            }
+            for vid in v.getIDList()
+        }
 
     def _columns(self):
         """(ids, position (N, 2), angle, speed, acceleration, lane ids, lane index, odometer)
@@ -359,13 +429,16 @@ class SumoBackend:
             v = c.vehicle
             ids = v.getIDList()
             n = len(ids)
-            return (ids, np.array([v.getPosition(x) for x in ids], float).reshape(n, 2),
-                    np.array([v.getAngle(x) for x in ids], float).reshape(n),
-                    np.array([v.getSpeed(x) for x in ids], float).reshape(n),
-                    np.array([v.getAcceleration(x) for x in ids], float).reshape(n),
-                    [v.getLaneID(x) for x in ids],
-                    np.array([v.getLaneIndex(x) for x in ids], np.int16).reshape(n),
-                    [v.getDistance(x) for x in ids])
+            return (
+                ids,
+                np.array([v.getPosition(x) for x in ids], float).reshape(n, 2),
+                np.array([v.getAngle(x) for x in ids], float).reshape(n),
+                np.array([v.getSpeed(x) for x in ids], float).reshape(n),
+                np.array([v.getAcceleration(x) for x in ids], float).reshape(n),
+                [v.getLaneID(x) for x in ids],
+                np.array([v.getLaneIndex(x) for x in ids], np.int16).reshape(n),
+                [v.getDistance(x) for x in ids],
+            )
         m = self._const
         if self._armed:
             results = c.junction.getContextSubscriptionResults(self._anchor)
@@ -376,20 +449,28 @@ class SumoBackend:
         vals = list(results.values())
         for vid, r in zip(ids, vals, strict=True):  # the type comes with the subscription
             self._vtype.setdefault(vid, r[m.VAR_TYPE])
-        return (ids, np.array([r[m.VAR_POSITION] for r in vals], float).reshape(n, 2),
-                np.fromiter((r[m.VAR_ANGLE] for r in vals), float, n),
-                np.fromiter((r[m.VAR_SPEED] for r in vals), float, n),
-                np.fromiter((r[m.VAR_ACCELERATION] for r in vals), float, n),
-                [r[m.VAR_LANE_ID] for r in vals],
-                np.fromiter((r[m.VAR_LANE_INDEX] for r in vals), np.int16, n),
-                [r[m.VAR_DISTANCE] for r in vals])
+        return (
+            ids,
+            np.array([r[m.VAR_POSITION] for r in vals], float).reshape(n, 2),
+            np.fromiter((r[m.VAR_ANGLE] for r in vals), float, n),
+            np.fromiter((r[m.VAR_SPEED] for r in vals), float, n),
+            np.fromiter((r[m.VAR_ACCELERATION] for r in vals), float, n),
+            [r[m.VAR_LANE_ID] for r in vals],
+            np.fromiter((r[m.VAR_LANE_INDEX] for r in vals), np.int16, n),
+            [r[m.VAR_DISTANCE] for r in vals],
+        )
 
     def _type_info(self, vtype: str) -> tuple:
         info = self._type_cache.get(vtype)
         if info is None:
             vt = self.conn.vehicletype
-            info = self._type_cache[vtype] = (_role(vtype), vt.getLength(vtype), vt.getWidth(vtype),
-                                              vt.getAccel(vtype), vt.getDecel(vtype))
+            info = self._type_cache[vtype] = (
+                _role(vtype),
+                vt.getLength(vtype),
+                vt.getWidth(vtype),
+                vt.getAccel(vtype),
+                vt.getDecel(vtype),
+            )
         return info
 
     def snapshot(self) -> Snapshot:
@@ -406,8 +487,9 @@ class SumoBackend:
         main_lanes = self.info.main_lanes_downstream
         on_main = np.fromiter((lane in main_lanes for lane in lanes), bool, n)
         last_accel = self._last_accel
-        prev_accel = np.fromiter((last_accel.get(vid, a) for vid, a in zip(ids, accel.tolist(), strict=True)),
-                                 float, n)
+        prev_accel = np.fromiter(
+            (last_accel.get(vid, a) for vid, a in zip(ids, accel.tolist(), strict=True)), float, n
+        )
         self._last_accel = dict(zip(ids, accel.tolist(), strict=True))
         states = self.controller.states
         levels_mps = self.controller.speed_levels_mps
@@ -427,11 +509,13 @@ class SumoBackend:
                 if vid not in vtype:
                     vtype[vid] = self.conn.vehicle.getTypeID(vid)
             static = [self._type_info(vtype[vid]) for vid in ids]
-            self._static_cols = (np.array([s[0] for s in static], np.int8).reshape(n),
-                                 np.array([s[1] for s in static], float).reshape(n),
-                                 np.array([s[2] for s in static], float).reshape(n),
-                                 np.array([s[3] for s in static], float).reshape(n),
-                                 np.array([s[4] for s in static], float).reshape(n))
+            self._static_cols = (
+                np.array([s[0] for s in static], np.int8).reshape(n),
+                np.array([s[1] for s in static], float).reshape(n),
+                np.array([s[2] for s in static], float).reshape(n),
+                np.array([s[3] for s in static], float).reshape(n),
+                np.array([s[4] for s in static], float).reshape(n),
+            )
             self._static_ids = ids
             mission_rows = np.flatnonzero(self._static_cols[0] == MISSION)
             self._mission_row = int(mission_rows[0]) if len(mission_rows) else None
@@ -446,20 +530,44 @@ class SumoBackend:
         else:
             s = d = road_angle = np.empty(0)
         rel = (heading_world - road_angle + math.pi) % (2 * math.pi) - math.pi
-        collided = (np.fromiter((vid in self._collided for vid in ids), bool, n) if self._collided
-                    else np.zeros(n, bool))
+        collided = (
+            np.fromiter((vid in self._collided for vid in ids), bool, n)
+            if self._collided
+            else np.zeros(n, bool)
+        )
         mission_present = self._mission_row is not None
         merged = bool(mission_present and on_main[self._mission_row])
         snap = Snapshot(
-            time_s=now, ids=ids, role=role, x=cx, y=cy, s=s, d=d, speed=speed,
-            v_s=speed * np.cos(rel), v_d=speed * np.sin(rel), heading=rel, accel=accel,
-            length=length.copy(), width=width.copy(),
-            max_accel_mps2=max_accel.copy(), max_decel_mps2=max_decel.copy(), on_main=on_main, lane_index=lane_index,
-            collided=collided, odometer_m=np.array(odometer, float).reshape(n), prev_accel=prev_accel,
-            speed_level=speed_level, target_speed_mps=target, lane_changed=changed,
-            can_change_left=can_left, can_change_right=can_right, speed_level_top=top,
+            time_s=now,
+            ids=ids,
+            role=role,
+            x=cx,
+            y=cy,
+            s=s,
+            d=d,
+            speed=speed,
+            v_s=speed * np.cos(rel),
+            v_d=speed * np.sin(rel),
+            heading=rel,
+            accel=accel,
+            length=length.copy(),
+            width=width.copy(),
+            max_accel_mps2=max_accel.copy(),
+            max_decel_mps2=max_decel.copy(),
+            on_main=on_main,
+            lane_index=lane_index,
+            collided=collided,
+            odometer_m=np.array(odometer, float).reshape(n),
+            prev_accel=prev_accel,
+            speed_level=speed_level,
+            target_speed_mps=target,
+            lane_changed=changed,
+            can_change_left=can_left,
+            can_change_right=can_right,
+            speed_level_top=top,
             speed_limit_mps=limit,
-            mission_merged=merged, mission_present=mission_present,
+            mission_merged=merged,
+            mission_present=mission_present,
         )
         self._last_snapshot = snap
         return snap

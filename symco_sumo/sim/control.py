@@ -44,12 +44,15 @@ def check_action(vid: str, action) -> int:
     meta-actions ``0 .. N_ACTIONS-1``."""
     scalar = bool(np.isscalar(action))  # a plain bool: numpy's TypeGuard narrows too far for int()
     if not (scalar and float(action) == int(action) and 0 <= int(action) < N_ACTIONS):
-        raise ValueError(f"actions[{vid!r}]: expected an integer in 0..{N_ACTIONS - 1}, got {action!r}")
+        raise ValueError(
+            f"actions[{vid!r}]: expected an integer in 0..{N_ACTIONS - 1}, got {action!r}"
+        )
     return int(action)
 
 
-def lane_change_target(lane_id: str, lane_count: int, dead_end_lanes: frozenset[str],
-                       action: int) -> int | None:
+def lane_change_target(
+    lane_id: str, lane_count: int, dead_end_lanes: frozenset[str], action: int
+) -> int | None:
     """The lane index a ``LANE_LEFT`` / ``LANE_RIGHT`` request from ``lane_id`` goes to,
     or None when it is no change: inside a junction (``:`` lanes), past the edge's
     ``lane_count`` lanes, or into a lane that ends (``dead_end_lanes``)."""
@@ -93,7 +96,10 @@ class Controller:
         """Switch off SUMO's safety checks for ``vid`` and hold its current speed level."""
         conn.vehicle.setSpeedMode(vid, AV_SPEED_MODE)
         conn.vehicle.setLaneChangeMode(vid, AV_LANE_CHANGE_MODE)
-        level = min(range(len(self.speed_levels_mps)), key=lambda i: abs(self.speed_levels_mps[i] - speed_mps))
+        level = min(
+            range(len(self.speed_levels_mps)),
+            key=lambda i: abs(self.speed_levels_mps[i] - speed_mps),
+        )
         limit = conn.vehicle.getAllowedSpeed(vid)
         self.states[vid] = AVState(min(level, self.top_level(limit)))
         self._send(conn, vid, self.states[vid], limit)
@@ -148,15 +154,23 @@ class Controller:
         None for no change (:func:`lane_change_target`); read from SUMO once per lane."""
         targets = self._targets.get(lane_id)
         if targets is None:
-            count = 0 if not lane_id or lane_id.startswith(":") else \
-                conn.edge.getLaneNumber(lane_id.rpartition("_")[0])
-            left, right = (lane_change_target(lane_id, count, self.dead_end_lanes, a) for a in (LANE_LEFT, LANE_RIGHT))
+            count = (
+                0
+                if not lane_id or lane_id.startswith(":")
+                else conn.edge.getLaneNumber(lane_id.rpartition("_")[0])
+            )
+            left, right = (
+                lane_change_target(lane_id, count, self.dead_end_lanes, a)
+                for a in (LANE_LEFT, LANE_RIGHT)
+            )
             targets = self._targets[lane_id] = (left, right)
         return targets
 
     def _change_lane(self, conn, vid: str, st: AVState, action: int) -> None:
         """Request a change one lane left or right, when there is a lane to go to."""
-        target = self.lane_targets(conn, conn.vehicle.getLaneID(vid))[0 if action == LANE_LEFT else 1]
+        target = self.lane_targets(conn, conn.vehicle.getLaneID(vid))[
+            0 if action == LANE_LEFT else 1
+        ]
         if target is None:
             return
         conn.vehicle.changeLane(vid, target, self.hold_s)

@@ -16,8 +16,14 @@ def _edges(net, ids) -> list[dict]:
     out = []
     for eid in ids:
         e = net.getEdge(eid)
-        out.append({"edge": eid, "lanes": e.getLaneNumber(), "length_m": round(e.getLength(), 1),
-                    "speed_limit_mps": round(e.getSpeed(), 2)})
+        out.append(
+            {
+                "edge": eid,
+                "lanes": e.getLaneNumber(),
+                "length_m": round(e.getLength(), 1),
+                "speed_limit_mps": round(e.getSpeed(), 2),
+            }
+        )
     return out
 
 
@@ -27,8 +33,12 @@ def describe_network(info: NetworkInfo) -> dict:
     import sumolib  # imported here: the pure packages must not need SUMO
 
     net = sumolib.net.readNet(str(info.net_path), withInternal=False)
-    ramps = [dataclasses.asdict(r) if dataclasses.is_dataclass(r) and not isinstance(r, type) else dict(r)
-             for r in getattr(info, "on_ramps", ())]
+    ramps = [
+        dataclasses.asdict(r)
+        if dataclasses.is_dataclass(r) and not isinstance(r, type)
+        else dict(r)
+        for r in getattr(info, "on_ramps", ())
+    ]
     main = _edges(net, info.main_route)
     ramp = _edges(net, info.ramp_route)
     return {

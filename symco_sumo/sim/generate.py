@@ -98,12 +98,18 @@ RANGES: dict[str, tuple[float, float]] = {
 STRAIGHT_SHARE = 1.0 / 3.0
 
 _NETCONVERT_OPTIONS = (  # scripts/build_networks.py
-    "--no-turnarounds", "true",
-    "--offset.disable-normalization", "true",
-    "--no-internal-links", "false",  # keep the acceleration lane's end a dead end, junctions drawn
-    "--junctions.corner-detail", "0",
-    "--output.street-names", "false",
-    "--no-warnings", "true",
+    "--no-turnarounds",
+    "true",
+    "--offset.disable-normalization",
+    "true",
+    "--no-internal-links",
+    "false",  # keep the acceleration lane's end a dead end, junctions drawn
+    "--junctions.corner-detail",
+    "0",
+    "--output.street-names",
+    "false",
+    "--no-warnings",
+    "true",
 )
 
 
@@ -132,31 +138,52 @@ class MergeSpec:
     lane_width_m: float = 4.0  # [m] every lane
     before_m: float = 220.0  # [m] main road from its start to the merge point
     after_m: float = 1100.0  # [m] main road after the acceleration lane's end node
-    id_style: str = "plain"  # "plain" (main_in, ramp, ...) | "osm" (A12_north.2, -4711#0, ramp:exit-9, ...)
+    id_style: str = (
+        "plain"  # "plain" (main_in, ramp, ...) | "osm" (A12_north.2, -4711#0, ramp:exit-9, ...)
+    )
     id_number: int = 4711  # the number the "osm" ids are built from (ignored by "plain")
 
     def __post_init__(self):
         for name in ("main_lanes", "ramp_lanes", "id_number"):
             _in_range(name, getattr(self, name), integer=True)
-        for name in ("accel_lane_m", "ramp_angle_deg", "ramp_curve_m", "ramp_length_m", "main_speed_kmh",
-                     "ramp_speed_kmh", "lane_width_m", "before_m", "after_m"):
+        for name in (
+            "accel_lane_m",
+            "ramp_angle_deg",
+            "ramp_curve_m",
+            "ramp_length_m",
+            "main_speed_kmh",
+            "ramp_speed_kmh",
+            "lane_width_m",
+            "before_m",
+            "after_m",
+        ):
             _in_range(name, getattr(self, name))
         if self.main_radius_m is not None:
             _in_range("main_radius_m", self.main_radius_m)
         if self.main_turn not in TURNS:
-            raise ConfigError(f"MergeSpec.main_turn: expected one of {', '.join(TURNS)}, got {self.main_turn!r}")
+            raise ConfigError(
+                f"MergeSpec.main_turn: expected one of {', '.join(TURNS)}, got {self.main_turn!r}"
+            )
         if self.id_style not in ID_STYLES:
-            raise ConfigError(f"MergeSpec.id_style: expected one of {', '.join(ID_STYLES)}, got {self.id_style!r}")
+            raise ConfigError(
+                f"MergeSpec.id_style: expected one of {', '.join(ID_STYLES)}, got {self.id_style!r}"
+            )
         if self.ramp_curve_m > self.ramp_length_m:
-            raise ConfigError(f"MergeSpec.ramp_curve_m: expected <= ramp_length_m ({self.ramp_length_m:g} m), "
-                              f"got {self.ramp_curve_m:g}")
+            raise ConfigError(
+                f"MergeSpec.ramp_curve_m: expected <= ramp_length_m ({self.ramp_length_m:g} m), "
+                f"got {self.ramp_curve_m:g}"
+            )
         if self.ramp_speed_kmh > self.main_speed_kmh:
-            raise ConfigError(f"MergeSpec.ramp_speed_kmh: expected <= main_speed_kmh ({self.main_speed_kmh:g} km/h), "
-                              f"got {self.ramp_speed_kmh:g}")
+            raise ConfigError(
+                f"MergeSpec.ramp_speed_kmh: expected <= main_speed_kmh ({self.main_speed_kmh:g} km/h), "
+                f"got {self.ramp_speed_kmh:g}"
+            )
         # plain numbers in spec.json and the CSV (numpy scalars from sample() included)
         for f in dataclasses.fields(self):
             value = getattr(self, f.name)
-            if isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool):
+            if isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(
+                value, bool
+            ):
                 cast = int if f.name in ("main_lanes", "ramp_lanes", "id_number") else float
                 object.__setattr__(self, f.name, cast(value))
 
@@ -193,17 +220,33 @@ class MergeSpec:
         turn = TURNS[int(rng.integers(0, 2))]
         main_lo, main_hi = (int(v // 10) for v in r["main_speed_kmh"])
         main_kmh = 10.0 * int(rng.integers(main_lo, main_hi + 1))
-        ramp_lo, ramp_hi = int(r["ramp_speed_kmh"][0] // 10), int(min(r["ramp_speed_kmh"][1], main_kmh) // 10)
+        ramp_lo, ramp_hi = (
+            int(r["ramp_speed_kmh"][0] // 10),
+            int(min(r["ramp_speed_kmh"][1], main_kmh) // 10),
+        )
         ramp_kmh = 10.0 * int(rng.integers(ramp_lo, ramp_hi + 1))
         width = uniform("lane_width_m", 2)
         before = uniform("before_m", 1)
         after = uniform("after_m", 1)
         style = ID_STYLES[int(rng.integers(0, len(ID_STYLES)))]
         number = integer("id_number")
-        return cls(main_lanes=main_lanes, ramp_lanes=ramp_lanes, accel_lane_m=accel, ramp_angle_deg=angle,
-                   ramp_curve_m=curve, ramp_length_m=ramp_len, main_radius_m=None if straight else radius,
-                   main_turn=turn, main_speed_kmh=main_kmh, ramp_speed_kmh=ramp_kmh, lane_width_m=width,
-                   before_m=before, after_m=after, id_style=style, id_number=number)
+        return cls(
+            main_lanes=main_lanes,
+            ramp_lanes=ramp_lanes,
+            accel_lane_m=accel,
+            ramp_angle_deg=angle,
+            ramp_curve_m=curve,
+            ramp_length_m=ramp_len,
+            main_radius_m=None if straight else radius,
+            main_turn=turn,
+            main_speed_kmh=main_kmh,
+            ramp_speed_kmh=ramp_kmh,
+            lane_width_m=width,
+            before_m=before,
+            after_m=after,
+            id_style=style,
+            id_number=number,
+        )
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -214,17 +257,25 @@ class MergeSpec:
         known = {f.name for f in dataclasses.fields(cls)}
         unknown = sorted(set(data) - known)
         if unknown:
-            raise ConfigError(f"MergeSpec: unknown fields {unknown}; expected some of {sorted(known)}")
+            raise ConfigError(
+                f"MergeSpec: unknown fields {unknown}; expected some of {sorted(known)}"
+            )
         return cls(**data)
 
     def summary(self) -> str:
         """One line: lanes, speeds, lengths, curves, ids."""
-        road = "straight" if self.main_radius_m is None else f"{self.main_turn} R {self.main_radius_m:.0f} m"
-        return (f"main {self.main_lanes} lane(s) {self.main_speed_kmh:.0f} km/h {road}, "
-                f"ramp {self.ramp_lanes} lane(s) {self.ramp_speed_kmh:.0f} km/h {self.ramp_length_m:.0f} m "
-                f"({self.ramp_angle_deg:.1f} deg, curve {self.ramp_curve_m:.0f} m), "
-                f"accel {self.accel_lane_m:.0f} m, before {self.before_m:.0f} m, after {self.after_m:.0f} m, "
-                f"width {self.lane_width_m:.2f} m, ids {self.id_style}")
+        road = (
+            "straight"
+            if self.main_radius_m is None
+            else f"{self.main_turn} R {self.main_radius_m:.0f} m"
+        )
+        return (
+            f"main {self.main_lanes} lane(s) {self.main_speed_kmh:.0f} km/h {road}, "
+            f"ramp {self.ramp_lanes} lane(s) {self.ramp_speed_kmh:.0f} km/h {self.ramp_length_m:.0f} m "
+            f"({self.ramp_angle_deg:.1f} deg, curve {self.ramp_curve_m:.0f} m), "
+            f"accel {self.accel_lane_m:.0f} m, before {self.before_m:.0f} m, after {self.after_m:.0f} m, "
+            f"width {self.lane_width_m:.2f} m, ids {self.id_style}"
+        )
 
     @property
     def main_speed_mps(self) -> float:
@@ -241,14 +292,20 @@ def _in_range(name: str, value, integer: bool = False) -> None:
     lo, hi = RANGES[name]
     unit = {"m": " m", "deg": " deg", "kmh": " km/h"}.get(name.rsplit("_", 1)[-1], "")
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ConfigError(f"MergeSpec.{name}: expected a number in [{lo:g}, {hi:g}]{unit}, got {value!r}")
+        raise ConfigError(
+            f"MergeSpec.{name}: expected a number in [{lo:g}, {hi:g}]{unit}, got {value!r}"
+        )
     if not math.isfinite(value):
-        raise ConfigError(f"MergeSpec.{name}: expected a finite number in [{lo:g}, {hi:g}]{unit}, got {value}")
+        raise ConfigError(
+            f"MergeSpec.{name}: expected a finite number in [{lo:g}, {hi:g}]{unit}, got {value}"
+        )
     if integer and int(value) != value:
         raise ConfigError(f"MergeSpec.{name}: expected an integer in [{lo:g}, {hi:g}], got {value}")
     if not lo <= value <= hi:
-        raise ConfigError(f"MergeSpec.{name}: expected {'an integer' if integer else 'a value'} in "
-                          f"[{lo:g}, {hi:g}]{unit}, got {value:g}")
+        raise ConfigError(
+            f"MergeSpec.{name}: expected {'an integer' if integer else 'a value'} in "
+            f"[{lo:g}, {hi:g}]{unit}, got {value:g}"
+        )
 
 
 # ---------------------------------------------------------------------- geometry
@@ -260,7 +317,11 @@ class _Road:
     """
 
     def __init__(self, spec: MergeSpec):
-        self.k = 0.0 if spec.main_radius_m is None else (1.0 if spec.main_turn == "left" else -1.0) / spec.main_radius_m
+        self.k = (
+            0.0
+            if spec.main_radius_m is None
+            else (1.0 if spec.main_turn == "left" else -1.0) / spec.main_radius_m
+        )
 
     def point(self, s: float, v: float = 0.0) -> tuple[float, float]:
         k = self.k
@@ -276,7 +337,9 @@ class _Road:
         return 1.0 - self.k * v
 
 
-def _ramp_points(spec: MergeSpec, road: _Road, s_merge: float, v_end: float) -> list[tuple[float, float]]:
+def _ramp_points(
+    spec: MergeSpec, road: _Road, s_merge: float, v_end: float
+) -> list[tuple[float, float]]:
     """The ramp's centre line, upstream first, ending at ``(s_merge, v_end)`` (road frame).
 
     Walking up the ramp from its end, each step of ``dl`` metres (its own length) moves
@@ -287,7 +350,9 @@ def _ramp_points(spec: MergeSpec, road: _Road, s_merge: float, v_end: float) -> 
     theta = math.radians(spec.ramp_angle_deg)
     curve, total = spec.ramp_curve_m, spec.ramp_length_m
     marks = [min(t, curve) for t in np.arange(0.0, curve, 2.0)] + [curve]  # 2 m steps on the curve
-    marks += [t for t in np.arange(curve + 10.0, total, 10.0)] + [total]  # 10 m on the straight part
+    marks += [t for t in np.arange(curve + 10.0, total, 10.0)] + [
+        total
+    ]  # 10 m on the straight part
     marks = sorted(set(round(float(t), 6) for t in marks))
     end = math.radians(RAMP_END_ANGLE_DEG)
 
@@ -297,7 +362,9 @@ def _ramp_points(spec: MergeSpec, road: _Road, s_merge: float, v_end: float) -> 
     s, v = s_merge, v_end
     pts = [(s, v)]
     for t0, t1 in zip(marks, marks[1:], strict=False):
-        n = max(1, int(math.ceil((t1 - t0) / 0.5)))  # integrate in <= 0.5 m substeps (midpoint rule)
+        n = max(
+            1, int(math.ceil((t1 - t0) / 0.5))
+        )  # integrate in <= 0.5 m substeps (midpoint rule)
         dl = (t1 - t0) / n
         for i in range(n):
             a = angle(t0 + (i + 0.5) * dl)
@@ -305,9 +372,11 @@ def _ramp_points(spec: MergeSpec, road: _Road, s_merge: float, v_end: float) -> 
             s -= dl * math.cos(a) / road.scale(v_mid)
             v -= dl * math.sin(a)
         if road.scale(v) <= 0.1:
-            raise ConfigError(f"MergeSpec: the ramp ({total:g} m at {spec.ramp_angle_deg:g} deg) reaches the "
-                              f"centre of the main road's {spec.main_radius_m:g} m curve; expected a larger "
-                              "main_radius_m, a shorter ramp_length_m or a smaller ramp_angle_deg")
+            raise ConfigError(
+                f"MergeSpec: the ramp ({total:g} m at {spec.ramp_angle_deg:g} deg) reaches the "
+                f"centre of the main road's {spec.main_radius_m:g} m curve; expected a larger "
+                "main_radius_m, a shorter ramp_length_m or a smaller ramp_angle_deg"
+            )
         pts.append((s, v))
     pts.reverse()
     return [road.point(s, v) for s, v in pts]
@@ -316,16 +385,42 @@ def _ramp_points(spec: MergeSpec, road: _Road, s_merge: float, v_end: float) -> 
 def _ids(spec: MergeSpec) -> dict:
     """Edge and node ids: ours (``plain``) or an OSM import's (``osm``, as merge_curve's)."""
     if spec.id_style == "plain":
-        return {"edges": {"in": ["main_in"], "merge": ["main_merge"], "out": "main_out", "ramp": "ramp"},
-                "nodes": {"start": "start", "in_mid": None, "merge": "merge", "merge_mid": None,
-                          "merge_end": "merge_end", "end": "end", "ramp": "ramp_start"}}
+        return {
+            "edges": {
+                "in": ["main_in"],
+                "merge": ["main_merge"],
+                "out": "main_out",
+                "ramp": "ramp",
+            },
+            "nodes": {
+                "start": "start",
+                "in_mid": None,
+                "merge": "merge",
+                "merge_mid": None,
+                "merge_end": "merge_end",
+                "end": "end",
+                "ramp": "ramp_start",
+            },
+        }
     k = spec.id_number
     road = f"A{k % 97 + 1}_{('north', 'south', 'east', 'west')[k % 4]}"
-    return {"edges": {"in": [f"{road}.2", f"{road}.3"], "merge": [f"-{k}#0", f"-{k}#1"], "out": f"-{k}#2",
-                      "ramp": f"ramp:exit-{k % 60 + 1}"},
-            "nodes": {"start": f"{k * 10 + 1}", "in_mid": f"{k * 10 + 2}", "merge": f"cluster_{k * 10 + 3}_{k + 17}",
-                      "merge_mid": f"J#{k % 1000}", "merge_end": f"-J{k % 100}", "end": f"{k * 10 + 9}/end",
-                      "ramp": f"{k * 10 + 5}"}}
+    return {
+        "edges": {
+            "in": [f"{road}.2", f"{road}.3"],
+            "merge": [f"-{k}#0", f"-{k}#1"],
+            "out": f"-{k}#2",
+            "ramp": f"ramp:exit-{k % 60 + 1}",
+        },
+        "nodes": {
+            "start": f"{k * 10 + 1}",
+            "in_mid": f"{k * 10 + 2}",
+            "merge": f"cluster_{k * 10 + 3}_{k + 17}",
+            "merge_mid": f"J#{k % 1000}",
+            "merge_end": f"-J{k % 100}",
+            "end": f"{k * 10 + 9}/end",
+            "ramp": f"{k * 10 + 5}",
+        },
+    }
 
 
 def network_sources(spec: MergeSpec) -> tuple[list[str], list[str], list[str]]:
@@ -343,14 +438,25 @@ def network_sources(spec: MergeSpec) -> tuple[list[str], list[str], list[str]]:
     if spec.id_style == "osm":
         s_in_mid = s_merge / 2
         s_merge_mid = s_merge + 0.6 * (s_merge_end - s_merge)
-        cuts = [(e["in"][0], "start", "in_mid", 0.0, s_in_mid, n), (e["in"][1], "in_mid", "merge", s_in_mid, s_merge, n),
-                (e["merge"][0], "merge", "merge_mid", s_merge, s_merge_mid, n + 1),
-                (e["merge"][1], "merge_mid", "merge_end", s_merge_mid, s_merge_end, n + 1)]
-        node_s = {"start": 0.0, "in_mid": s_in_mid, "merge": s_merge, "merge_mid": s_merge_mid,
-                  "merge_end": s_merge_end, "end": s_end}
+        cuts = [
+            (e["in"][0], "start", "in_mid", 0.0, s_in_mid, n),
+            (e["in"][1], "in_mid", "merge", s_in_mid, s_merge, n),
+            (e["merge"][0], "merge", "merge_mid", s_merge, s_merge_mid, n + 1),
+            (e["merge"][1], "merge_mid", "merge_end", s_merge_mid, s_merge_end, n + 1),
+        ]
+        node_s = {
+            "start": 0.0,
+            "in_mid": s_in_mid,
+            "merge": s_merge,
+            "merge_mid": s_merge_mid,
+            "merge_end": s_merge_end,
+            "end": s_end,
+        }
     else:
-        cuts = [(e["in"][0], "start", "merge", 0.0, s_merge, n),
-                (e["merge"][0], "merge", "merge_end", s_merge, s_merge_end, n + 1)]
+        cuts = [
+            (e["in"][0], "start", "merge", 0.0, s_merge, n),
+            (e["merge"][0], "merge", "merge_end", s_merge, s_merge_end, n + 1),
+        ]
         node_s = {"start": 0.0, "merge": s_merge, "merge_end": s_merge_end, "end": s_end}
     cuts.append((e["out"], "merge_end", "end", s_merge_end, s_end, n))
 
@@ -360,31 +466,47 @@ def network_sources(spec: MergeSpec) -> tuple[list[str], list[str], list[str]]:
         steps = max(1, int(math.ceil((s1 - s0) / 10.0)))
         return [road.point(s0 + (s1 - s0) * i / steps, border_v) for i in range(steps + 1)]
 
-    v_ramp_end = -w - (spec.ramp_lanes - 1) * w / 2  # its left lane continues as the acceleration lane
+    v_ramp_end = (
+        -w - (spec.ramp_lanes - 1) * w / 2
+    )  # its left lane continues as the acceleration lane
     ramp = _ramp_points(spec, road, s_merge, v_ramp_end)
-    nodes = {nid[key]: road.point(s, border_v) for key, s in node_s.items()} | {nid["ramp"]: ramp[0]}
-    nod = ["<nodes>"] + [f'    <node id="{_attr(i)}" x="{x}" y="{y}" type="priority"/>' for i, (x, y) in nodes.items()]
+    nodes = {nid[key]: road.point(s, border_v) for key, s in node_s.items()} | {
+        nid["ramp"]: ramp[0]
+    }
+    nod = ["<nodes>"] + [
+        f'    <node id="{_attr(i)}" x="{x}" y="{y}" type="priority"/>'
+        for i, (x, y) in nodes.items()
+    ]
     nod.append("</nodes>")
 
     v_main, v_ramp = spec.main_speed_mps, spec.ramp_speed_mps
     edg = ["<edges>"]
     for eid, a, b, s0, s1, lanes in cuts:
-        edg.append(f'    <edge id="{_attr(eid)}" from="{_attr(nid[a])}" to="{_attr(nid[b])}" numLanes="{lanes}" '
-                   f'speed="{v_main}" width="{w}" spreadType="right" shape="{_shape(border(s0, s1))}"/>')
+        edg.append(
+            f'    <edge id="{_attr(eid)}" from="{_attr(nid[a])}" to="{_attr(nid[b])}" numLanes="{lanes}" '
+            f'speed="{v_main}" width="{w}" spreadType="right" shape="{_shape(border(s0, s1))}"/>'
+        )
     # the ramp's shape is its centre line (spreadType center)
-    edg.append(f'    <edge id="{_attr(e["ramp"])}" from="{_attr(nid["ramp"])}" to="{_attr(nid["merge"])}" '
-               f'numLanes="{spec.ramp_lanes}" speed="{v_ramp}" width="{w}" spreadType="center" '
-               f'shape="{_shape(ramp)}"/>')
+    edg.append(
+        f'    <edge id="{_attr(e["ramp"])}" from="{_attr(nid["ramp"])}" to="{_attr(nid["merge"])}" '
+        f'numLanes="{spec.ramp_lanes}" speed="{v_ramp}" width="{w}" spreadType="center" '
+        f'shape="{_shape(ramp)}"/>'
+    )
     edg.append("</edges>")
 
     con = ["<connections>"]
 
     def connect(a: str, b: str, pairs) -> None:
-        con.extend(f'    <connection from="{_attr(a)}" to="{_attr(b)}" fromLane="{i}" toLane="{j}"/>' for i, j in pairs)
+        con.extend(
+            f'    <connection from="{_attr(a)}" to="{_attr(b)}" fromLane="{i}" toLane="{j}"/>'
+            for i, j in pairs
+        )
 
     if spec.id_style == "osm":
         connect(e["in"][0], e["in"][1], [(i, i) for i in range(n)])
-    connect(e["in"][-1], e["merge"][0], [(i, i + 1) for i in range(n)])  # lane 0: the acceleration lane
+    connect(
+        e["in"][-1], e["merge"][0], [(i, i + 1) for i in range(n)]
+    )  # lane 0: the acceleration lane
     if spec.id_style == "osm":  # the acceleration lane goes on into the second edge, where it ends
         connect(e["merge"][0], e["merge"][1], [(i, i) for i in range(n + 1)])
     connect(e["merge"][-1], e["out"], [(i + 1, i) for i in range(n)])
@@ -429,20 +551,39 @@ def write_network(spec: MergeSpec, out_dir, name: str, seed: int | None = None) 
         net = f"{name}.net.xml"
         # relative paths, run inside the folder: netconvert writes its options into the
         # net's header, and they must not name the temporary folder
-        cmd = [sumolib.checkBinary("netconvert"), "--node-files", files[0], "--edge-files", files[1],
-               "--connection-files", files[2], "--output-file", net, *_NETCONVERT_OPTIONS]
+        cmd = [
+            sumolib.checkBinary("netconvert"),
+            "--node-files",
+            files[0],
+            "--edge-files",
+            files[1],
+            "--connection-files",
+            files[2],
+            "--output-file",
+            net,
+            *_NETCONVERT_OPTIONS,
+        ]
         try:
             proc = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True, timeout=300)
         except FileNotFoundError:
-            raise NetworkBuildError(f"netconvert not found ({cmd[0]}); install SUMO (pip install eclipse-sumo) "
-                                    "or set SUMO_HOME") from None
+            raise NetworkBuildError(
+                f"netconvert not found ({cmd[0]}); install SUMO (pip install eclipse-sumo) "
+                "or set SUMO_HOME"
+            ) from None
         except subprocess.TimeoutExpired:
             raise NetworkBuildError(f"{final}: netconvert did not finish within 300 s") from None
         if proc.returncode != 0 or not (tmp / net).is_file():
             tail = " | ".join((proc.stderr or proc.stdout or "").strip().splitlines()[-5:])[-800:]
-            raise NetworkBuildError(f"{final}: netconvert failed (exit {proc.returncode}): {tail or 'no output'}")
+            raise NetworkBuildError(
+                f"{final}: netconvert failed (exit {proc.returncode}): {tail or 'no output'}"
+            )
         _drop_timestamp(tmp / net)
-        payload = {"name": name, "seed": seed, "spec": spec.to_dict(), "generator": "symco_sumo.sim.generate"}
+        payload = {
+            "name": name,
+            "seed": seed,
+            "spec": spec.to_dict(),
+            "generator": "symco_sumo.sim.generate",
+        }
         (tmp / "spec.json").write_text(json.dumps(payload, indent=2) + "\n", encoding="utf-8")
         os.chmod(tmp, 0o755 & ~_umask())
         _replace_dir(tmp, final)
@@ -472,7 +613,9 @@ def _replace_dir(src: Path, dst: Path) -> None:
     old = None
     if dst.exists() or dst.is_symlink():
         if not dst.is_dir():
-            raise ConfigError(f"{dst}: exists and is not a folder; expected a network folder or nothing")
+            raise ConfigError(
+                f"{dst}: exists and is not a folder; expected a network folder or nothing"
+            )
         old = Path(tempfile.mkdtemp(dir=dst.parent, prefix=f".{dst.name}.", suffix=".old"))
         os.rmdir(old)
         os.rename(dst, old)
@@ -492,7 +635,9 @@ def read_spec(folder) -> MergeSpec:
 
     data = read_json(Path(folder) / "spec.json", "generated network spec")
     if not isinstance(data, dict) or not isinstance(data.get("spec"), dict):
-        raise ConfigError(f"{Path(folder) / 'spec.json'}: expected a 'spec' object of MergeSpec fields")
+        raise ConfigError(
+            f"{Path(folder) / 'spec.json'}: expected a 'spec' object of MergeSpec fields"
+        )
     return MergeSpec.from_dict(data["spec"])
 
 
@@ -513,9 +658,18 @@ def qualify(net_path, episodes: int = 30, seed: int = 0, progress: bool = False)
     from symco_sumo.scenario_report import PREMISE, scenario_report
     from symco_sumo.sim.network import analyze_network
 
-    out = {"net": shown_path(net_path), "qualified": False, "reasons": [], "checks": {}, "measured": {},
-           "error": None, "warnings": [], "thresholds": dict(PREMISE), "episodes": int(episodes),
-           "first_seed": int(seed)}
+    out = {
+        "net": shown_path(net_path),
+        "qualified": False,
+        "reasons": [],
+        "checks": {},
+        "measured": {},
+        "error": None,
+        "warnings": [],
+        "thresholds": dict(PREMISE),
+        "episodes": int(episodes),
+        "first_seed": int(seed),
+    }
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
@@ -524,8 +678,12 @@ def qualify(net_path, episodes: int = 30, seed: int = 0, progress: bool = False)
             out["error"] = f"analysis: {exc}"
         if out["error"] is None:
             try:
-                report = scenario_report(EnvConfig(net_path=str(net_path), scenario=None), episodes, seed, progress)
-            except SymcoError as exc:  # e.g. a road too short for the platoon, SUMO refusing the net
+                report = scenario_report(
+                    EnvConfig(net_path=str(net_path), scenario=None), episodes, seed, progress
+                )
+            except (
+                SymcoError
+            ) as exc:  # e.g. a road too short for the platoon, SUMO refusing the net
                 out["error"] = f"episodes: {exc}"
     out["warnings"] = sorted({str(w.message) for w in caught})
     if out["error"] is not None:
@@ -543,13 +701,15 @@ def qualify(net_path, episodes: int = 30, seed: int = 0, progress: bool = False)
     p = PREMISE
     why = {
         "idle fails": f"idle merge failed {m['idle_merge_failed_pct']:.0f} %, needs >= {p['idle_merge_failed_min']:g} %",
-        "every single yield fails": "merge failed " + ", ".join(
-            f"{k} {v:.0f} %" for k, v in yields.items() if v < p["single_yield_merge_failed_min"])
-            + f"; each needs >= {p['single_yield_merge_failed_min']:g} %",
+        "every single yield fails": "merge failed "
+        + ", ".join(
+            f"{k} {v:.0f} %" for k, v in yields.items() if v < p["single_yield_merge_failed_min"]
+        )
+        + f"; each needs >= {p['single_yield_merge_failed_min']:g} %",
         "the formation merges": f"cooperative merge failed {m['cooperative_merge_failed_pct']:.0f} %, "
-                                f"needs <= {p['cooperative_merge_failed_max']:g} %",
+        f"needs <= {p['cooperative_merge_failed_max']:g} %",
         "the formation is safe": f"cooperative crashed {m['cooperative_crashed_pct']:.0f} %, "
-                                 f"needs <= {p['cooperative_crashed_max']:g} %",
+        f"needs <= {p['cooperative_crashed_max']:g} %",
     }
     out["reasons"] = [f"{name}: no ({why[name]})" for name, ok in checks.items() if not ok]
     out["qualified"] = bool(report["premise"]["premise_met"])

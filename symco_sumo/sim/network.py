@@ -199,7 +199,9 @@ def _read_net(path: Path):
     try:
         return sumolib.net.readNet(str(path), withInternal=True)
     except Exception as exc:  # sumolib raises SAX errors, KeyErrors, ... on bad files
-        raise ScenarioError(f"{path}: not a readable SUMO network ({type(exc).__name__}: {exc})") from None
+        raise ScenarioError(
+            f"{path}: not a readable SUMO network ({type(exc).__name__}: {exc})"
+        ) from None
 
 
 def _allows_cars(edge) -> bool:
@@ -229,17 +231,26 @@ def _edge_speed(edge) -> float:
 
 def _is_turnaround(a, b) -> bool:
     """``a`` -> ``b`` is a U-turn onto the opposite direction of the same road."""
-    return a.getFromNode().getID() == b.getToNode().getID() and a.getToNode().getID() == b.getFromNode().getID()
+    return (
+        a.getFromNode().getID() == b.getToNode().getID()
+        and a.getToNode().getID() == b.getFromNode().getID()
+    )
 
 
 def _normal_incoming(edge):
-    return [e for e in edge.getIncoming() if e.getFunction() != "internal" and _allows_cars(e)
-            and not _is_turnaround(e, edge)]
+    return [
+        e
+        for e in edge.getIncoming()
+        if e.getFunction() != "internal" and _allows_cars(e) and not _is_turnaround(e, edge)
+    ]
 
 
 def _normal_outgoing(edge):
-    return [e for e in edge.getOutgoing() if e.getFunction() != "internal" and _allows_cars(e)
-            and not _is_turnaround(edge, e)]
+    return [
+        e
+        for e in edge.getOutgoing()
+        if e.getFunction() != "internal" and _allows_cars(e) and not _is_turnaround(edge, e)
+    ]
 
 
 def _reached_lanes(src, dst) -> list:
@@ -257,8 +268,11 @@ def _lane_runs_out(lane, travelled_m: float = 0.0, seen: frozenset = frozenset()
     """True if every way on from ``lane`` ends in a lane that stops while its road goes on
     (an acceleration lane), within :data:`_RUN_OUT_LOOKAHEAD_M`. A lane that reaches the
     end of the network, or goes on further than that, does not run out."""
-    outs = [c.getToLane() for c in lane.getOutgoing()
-            if c.getToLane().allows(_PASSENGER) and c.getTo().getFunction() != "internal"]
+    outs = [
+        c.getToLane()
+        for c in lane.getOutgoing()
+        if c.getToLane().allows(_PASSENGER) and c.getTo().getFunction() != "internal"
+    ]
     if not outs:
         return bool(_normal_outgoing(lane.getEdge()))  # the road goes on, this lane does not
     travelled_m += lane.getLength()
@@ -272,7 +286,13 @@ def _main_key(edge, into):
     """Sort key of the edges entering ``into``: the main road first (module docstring)."""
     reached = _reached_lanes(edge, into)
     runs_out = bool(reached) and all(_lane_runs_out(lane) for lane in reached)
-    return (runs_out, -edge.getPriority(), -_edge_speed(edge), -len(_car_lanes(edge)), _turn_into(edge, into))
+    return (
+        runs_out,
+        -edge.getPriority(),
+        -_edge_speed(edge),
+        -len(_car_lanes(edge)),
+        _turn_into(edge, into),
+    )
 
 
 def _next_key(cur, nxt):
@@ -381,8 +401,13 @@ def _accel_lanes(route_edges: list, i: int, ramp) -> list:
 
 def _reached_lanes_from(src, dst, exclude) -> list:
     """Like :func:`_reached_lanes`, from the lanes of ``src`` not in ``exclude``."""
-    return [c.getToLane() for lane in src.getLanes() if lane not in exclude
-            for c in lane.getOutgoing() if c.getTo() is dst]
+    return [
+        c.getToLane()
+        for lane in src.getLanes()
+        if lane not in exclude
+        for c in lane.getOutgoing()
+        if c.getTo() is dst
+    ]
 
 
 def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> NetworkInfo:
@@ -407,13 +432,17 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
         for a, b in zip(route, route[1:], strict=False):
             if edges[b] not in edges[a].getOutgoing():
                 nxt = ", ".join(e.getID() for e in _normal_outgoing(edges[a])) or "nothing"
-                raise ScenarioError(f"{net_path}: main-route edges {a!r} -> {b!r} are not connected "
-                                    f"(expected an edge that {a!r} leads to: {nxt})")
+                raise ScenarioError(
+                    f"{net_path}: main-route edges {a!r} -> {b!r} are not connected "
+                    f"(expected an edge that {a!r} leads to: {nxt})"
+                )
         if len(set(route)) != len(route):
             raise ScenarioError(f"{net_path}: main route {' '.join(route)} visits an edge twice")
     else:
-        candidates = sorted((e for e in edges.values() if _allows_cars(e) and len(_normal_incoming(e)) >= 2),
-                            key=lambda e: e.getID())
+        candidates = sorted(
+            (e for e in edges.values() if _allows_cars(e) and len(_normal_incoming(e)) >= 2),
+            key=lambda e: e.getID(),
+        )
         if not candidates:
             raise ScenarioError(
                 f"{net_path}: no on-ramp found (no edge is entered from two roads); "
@@ -423,11 +452,16 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
         for m in candidates:
             if m.getID() in covered:
                 continue
-            r = _route_through(m, min(_normal_incoming(m), key=functools.partial(_main_key, into=m)))
+            r = _route_through(
+                m, min(_normal_incoming(m), key=functools.partial(_main_key, into=m))
+            )
             covered |= set(r)
             routes.append(r)
         # separate roads: the one with the most on-ramps, then the longest
-        route = max(routes, key=lambda r: (len(_ramps_along(r, edges)), sum(edges[e].getLength() for e in r)))
+        route = max(
+            routes,
+            key=lambda r: (len(_ramps_along(r, edges)), sum(edges[e].getLength() for e in r)),
+        )
 
     # 2. the on-ramp in use: ramp_edge, else the first one downstream of the road's start
     def route_text() -> str:
@@ -437,8 +471,10 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
         ramp = edge(ramp_edge, "ramp")
         if ramp_edge in route:
             found = ", ".join(e.getID() for _, e in _ramps_along(route, edges)) or "none found"
-            raise ScenarioError(f"{net_path}: ramp edge {ramp_edge!r} is an edge of the main road ({route_text()}); "
-                                f"expected an on-ramp ({found}), or pass main_route to choose another main road")
+            raise ScenarioError(
+                f"{net_path}: ramp edge {ramp_edge!r} is an edge of the main road ({route_text()}); "
+                f"expected an on-ramp ({found}), or pass main_route to choose another main road"
+            )
         onto = _ramp_onto(ramp, set(route))
         if onto is None and not main_route:
             # a ramp onto another road than the detected one: that road is the main road
@@ -448,22 +484,28 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
                 others = [e for e in _normal_incoming(m) if e is not path[-1]]
                 route = _route_through(m, min(others, key=functools.partial(_main_key, into=m)))
         if onto is None:
-            raise ScenarioError(f"{net_path}: ramp edge {ramp_edge!r} does not lead onto the main road "
-                                f"({route_text()}); expected an edge that enters one of its edges")
+            raise ScenarioError(
+                f"{net_path}: ramp edge {ramp_edge!r} does not lead onto the main road "
+                f"({route_text()}); expected an edge that enters one of its edges"
+            )
         ramp_path, merge = onto
         ramp = ramp_path[-1]
     ramps = _ramps_along(route, edges)
     if not ramps:
-        raise ScenarioError(f"{net_path}: no on-ramp joins the main route ({route_text()}); "
-                            "expected an edge that enters one of its edges from off the route")
+        raise ScenarioError(
+            f"{net_path}: no on-ramp joins the main route ({route_text()}); "
+            "expected an edge that enters one of its edges from off the route"
+        )
     if not ramp_edge:
         merge_idx, ramp = ramps[0]
         merge = edges[route[merge_idx]]
         ramp_path = [ramp]
     merge_idx = route.index(merge.getID())
     if merge_idx == 0:
-        raise ScenarioError(f"{net_path}: the main route starts at the merge edge {merge.getID()!r}; "
-                            "no road upstream of the merge")
+        raise ScenarioError(
+            f"{net_path}: the main route starts at the merge edge {merge.getID()!r}; "
+            "no road upstream of the merge"
+        )
 
     # 3. the ramp chain upstream (for the mission vehicle's route)
     seen = set(route) | {e.getID() for e in ramp_path}
@@ -471,8 +513,10 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
 
     # 4. acceleration lanes of every on-ramp; the one in use decides the merge lane
     route_edges = [edges[e] for e in route]
-    accel_of = {(i, r.getID()): tuple(sorted(ln.getID() for ln in _accel_lanes(route_edges, i, r)))
-                for i, r in ramps}
+    accel_of = {
+        (i, r.getID()): tuple(sorted(ln.getID() for ln in _accel_lanes(route_edges, i, r)))
+        for i, r in ramps
+    }
     accel = accel_of[(merge_idx, ramp.getID())]
     dead_ends = frozenset(lid for lanes in accel_of.values() for lid in lanes)
     main_targets = {ln.getID() for ln in _reached_lanes(route_edges[merge_idx - 1], merge)}
@@ -487,18 +531,23 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
         edge_len[eid] = e.getLength()
         lanes = [ln for ln in e.getLanes() if ln.getID() not in dead_ends and ln.allows(_PASSENGER)]
         if not lanes:
-            raise ScenarioError(f"{net_path}: main-route edge {eid!r} has no lane for cars that is not an "
-                                "acceleration lane")
+            raise ScenarioError(
+                f"{net_path}: main-route edge {eid!r} has no lane for cars that is not an "
+                "acceleration lane"
+            )
         if eid == merge.getID():
             lanes = [ln for ln in lanes if ln.getID() in main_targets] or lanes
         if k + 1 < len(route):  # a lane that goes on along the route (not an exit lane)
-            lanes = [ln for ln in lanes if any(c.getTo() is route_edges[k + 1] for c in ln.getOutgoing())]
+            lanes = [
+                ln for ln in lanes if any(c.getTo() is route_edges[k + 1] for c in ln.getOutgoing())
+            ]
             if not lanes:
                 came = f" entered from {route[k - 1]!r}" if eid == merge.getID() else ""
                 raise ScenarioError(
                     f"{net_path}: no lane of main-route edge {eid!r}{came} goes on to {route[k + 1]!r}; "
                     f"expected the main road's lanes to continue (is {route[merge_idx - 1]!r} an on-ramp? "
-                    "check main_route)")
+                    "check main_route)"
+                )
         lane = lanes[0]
         through.append(lane)
         for p in lane.getShape():
@@ -536,8 +585,10 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
             via = c.getViaLaneID()
             if via and c.getToLane().getID() in main_down:
                 main_down.add(via)
-    strips = [LaneStrip(st.lane_id, st.s, st.d, st.width_m, st.is_main or st.lane_id in main_down)
-              for st in strips]
+    strips = [
+        LaneStrip(st.lane_id, st.s, st.d, st.width_m, st.is_main or st.lane_id in main_down)
+        for st in strips
+    ]
 
     def merge_end(lane_ids, start_s: float) -> float:
         if not lane_ids:
@@ -550,21 +601,33 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
         raise ScenarioError(
             f"{net_path}: the acceleration lane of ramp {ramp.getID()!r} ({', '.join(accel)}) is "
             f"{merge_end_s - merge_s:.1f} m long; expected at least {MIN_MERGE_LANE_M:.0f} m (one car, 5 m, "
-            "plus its 2 m minGap) so that the mission vehicle can enter it")
+            "plus its 2 m minGap) so that the mission vehicle can enter it"
+        )
     on_ramps = []
     for i, r in ramps:
         ramp_lanes = accel_of[(i, r.getID())]
         m_s = offsets[route[i]]
-        on_ramps.append(OnRamp(
-            edge=r.getID(), merge_edge=route[i], lanes=len(_car_lanes(r)), speed_limit_mps=_edge_speed(r),
-            accel_lane_m=round(merge_end(ramp_lanes, m_s) - m_s, 3), merge_s=round(m_s, 3), accel_lanes=ramp_lanes,
-            default=(i, r) == ramps[0]))
+        on_ramps.append(
+            OnRamp(
+                edge=r.getID(),
+                merge_edge=route[i],
+                lanes=len(_car_lanes(r)),
+                speed_limit_mps=_edge_speed(r),
+                accel_lane_m=round(merge_end(ramp_lanes, m_s) - m_s, 3),
+                merge_s=round(m_s, 3),
+                accel_lanes=ramp_lanes,
+                default=(i, r) == ramps[0],
+            )
+        )
 
     # the mission drives on the ramp lane nearest the main road: the left one where the
     # ramp joins on the right of the main lanes (lower lane indices), else the right one
     ramp_idx = [ln.getIndex() for ln in _reached_lanes(ramp, merge)]
-    joins_right = not main_targets or not ramp_idx or max(ramp_idx) < min(
-        net.getLane(lid).getIndex() for lid in main_targets)
+    joins_right = (
+        not main_targets
+        or not ramp_idx
+        or max(ramp_idx) < min(net.getLane(lid).getIndex() for lid in main_targets)
+    )
     ramp_lane_index = {}
     for eid in ramp_chain:
         idx = [ln.getIndex() for ln in _car_lanes(edges[eid])]
@@ -589,11 +652,16 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
         lane_edge=lane_edge,
         frame=frame,
         road=road,
-        main_lane_count=len([ln for ln in edges[route[merge_idx - 1]].getLanes() if ln.allows(_PASSENGER)]),
+        main_lane_count=len(
+            [ln for ln in edges[route[merge_idx - 1]].getLanes() if ln.allows(_PASSENGER)]
+        ),
         main_start_offsets_m=offsets,
         through_lane_index={eid: lane.getIndex() for eid, lane in zip(route, through, strict=True)},
         on_ramps=tuple(on_ramps),
-        lane_speeds_mps={eid: tuple(ln.getSpeed() for ln in edges[eid].getLanes()) for eid in (*route, *ramp_chain)},
+        lane_speeds_mps={
+            eid: tuple(ln.getSpeed() for ln in edges[eid].getLanes())
+            for eid in (*route, *ramp_chain)
+        },
         ramp_lane_index=ramp_lane_index,
         dead_end_lanes=dead_ends,
     )
@@ -624,13 +692,19 @@ def load_scenario_file(path) -> dict:
     allowed = {"net", "main_route", "ramp_edge", "routes", "description"}
     unknown = set(data) - allowed
     if unknown:
-        raise ScenarioError(f"{path}: unknown keys {sorted(unknown)}; expected some of {sorted(allowed)}")
+        raise ScenarioError(
+            f"{path}: unknown keys {sorted(unknown)}; expected some of {sorted(allowed)}"
+        )
     if "net" not in data:
         raise ScenarioError(f"{path}: missing key 'net' (path of the .net.xml)")
     out = dict(data)
     out["net"] = (path.parent / data["net"]).resolve()
     if "routes" in out:
         out["routes"] = (path.parent / data["routes"]).resolve()
-    if "main_route" in out and not (isinstance(out["main_route"], list) and all(isinstance(e, str) for e in out["main_route"])):
-        raise ScenarioError(f"{path}: 'main_route' must be a list of edge ids, got {out['main_route']!r}")
+    if "main_route" in out and not (
+        isinstance(out["main_route"], list) and all(isinstance(e, str) for e in out["main_route"])
+    ):
+        raise ScenarioError(
+            f"{path}: 'main_route' must be a list of edge ids, got {out['main_route']!r}"
+        )
     return out

@@ -51,7 +51,10 @@ def vtype_max_speeds(path: Path = VTYPES_PATH) -> dict[str, float]:
     Parsed once per file (every reset asks)."""
     import xml.etree.ElementTree as ET
 
-    return {v.get("id", ""): float(v.get("maxSpeed", "inf")) for v in ET.parse(path).getroot().iter("vType")}
+    return {
+        v.get("id", ""): float(v.get("maxSpeed", "inf"))
+        for v in ET.parse(path).getroot().iter("vType")
+    }
 
 
 @functools.lru_cache(maxsize=8)
@@ -71,13 +74,16 @@ def vtype_speed_factors(path: Path = VTYPES_PATH) -> dict[str, float]:
     return out
 
 
-def departure_cap_mps(info: NetworkInfo, vtype: str, edge: str, lane: int,
-                      vtypes: Path = VTYPES_PATH) -> float:
+def departure_cap_mps(
+    info: NetworkInfo, vtype: str, edge: str, lane: int, vtypes: Path = VTYPES_PATH
+) -> float:
     """The highest departure speed SUMO accepts for ``vtype`` on lane ``lane`` of
     ``edge``: min(limit × speedFactor, maxSpeed), rounded down to 3 decimals (the route
     file's precision, so that writing it never rounds above the limit)."""
-    cap = min(info.lane_speed(edge, lane) * vtype_speed_factors(vtypes).get(vtype, 1.0),
-              vtype_max_speeds(vtypes).get(vtype, math.inf))
+    cap = min(
+        info.lane_speed(edge, lane) * vtype_speed_factors(vtypes).get(vtype, 1.0),
+        vtype_max_speeds(vtypes).get(vtype, math.inf),
+    )
     return math.floor(cap * 1000.0) / 1000.0
 
 
@@ -101,7 +107,9 @@ def _clipped(rng: np.random.Generator, std: float, clip_sigmas: float) -> float:
     return max(-bound, min(bound, float(rng.normal(0.0, std))))
 
 
-def _locate(info: NetworkInfo, route: tuple[str, ...], offset_m: float, lane_of) -> tuple[tuple[str, ...], float, int]:
+def _locate(
+    info: NetworkInfo, route: tuple[str, ...], offset_m: float, lane_of
+) -> tuple[tuple[str, ...], float, int]:
     """A distance along ``route`` -> (remaining route, position on its first edge, lane)."""
     pos = offset_m
     for i, eid in enumerate(route):
@@ -122,8 +130,14 @@ def _locate(info: NetworkInfo, route: tuple[str, ...], offset_m: float, lane_of)
 _HALF_BODY_M = 2.5  # SUMO positions are front bumpers; bodies are 5 m (vtypes)
 
 
-def mission_distance_m(info: NetworkInfo, traffic: TrafficConfig, slot_centre_m: float, slot_vtype: str,
-                       mission_vtype: str, vtypes: Path = VTYPES_PATH) -> float:
+def mission_distance_m(
+    info: NetworkInfo,
+    traffic: TrafficConfig,
+    slot_centre_m: float,
+    slot_vtype: str,
+    mission_vtype: str,
+    vtypes: Path = VTYPES_PATH,
+) -> float:
     """How far before the merge point the mission vehicle's centre starts (before
     ``mission_offset_m`` and the jitter).
 
@@ -160,7 +174,9 @@ def mission_distance_m(info: NetworkInfo, traffic: TrafficConfig, slot_centre_m:
     speed = {eid: travel(mission_vtype, eid, info.ramp_lane_index.get(eid, 0), v_m) for eid in ramp}
     if all(v >= v_p for _, v in segments) and all(v >= v_m for v in speed.values()):
         return gap
-    stretch = (sum(d / v for d, v in segments) / sum(d / v_p for d, _ in segments)) if segments else 1.0
+    stretch = (
+        (sum(d / v for d, v in segments) / sum(d / v_p for d, _ in segments)) if segments else 1.0
+    )
     remaining = stretch * gap / v_m  # [s] the mission vehicle's time to the merge point
     distance = 0.0
     for eid in reversed(ramp):
@@ -172,8 +188,14 @@ def mission_distance_m(info: NetworkInfo, traffic: TrafficConfig, slot_centre_m:
     return distance + remaining * speed[ramp[0]]  # beyond the ramp's start: spawn() refuses it
 
 
-def spawn(info: NetworkInfo, traffic: TrafficConfig, *, mission: str, randomness: float,
-          rng: np.random.Generator) -> list[VehicleSpec]:
+def spawn(
+    info: NetworkInfo,
+    traffic: TrafficConfig,
+    *,
+    mission: str,
+    randomness: float,
+    rng: np.random.Generator,
+) -> list[VehicleSpec]:
     """Draw one episode's vehicles."""
     main = info.main_route
     r = randomness
@@ -198,7 +220,9 @@ def spawn(info: NetworkInfo, traffic: TrafficConfig, *, mission: str, randomness
     speed_base = traffic.platoon_speed_mps
     for slot, kind in enumerate(traffic.platoon):
         if slot > 0:
-            centre -= traffic.spacing_m + _clipped(rng, traffic.spacing_std_m * r, traffic.clip_sigmas)
+            centre -= traffic.spacing_m + _clipped(
+                rng, traffic.spacing_std_m * r, traffic.clip_sigmas
+            )
         if slot == traffic.mission_slot:
             slot_centre = centre
         front = centre + _HALF_BODY_M
@@ -247,9 +271,14 @@ def spawn(info: NetworkInfo, traffic: TrafficConfig, *, mission: str, randomness
     jitter = _clipped(rng, traffic.mission_position_std_m * r, traffic.clip_sigmas)
     mission_centre = ramp_len - gap_to_merge + traffic.mission_offset_m + jitter
     mission_front = float(np.clip(mission_centre + _HALF_BODY_M, 5.0, ramp_len - 0.1))
-    ramp_route = tuple(info.ramp_route) + tuple(main[main.index(info.merge_edge):])
-    edges, pos, lane = _locate(info, ramp_route, mission_front, lambda eid: info.ramp_lane_index.get(eid, 0))
-    speed = max(0.0, traffic.mission_speed_mps + _clipped(rng, traffic.speed_std_mps * r, traffic.clip_sigmas))
+    ramp_route = tuple(info.ramp_route) + tuple(main[main.index(info.merge_edge) :])
+    edges, pos, lane = _locate(
+        info, ramp_route, mission_front, lambda eid: info.ramp_lane_index.get(eid, 0)
+    )
+    speed = max(
+        0.0,
+        traffic.mission_speed_mps + _clipped(rng, traffic.speed_std_mps * r, traffic.clip_sigmas),
+    )
     speed = min(speed, departure_cap_mps(info, vtype, edges[0], lane))
     specs.append(VehicleSpec(MISSION_ID, vtype, edges, pos, lane, speed))
     return specs
@@ -269,9 +298,9 @@ def write_routes(specs: list[VehicleSpec], path: Path) -> Path:
         # must not delay or drop them. Later entries wait for room like any traffic.
         checks = ' insertionChecks="none"' if v.depart_s == 0 else ""
         lines.append(
-            f"    <vehicle id={_attr(v.vid)} type={_attr(v.vtype)} depart=\"{v.depart_s:.2f}\" "
-            f"departPos=\"{v.depart_pos_m:.3f}\" departLane=\"{v.depart_lane}\" "
-            f"departSpeed=\"{v.depart_speed_mps:.3f}\"{checks}>"
+            f'    <vehicle id={_attr(v.vid)} type={_attr(v.vtype)} depart="{v.depart_s:.2f}" '
+            f'departPos="{v.depart_pos_m:.3f}" departLane="{v.depart_lane}" '
+            f'departSpeed="{v.depart_speed_mps:.3f}"{checks}>'
         )
         lines.append(f"        <route edges={_attr(' '.join(v.edges))}/>")
         lines.append("    </vehicle>")

@@ -49,9 +49,11 @@ def checkpoint_train_config(ckpt: Path) -> TrainConfig:
     if run_cfg.exists():
         data = read_json(run_cfg, "run config")
         return TrainConfig.from_dict(data.get("config", {}) if isinstance(data, dict) else data)
-    raise CheckpointError(f"{ckpt}: holds no training config (how its network observes, its reward and "
-                          f"shield) and no run config.json is beside it; export it with symco export or "
-                          "pass a run directory")
+    raise CheckpointError(
+        f"{ckpt}: holds no training config (how its network observes, its reward and "
+        f"shield) and no run config.json is beside it; export it with symco export or "
+        "pass a run directory"
+    )
 
 
 def checkpoint_env(ckpt: Path) -> dict[str, Any]:
@@ -59,8 +61,12 @@ def checkpoint_env(ckpt: Path) -> dict[str, Any]:
     fields: ``MergeParallelEnv(networks=..., randomness=..., **checkpoint_env(ckpt))`` plays
     the network in the env it learned in."""
     env = checkpoint_train_config(ckpt).env
-    return {"observation": env.observation, "reward": env.reward, "shield": env.shield,
-            "shield_margin_m": env.shield_margin_m}
+    return {
+        "observation": env.observation,
+        "reward": env.reward,
+        "shield": env.shield,
+        "shield_margin_m": env.shield_margin_m,
+    }
 
 
 def checkpoint_networks(ckpt: Path) -> dict[str, tuple[str, ...]]:
@@ -71,8 +77,10 @@ def checkpoint_networks(ckpt: Path) -> dict[str, tuple[str, ...]]:
 
     members = read_checkpoint(ckpt).get("members")
     if members:
-        return {key: tuple(dict.fromkeys(n for m in members for n in m[key]))
-                for key in ("train_networks", "validate_networks")}
+        return {
+            key: tuple(dict.fromkeys(n for m in members for n in m[key]))
+            for key in ("train_networks", "validate_networks")
+        }
     train = checkpoint_train_config(ckpt)
     return {"train_networks": train.train_networks, "validate_networks": train.validate_networks}
 
@@ -85,6 +93,8 @@ def check_shapes(env, agent, ckpt: Path) -> None:
     env_shape = stack_shape(env.observation_space(env.possible_agents[0]).shape)
     if tuple(env_shape) != tuple(agent.obs_shape):
         env.close()
-        raise CheckpointError(f"{ckpt}: its network observes {tuple(agent.obs_shape)}, the evaluation env "
-                              f"gives {tuple(env_shape)}; its training config does not describe this network "
-                              "(a weights file moved into another run's folder?)")
+        raise CheckpointError(
+            f"{ckpt}: its network observes {tuple(agent.obs_shape)}, the evaluation env "
+            f"gives {tuple(env_shape)}; its training config does not describe this network "
+            "(a weights file moved into another run's folder?)"
+        )

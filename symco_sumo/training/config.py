@@ -27,8 +27,14 @@ SCHEDULES = ("semi-sequential", "simultaneous")
 WEIGHTS = ("auto", "best", "latest", "disseminated")
 # training options that did not pay, removed (docs/journal/README.md, "Removed features"),
 # with the defaults that saved configs hold them at
-REMOVED_FIELDS = {"demo_every": 0, "demo_policy": "formation", "demo_search_tries": 100, "explorers": 0,
-                  "safe_exploration": False, "crash_terminal": "all"}
+REMOVED_FIELDS = {
+    "demo_every": 0,
+    "demo_policy": "formation",
+    "demo_search_tries": 100,
+    "explorers": 0,
+    "safe_exploration": False,
+    "crash_terminal": "all",
+}
 
 
 def default_network(observation_kind: str) -> str:
@@ -112,19 +118,46 @@ class TrainConfig:
         def is_int(v):
             return _is_int(v, numpy=False)
 
-        for name in ("episodes", "phase_episodes", "checkpoint_every", "workers", "validate_episodes"):
+        for name in (
+            "episodes",
+            "phase_episodes",
+            "checkpoint_every",
+            "workers",
+            "validate_episodes",
+        ):
             need(is_int(getattr(self, name)) and getattr(self, name) >= 1, name, "an integer >= 1")
-        need(is_int(self.validate_every) and self.validate_every >= 0, "validate_every", "an integer >= 0")
-        need(is_int(self.keep_every) and self.keep_every >= 0 and self.keep_every % self.checkpoint_every == 0,
-             "keep_every", f"0 or a multiple of checkpoint_every ({self.checkpoint_every})")
-        need(is_int(self.validate_screen) and 0 <= self.validate_screen,
-             "validate_screen", "an integer >= 0 (0 = every check plays all its episodes)")
-        need(not isinstance(self.validate_screen_rate, bool) and isinstance(self.validate_screen_rate, (int, float))
-             and 0 <= self.validate_screen_rate <= 2, "validate_screen_rate",
-             "a number in [0, 2] (crash rate + merge-failed rate)")
-        need(not isinstance(self.updates_per_step, bool) and isinstance(self.updates_per_step, (int, float))
-             and math.isfinite(self.updates_per_step) and self.updates_per_step >= 0,
-             "updates_per_step", "a finite number >= 0")
+        need(
+            is_int(self.validate_every) and self.validate_every >= 0,
+            "validate_every",
+            "an integer >= 0",
+        )
+        need(
+            is_int(self.keep_every)
+            and self.keep_every >= 0
+            and self.keep_every % self.checkpoint_every == 0,
+            "keep_every",
+            f"0 or a multiple of checkpoint_every ({self.checkpoint_every})",
+        )
+        need(
+            is_int(self.validate_screen) and 0 <= self.validate_screen,
+            "validate_screen",
+            "an integer >= 0 (0 = every check plays all its episodes)",
+        )
+        need(
+            not isinstance(self.validate_screen_rate, bool)
+            and isinstance(self.validate_screen_rate, (int, float))
+            and 0 <= self.validate_screen_rate <= 2,
+            "validate_screen_rate",
+            "a number in [0, 2] (crash rate + merge-failed rate)",
+        )
+        need(
+            not isinstance(self.updates_per_step, bool)
+            and isinstance(self.updates_per_step, (int, float))
+            and math.isfinite(self.updates_per_step)
+            and self.updates_per_step >= 0,
+            "updates_per_step",
+            "a finite number >= 0",
+        )
         for name in ("train_randomness", "validate_randomness"):
             value = getattr(self, name)
             if isinstance(value, (str, int, float)):
@@ -132,40 +165,66 @@ class TrainConfig:
             try:
                 levels = tuple(parse_randomness(v) for v in value)
             except (ConfigError, TypeError) as e:
-                raise ConfigError(f"TrainConfig.{name}: expected randomness levels (low, medium, high "
-                                  f"or positive numbers), got {getattr(self, name)!r}") from e
+                raise ConfigError(
+                    f"TrainConfig.{name}: expected randomness levels (low, medium, high "
+                    f"or positive numbers), got {getattr(self, name)!r}"
+                ) from e
             object.__setattr__(self, name, levels)
-        need(not isinstance(self.validate_networks, str)
-             and all(isinstance(n, str) and n for n in self.validate_networks),
-             "validate_networks", "a list of network names or paths")
+        need(
+            not isinstance(self.validate_networks, str)
+            and all(isinstance(n, str) and n for n in self.validate_networks),
+            "validate_networks",
+            "a list of network names or paths",
+        )
         object.__setattr__(self, "validate_networks", tuple(self.validate_networks))
         weights = self.network_weights
-        need(not isinstance(weights, (str, int, float)) and all(
-            not isinstance(w, bool) and isinstance(w, (int, float)) and 0 < w < math.inf for w in weights),
-            "network_weights", "a list of finite numbers > 0, one per training network")
+        need(
+            not isinstance(weights, (str, int, float))
+            and all(
+                not isinstance(w, bool) and isinstance(w, (int, float)) and 0 < w < math.inf
+                for w in weights
+            ),
+            "network_weights",
+            "a list of finite numbers > 0, one per training network",
+        )
         object.__setattr__(self, "network_weights", tuple(float(w) for w in weights))
         need(self.schedule in SCHEDULES, "schedule", f"one of {SCHEDULES}")
-        need(self.init_from is None or (isinstance(self.init_from, str) and self.init_from != ""),
-             "init_from", "a weights file path or None")
+        need(
+            self.init_from is None or (isinstance(self.init_from, str) and self.init_from != ""),
+            "init_from",
+            "a weights file path or None",
+        )
         need(is_int(self.seed) and self.seed >= 0, "seed", "an integer >= 0")
         need(isinstance(self.env, EnvConfig), "env", "an EnvConfig")
         need(isinstance(self.dqn, DQNConfig), "dqn", "a DQNConfig")
         if self.dqn.ensemble != 1:
-            raise ConfigError(f"TrainConfig.dqn.ensemble: expected 1, got {self.dqn.ensemble} (an ensemble, "
-                              "symco ensemble, acts but does not train)")
+            raise ConfigError(
+                f"TrainConfig.dqn.ensemble: expected 1, got {self.dqn.ensemble} (an ensemble, "
+                "symco ensemble, acts but does not train)"
+            )
         if self.validate_networks and not self.env.networks:
-            clash = [f for f in ("main_route", "ramp_edge", "routes_path") if getattr(self.env, f) is not None]
+            clash = [
+                f
+                for f in ("main_route", "ramp_edge", "routes_path")
+                if getattr(self.env, f) is not None
+            ]
             if clash:
-                raise ConfigError(f"TrainConfig.validate_networks: the training network's {clash[0]} override "
-                                  "cannot travel with a pool; put it in a scenario.toml beside the .net.xml")
+                raise ConfigError(
+                    f"TrainConfig.validate_networks: the training network's {clash[0]} override "
+                    "cannot travel with a pool; put it in a scenario.toml beside the .net.xml"
+                )
         if self.env.network_weights:  # the env's own draw weights are the training draw's
             if self.network_weights and self.network_weights != self.env.network_weights:
-                raise ConfigError("TrainConfig.network_weights: give the training networks' weights once, "
-                                  "here or in env.network_weights, not two different lists")
+                raise ConfigError(
+                    "TrainConfig.network_weights: give the training networks' weights once, "
+                    "here or in env.network_weights, not two different lists"
+                )
             object.__setattr__(self, "network_weights", self.env.network_weights)
         if self.network_weights and len(self.network_weights) != len(self.train_networks):
-            raise ConfigError(f"TrainConfig.network_weights: expected one weight per training network "
-                              f"({len(self.train_networks)}), got {len(self.network_weights)}")
+            raise ConfigError(
+                f"TrainConfig.network_weights: expected one weight per training network "
+                f"({len(self.train_networks)}), got {len(self.network_weights)}"
+            )
         kind = self.env.observation.kind
         image = self.dqn.network in IMAGE_NETWORKS
         if image != (kind == "velocity_map"):
@@ -207,18 +266,26 @@ class TrainConfig:
         _known(env_changes, EnvConfig, f"{where}: env")
         for key, value in list(env_changes.items()):
             nested = getattr(env, key)
-            if isinstance(value, dict) and dataclasses.is_dataclass(nested) and not isinstance(nested, type):
+            if (
+                isinstance(value, dict)
+                and dataclasses.is_dataclass(nested)
+                and not isinstance(nested, type)
+            ):
                 _known(value, type(nested), f"{where}: env.{key}")
                 env_changes[key] = dataclasses.replace(nested, **_tuples(value))
         env = env.replace(**_tuples(env_changes))
         size = obs_changes.pop("size", None)
         if size is not None:
             if size != "paper" or not isinstance(env.observation, VelocityMapConfig):
-                raise ConfigError(f"{where}: observation.size: expected \"paper\" (VelocityMaps only), got {size!r}")
+                raise ConfigError(
+                    f'{where}: observation.size: expected "paper" (VelocityMaps only), got {size!r}'
+                )
             env = env.replace(observation=VelocityMapConfig.paper(dtype=env.observation.dtype))
         if obs_changes:
             _known(obs_changes, type(env.observation), f"{where}: observation")
-            env = env.replace(observation=dataclasses.replace(env.observation, **_tuples(obs_changes)))
+            env = env.replace(
+                observation=dataclasses.replace(env.observation, **_tuples(obs_changes))
+            )
         return dataclasses.replace(self, **_tuples(changes), dqn=dqn, env=env)
 
     def episode_randomness(self, episode: int) -> float:
@@ -247,7 +314,9 @@ class TrainConfig:
         networks beside it when there are any (each job names its network)."""
         if not self.validate_networks:
             return self.env
-        pool = self.train_networks + tuple(n for n in self.validate_networks if n not in self.train_networks)
+        pool = self.train_networks + tuple(
+            n for n in self.validate_networks if n not in self.train_networks
+        )
         # every job names its network, so the pool's own draw weights play no part
         return self.env.replace(networks=pool, network_weights=(), scenario=None, net_path=None)
 
@@ -287,7 +356,9 @@ class TrainConfig:
         known = {f.name for f in dataclasses.fields(cls)}
         unknown = set(data) - known
         if unknown:
-            raise ConfigError(f"train config: unknown fields {sorted(unknown)}; expected some of {sorted(known)}")
+            raise ConfigError(
+                f"train config: unknown fields {sorted(unknown)}; expected some of {sorted(known)}"
+            )
         if isinstance(data.get("env"), dict):
             data["env"] = EnvConfig.from_dict(data["env"])
         if isinstance(data.get("dqn"), dict):
@@ -299,7 +370,9 @@ def _known(changes: dict, cls: type, where: str) -> None:
     known = {f.name for f in dataclasses.fields(cls)}
     unknown = sorted(set(changes) - known)
     if unknown:
-        raise ConfigError(f"{where}: unknown field {unknown[0]!r} of {cls.__name__}; expected one of {sorted(known)}")
+        raise ConfigError(
+            f"{where}: unknown field {unknown[0]!r} of {cls.__name__}; expected one of {sorted(known)}"
+        )
 
 
 def _tuples(changes: dict) -> dict:

@@ -53,14 +53,22 @@ def make(members: list[Path], combine: str, out: Path) -> tuple[Path, Path]:
     for path, env in zip(paths[1:], envs[1:], strict=True):
         for key, value in env.items():
             if value != envs[0][key]:
-                raise CheckpointError(f"{path}: trained with {key} {value!r}, unlike {paths[0]}'s {envs[0][key]!r}; "
-                                      "an ensemble's members play one env")
+                raise CheckpointError(
+                    f"{path}: trained with {key} {value!r}, unlike {paths[0]}'s {envs[0][key]!r}; "
+                    "an ensemble's members play one env"
+                )
     config = checkpoint_train_config(paths[0]).to_dict()
     listed = [{"file": str(m), **checkpoint_networks(m)} for m in paths]
-    state = agent.deployable_state(half=False) | {"train_config": config, "members": listed, "combine": combine}
+    state = agent.deployable_state(half=False) | {
+        "train_config": config,
+        "members": listed,
+        "combine": combine,
+    }
     out = _out_dir(out)
     policy = write_torch(out / "policy.pt", state)
-    return policy, write_json(out / "config.json", {"config": config, "members": listed, "combine": combine})
+    return policy, write_json(
+        out / "config.json", {"config": config, "members": listed, "combine": combine}
+    )
 
 
 def recombine(source: Path, combine: str, out: Path) -> tuple[Path, Path]:
@@ -71,17 +79,28 @@ def recombine(source: Path, combine: str, out: Path) -> tuple[Path, Path]:
     from symco_sumo.files import write_json, write_torch
 
     if combine not in ENSEMBLE_COMBINES:
-        raise ConfigError(f"--combine: expected one of {', '.join(ENSEMBLE_COMBINES)}, got {combine!r}")
+        raise ConfigError(
+            f"--combine: expected one of {', '.join(ENSEMBLE_COMBINES)}, got {combine!r}"
+        )
     if Path(out).is_file():
         raise ConfigError(f"{out}: --out is a file, not a directory")
     state = read_checkpoint(source)
     if int(state.get("config", {}).get("ensemble", 1)) < 2 or "members" not in state:
-        raise CheckpointError(f"{source}: not an ensemble (no members); give its weights files as WEIGHTS")
+        raise CheckpointError(
+            f"{source}: not an ensemble (no members); give its weights files as WEIGHTS"
+        )
     state = dict(state)
     state["config"] = dict(state["config"], ensemble_combine=combine)
     state["combine"] = combine
     DQNAgent.from_state(state, device="cpu", where=str(source))  # it must still load
     out = _out_dir(out)
     policy = write_torch(out / "policy.pt", state)
-    return policy, write_json(out / "config.json", {"config": state.get("train_config"), "members": state["members"],
-                                                    "combine": combine, "recombined_from": str(source)})
+    return policy, write_json(
+        out / "config.json",
+        {
+            "config": state.get("train_config"),
+            "members": state["members"],
+            "combine": combine,
+            "recombined_from": str(source),
+        },
+    )

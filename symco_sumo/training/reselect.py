@@ -46,19 +46,22 @@ from symco_sumo.markdown import table as markdown_table
 from symco_sumo.seeds import RESELECT_SEED
 from symco_sumo.training.selection import validation_score
 
-TARGETS = {"crashed": 0.05, "merge_failed": 0.10}  # the generalization targets: each network at most these
+TARGETS = {
+    "crashed": 0.05,
+    "merge_failed": 0.10,
+}  # the generalization targets: each network at most these
 RULES = ("pooled", "targets", "within")
 CSV, MD = "reselect.csv", "reselect.md"
 
 RULE_TEXT = {
     "pooled": "Rule: crash rate + merge-failed rate over all episodes, then the longer distance "
-              "(the in-run rule, training/selection.py).",
+    "(the in-run rule, training/selection.py).",
     "targets": "Rule (`--rule targets`): the mean over networks of each network's excess over crashed "
-               f"{TARGETS['crashed']:.0%} and merge failed {TARGETS['merge_failed']:.0%} (the generalization targets), "
-               "then crash rate + merge-failed rate over all episodes, then the longer distance.",
+    f"{TARGETS['crashed']:.0%} and merge failed {TARGETS['merge_failed']:.0%} (the generalization targets), "
+    "then crash rate + merge-failed rate over all episodes, then the longer distance.",
     "within": "Rule (`--rule within`): the most networks within both generalization targets (crashed "
-              f"{TARGETS['crashed']:.0%}, merge failed {TARGETS['merge_failed']:.0%}), then the mean excess over "
-              "them, then crash rate + merge-failed rate over all episodes, then the longer distance.",
+    f"{TARGETS['crashed']:.0%}, merge failed {TARGETS['merge_failed']:.0%}), then the mean excess over "
+    "them, then crash rate + merge-failed rate over all episodes, then the longer distance.",
 }
 
 
@@ -104,8 +107,12 @@ def candidates(run: Path, top: int, extra: tuple[int, ...] = ()) -> list[tuple[i
     record)``."""
     log_path = Path(run) / "validation_log.csv"
     if not log_path.is_file():
-        raise SymcoError(f"--run {run}: no validation_log.csv (a run trained with --validate-every)")
-    log = _read_csv(log_path, ("episode", "crashed", "merge_failed", "distance_travelled_m"), "validation log")
+        raise SymcoError(
+            f"--run {run}: no validation_log.csv (a run trained with --validate-every)"
+        )
+    log = _read_csv(
+        log_path, ("episode", "crashed", "merge_failed", "distance_travelled_m"), "validation log"
+    )
     if log.empty:
         raise SymcoError(f"--run {run}: validation_log.csv has no checks yet")
     log["key"] = [validation_score([r]) for r in log.to_dict("records")]
@@ -122,13 +129,17 @@ def candidates(run: Path, top: int, extra: tuple[int, ...] = ()) -> list[tuple[i
     records = {int(r["episode"]): r for r in log.to_dict("records")}
     for episode in extra:
         if episode not in records or not kept(episode).is_file():
-            raise SymcoError(f"--candidates {episode}: the run has no check of that episode with its network "
-                             f"kept ({kept(episode)})")
+            raise SymcoError(
+                f"--candidates {episode}: the run has no check of that episode with its network "
+                f"kept ({kept(episode)})"
+            )
         if episode not in [e for e, _, _ in out]:
             out.append((episode, kept(episode), records[episode]))
     if not out:
-        raise SymcoError(f"--run {run}: none of its checked networks was kept under policies/ "
-                         "(train with --keep-every a multiple of --validate-every)")
+        raise SymcoError(
+            f"--run {run}: none of its checked networks was kept under policies/ "
+            "(train with --keep-every a multiple of --validate-every)"
+        )
     return out
 
 
@@ -151,8 +162,9 @@ def _read_csv(path: Path, columns, what: str) -> pd.DataFrame:
     return df
 
 
-def replay(sel: Selection, *, progress: bool = True,
-           log: Callable[[str], None] | None = None) -> tuple[Path, Path]:
+def replay(
+    sel: Selection, *, progress: bool = True, log: Callable[[str], None] | None = None
+) -> tuple[Path, Path]:
     """Replay the candidates of ``sel`` on its networks and rank them: writes
     ``sel.out/reselect.csv`` (after every row) and ``sel.out/reselect.md``; returns both."""
     from symco_sumo.config import parse_randomness
@@ -164,20 +176,33 @@ def replay(sel: Selection, *, progress: bool = True,
     from symco_sumo.training.checkpoints import checkpoint_env, checkpoint_networks
 
     if not sel.networks:
-        raise SymcoError("--networks: required with --run (the selection networks)"
-                         if sel.run is not None else "--networks: required (the selection networks)")
+        raise SymcoError(
+            "--networks: required with --run (the selection networks)"
+            if sel.run is not None
+            else "--networks: required (the selection networks)"
+        )
     parse_randomness(sel.randomness)  # a bad level is refused before anything plays
-    picks = (candidates(sel.run, sel.top, tuple(sel.candidates)) if sel.run is not None
-             else [(file_episode(w), Path(w), {"crashed": float("nan"), "merge_failed": float("nan")})
-                   for w in sel.weights])
+    picks = (
+        candidates(sel.run, sel.top, tuple(sel.candidates))
+        if sel.run is not None
+        else [
+            (file_episode(w), Path(w), {"crashed": float("nan"), "merge_failed": float("nan")})
+            for w in sel.weights
+        ]
+    )
     pool = expand_networks(sel.networks)
     trained = checkpoint_env(picks[0][1])
     for _, path, _ in picks[1:]:
         if sel.run is None and checkpoint_env(path) != trained:
-            raise SymcoError(f"--weights {path}: trained with another observation, reward or shield than "
-                             f"{picks[0][1]}; replay them apart")
-    train_networks = [t for _, path, _ in (picks if sel.run is None else picks[:1])
-                      for t in checkpoint_networks(path)["train_networks"]]
+            raise SymcoError(
+                f"--weights {path}: trained with another observation, reward or shield than "
+                f"{picks[0][1]}; replay them apart"
+            )
+    train_networks = [
+        t
+        for _, path, _ in (picks if sel.run is None else picks[:1])
+        for t in checkpoint_networks(path)["train_networks"]
+    ]
     for net in pool:
         clash = next((t for t in train_networks if same_network(net, t)), None)
         if clash is not None and not sel.with_training_networks:
@@ -186,12 +211,17 @@ def replay(sel: Selection, *, progress: bool = True,
     if out.exists() and not out.is_dir():
         raise ConfigError(f"{out}: --out is a file, not a directory")
     csv = out / CSV
-    done = (_read_csv(csv, ("weights", "network", "episode", "episodes"), "reselect.csv table") if csv.exists()
-            else pd.DataFrame(columns=["weights", "network"]))
+    done = (
+        _read_csv(csv, ("weights", "network", "episode", "episodes"), "reselect.csv table")
+        if csv.exists()
+        else pd.DataFrame(columns=["weights", "network"])
+    )
     have = set(zip(done["weights"].astype(str), done["network"], strict=True))
     rows = done.to_dict("records")
     out.mkdir(parents=True, exist_ok=True)
-    env = MergeParallelEnv(networks=pool, randomness=sel.randomness, **trained)  # as the networks were trained
+    env = MergeParallelEnv(
+        networks=pool, randomness=sel.randomness, **trained
+    )  # as the networks were trained
     try:
         for episode, path, rec in picks:
             policy, _ = greedy_policy(path, device="cpu")
@@ -199,16 +229,35 @@ def replay(sel: Selection, *, progress: bool = True,
                 if (str(path), net) in have:
                     continue
                 desc = f"{path.parent.name}/{path.name} on {short(net)}"
-                df = run_episodes(env, policy, sel.episodes, sel.seed, randomness=sel.randomness, network=net,
-                                  progress=progress, desc=desc)
-                rows.append({"episode": episode, "weights": str(path), "network": net, "episodes": len(df),
-                             "crashed": df["crashed"].mean(), "merge_failed": df["merge_failed"].mean(),
-                             "distance_travelled_m": df["distance_travelled_m"].mean(),
-                             "run_check_crashed": rec["crashed"], "run_check_merge_failed": rec["merge_failed"]})
+                df = run_episodes(
+                    env,
+                    policy,
+                    sel.episodes,
+                    sel.seed,
+                    randomness=sel.randomness,
+                    network=net,
+                    progress=progress,
+                    desc=desc,
+                )
+                rows.append(
+                    {
+                        "episode": episode,
+                        "weights": str(path),
+                        "network": net,
+                        "episodes": len(df),
+                        "crashed": df["crashed"].mean(),
+                        "merge_failed": df["merge_failed"].mean(),
+                        "distance_travelled_m": df["distance_travelled_m"].mean(),
+                        "run_check_crashed": rec["crashed"],
+                        "run_check_merge_failed": rec["merge_failed"],
+                    }
+                )
                 write_csv(csv, pd.DataFrame(rows), index=False)
                 if log is not None:
-                    log(f"{desc}: crashed {100 * rows[-1]['crashed']:.1f} %, "
-                        f"merge failed {100 * rows[-1]['merge_failed']:.1f} %")
+                    log(
+                        f"{desc}: crashed {100 * rows[-1]['crashed']:.1f} %, "
+                        f"merge failed {100 * rows[-1]['merge_failed']:.1f} %"
+                    )
     finally:
         env.close()
     return csv, write_text(out / MD, table(pd.DataFrame(rows), sel))
@@ -229,18 +278,34 @@ def ranked(df: pd.DataFrame, rule: str) -> list[dict]:
     rows = []
     for weights, part in df.groupby("weights", sort=False):
         n = part["episodes"]  # every network weighs its episodes
-        metrics = {c: float((part[c] * n).sum() / n.sum()) for c in ("crashed", "merge_failed", "distance_travelled_m")}
+        metrics = {
+            c: float((part[c] * n).sum() / n.sum())
+            for c in ("crashed", "merge_failed", "distance_travelled_m")
+        }
         excess = target_excess(part)
         pooled = validation_score([metrics])
-        rows.append({"episode": int(part["episode"].iloc[0]), "weights": weights, **metrics,
-                     "worst_merge_failed": float(part["merge_failed"].max()),
-                     "worst_network": short(part.loc[part["merge_failed"].idxmax(), "network"]),
-                     "within": int((excess == 0).sum()), "excess": float(excess.mean()),
-                     "run_check": ("—" if pd.isna(part["run_check_crashed"].iloc[0]) else
-                                   f"{100 * part['run_check_crashed'].iloc[0]:.1f} / "
-                                   f"{100 * part['run_check_merge_failed'].iloc[0]:.1f}"),
-                     "key": {"pooled": pooled, "targets": (round(float(excess.mean()), 12), *pooled),
-                             "within": (-int((excess == 0).sum()), round(float(excess.mean()), 12), *pooled)}[rule]})
+        rows.append(
+            {
+                "episode": int(part["episode"].iloc[0]),
+                "weights": weights,
+                **metrics,
+                "worst_merge_failed": float(part["merge_failed"].max()),
+                "worst_network": short(part.loc[part["merge_failed"].idxmax(), "network"]),
+                "within": int((excess == 0).sum()),
+                "excess": float(excess.mean()),
+                "run_check": (
+                    "—"
+                    if pd.isna(part["run_check_crashed"].iloc[0])
+                    else f"{100 * part['run_check_crashed'].iloc[0]:.1f} / "
+                    f"{100 * part['run_check_merge_failed'].iloc[0]:.1f}"
+                ),
+                "key": {
+                    "pooled": pooled,
+                    "targets": (round(float(excess.mean()), 12), *pooled),
+                    "within": (-int((excess == 0).sum()), round(float(excess.mean()), 12), *pooled),
+                }[rule],
+            }
+        )
     rows.sort(key=lambda r: (r["key"], r["episode"], r["weights"]))
     return rows
 
@@ -248,14 +313,21 @@ def ranked(df: pd.DataFrame, rule: str) -> list[dict]:
 def markdown(df: pd.DataFrame, rule: str, header: str) -> str:
     """``header``, then one table row per candidate of ``df``, ranked by ``rule``."""
     within = f"networks within targets (of {df['network'].nunique()})"
-    cells = [{"rank": str(k), "episode": str(r["episode"]) if r["episode"] >= 0 else "—",
-              "weights": f"`{r['weights']}`", "crashed %": f"{100 * r['crashed']:.1f}",
-              "merge failed %": f"{100 * r['merge_failed']:.1f}",
-              "worst network (merge failed %)": f"{r['worst_network']} ({100 * r['worst_merge_failed']:.0f})",
-              within: str(r["within"]), "mean excess over targets (points)": f"{100 * r['excess']:.1f}",
-              "distance m": f"{r['distance_travelled_m']:.0f}",
-              "run's own check (crashed / merge failed %)": r["run_check"]}
-             for k, r in enumerate(ranked(df, rule), 1)]
+    cells = [
+        {
+            "rank": str(k),
+            "episode": str(r["episode"]) if r["episode"] >= 0 else "—",
+            "weights": f"`{r['weights']}`",
+            "crashed %": f"{100 * r['crashed']:.1f}",
+            "merge failed %": f"{100 * r['merge_failed']:.1f}",
+            "worst network (merge failed %)": f"{r['worst_network']} ({100 * r['worst_merge_failed']:.0f})",
+            within: str(r["within"]),
+            "mean excess over targets (points)": f"{100 * r['excess']:.1f}",
+            "distance m": f"{r['distance_travelled_m']:.0f}",
+            "run's own check (crashed / merge failed %)": r["run_check"],
+        }
+        for k, r in enumerate(ranked(df, rule), 1)
+    ]
     return f"{header}\n\n{markdown_table(cells)}\n"
 
 
@@ -265,25 +337,38 @@ def _nets(df: pd.DataFrame) -> str:
 
 def command(sel: Selection) -> str:
     """The ``symco select`` command line that replays ``sel``."""
-    source = (f"--run {sel.run}" if sel.run is not None else f"--weights {' '.join(map(str, sel.weights))}")
-    flags = "".join([f" --top {sel.top}" if sel.run is not None else "",
-                     f" --candidates {' '.join(map(str, sel.candidates))}" if sel.candidates else "",
-                     " --with-training-networks" if sel.with_training_networks else "",
-                     _rule_flag(sel.rule),
-                     f" --randomness {sel.randomness}" if sel.randomness != "low" else ""])
-    return (f"symco select {source} --networks {' '.join(sel.networks)} --episodes {sel.episodes}{flags} "
-            f"--seed {sel.seed} --out {sel.out}")
+    source = (
+        f"--run {sel.run}"
+        if sel.run is not None
+        else f"--weights {' '.join(map(str, sel.weights))}"
+    )
+    flags = "".join(
+        [
+            f" --top {sel.top}" if sel.run is not None else "",
+            f" --candidates {' '.join(map(str, sel.candidates))}" if sel.candidates else "",
+            " --with-training-networks" if sel.with_training_networks else "",
+            _rule_flag(sel.rule),
+            f" --randomness {sel.randomness}" if sel.randomness != "low" else "",
+        ]
+    )
+    return (
+        f"symco select {source} --networks {' '.join(sel.networks)} --episodes {sel.episodes}{flags} "
+        f"--seed {sel.seed} --out {sel.out}"
+    )
 
 
 def table(df: pd.DataFrame, sel: Selection) -> str:
     """The table of one re-selection, its command in the header."""
-    where = (f"on {_nets(df)}, {int(df['episodes'].iloc[0])} episodes each (seeds {sel.seed:,}..), randomness "
-             f"{sel.randomness}. {RULE_TEXT[sel.rule]} Command: `{command(sel)}`.")
+    where = (
+        f"on {_nets(df)}, {int(df['episodes'].iloc[0])} episodes each (seeds {sel.seed:,}..), randomness "
+        f"{sel.randomness}. {RULE_TEXT[sel.rule]} Command: `{command(sel)}`."
+    )
     if sel.run is None:
         header = f"Re-selection of {', '.join(f'`{w}`' for w in sel.weights)} {where}"
     else:
-        picked = f"its {sel.top} best kept checks" + (f" and episodes {', '.join(map(str, sel.candidates))}"
-                                                       if sel.candidates else "")
+        picked = f"its {sel.top} best kept checks" + (
+            f" and episodes {', '.join(map(str, sel.candidates))}" if sel.candidates else ""
+        )
         header = f"Re-selection of `{sel.run}`: {picked} ({df['weights'].nunique()} networks) replayed {where}"
     return markdown(df, sel.rule, header)
 
@@ -299,26 +384,47 @@ def combine(folders: list[Path], rule: str, out: Path) -> tuple[Path, Path]:
     parts = []
     for folder in folders:
         if not (Path(folder) / CSV).is_file():
-            raise SymcoError(f"--combine {folder}: no reselect.csv (a folder that symco select --out wrote)")
-        parts.append(_read_csv(Path(folder) / CSV, ("weights", "network", "episode", "episodes", "crashed",
-                                                     "merge_failed", "distance_travelled_m"), "reselect.csv table"))
+            raise SymcoError(
+                f"--combine {folder}: no reselect.csv (a folder that symco select --out wrote)"
+            )
+        parts.append(
+            _read_csv(
+                Path(folder) / CSV,
+                (
+                    "weights",
+                    "network",
+                    "episode",
+                    "episodes",
+                    "crashed",
+                    "merge_failed",
+                    "distance_travelled_m",
+                ),
+                "reselect.csv table",
+            )
+        )
     df = pd.concat(parts, ignore_index=True).drop_duplicates(["weights", "network"])
     nets = set(df["network"])
     for weights, part in df.groupby("weights"):
         if missing := nets - set(part["network"]):
-            raise SymcoError(f"--combine: {weights} was not replayed on {', '.join(sorted(map(short, missing)))} "
-                             "(rerun its symco select with those --networks and the same --out)")
+            raise SymcoError(
+                f"--combine: {weights} was not replayed on {', '.join(sorted(map(short, missing)))} "
+                "(rerun its symco select with those --networks and the same --out)"
+            )
     if df["episodes"].nunique() > 1:
-        raise SymcoError(f"--combine: the folders played different episode counts per network "
-                         f"({sorted(df['episodes'].unique())}); rerun them with one --episodes")
+        raise SymcoError(
+            f"--combine: the folders played different episode counts per network "
+            f"({sorted(df['episodes'].unique())}); rerun them with one --episodes"
+        )
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise ConfigError(f"{out}: --out is a file, not a directory")
     sources = " ".join(map(str, folders))
-    header = (f"Re-selection across {', '.join(f'`{f}`' for f in folders)}: {df['weights'].nunique()} "
-              f"candidates (each folder's reselect.md gives the command that replayed them) on {_nets(df)}, "
-              f"{int(df['episodes'].iloc[0])} episodes each. {RULE_TEXT[rule]} Command: `symco select "
-              f"--combine {sources}{_rule_flag(rule)} --out {out}`.")
+    header = (
+        f"Re-selection across {', '.join(f'`{f}`' for f in folders)}: {df['weights'].nunique()} "
+        f"candidates (each folder's reselect.md gives the command that replayed them) on {_nets(df)}, "
+        f"{int(df['episodes'].iloc[0])} episodes each. {RULE_TEXT[rule]} Command: `symco select "
+        f"--combine {sources}{_rule_flag(rule)} --out {out}`."
+    )
     text = markdown(df, rule, header)
     out.mkdir(parents=True, exist_ok=True)
     return write_csv(out / CSV, df, index=False), write_text(out / MD, text)

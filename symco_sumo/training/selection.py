@@ -69,7 +69,9 @@ def policy_file(run_or_file, weights: str = "auto") -> Path:
     if weights == "auto":
         schedule = None
         if (path / "config.json").exists():
-            schedule = read_json(path / "config.json", "run config").get("config", {}).get("schedule")
+            schedule = (
+                read_json(path / "config.json", "run config").get("config", {}).get("schedule")
+            )
         use = schedule == "semi-sequential" and (path / "disseminated.pt").exists()
         weights = "disseminated" if use else "latest"
     file = path / _WEIGHT_FILES[weights]

@@ -63,8 +63,19 @@ from symco_sumo.training.selection import replaces_best, validation_score
 from symco_sumo.training.worker import EpisodeJob, WorkerSpec, close_worker, play_episode
 
 # every file a run writes; a fresh start clears the ones an unfinished start left behind
-RUN_FILES = ("config.json", "train_log.csv", "validation_log.csv", "checkpoint.pt", "policy.pt",
-             "disseminated.pt", "frozen.pt", "best.pt", "best.json", "trainer_state.json", "timing.json")
+RUN_FILES = (
+    "config.json",
+    "train_log.csv",
+    "validation_log.csv",
+    "checkpoint.pt",
+    "policy.pt",
+    "disseminated.pt",
+    "frozen.pt",
+    "best.pt",
+    "best.json",
+    "trainer_state.json",
+    "timing.json",
+)
 STATUSES = ("running", "interrupted", "complete")
 
 
@@ -137,14 +148,28 @@ class Trainer:
         if config.validate_networks:
             from symco_sumo.scenarios import same_network
 
-            shared = [v for v in config.validate_networks for t in config.train_networks if same_network(v, t)]
+            shared = [
+                v
+                for v in config.validate_networks
+                for t in config.train_networks
+                if same_network(v, t)
+            ]
             if shared:
-                raise ConfigError(f"validate networks: {shared[0]} is also a training network; validation "
-                                  "needs networks apart from the training ones")
+                raise ConfigError(
+                    f"validate networks: {shared[0]} is also a training network; validation "
+                    "needs networks apart from the training ones"
+                )
         self.spec_pooled = bool(config.worker_env.networks)
-        self.spec = WorkerSpec(config.worker_env.to_dict(), config.dqn.network, self.obs_shape,
-                               self.n_actions, config.seed, float(config.dqn.network_width), config.dqn.dueling,
-                               config.dqn.action_mask)
+        self.spec = WorkerSpec(
+            config.worker_env.to_dict(),
+            config.dqn.network,
+            self.obs_shape,
+            self.n_actions,
+            config.seed,
+            float(config.dqn.network_width),
+            config.dqn.dueling,
+            config.dqn.action_mask,
+        )
 
     # ------------------------------------------------------------------ the loop
     def run(self) -> dict:
@@ -155,8 +180,12 @@ class Trainer:
         try:
             agent, episode, frozen, best = self._restore()
             env_steps = self._env_steps
-            with self._signals(), self._workers() as pool, self._board() as board, \
-                    self._progress(episode) as bar:
+            with (
+                self._signals(),
+                self._workers() as pool,
+                self._board() as board,
+                self._progress(episode) as bar,
+            ):
                 t0 = time.perf_counter()  # the time limit counts from here, the simulations set up
                 while episode < self.config.episodes and not self._should_stop(t0):
                     with self._timed("collect_s"):
@@ -176,8 +205,10 @@ class Trainer:
                             with self._timed("validate_s"):
                                 best = self._validate(pool, agent, episode, best)
                             board.validation(env_steps, best["last"])
-                            bar.write(f"validation @ {episode}: best so far @ {best['episode']} "
-                                      f"(crashed {best['crashed']:.0%}, merge failed {best['merge_failed']:.0%})")
+                            bar.write(
+                                f"validation @ {episode}: best so far @ {best['episode']} "
+                                f"(crashed {best['crashed']:.0%}, merge failed {best['merge_failed']:.0%})"
+                            )
                         if episode % self.config.checkpoint_every == 0:
                             with self._timed("checkpoint_s"):
                                 self._checkpoint(agent, episode, frozen, best, env_steps, "running")
@@ -190,9 +221,12 @@ class Trainer:
                     with contextlib.suppress(OSError):
                         self.run_dir.rmdir()
             raise
-        return {"episodes": episode, "interrupted": episode < self.config.episodes,
-                "signalled": self._signalled and episode < self.config.episodes,
-                "checkpoint": str(self.ckpt_path)}
+        return {
+            "episodes": episode,
+            "interrupted": episode < self.config.episodes,
+            "signalled": self._signalled and episode < self.config.episodes,
+            "checkpoint": str(self.ckpt_path),
+        }
 
     # ------------------------------------------------------------------ steps
     def _prepare_directory(self) -> tuple[bool, bool]:
@@ -201,10 +235,14 @@ class Trainer:
         made = not self.run_dir.exists()
         try:
             self.run_dir.mkdir(parents=True, exist_ok=True)
-            with tempfile.TemporaryFile(dir=self.run_dir):  # writable? (root passes os.access in /proc)
+            with tempfile.TemporaryFile(
+                dir=self.run_dir
+            ):  # writable? (root passes os.access in /proc)
                 pass
         except OSError as exc:
-            raise ConfigError(f"{self.run_dir}: cannot write the run directory ({exc.strerror})") from None
+            raise ConfigError(
+                f"{self.run_dir}: cannot write the run directory ({exc.strerror})"
+            ) from None
         if not self.resume:
             self._remove_run_files()
             self._write_manifest()
@@ -223,9 +261,14 @@ class Trainer:
         self._env_steps = 0
         self.timing: dict[str, float] = {}  # where the wall time went, summed over the run
         if not self.resume:
-            agent = DQNAgent(cfg.dqn, _net_shape(self.obs_shape), self.n_actions, seed=cfg.seed,
-                             obs_dtype=self.obs_dtype,
-                             quantize_obs=cfg.env.observation.kind == "velocity_map")
+            agent = DQNAgent(
+                cfg.dqn,
+                _net_shape(self.obs_shape),
+                self.n_actions,
+                seed=cfg.seed,
+                obs_dtype=self.obs_dtype,
+                quantize_obs=cfg.env.observation.kind == "velocity_map",
+            )
             if cfg.init_from:
                 agent.warm_start(read_checkpoint(cfg.init_from), where=cfg.init_from)
             return agent, 0, _weights(agent), None
@@ -234,18 +277,23 @@ class Trainer:
         if agent.obs_shape != _net_shape(self.obs_shape) or agent.n_actions != self.n_actions:
             raise CheckpointError(
                 f"{self.ckpt_path}: made for observations {agent.obs_shape} / {agent.n_actions} "
-                f"actions, but this run's env gives {_net_shape(self.obs_shape)} / {self.n_actions}")
+                f"actions, but this run's env gives {_net_shape(self.obs_shape)} / {self.n_actions}"
+            )
         _check_same_learner(self.ckpt_path, agent.config, cfg.dqn)
 
         trainer = state.get("trainer")
         if trainer is None:
-            raise CheckpointError(f"{self.ckpt_path}: not a checkpoint of this trainer (it holds no episode counter)")
+            raise CheckpointError(
+                f"{self.ckpt_path}: not a checkpoint of this trainer (it holds no episode counter)"
+            )
         episode, frozen, best = trainer["episode"], trainer["frozen"], trainer.get("best")
         self._env_steps = int(trainer.get("env_steps", 0))
         self.timing = {k: float(v) for k, v in (trainer.get("timing") or {}).items()}
         # log rows written after the checkpoint are replayed now
-        for path, keep in ((self.log_path, lambda df: df["episode"] < episode),
-                           (self.vlog_path, lambda df: df["episode"] <= episode)):
+        for path, keep in (
+            (self.log_path, lambda df: df["episode"] < episode),
+            (self.vlog_path, lambda df: df["episode"] <= episode),
+        ):
             if path.exists():
                 try:
                     df = read_csv_log(path)
@@ -273,9 +321,20 @@ class Trainer:
             semi = cfg.schedule == "semi-sequential"
             learner = (e // cfg.phase_episodes) % len(self.agents) if semi else None
             seed = train_seed(cfg.seed, e)
-            jobs.append((self.spec, EpisodeJob(weights, frozen if semi else None, agent.epsilon,
-                                               learner, seed, cfg.episode_randomness(e),
-                                               cfg.episode_network(seed))))
+            jobs.append(
+                (
+                    self.spec,
+                    EpisodeJob(
+                        weights,
+                        frozen if semi else None,
+                        agent.epsilon,
+                        learner,
+                        seed,
+                        cfg.episode_randomness(e),
+                        cfg.episode_network(seed),
+                    ),
+                )
+            )
         return pool.map(play_episode, jobs)
 
     def _learn(self, agent: DQNAgent, episode: int, result: dict) -> list[float]:
@@ -294,24 +353,30 @@ class Trainer:
                     losses.append(stats["loss"])
         return losses
 
-    def _log_episode(self, agent: DQNAgent, episode: int, result: dict, losses: list[float],
-                     wall_s: float) -> None:
+    def _log_episode(
+        self, agent: DQNAgent, episode: int, result: dict, losses: list[float], wall_s: float
+    ) -> None:
         m = result["metrics"]
-        pooled = {"network": result["network"]} if self.spec_pooled else {}  # which network of the pool
-        append_csv_row(self.log_path, {
-            "episode": episode,
-            **pooled,
-            "return": result["return"],
-            "crashed": m["crashed"],
-            "merged": m["merged"],
-            "merge_failed": m["merge_failed"],
-            "distance_travelled_m": m["distance_travelled_m"],
-            "epsilon": agent.epsilon,
-            "loss": float(np.mean(losses)) if losses else math.nan,
-            "transitions": agent.steps,
-            "grad_steps": agent.grad_steps,
-            "wall_s": wall_s,
-        })
+        pooled = (
+            {"network": result["network"]} if self.spec_pooled else {}
+        )  # which network of the pool
+        append_csv_row(
+            self.log_path,
+            {
+                "episode": episode,
+                **pooled,
+                "return": result["return"],
+                "crashed": m["crashed"],
+                "merged": m["merged"],
+                "merge_failed": m["merge_failed"],
+                "distance_travelled_m": m["distance_travelled_m"],
+                "epsilon": agent.epsilon,
+                "loss": float(np.mean(losses)) if losses else math.nan,
+                "transitions": agent.steps,
+                "grad_steps": agent.grad_steps,
+                "wall_s": wall_s,
+            },
+        )
 
     def _disseminate(self, agent: DQNAgent, episode: int, frozen: dict) -> dict:
         """At a phase end (semi-sequential), w+ becomes every ally's w-."""
@@ -327,13 +392,23 @@ class Trainer:
         cfg = self.config
         weights = _weights(agent, clone=False)
         levels = cfg.validation_levels
-        jobs = [(self.spec, EpisodeJob(weights, None, 0.0, None, VALIDATION_SEED + i, level,
-                                       cfg.validation_network(i)))
-                for level in levels for i in range(cfg.validate_episodes)]
+        jobs = [
+            (
+                self.spec,
+                EpisodeJob(
+                    weights, None, 0.0, None, VALIDATION_SEED + i, level, cfg.validation_network(i)
+                ),
+            )
+            for level in levels
+            for i in range(cfg.validate_episodes)
+        ]
         screen = min(cfg.validate_screen, len(jobs))
         results = pool.map(play_episode, jobs[:screen]) if screen else []
         # crash rate + merge-failed rate of the first episodes (the score's first key)
-        screened = bool(screen) and validation_score([r["metrics"] for r in results])[0] > cfg.validate_screen_rate
+        screened = (
+            bool(screen)
+            and validation_score([r["metrics"] for r in results])[0] > cfg.validate_screen_rate
+        )
         if not screened:
             results += pool.map(play_episode, jobs[screen:])
         metrics = [res["metrics"] for res in results]
@@ -353,14 +428,16 @@ class Trainer:
         if len(levels) > 1 and not screened:  # and each level's own rates
             n = cfg.validate_episodes
             for j, level in enumerate(levels):
-                part = metrics[j * n:(j + 1) * n]
+                part = metrics[j * n : (j + 1) * n]
                 name = randomness_name(level)
                 record[f"crashed_{name}"] = float(np.mean([m["crashed"] for m in part]))
                 record[f"merge_failed_{name}"] = float(np.mean([m["merge_failed"] for m in part]))
         # rare and short: rewritten whole (atomically) at every check
         row = pd.DataFrame([{k: v for k, v in record.items() if k != "score"}])
         if self.vlog_path.exists():
-            row = pd.concat([read_csv_log(self.vlog_path, "validation log"), row], ignore_index=True)
+            row = pd.concat(
+                [read_csv_log(self.vlog_path, "validation log"), row], ignore_index=True
+            )
         write_csv(self.vlog_path, row)
         if replaces_best(record, best):
             state = agent.state_dict(include_replay=False) | {"selection": record}
@@ -370,30 +447,56 @@ class Trainer:
         assert best is not None  # replaces_best takes the first check
         return {k: v for k, v in best.items() if k != "last"} | {"last": record}
 
-    def _checkpoint(self, agent: DQNAgent, episode: int, frozen: dict, best: dict | None,
-                    env_steps: int, status: str) -> None:
+    def _checkpoint(
+        self,
+        agent: DQNAgent,
+        episode: int,
+        frozen: dict,
+        best: dict | None,
+        env_steps: int,
+        status: str,
+    ) -> None:
         """The deployable files, then the one-file checkpoint (learner, replay, counter,
         w-, best record), then the status file: each replaced atomically."""
         self._env_steps = env_steps
-        atomic_write(self.run_dir / "policy.pt", lambda f: agent.save(f, include_replay=False), binary=True)
+        atomic_write(
+            self.run_dir / "policy.pt", lambda f: agent.save(f, include_replay=False), binary=True
+        )
         keep = self.config.keep_every
         if keep and episode % keep == 0 and episode > 0:
             (self.run_dir / "policies").mkdir(exist_ok=True)
-            atomic_write(self.run_dir / "policies" / f"policy_{episode:06d}.pt",
-                         lambda f: agent.save(f, include_replay=False), binary=True)
+            atomic_write(
+                self.run_dir / "policies" / f"policy_{episode:06d}.pt",
+                lambda f: agent.save(f, include_replay=False),
+                binary=True,
+            )
         # the last disseminated w+ (= the allies' w-): what semi-sequential training deploys
         deployed = agent.state_dict(include_replay=False)
         deployed["q"] = frozen
         write_torch(self.run_dir / "disseminated.pt", deployed)
         best = None if best is None else {k: v for k, v in best.items() if k != "last"}
         state = agent.state_dict(include_replay=True)
-        state["trainer"] = {"episode": episode, "frozen": frozen, "best": best, "env_steps": env_steps,
-                            "timing": dict(self.timing)}
+        state["trainer"] = {
+            "episode": episode,
+            "frozen": frozen,
+            "best": best,
+            "env_steps": env_steps,
+            "timing": dict(self.timing),
+        }
         write_torch(self.ckpt_path, state)
-        write_json(self.run_dir / "timing.json", {"episodes": episode, "env_steps": env_steps,
-                                                   "grad_steps": agent.grad_steps, **self.timing})
-        write_json(self.run_dir / "trainer_state.json", {"episode": episode, "status": status,
-                                                          "episodes": self.config.episodes})
+        write_json(
+            self.run_dir / "timing.json",
+            {
+                "episodes": episode,
+                "env_steps": env_steps,
+                "grad_steps": agent.grad_steps,
+                **self.timing,
+            },
+        )
+        write_json(
+            self.run_dir / "trainer_state.json",
+            {"episode": episode, "status": status, "episodes": self.config.episodes},
+        )
 
     # ------------------------------------------------------------------ context
     @contextlib.contextmanager
@@ -408,6 +511,7 @@ class Trainer:
     @contextlib.contextmanager
     def _signals(self):
         """SIGINT and SIGTERM stop the loop after the current episode, with a checkpoint."""
+
         def stop(signum, frame):
             self._stop = self._signalled = True
 
@@ -480,13 +584,17 @@ def _check_same_learner(path: Path, saved, wanted) -> None:
     """A checkpoint continues only the learner it was made by: same network, same DQN
     settings (the device may differ)."""
     if saved.network != wanted.network:
-        raise CheckpointError(f"{path}: a {saved.network} checkpoint, but this run trains "
-                              f"{wanted.network}; resume it from its own run directory")
+        raise CheckpointError(
+            f"{path}: a {saved.network} checkpoint, but this run trains "
+            f"{wanted.network}; resume it from its own run directory"
+        )
     a, b = saved.to_dict(), wanted.to_dict()
     diff = sorted(k for k in a.keys() | b.keys() if k != "device" and a.get(k) != b.get(k))
     if diff:
-        raise CheckpointError(f"{path}: made with other DQN settings: "
-                              + ", ".join(f"{k}={a.get(k)!r} (this run: {b.get(k)!r})" for k in diff))
+        raise CheckpointError(
+            f"{path}: made with other DQN settings: "
+            + ", ".join(f"{k}={a.get(k)!r} (this run: {b.get(k)!r})" for k in diff)
+        )
 
 
 def _net_shape(obs_shape) -> tuple[int, int, int, int]:
@@ -497,8 +605,10 @@ def _net_shape(obs_shape) -> tuple[int, int, int, int]:
 
 def _weights(agent: DQNAgent, clone: bool = True) -> dict:
     """The online network's weights on the CPU (a copy unless ``clone=False``)."""
-    return {k: (v.detach().cpu().clone() if clone else v.detach().cpu())
-            for k, v in agent.q_network.state_dict().items()}
+    return {
+        k: (v.detach().cpu().clone() if clone else v.detach().cpu())
+        for k, v in agent.q_network.state_dict().items()
+    }
 
 
 class _Progress:
@@ -507,8 +617,14 @@ class _Progress:
     def __init__(self, total: int, initial: int, enabled: bool):
         from tqdm.auto import tqdm
 
-        self.bar = tqdm(total=total, initial=initial, desc="train", unit="ep", disable=not enabled,
-                        dynamic_ncols=True)
+        self.bar = tqdm(
+            total=total,
+            initial=initial,
+            desc="train",
+            unit="ep",
+            disable=not enabled,
+            dynamic_ncols=True,
+        )
         self.recent: list[dict] = []
 
     def episode(self, result: dict, agent: DQNAgent) -> None:
@@ -553,15 +669,21 @@ class _Board:
         if episode is not None:
             self.writer.add_scalar(f"by_episode/{tag}", value, episode)
 
-    def episode(self, e: int, env_steps: int, result: dict, losses: list[float], agent: DQNAgent) -> None:
+    def episode(
+        self, e: int, env_steps: int, result: dict, losses: list[float], agent: DQNAgent
+    ) -> None:
         if self.writer is None:
             return
         m = result["metrics"]
-        for tag, value in (("train/return", result["return"]), ("train/crashed", m["crashed"]),
-                           ("train/merged", m["merged"]), ("train/merge_failed", m["merge_failed"]),
-                           ("train/distance_travelled_m", m["distance_travelled_m"]),
-                           ("train/epsilon", agent.epsilon),
-                           ("train/loss", np.mean(losses) if losses else math.nan)):
+        for tag, value in (
+            ("train/return", result["return"]),
+            ("train/crashed", m["crashed"]),
+            ("train/merged", m["merged"]),
+            ("train/merge_failed", m["merge_failed"]),
+            ("train/distance_travelled_m", m["distance_travelled_m"]),
+            ("train/epsilon", agent.epsilon),
+            ("train/loss", np.mean(losses) if losses else math.nan),
+        ):
             self._add(tag, value, env_steps, e + 1)
         now = time.perf_counter()
         if self._steps is not None and self._grads is not None and now > self._t:

@@ -42,8 +42,20 @@ class WorkerSpec:
 
     @property
     def key(self) -> str:
-        return json.dumps([self.env, self.network, list(self.obs_shape), self.n_actions, self.seed,
-                           self.network_width, self.dueling, self.action_mask], sort_keys=True, default=str)
+        return json.dumps(
+            [
+                self.env,
+                self.network,
+                list(self.obs_shape),
+                self.n_actions,
+                self.seed,
+                self.network_width,
+                self.dueling,
+                self.action_mask,
+            ],
+            sort_keys=True,
+            default=str,
+        )
 
 
 @dataclass(frozen=True)
@@ -75,8 +87,16 @@ class RolloutWorker:
         self.spec = spec
         self.env = MergeParallelEnv(EnvConfig.from_dict(spec.env))
         self.net_shape = stack_shape(spec.obs_shape)
-        self.net, self.frozen = (make_network(spec.network, self.net_shape, spec.n_actions, width=spec.network_width,
-                                              dueling=spec.dueling).eval() for _ in range(2))
+        self.net, self.frozen = (
+            make_network(
+                spec.network,
+                self.net_shape,
+                spec.n_actions,
+                width=spec.network_width,
+                dueling=spec.dueling,
+            ).eval()
+            for _ in range(2)
+        )
 
     def _q(self, net, batch: np.ndarray) -> np.ndarray:
         import torch
@@ -91,10 +111,16 @@ class RolloutWorker:
 
         self.net.load_state_dict({k: torch.as_tensor(v) for k, v in job.weights.items()})
         if job.frozen_weights is not None:
-            self.frozen.load_state_dict({k: torch.as_tensor(v) for k, v in job.frozen_weights.items()})
+            self.frozen.load_state_dict(
+                {k: torch.as_tensor(v) for k, v in job.frozen_weights.items()}
+            )
         env = self.env
         rng = np.random.default_rng([self.spec.seed, job.seed])
-        options = {k: v for k, v in (("randomness", job.randomness), ("network", job.network)) if v is not None}
+        options = {
+            k: v
+            for k, v in (("randomness", job.randomness), ("network", job.network))
+            if v is not None
+        }
         t0 = time.perf_counter()
         env_s = 0.0  # SUMO and the env's per-step work (reset, step); the rest is acting
         obs, infos = env.reset(seed=job.seed, options=options or None)
@@ -126,10 +152,18 @@ class RolloutWorker:
             for a, i, learns in zip(live, index, learning, strict=True):
                 ret[a] += rewards[a]
                 if learns:
-                    transitions.append(Transition(
-                        obs[a], actions[a], rewards[a], nxt[a], bool(terms[a]),
-                        float(infos[a].get("merge_distance_m", math.inf)), stream=i,
-                        next_mask=infos[a].get("action_mask")))
+                    transitions.append(
+                        Transition(
+                            obs[a],
+                            actions[a],
+                            rewards[a],
+                            nxt[a],
+                            bool(terms[a]),
+                            float(infos[a].get("merge_distance_m", math.inf)),
+                            stream=i,
+                            next_mask=infos[a].get("action_mask"),
+                        )
+                    )
             obs = nxt
         assert env.last_metrics is not None  # the episode has ended
         return {

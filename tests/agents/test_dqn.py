@@ -47,15 +47,17 @@ def run_toy(agent: DQNAgent, steps: int, state: int = 0) -> int:
     for _ in range(steps):
         action = int(agent.act(render(state)[None])[0])
         reward = 1.0 if action == state else 0.0
-        agent.observe(Transition(
-            render(state),
-            action,
-            reward,
-            render(1 - state),
-            False,
-            merge_distance_m=10.0 * state,
-            stream="av0",
-        ))
+        agent.observe(
+            Transition(
+                render(state),
+                action,
+                reward,
+                render(1 - state),
+                False,
+                merge_distance_m=10.0 * state,
+                stream="av0",
+            )
+        )
         agent.train_step()
         state = 1 - state
     return state
@@ -239,7 +241,9 @@ def _lrs_across_a_resume(cfg: DQNConfig, tmp_path: Path) -> list[float]:
 def test_lr_warmup_rises_linearly_to_the_learning_rate_and_resumes(tmp_path: Path) -> None:
     """lr_warmup_steps 4: gradient steps 1..4 use lr/4, 2lr/4, 3lr/4, lr, then lr; a
     resumed agent goes on from its step count; without warm-up every step uses lr."""
-    used = _lrs_across_a_resume(toy_config(learning_starts=8, batch_size=8, lr_warmup_steps=4), tmp_path)
+    used = _lrs_across_a_resume(
+        toy_config(learning_starts=8, batch_size=8, lr_warmup_steps=4), tmp_path
+    )
     assert used == pytest.approx([1e-3 * k / 4 for k in (1, 2, 3, 4, 4, 4)])
     plain = _filled(DQNAgent(toy_config(learning_starts=8, batch_size=8), SHAPE, 3))
     plain.train_step()
@@ -268,17 +272,24 @@ def test_target_network_period() -> None:
 
 
 def test_polyak_target_moves_tau_of_the_way_after_every_step() -> None:
-    agent = DQNAgent(toy_config(target_tau=0.25, target_period=5, learning_starts=8, batch_size=8), SHAPE, 3)
+    agent = DQNAgent(
+        toy_config(target_tau=0.25, target_period=5, learning_starts=8, batch_size=8), SHAPE, 3
+    )
     for i in range(8):
         agent.observe(Transition(render(i % 2), i % 3, float(i % 2), render(1 - i % 2), False))
     for _ in range(6):  # past target_period: no hard copy either
         before = [p.detach().clone() for p in agent.target_network.parameters()]
         agent.train_step()
-        for old, new, online in zip(before, agent.target_network.parameters(), agent.q_network.parameters(),
-                                    strict=True):
+        for old, new, online in zip(
+            before, agent.target_network.parameters(), agent.q_network.parameters(), strict=True
+        ):
             torch.testing.assert_close(new, 0.75 * old + 0.25 * online.detach())
-    assert not all(torch.equal(a, b) for a, b in zip(agent.target_network.parameters(),
-                                                      agent.q_network.parameters(), strict=True))
+    assert not all(
+        torch.equal(a, b)
+        for a, b in zip(
+            agent.target_network.parameters(), agent.q_network.parameters(), strict=True
+        )
+    )
     with pytest.raises(ConfigError, match="target_tau"):
         toy_config(target_tau=1.5)
 
@@ -367,7 +378,9 @@ def test_cuda_agent_trains_and_loads_on_cpu(tmp_path: Path) -> None:
 
 def test_reward_scale_scales_the_td_target() -> None:
     """reward_scale = k on rewards r trains exactly like reward_scale = 1 on k * r."""
-    scaled = DQNAgent(toy_config(reward_scale=0.25, learning_starts=16, batch_size=8), SHAPE, N_ACTIONS, seed=2)
+    scaled = DQNAgent(
+        toy_config(reward_scale=0.25, learning_starts=16, batch_size=8), SHAPE, N_ACTIONS, seed=2
+    )
     plain = DQNAgent(toy_config(learning_starts=16, batch_size=8), SHAPE, N_ACTIONS, seed=2)
     for t in range(16):
         s = t % 2
@@ -390,7 +403,10 @@ def test_checkpoint_from_before_a_new_config_field_loads(tmp_path: Path) -> None
     torch.save(state, path)
     loaded = DQNAgent.load(path)
     assert loaded.config.reward_scale == 1.0
-    assert all(torch.equal(v, loaded.q_network.state_dict()[k]) for k, v in agent.q_network.state_dict().items())
+    assert all(
+        torch.equal(v, loaded.q_network.state_dict()[k])
+        for k, v in agent.q_network.state_dict().items()
+    )
 
 
 def test_deployable_state_is_small_and_acts_like_the_agent(tmp_path: Path) -> None:
@@ -402,7 +418,9 @@ def test_deployable_state_is_small_and_acts_like_the_agent(tmp_path: Path) -> No
     torch.save(state, tmp_path / "model.pt")
     full = tmp_path / "full.pt"
     agent.save(full, include_replay=False)
-    assert (tmp_path / "model.pt").stat().st_size < full.stat().st_size / 3  # no target, no Adam moments
+    assert (
+        tmp_path / "model.pt"
+    ).stat().st_size < full.stat().st_size / 3  # no target, no Adam moments
     shipped = DQNAgent.load(tmp_path / "model.pt")
     obs = np.random.default_rng(0).integers(0, 256, (6, 1, 2, 8, 8), dtype=np.uint8)
     np.testing.assert_allclose(shipped.q_values(obs), agent.q_values(obs), rtol=1e-2, atol=1e-3)
@@ -434,7 +452,9 @@ def test_n_step_targets_sum_the_agents_rewards_to_the_termination() -> None:
         agent.observe(Transition(render(0), a, float(a), render(1), False, stream=i))
         agent.observe(Transition(render(1), 0, 2.0 * a, render(0), True, stream=i))
         agent.train_step()
-    np.testing.assert_allclose(agent.q_values(render(0)[None])[0], [0.0, 1 + 2 * g, 2 + 4 * g], atol=0.15)
+    np.testing.assert_allclose(
+        agent.q_values(render(0)[None])[0], [0.0, 1 + 2 * g, 2 + 4 * g], atol=0.15
+    )
     assert agent.q_values(render(1)[None])[0, 0] == pytest.approx(2.0, abs=0.15)
     with pytest.raises(ConfigError, match="n_step"):
         toy_config(n_step=0)
@@ -469,17 +489,27 @@ def test_warm_start_onto_added_channels_acts_as_the_saved_network(network: str) 
     x = torch.rand(4, *old)
     extra = torch.rand(4, 1, *old[1:])
     with torch.no_grad():
-        np.testing.assert_allclose(warm.q_network(torch.cat([x, extra], 1)).numpy(),
-                                   saved.q_network(x).numpy(), rtol=1e-5, atol=1e-6)
-        assert torch.equal(warm.target_network(torch.cat([x, extra], 1)), warm.q_network(torch.cat([x, extra], 1)))
+        np.testing.assert_allclose(
+            warm.q_network(torch.cat([x, extra], 1)).numpy(),
+            saved.q_network(x).numpy(),
+            rtol=1e-5,
+            atol=1e-6,
+        )
+        assert torch.equal(
+            warm.target_network(torch.cat([x, extra], 1)), warm.q_network(torch.cat([x, extra], 1))
+        )
     for shape in ((1, 2, 16, 16), (3, 3, 16, 16), (2, 2, 16, 8)):
         with pytest.raises(CheckpointError, match="saved.pt.*only channels may be added"):
-            DQNAgent(toy_config(network=network), shape, N_ACTIONS).warm_start(saved.deployable_state(), "saved.pt")
+            DQNAgent(toy_config(network=network), shape, N_ACTIONS).warm_start(
+                saved.deployable_state(), "saved.pt"
+            )
 
 
 # --------------------------------------------------------------------------- action masks
 def test_masked_acting_never_picks_a_closed_action() -> None:
-    agent = DQNAgent(toy_config(action_mask=True, eps_start=1.0, eps_end=1.0), SHAPE, N_ACTIONS, seed=0)
+    agent = DQNAgent(
+        toy_config(action_mask=True, eps_start=1.0, eps_end=1.0), SHAPE, N_ACTIONS, seed=0
+    )
     obs = np.stack([render(0), render(1)] * 50)
     mask = np.zeros((100, N_ACTIONS), bool)
     mask[:, 1] = True  # one open action: every draw, greedy or random, must take it
@@ -491,24 +521,42 @@ def test_masked_acting_never_picks_a_closed_action() -> None:
     assert set(random[::2].tolist()) == {1, 2}  # ε = 1: the random draws cover the open actions
     # without DQNConfig.action_mask the mask is ignored: the plain greedy choice
     plain = DQNAgent(toy_config(), SHAPE, N_ACTIONS, seed=0)
-    np.testing.assert_array_equal(plain.act(obs, greedy=True, mask=mask), plain.q_values(obs).argmax(1))
+    np.testing.assert_array_equal(
+        plain.act(obs, greedy=True, mask=mask), plain.q_values(obs).argmax(1)
+    )
 
 
 @pytest.mark.parametrize("double_dqn", [False, True])
 def test_masked_td_target_bootstraps_from_the_best_open_action(double_dqn: bool) -> None:
     """The TD target's max over s' runs over the actions open there (Batch.next_masks)."""
-    masked = DQNAgent(toy_config(action_mask=True, double_dqn=double_dqn, batch_size=4, learning_starts=4),
-                      SHAPE, N_ACTIONS, seed=3)
+    masked = DQNAgent(
+        toy_config(action_mask=True, double_dqn=double_dqn, batch_size=4, learning_starts=4),
+        SHAPE,
+        N_ACTIONS,
+        seed=3,
+    )
     for t in range(4):
-        masked.observe(Transition(render(t % 2), 0, 1.0, render(1 - t % 2), False, next_mask=np.array([False, True, False])))
+        masked.observe(
+            Transition(
+                render(t % 2),
+                0,
+                1.0,
+                render(1 - t % 2),
+                False,
+                next_mask=np.array([False, True, False]),
+            )
+        )
     batch = masked.replay.sample(4)
     q_next = masked.target_network(torch.from_numpy(batch.next_obs).float() / 255).detach()
-    np.testing.assert_allclose(masked.td_target(batch).numpy(), 1.0 + 0.5 * q_next[:, 1].numpy(), rtol=1e-6)
+    np.testing.assert_allclose(
+        masked.td_target(batch).numpy(), 1.0 + 0.5 * q_next[:, 1].numpy(), rtol=1e-6
+    )
     # the same batch unmasked bootstraps from the max over all actions
     plain = DQNAgent(toy_config(double_dqn=False), SHAPE, N_ACTIONS, seed=3)
     plain.target_network.load_state_dict(masked.target_network.state_dict())
-    np.testing.assert_allclose(plain.td_target(batch).numpy(), 1.0 + 0.5 * q_next.max(1).values.numpy(),
-                               rtol=1e-6)
+    np.testing.assert_allclose(
+        plain.td_target(batch).numpy(), 1.0 + 0.5 * q_next.max(1).values.numpy(), rtol=1e-6
+    )
 
 
 def test_lr_decays_linearly_to_lr_end_and_resumes(tmp_path: Path) -> None:

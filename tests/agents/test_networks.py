@@ -133,7 +133,14 @@ def test_width_scales_every_layer(name):
     shape = (4, 10, 64, 16) if name != "mlp" else (1, 1, 8, 7)
     full = make_network(name, shape, 5)
     half = make_network(name, shape, 5, width=0.5)
-    convs = lambda net: [m for m in net.modules() if isinstance(m, (torch.nn.Conv2d, torch.nn.Conv3d, torch.nn.Linear))]  # noqa: E731
+
+    def convs(net):
+        return [
+            m
+            for m in net.modules()
+            if isinstance(m, (torch.nn.Conv2d, torch.nn.Conv3d, torch.nn.Linear))
+        ]
+
     a, b = convs(full), convs(half)
     assert len(a) == len(b)
     for x, y in zip(a[:-1], b[:-1], strict=True):  # every layer but the Q-value output

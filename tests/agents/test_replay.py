@@ -72,9 +72,11 @@ def _fill(
         truncated = left[k] == 0 and not terminated
         action, reward = int(rng.integers(5)), float(rng.normal())
         key = int(rng.integers(3)) if scramble_streams else k
-        slot = buf.add(Transition(
-            obs[k], action, reward, nxt, terminated, merge_distance_m=float(i), stream=key
-        ))
+        slot = buf.add(
+            Transition(
+                obs[k], action, reward, nxt, terminated, merge_distance_m=float(i), stream=key
+            )
+        )
         stored[slot] = (obs[k].copy(), nxt.copy(), action, reward, terminated)
         if terminated or truncated:
             obs[k] = streams[k].reset()
@@ -193,7 +195,11 @@ def test_bad_inputs() -> None:
     with pytest.raises(ValueError, match="cannot sample from an empty"):
         buf.sample(1)
     with pytest.raises(ValueError, match=r"obs must have shape \(1, 2, 2, 2\)"):
-        buf.add(Transition(np.zeros((1, 2, 2), np.uint8), 0, 0.0, np.zeros((1, 2, 2, 2), np.uint8), False))
+        buf.add(
+            Transition(
+                np.zeros((1, 2, 2), np.uint8), 0, 0.0, np.zeros((1, 2, 2, 2), np.uint8), False
+            )
+        )
     with pytest.raises(ValueError, match="reward must be finite, actual value: nan"):
         z = np.zeros((1, 2, 2, 2), np.uint8)
         buf.add(Transition(z, 0, float("nan"), z, False))
@@ -306,7 +312,9 @@ def _episode(buf: UniformReplay, stream, rewards, terminal: bool, rng) -> list[n
     obs = [s.reset()]
     for k, r in enumerate(rewards):
         obs.append(s.step())
-        buf.add(Transition(obs[-2], 0, r, obs[-1], terminal and k == len(rewards) - 1, stream=stream))
+        buf.add(
+            Transition(obs[-2], 0, r, obs[-1], terminal and k == len(rewards) - 1, stream=stream)
+        )
     return obs
 
 
@@ -328,8 +336,9 @@ def test_n_step_returns_follow_each_stream_and_stop_at_its_end() -> None:
             buf.add(Transition(b[-2], 0, b_rewards[k], b[-1], False, stream="b"))
     slots_a, slots_b = [0, 2, 4, 5], [1, 3]
     batch = buf.get(np.array(slots_a + slots_b))
-    np.testing.assert_allclose(batch.rewards, [1 + g * 2 + g * g * 4, 2 + g * 4 + g * g * 8, 4 + g * 8, 8,
-                                               10 + g * 20, 20])
+    np.testing.assert_allclose(
+        batch.rewards, [1 + g * 2 + g * g * 4, 2 + g * 4 + g * g * 8, 4 + g * 8, 8, 10 + g * 20, 20]
+    )
     np.testing.assert_allclose(batch.discounts, [g**3, g**3, g**2, g, g**2, g])
     np.testing.assert_array_equal(batch.dones, [0, 1, 1, 1, 0, 0])
     for j, want in enumerate([a[3], a[4], a[4], a[4], b[2], b[2]]):
@@ -348,7 +357,9 @@ def test_n_step_chain_breaks_at_an_evicted_transition_and_survives_a_checkpoint(
     g = 0.9
     buf = MergeAwareReplay(4, (1, 1, 2, 2), np.uint8, seed=0, n_step=3, gamma=g)
     _episode(buf, "a", [1.0, 1.0, 1.0], False, np.random.default_rng(0))  # slots 0-2
-    _episode(buf, "b", [5.0, 5.0], False, np.random.default_rng(1))  # slots 3, then 0 (evicts a's first)
+    _episode(
+        buf, "b", [5.0, 5.0], False, np.random.default_rng(1)
+    )  # slots 3, then 0 (evicts a's first)
     # a's second step (slot 1) links to slot 2; a's third (slot 2) has no successor
     np.testing.assert_allclose(buf.get(np.array([1, 2])).rewards, [1 + g, 1])
     # b's first (slot 3) links to slot 0, now b's second
@@ -373,8 +384,11 @@ def test_truncated_streams_do_not_hold_frames_forever() -> None:
     for e in range(300):
         _episode(buf, f"e{e}", [0.0, 0.0], False, rng)
     assert len(buf._cursors) == MAX_STREAMS
-    held = np.unique(np.concatenate([buf._obs_ref[:50].ravel(), buf._next_ref[:50].ravel()]
-                                    + list(buf._cursors.values())))
+    held = np.unique(
+        np.concatenate(
+            [buf._obs_ref[:50].ravel(), buf._next_ref[:50].ravel()] + list(buf._cursors.values())
+        )
+    )
     assert buf._frames.live == len(held) <= 50 * 2 * 3 + MAX_STREAMS * 3
 
 
@@ -413,11 +427,11 @@ def test_next_masks_follow_the_bootstrap_state_and_are_checkpointed() -> None:
     assert bits_mask(one.get(np.array([0])).next_masks, 5)[0].tolist() == masks[0].tolist()
     copy = UniformReplay(8, (1, 1, 2, 2), np.uint8, seed=0, n_step=2)
     copy.load_state_dict(buf.state_dict())
-    np.testing.assert_array_equal(copy.get(np.arange(3)).next_masks, buf.get(np.arange(3)).next_masks)
+    np.testing.assert_array_equal(
+        copy.get(np.arange(3)).next_masks, buf.get(np.arange(3)).next_masks
+    )
     with pytest.raises(ValueError, match="at most 8"):
         mask_bits(np.ones(9, bool))
-
-
 
 
 def test_sum_tree_draws_what_a_cumulative_sum_draws() -> None:
@@ -429,7 +443,11 @@ def test_sum_tree_draws_what_a_cumulative_sum_draws() -> None:
     buf = MergeAwareReplay(300, (1, 1, 2, 2), np.uint8, seed=0)
     z = np.zeros((1, 1, 2, 2), np.uint8)
     for _ in range(700):  # wraps the ring twice
-        buf.add(Transition(z, 0, float(rng.normal()), z, True, merge_distance_m=float(rng.uniform(-100, 100))))
+        buf.add(
+            Transition(
+                z, 0, float(rng.normal()), z, True, merge_distance_m=float(rng.uniform(-100, 100))
+            )
+        )
     p = buf._priority[: len(buf)]
     cdf = np.cumsum(p)
     u = rng.random(5000) * cdf[-1]
@@ -442,4 +460,9 @@ def test_sum_tree_draws_what_a_cumulative_sum_draws() -> None:
     np.testing.assert_array_equal(copy.sample(64).indices, buf.sample(64).indices)
     t = SumTree(5)  # capacities that are not a power of two
     t.rebuild(np.array([0.0, 3.0, 0.0, 1.0]))
-    assert t.leaves == 8 and t.total == 4.0 and t.min == 0.0 and t.find(np.array([0.0, 2.9, 3.0])).tolist() == [1, 1, 3]
+    assert (
+        t.leaves == 8
+        and t.total == 4.0
+        and t.min == 0.0
+        and t.find(np.array([0.0, 2.9, 3.0])).tolist() == [1, 1, 3]
+    )

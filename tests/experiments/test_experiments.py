@@ -25,8 +25,13 @@ def symco_process(*args):
     """In a subprocess of its own: Ray's local mode started inside the test process took
     minutes (and stays initialised for the tests after it)."""
     env = dict(os.environ, SYMCO_TRIAL_THREADS="1")
-    return subprocess.run([sys.executable, "-m", "symco_sumo.commands", *map(str, args)],
-                          capture_output=True, text=True, timeout=300, env=env)
+    return subprocess.run(
+        [sys.executable, "-m", "symco_sumo.commands", *map(str, args)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=env,
+    )
 
 
 def figures(d: Path) -> set[str]:
@@ -49,7 +54,11 @@ def test_settings_end_to_end(settings_run):
     for col in ("C %", "C % lo", "C % hi", "MF %", "DT m", "DT m lo", "DT m hi"):
         assert col in table and table[col].notna().all()
     assert (table["episodes"] == 2).all()
-    assert set(table["MF % per seed"].astype(str)) <= {"0.0", "50.0", "100.0"}  # one seed, 2 episodes
+    assert set(table["MF % per seed"].astype(str)) <= {
+        "0.0",
+        "50.0",
+        "100.0",
+    }  # one seed, 2 episodes
     assert "| HV+SC | low |" in squash((out / "results.md").read_text())
     cost = pd.read_csv(out / "cost.csv")  # every finished trial's minutes, and their sum
     assert list(cost["trial"]) == ["HV_E-s0", "HV_SC-s0"] and (cost["train_min"] > 0).all()
@@ -71,14 +80,28 @@ def test_settings_end_to_end(settings_run):
 
 
 def test_architectures_and_plot(tmp_path):
-    r = symco("experiment", "architectures", *TINY, "--networks", "conv3d,occupancy_mlp", "--out", tmp_path)
+    r = symco(
+        "experiment",
+        "architectures",
+        *TINY,
+        "--networks",
+        "conv3d,occupancy_mlp",
+        "--out",
+        tmp_path,
+    )
     assert r.returncode == 0, r.stderr
     table = pd.read_csv(tmp_path / "results.csv")
     assert list(table["group"]) == ["conv3d", "occupancy_mlp"]
     assert (table["experiment"] == "architectures").all()
-    md = (tmp_path / "results.md").read_text()  # the paper's row beside ours; it has no occupancy row
-    assert "paper C / MF / DT" in md and "| 3.3 / 0.2 / 334 |" in squash(md) and "| — |" in squash(md)
-    cfg = json.loads((tmp_path / "trials" / "occupancy_mlp-s0" / "train" / "config.json").read_text())
+    md = (
+        tmp_path / "results.md"
+    ).read_text()  # the paper's row beside ours; it has no occupancy row
+    assert (
+        "paper C / MF / DT" in md and "| 3.3 / 0.2 / 334 |" in squash(md) and "| — |" in squash(md)
+    )
+    cfg = json.loads(
+        (tmp_path / "trials" / "occupancy_mlp-s0" / "train" / "config.json").read_text()
+    )
     assert cfg["config"]["dqn"]["network"] == "mlp"
     assert cfg["config"]["env"]["observation"]["kind"] == "occupancy_grid"
     pdf = (tmp_path / "figures" / "distance.pdf").read_bytes()
@@ -88,14 +111,31 @@ def test_architectures_and_plot(tmp_path):
     r = symco("plot", tmp_path, "--quiet", "--models", models)
     assert r.returncode == 0, r.stderr
     assert {"training.png", "training.pdf", "distance.png"} <= figures(tmp_path)
-    assert (tmp_path / "figures" / "distance.pdf").read_bytes() == pdf  # the same results, the same bytes
+    assert (
+        tmp_path / "figures" / "distance.pdf"
+    ).read_bytes() == pdf  # the same results, the same bytes
     assert (tmp_path / "results.csv").exists()
     # each group's lowest-seed network, with a card naming its trial and test results
-    assert sorted(p.name for p in models.iterdir()) == ["README.md", "conv3d_seed0.pt", "occupancy_mlp_seed0.pt"]
+    assert sorted(p.name for p in models.iterdir()) == [
+        "README.md",
+        "conv3d_seed0.pt",
+        "occupancy_mlp_seed0.pt",
+    ]
     card = (models / "README.md").read_text()
-    assert "| `occupancy_mlp_seed0.pt` | occupancy_mlp seed 0 | 3 |" in squash(card) and "low 0.0 / " in card
-    r = symco("evaluate", "--checkpoint", models / "occupancy_mlp_seed0.pt", "--episodes", 1,
-              "--out", tmp_path / "e", "--quiet")
+    assert (
+        "| `occupancy_mlp_seed0.pt` | occupancy_mlp seed 0 | 3 |" in squash(card)
+        and "low 0.0 / " in card
+    )
+    r = symco(
+        "evaluate",
+        "--checkpoint",
+        models / "occupancy_mlp_seed0.pt",
+        "--episodes",
+        1,
+        "--out",
+        tmp_path / "e",
+        "--quiet",
+    )
     assert r.returncode == 0, r.stderr
 
 
@@ -165,15 +205,34 @@ def test_a_run_shared_by_two_experiments_is_trained_once(settings_run, tmp_path)
     r = symco("experiment", "svo", *TINY, "--ratios", "0.5,0.25", "--reuse", src, "--out", out)
     assert r.returncode == 0 and "0 run, 2 already done" in r.stdout and "copied" not in r.stdout
     # the whole reproduction's cost counts the shared run once
-    r = subprocess.run([sys.executable, "scripts/reproduce_paper.py", "--cost-of", src, out, "--out", tmp_path], cwd=ROOT,
-                       capture_output=True, text=True, timeout=120)
+    r = subprocess.run(
+        [sys.executable, "scripts/reproduce_paper.py", "--cost-of", src, out, "--out", tmp_path],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert r.returncode == 0, r.stderr
     total = pd.read_csv(tmp_path / "cost.csv").set_index("experiment")
     assert total.loc["all", "trials"] == 4 and total.loc["all", "trained here"] == 3
     assert total.loc["svo", "trained here"] == 1 and total.loc["settings", "trained here"] == 2
     assert "3 trainings of 4 trials" in (tmp_path / "cost.md").read_text()
-    r = subprocess.run([sys.executable, "scripts/reproduce_paper.py", "--cost-of", src, "--cores", "0",
-                        "--out", tmp_path / "c0"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "scripts/reproduce_paper.py",
+            "--cost-of",
+            src,
+            "--cores",
+            "0",
+            "--out",
+            tmp_path / "c0",
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert r.returncode == 2 and "--cores" in r.stderr and "Traceback" not in r.stderr
     assert not (tmp_path / "c0").exists()
 
@@ -195,34 +254,63 @@ def test_reuse_matches_the_whole_run():
     sett = {t["name"]: t for t in build_trials("settings", "s", budget="tiny", seeds=2)}
     arch = {t["name"]: t for t in build_trials("architectures", "a", budget="tiny", seeds=2)}
     svo = {t["name"]: t for t in build_trials("svo", "v", budget="tiny", seeds=1)}
-    assert _same_run(arch["conv3d-s1"], sett["HV_SC-s1"]) and not _same_run(arch["conv3d-s1"], sett["HV_SC-s0"])
-    assert _same_run(svo["svo0-s0"], sett["HV_C-s0"]) and not _same_run(svo["svo0.25-s0"], sett["HV_SC-s0"])
+    assert _same_run(arch["conv3d-s1"], sett["HV_SC-s1"]) and not _same_run(
+        arch["conv3d-s1"], sett["HV_SC-s0"]
+    )
+    assert _same_run(svo["svo0-s0"], sett["HV_C-s0"]) and not _same_run(
+        svo["svo0.25-s0"], sett["HV_SC-s0"]
+    )
     assert not _same_run(arch["mnih2013-s0"], sett["HV_SC-s0"])
     other = build_trials("settings", "s", budget="tiny", seeds=1, test_episodes=5)
     assert not _same_run(other[3], sett["HV_SC-s0"])  # same training, other test episodes
 
 
 def test_reuse_of_a_folder_without_trials_is_a_clear_error(tmp_path):
-    r = symco("experiment", "svo", *TINY, "--ratios", "0.5", "--reuse", tmp_path / "nope", "--out", tmp_path / "o")
+    r = symco(
+        "experiment",
+        "svo",
+        *TINY,
+        "--ratios",
+        "0.5",
+        "--reuse",
+        tmp_path / "nope",
+        "--out",
+        tmp_path / "o",
+    )
     assert r.returncode == 2 and "--reuse" in r.stderr and "no trials/" in r.stderr
     assert "Traceback" not in r.stderr and not (tmp_path / "o").exists()
 
 
 def test_changed_budget_is_refused(settings_run):
     out, _ = settings_run
-    r = symco("experiment", "settings", *TINY, "--episodes", "5", "--settings", "HV+E", "--out", out)
+    r = symco(
+        "experiment", "settings", *TINY, "--episodes", "5", "--settings", "HV+E", "--out", out
+    )
     assert r.returncode == 2
     assert "train_episodes" in r.stderr and "Traceback" not in r.stderr
 
 
 def test_help_lists_every_option():
-    for sub, extra in (("settings", ["--settings", "--network"]),
-                       ("architectures", ["--networks", "--setting", "--mission"]),
-                       ("svo", ["--ratios", "--mission", "--network"])):
+    for sub, extra in (
+        ("settings", ["--settings", "--network"]),
+        ("architectures", ["--networks", "--setting", "--mission"]),
+        ("svo", ["--ratios", "--mission", "--network"]),
+    ):
         r = symco("experiment", sub, "--help")
         assert r.returncode == 0
-        for opt in ("--budget", "--episodes", "--test-episodes", "--seeds", "--randomness-levels",
-                    "--workers", "--ray", "--out", "--scenario", "--net", *extra):
+        for opt in (
+            "--budget",
+            "--episodes",
+            "--test-episodes",
+            "--seeds",
+            "--randomness-levels",
+            "--workers",
+            "--ray",
+            "--out",
+            "--scenario",
+            "--net",
+            *extra,
+        ):
             assert opt in r.stdout, (sub, opt)
     r = symco("plot", "--help")
     assert r.returncode == 0 and "DIR" in r.stdout
@@ -243,7 +331,10 @@ def test_grid_definitions(tmp_path):
     assert [t["network"] for t in arch] == ["conv3d", "mnih2013", "egorov2016", "toghi2021", "mlp"]
     assert arch[-1]["group"] == "occupancy_mlp" and arch[-1]["observation"] == "occupancy_grid"
     seed_major = build_trials("settings", tmp_path, seeds=2)
-    assert [t["name"] for t in seed_major[7:9]] == ["AV_SC-s0", "HV_E-s1"]  # every cell's seed 0 first
+    assert [t["name"] for t in seed_major[7:9]] == [
+        "AV_SC-s0",
+        "HV_E-s1",
+    ]  # every cell's seed 0 first
     assert {(t["mission"], t["setting"]) for t in arch} == {("hv", "SC")}
     svo = build_trials("svo", tmp_path, budget="paper")
     assert [t["ratio"] for t in svo] == [0, 0.25, 0.5, 1, 2, 4]
@@ -257,8 +348,14 @@ def test_grid_definitions(tmp_path):
     full = build_trials("settings", tmp_path, budget="full-cpu", settings=["AV+C"])[0]
     assert (full["train_episodes"], full["test_episodes"]) == (600, 200)
     cfg = train_config(full)
-    assert cfg.schedule == "simultaneous" and cfg.dqn.network_width == 0.5 and cfg.validate_every == 10
-    assert cfg.dqn.loss == "mse" and cfg.dqn.replay_capacity == 50_000 and cfg.env.observation.history == 5
+    assert (
+        cfg.schedule == "simultaneous" and cfg.dqn.network_width == 0.5 and cfg.validate_every == 10
+    )
+    assert (
+        cfg.dqn.loss == "mse"
+        and cfg.dqn.replay_capacity == 50_000
+        and cfg.env.observation.history == 5
+    )
     assert cfg.validate_screen == 10
     assert cfg.env.mission == "av" and cfg.episodes == 600
 
@@ -272,7 +369,9 @@ def test_another_network_is_part_of_every_trial(tmp_path):
 
     default = build_trials("settings", tmp_path, settings=["HV+SC"])[0]
     assert "scenario" not in default and "net_path" not in default
-    assert build_trials("settings", tmp_path, settings=["HV+SC"], scenario="merge_paper") == [default]
+    assert build_trials("settings", tmp_path, settings=["HV+SC"], scenario="merge_paper") == [
+        default
+    ]
     t = build_trials("settings", tmp_path, settings=["HV+SC"], scenario="merge_2lane")[0]
     assert train_config(t).env.scenario == "merge_2lane"
     t = build_trials("svo", tmp_path, ratios=[1.0], net=str(NETS["merge_curve"]))[0]
@@ -285,7 +384,17 @@ def test_another_network_is_part_of_every_trial(tmp_path):
 
 
 def test_a_trial_on_another_network(tmp_path):
-    r = symco("experiment", "settings", *TINY, "--settings", "HV+SC", "--scenario", "merge_2lane", "--out", tmp_path)
+    r = symco(
+        "experiment",
+        "settings",
+        *TINY,
+        "--settings",
+        "HV+SC",
+        "--scenario",
+        "merge_2lane",
+        "--out",
+        tmp_path,
+    )
     assert r.returncode == 0, r.stderr
     rows = pd.read_csv(tmp_path / "trials" / "HV_SC-s0" / "eval_low" / "episodes.csv")
     assert set(rows["network"]) == {"merge_2lane"} and set(rows["q_network"]) == {"conv3d"}
@@ -315,13 +424,24 @@ def test_a_finished_trial_needs_only_its_committed_files(settings_run, tmp_path)
     r = symco("experiment", "settings", *TINY, "--settings", "HV+E,HV+SC", "--out", out)
     assert r.returncode == 0, r.stderr
     assert "0 run, 2 already done" in r.stdout and not (trial / "train").exists()
-    r = symco("evaluate", "--checkpoint", trial / "model.pt", "--episodes", 1, "--out", tmp_path / "e", "--quiet")
+    r = symco(
+        "evaluate",
+        "--checkpoint",
+        trial / "model.pt",
+        "--episodes",
+        1,
+        "--out",
+        tmp_path / "e",
+        "--quiet",
+    )
     assert r.returncode == 0, r.stderr
 
 
 def test_ray_local_mode(tmp_path):
     pytest.importorskip("ray")
-    r = symco_process("experiment", "settings", *TINY, "--settings", "HV+E", "--ray", "local", "--out", tmp_path)
+    r = symco_process(
+        "experiment", "settings", *TINY, "--settings", "HV+E", "--ray", "local", "--out", tmp_path
+    )
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "trials" / "HV_E-s0" / "DONE.json").exists()
 
@@ -333,5 +453,7 @@ def test_missing_ray_is_a_clear_error(tmp_path):
         pytest.skip("ray is installed")
     except ImportError:
         pass
-    r = symco("experiment", "settings", *TINY, "--settings", "HV+E", "--ray", "local", "--out", tmp_path)
+    r = symco(
+        "experiment", "settings", *TINY, "--settings", "HV+E", "--ray", "local", "--out", tmp_path
+    )
     assert r.returncode == 2 and "pip install 'symco-sumo[ray]'" in r.stderr

@@ -186,7 +186,9 @@ def test_factory_errors():
         make_observer("occupancy_grid", ROAD, preset="cpu")
     with pytest.raises(ValueError, match="OccupancyGridConfig"):
         make_observer("occupancy_grid", ROAD, config=VelocityMapConfig())
-    with pytest.raises(ConfigError, match="unknown fields.*histroy"):  # no TypeError: one vocabulary
+    with pytest.raises(
+        ConfigError, match="unknown fields.*histroy"
+    ):  # no TypeError: one vocabulary
         make_observer("velocity_map", ROAD, preset="cpu", histroy=3)
     obs = make_observer("velocity_map", ROAD, config=CPU4, dtype="uint8")
     assert obs.space().shape == (4, 4, 64, 16) and obs.space().dtype == np.uint8

@@ -45,8 +45,9 @@ def component(channel: np.ndarray, seed: tuple[int, int]) -> np.ndarray:
 
 
 def test_drawn_vehicles_match_sumo_positions():
-    env = MergeParallelEnv(scenario="merge_paper", observation="velocity_map",
-                           observation_options={"preset": "paper"})
+    env = MergeParallelEnv(
+        scenario="merge_paper", observation="velocity_map", observation_options={"preset": "paper"}
+    )
     try:
         raster = env.observer.rasterizer
         res = raster.config.resolution_px_per_m
@@ -73,12 +74,16 @@ def test_drawn_vehicles_match_sumo_positions():
                     ci, ck = (s - s0) * res, (d - d0) * res  # expected centre, frame pixels
                     half_l = 0.5 * conn.vehicle.getLength(vid) * res
                     half_w = 0.5 * conn.vehicle.getWidth(vid) * res
-                    if not (half_l + 1 <= ci <= h - half_l - 1 and half_w + 1 <= ck <= w - half_w - 1):
+                    if not (
+                        half_l + 1 <= ci <= h - half_l - 1 and half_w + 1 <= ck <= w - half_w - 1
+                    ):
                         continue  # clipped by the frame edge (or outside it)
                     role = int(snap.role[j])
                     channel = frame[AV_CHANNEL if vid == agent else ROLE_CHANNEL[role]]
                     seed = (int(math.floor(ci)), int(math.floor(ck)))
-                    assert channel[seed] > 0, f"{agent}: {vid} not drawn at its SUMO position {seed}"
+                    assert channel[seed] > 0, (
+                        f"{agent}: {vid} not drawn at its SUMO position {seed}"
+                    )
                     pix = component(channel, seed)
                     centre = pix.mean(axis=0) + 0.5
                     assert np.all(np.abs(centre - (ci, ck)) <= 1.0), (agent, vid, centre, (ci, ck))

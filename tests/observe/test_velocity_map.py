@@ -202,8 +202,12 @@ def test_speed_channel_draws_every_vehicles_own_speed_last(attention):
     names = channel_names(cfg)
     assert names[-1] == "speed" and len(names) == cfg.n_channels == 5 + int(attention)
     raster = VelocityMapRasterizer(cfg, make_straight_road())
-    s = snap(ids=["ego", "hv", "m", "hidden", "fast"], s=[100.0, 120.0, 80.0, 60.0, 140.0],
-             role=[AV, HV, MISSION, HV, HV], v_s=[30.0, 0.0, 10.0, 20.0, 50.0])
+    s = snap(
+        ids=["ego", "hv", "m", "hidden", "fast"],
+        s=[100.0, 120.0, 80.0, 60.0, 140.0],
+        role=[AV, HV, MISSION, HV, HV],
+        v_s=[30.0, 0.0, 10.0, 20.0, 50.0],
+    )
     frame = raster.render(s, 0, np.array([True, True, True, False, True]))
     speed = frame[-1]
     expected = np.zeros((512, 64), np.float32)
@@ -212,8 +216,12 @@ def test_speed_channel_draws_every_vehicles_own_speed_last(attention):
     expected[109:119, 30:34] = 10.0 / 40.0  # the mission vehicle
     expected[229:239, 30:34] = 1.0  # faster than the range
     np.testing.assert_allclose(speed, expected, rtol=1e-6)
-    plain = VelocityMapRasterizer(VelocityMapConfig.paper(attention_channel=attention), make_straight_road())
-    np.testing.assert_array_equal(frame[:-1], plain.render(s, 0, np.array([True, True, True, False, True])))
+    plain = VelocityMapRasterizer(
+        VelocityMapConfig.paper(attention_channel=attention), make_straight_road()
+    )
+    np.testing.assert_array_equal(
+        frame[:-1], plain.render(s, 0, np.array([True, True, True, False, True]))
+    )
     assert channel_names(VelocityMapConfig()) == ("layout", "av", "hv", "mission")
 
 
@@ -353,7 +361,12 @@ def test_presets():
     assert VelocityMapConfig.paper().stack_shape == (4, 10, 512, 64)
     assert VelocityMapConfig.cpu().frame_shape == (4, 64, 16)
     assert VelocityMapConfig.paper(attention_channel=True).frame_shape == (5, 512, 64)
-    assert VelocityMapConfig.cpu(attention_channel=True, speed_channel=True).stack_shape == (6, 10, 64, 16)
+    assert VelocityMapConfig.cpu(attention_channel=True, speed_channel=True).stack_shape == (
+        6,
+        10,
+        64,
+        16,
+    )
 
 
 @pytest.mark.parametrize(
@@ -454,8 +467,14 @@ def test_ramp_layout_value_dims_the_lanes_off_the_main_road():
     road = make_ramp_road()
     dim = VelocityMapRasterizer(VelocityMapConfig.paper(ramp_layout_value=0.5), road).layout_canvas
     plain = VelocityMapRasterizer(PAPER, road).layout_canvas
-    main_only = RoadGeometry(tuple(lane for lane in road.lanes if lane.is_main), road.s_min, road.s_max,
-                             road.merge_s, road.merge_end_s, road.main_lane_width_m)
+    main_only = RoadGeometry(
+        tuple(lane for lane in road.lanes if lane.is_main),
+        road.s_min,
+        road.s_max,
+        road.merge_s,
+        road.merge_end_s,
+        road.main_lane_width_m,
+    )
     main = VelocityMapRasterizer(PAPER, main_only).layout_canvas
     assert set(np.unique(plain)) == {0.0, 1.0} and set(np.unique(dim)) == {0.0, 0.5, 1.0}
     # every main-lane pixel stays 1, where the ramp touches it too; the rest of the ramp is 0.5

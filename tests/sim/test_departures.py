@@ -45,16 +45,26 @@ def test_speeds_never_exceed_the_lane_limit_or_max_speed(slow_ramp, tmp_path):
     for seed in range(40):
         for r in (1.0, 4.0):
             for mission in ("hv", "av"):
-                specs = spawn(info, TrafficConfig(), mission=mission, randomness=r, rng=np.random.default_rng(seed))
+                specs = spawn(
+                    info,
+                    TrafficConfig(),
+                    mission=mission,
+                    randomness=r,
+                    rng=np.random.default_rng(seed),
+                )
                 path = write_routes(specs, tmp_path / "e.rou.xml")
-                written = [float(v) for v in re.findall(r'departSpeed="([0-9.]+)"', path.read_text())]
+                written = [
+                    float(v) for v in re.findall(r'departSpeed="([0-9.]+)"', path.read_text())
+                ]
                 assert len(written) == len(specs)
                 for v, w in zip(sorted(specs, key=lambda v: v.depart_s), written, strict=True):
                     limit = info.lane_speed(v.edges[0], v.depart_lane) * factor[v.vtype]
                     assert v.depart_speed_mps <= min(limit, vmax[v.vtype])
                     assert w <= min(limit, vmax[v.vtype])
                 mission_spec = specs[-1]
-                assert mission_spec.edges[0] == "r1" and mission_spec.depart_speed_mps <= SLOW_RAMP_MPS
+                assert (
+                    mission_spec.edges[0] == "r1" and mission_spec.depart_speed_mps <= SLOW_RAMP_MPS
+                )
 
 
 def test_departure_cap_reads_speed_factor_and_rounds_down(slow_ramp, tmp_path):
@@ -62,10 +72,16 @@ def test_departure_cap_reads_speed_factor_and_rounds_down(slow_ramp, tmp_path):
     assert departure_cap_mps(info, "mission_HV", "r1", 0) == 22.22  # min(22.22 x 1, 30)
     assert departure_cap_mps(info, "AV", "main_in", 0) == 35.0  # maxSpeed below the 40 m/s limit
     vtypes = tmp_path / "vt.add.xml"
-    vtypes.write_text('<additional><vType id="HV" maxSpeed="50" speedFactor="0.9"/>'
-                      '<vType id="AV" maxSpeed="50" speedFactor="norm(0.8,0.1)"/></additional>')
-    assert departure_cap_mps(info, "HV", "r1", 0, vtypes) == pytest.approx(19.998)  # 22.22 x 0.9, floored
-    assert departure_cap_mps(info, "AV", "r1", 0, vtypes) == pytest.approx(17.776)  # the distribution's mean
+    vtypes.write_text(
+        '<additional><vType id="HV" maxSpeed="50" speedFactor="0.9"/>'
+        '<vType id="AV" maxSpeed="50" speedFactor="norm(0.8,0.1)"/></additional>'
+    )
+    assert departure_cap_mps(info, "HV", "r1", 0, vtypes) == pytest.approx(
+        19.998
+    )  # 22.22 x 0.9, floored
+    assert departure_cap_mps(info, "AV", "r1", 0, vtypes) == pytest.approx(
+        17.776
+    )  # the distribution's mean
 
 
 def test_uncapped_placement_is_the_slot_distance_exactly():
@@ -87,16 +103,23 @@ def test_capped_mission_is_placed_by_time(slow_ramp):
     d = mission_distance_m(info, traffic, info.merge_s - gap, _slot_vtype(traffic), "mission_HV")
     assert d == pytest.approx(gap * SLOW_RAMP_MPS / traffic.platoon_speed_mps, rel=1e-3)
     # a main road slower than the platoon delays the slot too: the mission starts further back
-    slow_main = analyze_network(merge_net(slow_ramp.parent / "both", "both", ramp_speed_mps=SLOW_RAMP_MPS,
-                                          main_speed_mps=20.0))
-    d2 = mission_distance_m(slow_main, traffic, slow_main.merge_s - gap, _slot_vtype(traffic), "mission_HV")
+    slow_main = analyze_network(
+        merge_net(
+            slow_ramp.parent / "both", "both", ramp_speed_mps=SLOW_RAMP_MPS, main_speed_mps=20.0
+        )
+    )
+    d2 = mission_distance_m(
+        slow_main, traffic, slow_main.merge_s - gap, _slot_vtype(traffic), "mission_HV"
+    )
     assert d2 == pytest.approx(gap * (25.0 / 20.0) * SLOW_RAMP_MPS / 25.0, rel=1e-3)
 
 
 def test_capped_mission_meets_its_slot_at_the_merge_point(make_env, slow_ramp):
     """In SUMO: without jitter, the mission vehicle and its slot reach the merge point
     within 0.5 s of each other (the distance rule would be 0.5 s late here)."""
-    traffic = TrafficConfig(mission_offset_m=0.0, speed_std_mps=0.0, mission_position_std_m=0.0, spacing_std_m=0.0)
+    traffic = TrafficConfig(
+        mission_offset_m=0.0, speed_std_mps=0.0, mission_position_std_m=0.0, spacing_std_m=0.0
+    )
     env = make_env(net_path=slow_ramp, traffic=traffic)
     k, kind = traffic.mission_slot, traffic.platoon[traffic.mission_slot]
     slot_id = f"{'av' if kind == 'A' else 'hv'}_{traffic.platoon[:k].count(kind)}"
@@ -122,21 +145,37 @@ def test_the_original_failure_now_runs(make_env, slow_ramp):
 
 
 def _missing(message: str) -> float:
-    return float(re.search(r"([0-9.]+) m of (?:main road|ramp|road before the merge point) missing", message)[1])
+    return float(
+        re.search(
+            r"([0-9.]+) m of (?:main road|ramp|road before the merge point) missing", message
+        )[1]
+    )
 
 
 def test_network_too_short_for_the_platoon_head(tmp_path):
-    info = analyze_network(merge_net(tmp_path, "short", upstream_m=100.0, merge_len_m=50.0, after_m=40.0))
+    info = analyze_network(
+        merge_net(tmp_path, "short", upstream_m=100.0, merge_len_m=50.0, after_m=40.0)
+    )
     length = info.route_length(info.main_route)
-    with pytest.raises(ScenarioError, match="the main road .* is .* m long; the platoon's head") as exc:
-        spawn(info, TrafficConfig(**PLACED), mission="hv", randomness=1.0, rng=np.random.default_rng(0))
+    with pytest.raises(
+        ScenarioError, match="the main road .* is .* m long; the platoon's head"
+    ) as exc:
+        spawn(
+            info,
+            TrafficConfig(**PLACED),
+            mission="hv",
+            randomness=1.0,
+            rng=np.random.default_rng(0),
+        )
     assert _missing(str(exc.value)) == pytest.approx(215.0 + 2.5 - length, abs=0.05)
 
 
 def test_slot_past_the_merge_point(tmp_path):
     info = analyze_network(merge_net(tmp_path, "early", upstream_m=100.0))
     traffic = TrafficConfig(**PLACED)  # slot centre 129 m > merge point at ~100 m
-    with pytest.raises(ScenarioError, match=r"platoon slot \d+ .* past the merge point: more than ([0-9.]+) m"):
+    with pytest.raises(
+        ScenarioError, match=r"platoon slot \d+ .* past the merge point: more than ([0-9.]+) m"
+    ):
         spawn(info, traffic, mission="hv", randomness=0.0, rng=np.random.default_rng(0))
 
 
@@ -147,4 +186,6 @@ def test_ramp_too_short_for_the_mission_approach(tmp_path):
     need = info.merge_s - slot_centre - traffic.mission_offset_m + 2.5
     with pytest.raises(ScenarioError, match=r"the ramp \(r1\) is .* m long; .* must start") as exc:
         spawn(info, traffic, mission="hv", randomness=0.0, rng=np.random.default_rng(0))
-    assert _missing(str(exc.value)) == pytest.approx(need - info.route_length(info.ramp_route), abs=0.05)
+    assert _missing(str(exc.value)) == pytest.approx(
+        need - info.route_length(info.ramp_route), abs=0.05
+    )

@@ -34,8 +34,10 @@ def test_gui_without_display_fails_fast(no_display, monkeypatch):
     finally:
         env.close()
     assert time.perf_counter() - t0 < 1.0  # well under 5 s: nothing was started
-    assert str(err.value) == ("sumo-gui needs a display: DISPLAY is not set "
-                              "(run headless without --gui, or under xvfb-run)")
+    assert str(err.value) == (
+        "sumo-gui needs a display: DISPLAY is not set "
+        "(run headless without --gui, or under xvfb-run)"
+    )
     assert started == []
 
 

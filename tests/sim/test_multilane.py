@@ -26,8 +26,10 @@ CASES = {  # name: (main lanes, ramp lanes, acceleration lanes)
 @pytest.fixture(scope="module")
 def nets(tmp_path_factory):
     root = tmp_path_factory.mktemp("multilane")
-    return {name: merge_net(root, name, main_lanes=m, ramp_lanes=r, accel_lanes=a)
-            for name, (m, r, a) in CASES.items()}
+    return {
+        name: merge_net(root, name, main_lanes=m, ramp_lanes=r, accel_lanes=a)
+        for name, (m, r, a) in CASES.items()
+    }
 
 
 @pytest.mark.parametrize("name", list(CASES))
@@ -39,11 +41,15 @@ def test_the_main_road_is_the_road_that_goes_on(nets, name):
     assert info.accel_lanes == tuple(f"m1_{i}" for i in range(accel))
     assert info.main_lane_count == main
     assert info.through_lane_index["m1"] == accel  # the platoon drives on the first main lane
-    assert info.ramp_lane_index == {"r1": ramp - 1}  # the mission on the ramp lane nearest the main road
+    assert info.ramp_lane_index == {
+        "r1": ramp - 1
+    }  # the mission on the ramp lane nearest the main road
     assert info.merge_end_s - info.merge_s == pytest.approx(110.0, abs=3.0)
     # only main lanes count as merged: no acceleration lane, no ramp lane
     assert not set(info.accel_lanes) & info.main_lanes_downstream
-    assert {f"m1_{accel + i}" for i in range(main)} | {f"out_{i}" for i in range(main)} <= info.main_lanes_downstream
+    assert {f"m1_{accel + i}" for i in range(main)} | {
+        f"out_{i}" for i in range(main)
+    } <= info.main_lanes_downstream
 
 
 @pytest.mark.parametrize("name", list(CASES))
@@ -52,7 +58,9 @@ def test_idle_episodes_do_not_crash_and_the_mission_must_reach_a_main_lane(make_
     idle = run_episodes(env, lambda e, o: {a: IDLE for a in e.agents}, 3, seed=0, progress=False)
     assert not idle["crashed"].any()
     assert idle["episode_length_s"].min() > 10.0  # the 8 s crash is gone
-    assert idle["merge_failed"].all()  # idle AVs keep the gap closed: no merge from the acceleration lane
+    assert idle[
+        "merge_failed"
+    ].all()  # idle AVs keep the gap closed: no merge from the acceleration lane
 
 
 def test_merged_only_on_a_main_lane(make_env, nets):
@@ -67,7 +75,9 @@ def test_merged_only_on_a_main_lane(make_env, nets):
     lanes_seen = set()
     while env.agents:
         env.step(policy(env, None))
-        lane = env.backend.conn.vehicle.getLaneID("mission") if "mission" in env.snapshot.ids else None
+        lane = (
+            env.backend.conn.vehicle.getLaneID("mission") if "mission" in env.snapshot.ids else None
+        )
         lanes_seen.add(lane)
         assert env.snapshot.mission_merged == (lane in env.network.main_lanes_downstream)
     assert env.last_metrics["merged"]

@@ -8,7 +8,9 @@ from symco_sumo.sim.network import FrenetFrame, analyze_network
 from tests.conftest import NETS
 
 
-@pytest.mark.parametrize("name,lanes,merge_lane", [("merge_paper", 1, 110.0), ("merge_2lane", 2, 80.0)])
+@pytest.mark.parametrize(
+    "name,lanes,merge_lane", [("merge_paper", 1, 110.0), ("merge_2lane", 2, 80.0)]
+)
 def test_shipped_networks_are_found_automatically(name, lanes, merge_lane):
     info = analyze_network(NETS[name])
     assert info.main_route == ("main_in", "main_merge", "main_out")
@@ -19,7 +21,9 @@ def test_shipped_networks_are_found_automatically(name, lanes, merge_lane):
     assert info.merge_end_s - info.merge_s == pytest.approx(merge_lane, abs=0.5)
     # the acceleration lane is not a main lane; the through lanes downstream are
     assert "main_merge_0" not in info.main_lanes_downstream
-    assert "main_merge_1" in info.main_lanes_downstream and "main_out_0" in info.main_lanes_downstream
+    assert (
+        "main_merge_1" in info.main_lanes_downstream and "main_out_0" in info.main_lanes_downstream
+    )
     assert "main_in_0" not in info.main_lanes_downstream
 
 
@@ -49,7 +53,9 @@ def test_frenet_projection_of_known_points():
 
 
 def test_overrides_by_edge_id():
-    info = analyze_network(NETS["merge_2lane"], main_route=["main_in", "main_merge", "main_out"], ramp_edge="ramp")
+    info = analyze_network(
+        NETS["merge_2lane"], main_route=["main_in", "main_merge", "main_out"], ramp_edge="ramp"
+    )
     assert info.merge_edge == "main_merge"
     with pytest.raises(ScenarioError, match="ramp edge 'nope' does not exist"):
         analyze_network(NETS["merge_2lane"], ramp_edge="nope")
@@ -70,10 +76,25 @@ def test_missing_truncated_and_mergeless_networks(tmp_path):
 
     import sumolib
 
-    (tmp_path / "s.nod.xml").write_text('<nodes><node id="a" x="0" y="0"/><node id="b" x="500" y="0"/></nodes>')
-    (tmp_path / "s.edg.xml").write_text('<edges><edge id="e" from="a" to="b" numLanes="1"/></edges>')
+    (tmp_path / "s.nod.xml").write_text(
+        '<nodes><node id="a" x="0" y="0"/><node id="b" x="500" y="0"/></nodes>'
+    )
+    (tmp_path / "s.edg.xml").write_text(
+        '<edges><edge id="e" from="a" to="b" numLanes="1"/></edges>'
+    )
     net = tmp_path / "straight.net.xml"
-    subprocess.run([sumolib.checkBinary("netconvert"), "-n", str(tmp_path / "s.nod.xml"), "-e",
-                    str(tmp_path / "s.edg.xml"), "-o", str(net)], check=True, capture_output=True)
+    subprocess.run(
+        [
+            sumolib.checkBinary("netconvert"),
+            "-n",
+            str(tmp_path / "s.nod.xml"),
+            "-e",
+            str(tmp_path / "s.edg.xml"),
+            "-o",
+            str(net),
+        ],
+        check=True,
+        capture_output=True,
+    )
     with pytest.raises(ScenarioError, match="straight.net.xml: no on-ramp found"):
         analyze_network(net)

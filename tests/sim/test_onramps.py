@@ -16,7 +16,11 @@ from tests.sim.netbuild import merge_net
 @pytest.fixture(scope="module")
 def two_ramps(tmp_path_factory):
     # the downstream ramp sorts first by id: the default must still be the upstream one
-    return merge_net(tmp_path_factory.mktemp("two"), "two", second_ramp={"id": "a_ramp", "lanes": 2, "gap_m": 150.0})
+    return merge_net(
+        tmp_path_factory.mktemp("two"),
+        "two",
+        second_ramp={"id": "a_ramp", "lanes": 2, "gap_m": 150.0},
+    )
 
 
 def test_every_on_ramp_is_listed_in_road_order(two_ramps):
@@ -25,7 +29,12 @@ def test_every_on_ramp_is_listed_in_road_order(two_ramps):
     first, second = info.on_ramps
     assert isinstance(first, OnRamp) and dataclasses.is_dataclass(first)
     assert (first.edge, first.merge_edge, first.lanes, first.default) == ("r1", "m1", 1, True)
-    assert (second.edge, second.merge_edge, second.lanes, second.default) == ("a_ramp", "m2", 2, False)
+    assert (second.edge, second.merge_edge, second.lanes, second.default) == (
+        "a_ramp",
+        "m2",
+        2,
+        False,
+    )
     assert first.accel_lane_m == pytest.approx(110.0, abs=0.5)
     assert second.accel_lane_m == pytest.approx(80.0, abs=3.0)
     assert first.merge_s == pytest.approx(info.merge_s)
@@ -62,7 +71,9 @@ def test_an_episode_on_the_second_ramp(make_env, two_ramps):
     env.reset(seed=0)
     mission = env.snapshot.index("mission")
     assert env.backend.conn.vehicle.getRoadID("mission") == "a_ramp"
-    assert env.backend.conn.vehicle.getLaneIndex("mission") == 1  # the ramp lane nearest the main road
+    assert (
+        env.backend.conn.vehicle.getLaneIndex("mission") == 1
+    )  # the ramp lane nearest the main road
     assert env.snapshot.s[mission] < env.network.merge_s
 
 

@@ -16,7 +16,9 @@ SHIPPED = shipped_scenarios()
 
 
 def _build_script():
-    spec = importlib.util.spec_from_file_location("build_networks", ROOT / "scripts" / "build_networks.py")
+    spec = importlib.util.spec_from_file_location(
+        "build_networks", ROOT / "scripts" / "build_networks.py"
+    )
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module

@@ -17,33 +17,58 @@ _spec.loader.exec_module(bench)
 def _run(tmp_path: Path, name: str, vlog: list[dict], episodes: int = 6) -> Path:
     run = tmp_path / name
     run.mkdir()
-    pd.DataFrame({"episode": range(episodes), "wall_s": [60.0 * (e + 1) for e in range(episodes)]}).to_csv(
-        run / "train_log.csv", index=False)
+    pd.DataFrame(
+        {"episode": range(episodes), "wall_s": [60.0 * (e + 1) for e in range(episodes)]}
+    ).to_csv(run / "train_log.csv", index=False)
     pd.DataFrame(vlog).to_csv(run / "validation_log.csv", index=False)
     return run
 
 
 def test_competence_is_the_first_check_under_both_thresholds_at_low(tmp_path):
     # a multi-level check: the low columns decide, not the pooled ones
-    run = _run(tmp_path, "multi", [
-        {"episode": 2, "crashed": 0.5, "merge_failed": 0.5, "crashed_low": 0.06, "merge_failed_low": 0.0},
-        {"episode": 4, "crashed": 0.3, "merge_failed": 0.3, "crashed_low": 0.04, "merge_failed_low": 0.05},
-    ])
+    run = _run(
+        tmp_path,
+        "multi",
+        [
+            {
+                "episode": 2,
+                "crashed": 0.5,
+                "merge_failed": 0.5,
+                "crashed_low": 0.06,
+                "merge_failed_low": 0.0,
+            },
+            {
+                "episode": 4,
+                "crashed": 0.3,
+                "merge_failed": 0.3,
+                "crashed_low": 0.04,
+                "merge_failed_low": 0.05,
+            },
+        ],
+    )
     row = bench.summarize(run, "robust", 0)
     assert row["competent_at_episode"] == 4
     assert row["minutes_to_competence"] == pytest.approx(4.0)  # wall time after episode 3
-    run = _run(tmp_path, "plain", [{"episode": 2, "crashed": 0.0, "merge_failed": 0.1},
-                                   {"episode": 4, "crashed": 0.1, "merge_failed": 0.0}])
+    run = _run(
+        tmp_path,
+        "plain",
+        [
+            {"episode": 2, "crashed": 0.0, "merge_failed": 0.1},
+            {"episode": 4, "crashed": 0.1, "merge_failed": 0.0},
+        ],
+    )
     assert bench.summarize(run, "today", 0)["competent_at_episode"] is None
 
 
 def test_median_and_speedup_are_lower_bounds_when_a_run_never_got_there():
-    table = pd.DataFrame([
-        {"recipe": "new", "seed": 0, "minutes_to_competence": 10.0, "limit_min": 30},
-        {"recipe": "new", "seed": 1, "minutes_to_competence": 14.0, "limit_min": 30},
-        {"recipe": "new", "seed": 2, "minutes_to_competence": None, "limit_min": 30},
-        {"recipe": "today", "seed": 0, "minutes_to_competence": None, "limit_min": 40},
-    ])
+    table = pd.DataFrame(
+        [
+            {"recipe": "new", "seed": 0, "minutes_to_competence": 10.0, "limit_min": 30},
+            {"recipe": "new", "seed": 1, "minutes_to_competence": 14.0, "limit_min": 30},
+            {"recipe": "new", "seed": 2, "minutes_to_competence": None, "limit_min": 30},
+            {"recipe": "today", "seed": 0, "minutes_to_competence": None, "limit_min": 40},
+        ]
+    )
     res = bench.median_table(table, "today").set_index("recipe")
     assert res.loc["new", "median_minutes"] == "14.0" and res.loc["new", "reached"] == 2
     assert res.loc["today", "median_minutes"] == "> 40.0"
@@ -73,11 +98,17 @@ def test_robust_is_the_first_check_under_the_bar_at_every_level(tmp_path):
     levels = ("low", "medium", "high")
 
     def check(episode, crashed, failed):
-        return {"episode": episode, "crashed": 0.0, "merge_failed": 0.0,
-                **{f"crashed_{lv}": c for lv, c in zip(levels, crashed, strict=True)},
-                **{f"merge_failed_{lv}": f for lv, f in zip(levels, failed, strict=True)}}
+        return {
+            "episode": episode,
+            "crashed": 0.0,
+            "merge_failed": 0.0,
+            **{f"crashed_{lv}": c for lv, c in zip(levels, crashed, strict=True)},
+            **{f"merge_failed_{lv}": f for lv, f in zip(levels, failed, strict=True)},
+        }
 
-    run = _run(tmp_path, "ft", [check(2, (0, 0, 0), (0, 0, 0.04)), check(4, (0, 0.05, 0), (0.02, 0, 0))])
+    run = _run(
+        tmp_path, "ft", [check(2, (0, 0, 0), (0, 0, 0.04)), check(4, (0, 0.05, 0), (0.02, 0, 0))]
+    )
     row = bench.summarize(run, "robust_ft", 0)
     assert row["robust_at_episode"] == 4 and row["minutes_to_robust"] == pytest.approx(4.0)
     assert row["competent_at_episode"] == 2
@@ -92,7 +123,9 @@ def test_symco_train_with_no_options_is_the_benchmarked_default_recipe(tmp_path)
 
     cfg = config_from_args(build_parser().parse_args(["train", "--out", str(tmp_path / "run")]))
     assert cfg.dqn.loss == "mse" and cfg.dqn.replay_capacity == 50_000 and cfg.validate_screen == 10
-    assert cfg.schedule == "simultaneous" and cfg.env.observation.history == 5 and cfg.episodes == 600
+    assert (
+        cfg.schedule == "simultaneous" and cfg.env.observation.history == 5 and cfg.episodes == 600
+    )
     bench_cfg = bench.config("default", 0, 10)
     assert cfg == bench_cfg.replace(episodes=600, checkpoint_every=50)
 
@@ -104,9 +137,13 @@ def test_the_full_cpu_budget_trains_the_default_recipe():
     from symco_sumo.experiments.grid import build_trials, train_config
     from symco_sumo.files import read_json
 
-    trial = next(t for t in build_trials("settings", "unused", budget="full-cpu") if t["group"] == "HV+SC")
+    trial = next(
+        t for t in build_trials("settings", "unused", budget="full-cpu") if t["group"] == "HV+SC"
+    )
     assert train_config(trial) == TrainConfig.preset("default")
-    committed = read_json(_PATH.parents[1] / "docs/results/settings_full_cpu/trials/HV_SC-s0/trial.json", "trial")
+    committed = read_json(
+        _PATH.parents[1] / "docs/results/settings_full_cpu/trials/HV_SC-s0/trial.json", "trial"
+    )
     assert committed["preset"] == "cpu" and committed["recipe"]
     assert train_config(committed) == train_config(trial)
 
@@ -117,16 +154,37 @@ def test_two_runs_at_once_each_in_its_own_process(tmp_path):
     import subprocess
     import sys
 
-    cmd = [sys.executable, str(_PATH), "--recipe", "base", "--recipe", "default", "--seed", "0",
-           "--time-limit", "0.05", "--validate-every", "50", "--jobs", "2", "--out", str(tmp_path)]
+    cmd = [
+        sys.executable,
+        str(_PATH),
+        "--recipe",
+        "base",
+        "--recipe",
+        "default",
+        "--seed",
+        "0",
+        "--time-limit",
+        "0.05",
+        "--validate-every",
+        "50",
+        "--jobs",
+        "2",
+        "--out",
+        str(tmp_path),
+    ]
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-2000:]
     table = pd.read_csv(tmp_path / "bench.csv")
     assert sorted(table["recipe"]) == ["base", "default"] and (table["episodes"] >= 1).all()
-    logs = {name: len(pd.read_csv(tmp_path / f"{name}_s0" / "train_log.csv")) for name in ("base", "default")}
+    logs = {
+        name: len(pd.read_csv(tmp_path / f"{name}_s0" / "train_log.csv"))
+        for name in ("base", "default")
+    }
     r = subprocess.run([*cmd, "--summarize-only"], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-2000:]
-    assert {name: len(pd.read_csv(tmp_path / f"{name}_s0" / "train_log.csv")) for name in logs} == logs
+    assert {
+        name: len(pd.read_csv(tmp_path / f"{name}_s0" / "train_log.csv")) for name in logs
+    } == logs
 
 
 def test_sigterm_to_the_bench_stops_every_run_with_a_checkpoint(tmp_path):
@@ -137,8 +195,24 @@ def test_sigterm_to_the_bench_stops_every_run_with_a_checkpoint(tmp_path):
     import sys
     import time
 
-    cmd = [sys.executable, str(_PATH), "--recipe", "base", "--recipe", "default", "--seed", "0",
-           "--time-limit", "10", "--validate-every", "50", "--jobs", "2", "--out", str(tmp_path)]
+    cmd = [
+        sys.executable,
+        str(_PATH),
+        "--recipe",
+        "base",
+        "--recipe",
+        "default",
+        "--seed",
+        "0",
+        "--time-limit",
+        "10",
+        "--validate-every",
+        "50",
+        "--jobs",
+        "2",
+        "--out",
+        str(tmp_path),
+    ]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     logs = [tmp_path / f"{name}_s0" / "train_log.csv" for name in ("base", "default")]
     try:
@@ -179,8 +253,11 @@ def test_the_robust_models_card_command_is_its_training_config(tmp_path, monkeyp
     args[args.index("--out") + 1] = str(tmp_path / "r")
     cli = config_from_args(build_parser().parse_args(args)).to_dict()
     ref = bench.config("robust_ft", 1, 50).replace(episodes=20_000).to_dict()
-    shipped = TrainConfig.from_dict(torch.load(root / "models/sc_hv_robust_ft_v2.pt", map_location="cpu",
-                                               weights_only=False)["train_config"]).to_dict()
+    shipped = TrainConfig.from_dict(
+        torch.load(root / "models/sc_hv_robust_ft_v2.pt", map_location="cpu", weights_only=False)[
+            "train_config"
+        ]
+    ).to_dict()
     for d in (cli, ref, shipped):
         d["init_from"] = Path(d["init_from"]).name
         d["episodes"] = 20_000

@@ -38,8 +38,11 @@ def test_a_shipped_model_carries_its_training_config():
 
 def test_a_file_without_a_training_config_is_an_error_naming_it(stray):
     for read in (checkpoint_train_config, checkpoint_env, checkpoint_networks):
-        with pytest.raises(CheckpointError, match=r"stray\.pt: holds no training config .*export it with symco "
-                                                  r"export or pass a run directory"):
+        with pytest.raises(
+            CheckpointError,
+            match=r"stray\.pt: holds no training config .*export it with symco "
+            r"export or pass a run directory",
+        ):
             read(stray)
 
 
@@ -60,14 +63,38 @@ def test_a_run_config_beside_the_file_or_above_policies_is_read(stray, tmp_path)
 
 def test_symco_refuses_to_play_a_file_without_a_training_config(stray, tmp_path):
     """Every command that plays a checkpoint says so in one line, writing nothing."""
-    for args in (("evaluate", "--checkpoint", stray, "--episodes", 1, "--out", tmp_path / "out"),
-                 ("evaluate", "--baselines", "--checkpoint", stray, "--networks", "merge_paper", "--episodes", 1,
-                  "--out", tmp_path / "out"),
-                 ("select", "--weights", stray, "--networks", "merge_2lane", "--episodes", 1,
-                  "--out", tmp_path / "out"),
-                 ("render", "--checkpoint", stray, "--out", tmp_path / "out", "--quiet"),
-                 ("export", "--table", "--model", stray, "--episodes", 1, "--results", tmp_path / "out")):
+    for args in (
+        ("evaluate", "--checkpoint", stray, "--episodes", 1, "--out", tmp_path / "out"),
+        (
+            "evaluate",
+            "--baselines",
+            "--checkpoint",
+            stray,
+            "--networks",
+            "merge_paper",
+            "--episodes",
+            1,
+            "--out",
+            tmp_path / "out",
+        ),
+        (
+            "select",
+            "--weights",
+            stray,
+            "--networks",
+            "merge_2lane",
+            "--episodes",
+            1,
+            "--out",
+            tmp_path / "out",
+        ),
+        ("render", "--checkpoint", stray, "--out", tmp_path / "out", "--quiet"),
+        ("export", "--table", "--model", stray, "--episodes", 1, "--results", tmp_path / "out"),
+    ):
         r = run_symco(*args)
         assert r.returncode == 2 and "Traceback" not in r.stderr, (args, r.stderr)
-        assert f"{stray}: holds no training config" in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
+        assert (
+            f"{stray}: holds no training config" in r.stderr
+            and len(r.stderr.strip().splitlines()) == 1
+        ), r.stderr
         assert not (tmp_path / "out").exists(), args

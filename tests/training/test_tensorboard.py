@@ -22,8 +22,13 @@ def board(tmp_path_factory):
     from symco_sumo.training import TrainConfig, Trainer
 
     run = tmp_path_factory.mktemp("tb") / "run"
-    cfg = TrainConfig(episodes=EPISODES, validate_every=2, validate_episodes=1, checkpoint_every=2,
-                             dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"))
+    cfg = TrainConfig(
+        episodes=EPISODES,
+        validate_every=2,
+        validate_episodes=1,
+        checkpoint_every=2,
+        dqn=DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu"),
+    )
     Trainer(cfg, run, progress=False).run()
     acc = EventAccumulator(str(run / "tb"), size_guidance={"scalars": 0})  # 0: keep every event
     acc.Reload()
@@ -44,9 +49,16 @@ def test_training_scalars_are_against_environment_steps(board):
     # and an 18 s episode has at most 18 policy steps of 1 s
     assert steps[0] >= 1 and all(b - a >= 1 for a, b in zip(steps, steps[1:], strict=False))
     assert steps[-1] > EPISODES and steps[-1] <= 18 * EPISODES
-    assert values == pytest.approx(list(log["return"]), rel=1e-6, abs=1e-6)  # float32 in the event file
-    for tag in ("train/crashed", "train/merged", "train/merge_failed", "train/distance_travelled_m",
-                "train/epsilon"):
+    assert values == pytest.approx(
+        list(log["return"]), rel=1e-6, abs=1e-6
+    )  # float32 in the event file
+    for tag in (
+        "train/crashed",
+        "train/merged",
+        "train/merge_failed",
+        "train/distance_travelled_m",
+        "train/epsilon",
+    ):
         assert scalars(acc, tag)[0] == steps, tag
 
 
@@ -60,7 +72,9 @@ def test_by_episode_copies_are_against_the_episode_count(board):
 
 def test_loss_only_where_learning_happened(board):
     acc, log = board
-    finite = [e + 1 for e, loss in zip(log["episode"], log["loss"], strict=True) if math.isfinite(loss)]
+    finite = [
+        e + 1 for e, loss in zip(log["episode"], log["loss"], strict=True) if math.isfinite(loss)
+    ]
     assert finite, "the run never learned: raise its episodes or lower learning_starts"
     assert scalars(acc, "by_episode/train/loss")[0] == finite
     assert len(scalars(acc, "train/loss")[0]) == len(finite)
@@ -80,7 +94,9 @@ def test_non_finite_values_are_skipped(tmp_path):
     metrics = {"crashed": 0.0, "merged": 1.0, "merge_failed": 0.0, "distance_travelled_m": math.inf}
     board.episode(0, 18, {"return": 1.5, "metrics": metrics}, [], agent)
     board.episode(1, 30, {"return": math.nan, "metrics": metrics}, [0.25, 0.75], agent)
-    board.validation(30, {"episode": 2, "crashed": math.nan, "merge_failed": 0.5, "distance_travelled_m": 9.0})
+    board.validation(
+        30, {"episode": 2, "crashed": math.nan, "merge_failed": 0.5, "distance_travelled_m": 9.0}
+    )
     board.close()
     acc = EventAccumulator(str(tmp_path))
     acc.Reload()

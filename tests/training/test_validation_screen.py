@@ -17,9 +17,15 @@ def test_a_screened_check_never_replaces_a_full_one():
     screened_good = {"score": [0.3, -300.0], "screened": True}
     assert replaces_best(full, None) and replaces_best(screened_good, None)
     assert not replaces_best(screened_good, full)  # a lower score on fewer episodes does not count
-    assert replaces_best({"score": [0.9, -100.0]}, screened_good)  # any full check beats a screened best
-    assert replaces_best({"score": [0.4, -300.0]}, full) and not replaces_best({"score": [0.5, -200.0]}, full)
-    assert replaces_best({"score": [0.6, 0.0], "screened": True}, {"score": [0.8, 0.0], "screened": True})
+    assert replaces_best(
+        {"score": [0.9, -100.0]}, screened_good
+    )  # any full check beats a screened best
+    assert replaces_best({"score": [0.4, -300.0]}, full) and not replaces_best(
+        {"score": [0.5, -200.0]}, full
+    )
+    assert replaces_best(
+        {"score": [0.6, 0.0], "screened": True}, {"score": [0.8, 0.0], "screened": True}
+    )
 
 
 def _fake_validation(monkeypatch, outcomes: list[float]):
@@ -39,8 +45,14 @@ def _fake_validation(monkeypatch, outcomes: list[float]):
         played[-1] += 1
         bad = outcomes[len(played) - 1]
         metrics = {"crashed": bad, "merge_failed": bad, "distance_travelled_m": 100.0 * (2 - bad)}
-        return {"metrics": metrics, "network": "merge_paper", "transitions": [], "steps": 1,
-                "timing": {"env_s": 0.0, "act_s": 0.0}, "return": 0.0}
+        return {
+            "metrics": metrics,
+            "network": "merge_paper",
+            "transitions": [],
+            "steps": 1,
+            "timing": {"env_s": 0.0, "act_s": 0.0},
+            "return": 0.0,
+        }
 
     monkeypatch.setattr(trainer_mod, "play_episode", fake)
     return played
@@ -51,8 +63,16 @@ def _config(**changes) -> TrainConfig:
 
     dqn = DQNConfig.cpu().replace(learning_starts=8, batch_size=8, device="cpu", network="mlp")
     env = TrainConfig().env.replace(observation="kinematics")
-    return TrainConfig(episodes=3, checkpoint_every=3, validate_every=1, validate_episodes=5,
-                              schedule="simultaneous", dqn=dqn, env=env, **changes)
+    return TrainConfig(
+        episodes=3,
+        checkpoint_every=3,
+        validate_every=1,
+        validate_episodes=5,
+        schedule="simultaneous",
+        dqn=dqn,
+        env=env,
+        **changes,
+    )
 
 
 def test_failing_checks_stop_after_the_screen_and_the_full_check_stays_best(tmp_path, monkeypatch):
@@ -82,8 +102,19 @@ def test_config_and_cli(tmp_path):
     from symco_sumo.commands import build_parser
     from symco_sumo.commands.train import config_from_args
 
-    cfg = config_from_args(build_parser().parse_args(
-        ["train", "--out", str(tmp_path / "r"), "--validate-screen", "10", "--validate-screen-rate", "0.1"]))
+    cfg = config_from_args(
+        build_parser().parse_args(
+            [
+                "train",
+                "--out",
+                str(tmp_path / "r"),
+                "--validate-screen",
+                "10",
+                "--validate-screen-rate",
+                "0.1",
+            ]
+        )
+    )
     assert (cfg.validate_screen, cfg.validate_screen_rate) == (10, 0.1)
     assert TrainConfig.from_dict(cfg.to_dict()).validate_screen == 10
     for bad in ({"validate_screen": -1}, {"validate_screen": 1.5}, {"validate_screen_rate": 3.0}):

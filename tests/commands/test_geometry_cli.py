@@ -19,9 +19,11 @@ def symco(*args):
 @pytest.fixture(scope="module")
 def nets(tmp_path_factory):
     root = tmp_path_factory.mktemp("cli_nets")
-    return {"slow_ramp": merge_net(root, "slow_ramp", ramp_speed_mps=22.22),
-            "ramp2": merge_net(root, "ramp2", ramp_lanes=2, accel_lanes=2),
-            "stub": merge_net(root, "stub", ramp_len_m=40.0)}
+    return {
+        "slow_ramp": merge_net(root, "slow_ramp", ramp_speed_mps=22.22),
+        "ramp2": merge_net(root, "ramp2", ramp_lanes=2, accel_lanes=2),
+        "stub": merge_net(root, "stub", ramp_len_m=40.0),
+    }
 
 
 def test_scenarios_lists_the_third_network():
@@ -36,7 +38,18 @@ def test_slow_and_two_lane_ramps_simulate(tmp_path, nets):
     idle episode at ~8 s."""
     for name in ("slow_ramp", "ramp2"):
         out = tmp_path / name
-        r = symco("simulate", "--net", nets[name], "--policy", "idle", "--episodes", 2, "--out", out, "--quiet")
+        r = symco(
+            "simulate",
+            "--net",
+            nets[name],
+            "--policy",
+            "idle",
+            "--episodes",
+            2,
+            "--out",
+            out,
+            "--quiet",
+        )
         assert r.returncode == 0, r.stderr
         df = pd.read_csv(out / "episodes.csv")
         assert len(df) == 2 and not df["crashed"].any()
@@ -52,10 +65,16 @@ def _refused(r, *needles):
 
 def test_contradictions_and_short_ramps_are_one_line(tmp_path, nets):
     out = tmp_path / "out"
-    _refused(symco("simulate", "--net", nets["ramp2"], "--ramp-edge", "main_in", "--out", out),
-             "ramp edge 'main_in' is an edge of the main road", "expected an on-ramp (r1)")
-    _refused(symco("simulate", "--net", nets["stub"], "--episodes", 1, "--out", out, "--quiet"),
-             "the ramp (r1) is", "m of ramp missing")
+    _refused(
+        symco("simulate", "--net", nets["ramp2"], "--ramp-edge", "main_in", "--out", out),
+        "ramp edge 'main_in' is an edge of the main road",
+        "expected an on-ramp (r1)",
+    )
+    _refused(
+        symco("simulate", "--net", nets["stub"], "--episodes", 1, "--out", out, "--quiet"),
+        "the ramp (r1) is",
+        "m of ramp missing",
+    )
     assert not (out / "episodes.csv").exists()
 
 
@@ -71,7 +90,9 @@ def test_a_policy_trained_on_one_network_is_evaluated_on_another(tmp_path):
     assert r.returncode == 0, r.stderr
     for where in (["--scenario", "merge_curve"], ["--net", str(NETS["merge_2lane"])]):
         out = tmp_path / Path(where[1]).name
-        r = symco("evaluate", "--checkpoint", run, *where, "--episodes", "2", "--out", out, "--quiet")
+        r = symco(
+            "evaluate", "--checkpoint", run, *where, "--episodes", "2", "--out", out, "--quiet"
+        )
         assert r.returncode == 0, r.stderr
         assert len(pd.read_csv(out / "episodes.csv")) == 2
 
@@ -85,9 +106,19 @@ def test_a_shipped_model_file_carries_its_training_config(tmp_path):
     from symco_sumo.config import EnvConfig
     from symco_sumo.training import TrainConfig
 
-    cfg = TrainConfig(env=EnvConfig(observation="kinematics"), dqn=DQNConfig.cpu().replace(network="mlp"))
+    cfg = TrainConfig(
+        env=EnvConfig(observation="kinematics"), dqn=DQNConfig.cpu().replace(network="mlp")
+    )
     agent = DQNAgent(cfg.dqn, (1, 1, 16, 8), 5, seed=0, obs_dtype="float32", quantize_obs=False)
     torch.save(agent.deployable_state() | {"train_config": cfg.to_dict()}, tmp_path / "model.pt")
-    r = symco("evaluate", "--checkpoint", tmp_path / "model.pt", "--episodes", "1", "--out", tmp_path / "e",
-              "--quiet")
+    r = symco(
+        "evaluate",
+        "--checkpoint",
+        tmp_path / "model.pt",
+        "--episodes",
+        "1",
+        "--out",
+        tmp_path / "e",
+        "--quiet",
+    )
     assert r.returncode == 0, r.stderr

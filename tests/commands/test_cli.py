@@ -1,6 +1,5 @@
 """The `symco` command: smoke runs and bad input (in this process, tests/conftest.run_symco)."""
 
-
 import subprocess
 import sys
 
@@ -17,8 +16,22 @@ def symco(*args, cwd=None):
 def test_help_lists_every_option():
     r = symco("simulate", "--help")
     assert r.returncode == 0
-    for opt in ("--scenario", "--net", "--routes", "--episodes", "--policy", "--mission", "--randomness",
-                "--seed", "--out", "--fcd-output", "--fcd-format", "--main-route", "--ramp-edge", "--backend"):
+    for opt in (
+        "--scenario",
+        "--net",
+        "--routes",
+        "--episodes",
+        "--policy",
+        "--mission",
+        "--randomness",
+        "--seed",
+        "--out",
+        "--fcd-output",
+        "--fcd-format",
+        "--main-route",
+        "--ramp-edge",
+        "--backend",
+    ):
         assert opt in r.stdout
 
 
@@ -31,13 +44,33 @@ def test_scenarios_lists_both_networks():
 @pytest.mark.parametrize("fmt", ["xml", "xml.gz", "csv", "parquet"])
 def test_simulate_writes_metrics_and_fcd(tmp_path, fmt):
     out = tmp_path / "run"
-    r = symco("simulate", "--episodes", 2, "--policy", "cooperative", "--out", out, "--quiet",
-              "--fcd-output", out / "fcd", "--fcd-format", fmt)
+    r = symco(
+        "simulate",
+        "--episodes",
+        2,
+        "--policy",
+        "cooperative",
+        "--out",
+        out,
+        "--quiet",
+        "--fcd-output",
+        out / "fcd",
+        "--fcd-format",
+        fmt,
+    )
     assert r.returncode == 0, r.stderr
     df = pd.read_csv(out / "episodes.csv")
     assert len(df) == 2
-    assert {"crashed", "merged", "merge_failed", "time_to_merge_s", "distance_travelled_m",
-            "mean_speed_av_mps", "mean_speed_hv_mps", "mean_speed_mission_mps"} <= set(df.columns)
+    assert {
+        "crashed",
+        "merged",
+        "merge_failed",
+        "time_to_merge_s",
+        "distance_travelled_m",
+        "mean_speed_av_mps",
+        "mean_speed_hv_mps",
+        "mean_speed_mission_mps",
+    } <= set(df.columns)
     files = sorted((out / "fcd").iterdir())
     assert [f.name.split(".", 1)[1] for f in files] == [fmt] * 2
     if fmt.startswith("xml"):
@@ -51,8 +84,20 @@ def test_simulate_writes_metrics_and_fcd(tmp_path, fmt):
 
 
 def test_simulate_any_net_and_mission_av(tmp_path):
-    r = symco("simulate", "--net", NETS["merge_2lane"], "--episodes", 1, "--mission", "av", "--policy", "random",
-              "--out", tmp_path, "--quiet")
+    r = symco(
+        "simulate",
+        "--net",
+        NETS["merge_2lane"],
+        "--episodes",
+        1,
+        "--mission",
+        "av",
+        "--policy",
+        "random",
+        "--out",
+        tmp_path,
+        "--quiet",
+    )
     assert r.returncode == 0, r.stderr
     assert len(pd.read_csv(tmp_path / "episodes.csv")) == 1
 
@@ -66,10 +111,18 @@ def _fails(r, *needles):
 
 def test_bad_inputs_fail_cleanly(tmp_path):
     out = tmp_path / "out"
-    _fails(symco("simulate", "--net", tmp_path / "nope.net.xml", "--out", out), "nope.net.xml", "not found")
+    _fails(
+        symco("simulate", "--net", tmp_path / "nope.net.xml", "--out", out),
+        "nope.net.xml",
+        "not found",
+    )
     truncated = tmp_path / "cut.net.xml"
     truncated.write_text(NETS["merge_paper"].read_text()[:5000])
-    _fails(symco("simulate", "--net", truncated, "--out", out), "cut.net.xml", "not a readable SUMO network")
+    _fails(
+        symco("simulate", "--net", truncated, "--out", out),
+        "cut.net.xml",
+        "not a readable SUMO network",
+    )
     _fails(symco("simulate", "--scenario", "atlantis", "--out", out), "unknown scenario 'atlantis'")
     _fails(symco("simulate", "--policy", "chaos", "--out", out), "--policy", "chaos")
     _fails(symco("simulate", "--episodes", "-3", "--out", out), "--episodes", "positive integer")
@@ -80,13 +133,31 @@ def test_bad_inputs_fail_cleanly(tmp_path):
     bad_routes = tmp_path / "bad.rou.xml"
     bad_routes.write_text("<routes><vehicle id=")
     _fails(symco("simulate", "--routes", bad_routes, "--out", out, "--quiet"), "bad.rou.xml")
-    _fails(symco("simulate", "--net", NETS["merge_paper"], "--ramp-edge", "nowhere", "--out", out), "'nowhere'")
+    _fails(
+        symco("simulate", "--net", NETS["merge_paper"], "--ramp-edge", "nowhere", "--out", out),
+        "'nowhere'",
+    )
     assert not (out / "episodes.csv").exists()
 
 
-@pytest.mark.parametrize("command", [[], ["scenarios"], ["inspect"], ["generate"], ["simulate"], ["render"],
-                                     ["train"], ["evaluate"], ["experiment"], ["experiment", "settings"],
-                                     ["experiment", "svo"], ["experiment", "architectures"], ["plot"]])
+@pytest.mark.parametrize(
+    "command",
+    [
+        [],
+        ["scenarios"],
+        ["inspect"],
+        ["generate"],
+        ["simulate"],
+        ["render"],
+        ["train"],
+        ["evaluate"],
+        ["experiment"],
+        ["experiment", "settings"],
+        ["experiment", "svo"],
+        ["experiment", "architectures"],
+        ["plot"],
+    ],
+)
 def test_every_help_page_renders(command):
     r = symco(*command, "--help")
     assert r.returncode == 0, r.stderr
@@ -103,8 +174,14 @@ def test_train_help_is_short_and_grouped(monkeypatch):
     assert r.returncode == 0, r.stderr
     lines = r.stdout.splitlines()
     assert len(lines) <= 120, len(lines)
-    for group in ("recipe:", "scenario and reward:", "observation and network:", "learning:",
-                  "checks and checkpoints:", "run:"):
+    for group in (
+        "recipe:",
+        "scenario and reward:",
+        "observation and network:",
+        "learning:",
+        "checks and checkpoints:",
+        "run:",
+    ):
         assert group in lines
     assert "--preset" in r.stdout and "best-known" in r.stdout and "--preset cpu" not in r.stdout
 
@@ -113,7 +190,9 @@ def test_help_and_usage_errors_load_no_learning_stack():
     """Parsing the command line (every subcommand's --help, a usage error) imports neither
     torch nor pandas nor libsumo: the answer comes in about a second, not after the
     learning stack has loaded."""
-    code = ("import sys; from symco_sumo.commands import build_parser; build_parser(); "
-            "heavy = [m for m in ('torch', 'pandas', 'libsumo', 'traci') if m in sys.modules]; print(heavy)")
+    code = (
+        "import sys; from symco_sumo.commands import build_parser; build_parser(); "
+        "heavy = [m for m in ('torch', 'pandas', 'libsumo', 'traci') if m in sys.modules]; print(heavy)"
+    )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0 and r.stdout.strip() == "[]", r.stdout + r.stderr

@@ -10,7 +10,7 @@ import pytest
 
 from tests.conftest import run_symco
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_version_names_the_distribution():
@@ -20,12 +20,22 @@ def test_version_names_the_distribution():
 
 
 def test_python_dash_m_symco_sumo_is_symco():
-    r = subprocess.run([sys.executable, "-m", "symco_sumo", "--version"], capture_output=True, text=True,
-                       timeout=120, cwd=ROOT)
+    r = subprocess.run(
+        [sys.executable, "-m", "symco_sumo", "--version"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=ROOT,
+    )
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == f"symco-sumo {version('symco-sumo')}"
-    r = subprocess.run([sys.executable, "-m", "symco_sumo", "select", "--bogus"], capture_output=True, text=True,
-                       timeout=120, cwd=ROOT)
+    r = subprocess.run(
+        [sys.executable, "-m", "symco_sumo", "select", "--bogus"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=ROOT,
+    )
     assert r.returncode == 2 and "usage: symco select" in r.stderr and "Traceback" not in r.stderr
 
 

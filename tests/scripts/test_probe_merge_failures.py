@@ -7,19 +7,35 @@ from pathlib import Path
 
 import pandas as pd
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SCRIPT = ROOT / "scripts" / "probe_merge_failures.py"
 MODEL = ROOT / "models" / "archive" / "sc_hv_simultaneous_v2.pt"
 
 
 def probe(*args):
-    return subprocess.run([sys.executable, str(SCRIPT), *map(str, args)], capture_output=True, text=True,
-                          timeout=300, cwd=ROOT)
+    return subprocess.run(
+        [sys.executable, str(SCRIPT), *map(str, args)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=ROOT,
+    )
 
 
 def test_low_randomness_mission_arrives_beside_its_slot(tmp_path):
     out = tmp_path / "rows.csv"
-    r = probe("--policy", "idle", "--checkpoint", MODEL, "--randomness", "low", "--episodes", 3, "--out", out)
+    r = probe(
+        "--policy",
+        "idle",
+        "--checkpoint",
+        MODEL,
+        "--randomness",
+        "low",
+        "--episodes",
+        3,
+        "--out",
+        out,
+    )
     assert r.returncode == 0, r.stderr
     rows = pd.read_csv(out)
     assert list(rows["policy"]) == ["idle"] * 3 + ["sc_hv_simultaneous_v2"] * 3
@@ -30,15 +46,19 @@ def test_low_randomness_mission_arrives_beside_its_slot(tmp_path):
     assert (rows.loc[rows["policy"] == "idle", "merge_failed"]).all()  # idle AVs never let it in
     assert "merge failed under every policy" in r.stdout
     table = (tmp_path / "rows.md").read_text()
-    assert re.search(r"\| arrival slot\s*\| episodes\s*\| idle\s*\| sc_hv_simultaneous_v2\s*\|", table)
+    assert re.search(
+        r"\| arrival slot\s*\| episodes\s*\| idle\s*\| sc_hv_simultaneous_v2\s*\|", table
+    )
     assert re.search(r"\| all\s*\| 3\s*\| 0\.0 / 100\.0\s*\|", table)  # idle: no crash, no merge
 
 
 def test_bad_input_is_one_line(tmp_path):
-    for args, needle in ((["--policy", "idle", "--episodes", 0], "--episodes"),
-                         (["--checkpoint", tmp_path / "none"], "none"),
-                         (["--policy", "nobody"], "nobody"),
-                         ([], "--policy")):
+    for args, needle in (
+        (["--policy", "idle", "--episodes", 0], "--episodes"),
+        (["--checkpoint", tmp_path / "none"], "none"),
+        (["--policy", "nobody"], "nobody"),
+        ([], "--policy"),
+    ):
         r = probe(*args)
         assert r.returncode == 2, (args, r.stderr)
         assert needle in r.stderr and "Traceback" not in r.stderr

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 SMOKE = {
     "bench_agents.py": ["--iters-cpu", "2", "--skip-paper", "--networks", "conv3d"],
@@ -31,7 +31,12 @@ def test_every_benchmark_has_a_smoke_run():
 
 @pytest.mark.parametrize("script", sorted(SMOKE))
 def test_benchmark_smoke_run_prints_figures(script):
-    r = subprocess.run([sys.executable, str(ROOT / "scripts" / script), *SMOKE[script]], cwd=ROOT,
-                       capture_output=True, text=True, timeout=300)
+    r = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / script), *SMOKE[script]],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert r.returncode == 0, r.stderr[-3000:]
     assert re.search(r"\d+\.\d", r.stdout), r.stdout  # some figure was printed

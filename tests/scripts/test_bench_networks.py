@@ -8,7 +8,7 @@ import numpy as np
 
 from symco_sumo.environment import MergeParallelEnv
 
-SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "bench_networks.py"
+SCRIPT = Path(__file__).resolve().parents[2] / "scripts" / "bench_networks.py"
 
 
 def _bench():
@@ -31,12 +31,19 @@ def test_copies_are_distinct_files_that_play_as_merge_paper(tmp_path):
     copies = _bench().copies_of_merge_paper(2, tmp_path)
     assert len(set(copies)) == 2 and all(Path(c).is_file() for c in copies)
     traces = {}
-    for label, kwargs in (("single", {"scenario": "merge_paper"}), ("copies", {"networks": copies, "scenario": None})):
-        env = MergeParallelEnv(observation="kinematics", **kwargs)  # libsumo: one simulation at a time
+    for label, kwargs in (
+        ("single", {"scenario": "merge_paper"}),
+        ("copies", {"networks": copies, "scenario": None}),
+    ):
+        env = MergeParallelEnv(
+            observation="kinematics", **kwargs
+        )  # libsumo: one simulation at a time
         try:
             traces[label] = [_trace(env, seed) for seed in (0, 1)]
             if label == "copies":
-                assert env.source.net_path.parent.parent == tmp_path  # a copy was drawn, not the shipped file
+                assert (
+                    env.source.net_path.parent.parent == tmp_path
+                )  # a copy was drawn, not the shipped file
         finally:
             env.close()
     for expected, got in zip(traces["single"], traces["copies"], strict=True):
