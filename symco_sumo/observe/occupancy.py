@@ -15,11 +15,12 @@ from collections.abc import Sequence
 import numpy as np
 
 from symco_sumo.observe.config import OccupancyGridConfig
+from symco_sumo.observe.raster import Rasterizer
 from symco_sumo.observe.velocity_map import _as_masks
 from symco_sumo.snapshot import RoadGeometry, Snapshot
 
 
-class OccupancyGridRasterizer:
+class OccupancyGridRasterizer(Rasterizer):
     """Fills ``(F, Hc, Wc)`` grids around egos from a snapshot.
 
     Args:
@@ -43,34 +44,12 @@ class OccupancyGridRasterizer:
         self._cols = config.cols
         self._long_scale = max(config.ahead_m, config.behind_m)
 
-    def render(
-        self,
-        snapshot: Snapshot,
-        ego_index: int,
-        visible_mask: np.ndarray | None = None,
-        out: np.ndarray | None = None,
-    ) -> np.ndarray:
-        """One grid around the vehicle in row ``ego_index``: float32 ``(F, Hc, Wc)``."""
-        masks = None if visible_mask is None else np.asarray(visible_mask, dtype=bool)[None]
-        if out is None:
-            out = np.empty(self.config.frame_shape, dtype=np.float32)
-        self._fill(snapshot, [ego_index], masks, out[None])
-        return out
+    @property
+    def frame_shape(self) -> tuple[int, ...]:
+        """``(F, Hc, Wc)`` of one grid."""
+        return self.config.frame_shape
 
-    def render_batch(
-        self,
-        snapshot: Snapshot,
-        ego_indices: Sequence[int],
-        visible_masks: Sequence[np.ndarray] | np.ndarray | None = None,
-        out: np.ndarray | None = None,
-    ) -> np.ndarray:
-        """Grids around several egos: float32 ``(A, F, Hc, Wc)``."""
-        if out is None:
-            out = np.empty((len(ego_indices), *self.config.frame_shape), dtype=np.float32)
-        self._fill(snapshot, ego_indices, visible_masks, out)
-        return out
-
-    def _fill(
+    def _draw(
         self,
         snap: Snapshot,
         ego_indices: Sequence[int],

@@ -43,6 +43,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from symco_sumo.observe.config import VelocityMapConfig
+from symco_sumo.observe.raster import Rasterizer
 from symco_sumo.snapshot import AV, HV, MISSION, RoadGeometry, Snapshot
 
 #: Channel indices of a frame.
@@ -134,7 +135,7 @@ def _as_masks(masks: Sequence[np.ndarray] | np.ndarray | None, n_egos: int, n: i
     return arr
 
 
-class VelocityMapRasterizer:
+class VelocityMapRasterizer(Rasterizer):
     """Draws VelocityMap frames around egos; the layout is rasterized once per network.
 
     Args:
@@ -249,52 +250,10 @@ class VelocityMapRasterizer:
         if a0 < a1 and b0 < b1:
             dst[a0 - i0 : a1 - i0, b0 - j0 : b1 - j0] = self._canvas[a0:a1, b0:b1]
 
-    def render(
-        self,
-        snapshot: Snapshot,
-        ego_index: int,
-        visible_mask: np.ndarray | None = None,
-        out: np.ndarray | None = None,
-    ) -> np.ndarray:
-        """One frame around the vehicle in row ``ego_index``.
-
-        Args:
-            snapshot: the world.
-            ego_index: snapshot row of the ego.
-            visible_mask: bool (N,), vehicles the ego may see; None: all of them.
-            out: optional float32 ``(C, H, W)`` array to draw into (overwritten).
-
-        Returns:
-            float32 ``(C, H, W)`` in [0, 1] (``out`` when given).
-        """
-        masks = None if visible_mask is None else np.asarray(visible_mask, dtype=bool)[None]
-        if out is None:
-            out = np.empty(self._frame_shape, dtype=np.float32)
-        self._draw(snapshot, [ego_index], masks, out[None])
-        return out
-
-    def render_batch(
-        self,
-        snapshot: Snapshot,
-        ego_indices: Sequence[int],
-        visible_masks: Sequence[np.ndarray] | np.ndarray | None = None,
-        out: np.ndarray | None = None,
-    ) -> np.ndarray:
-        """Frames around several egos at once.
-
-        Args:
-            snapshot: the world.
-            ego_indices: snapshot rows of the egos (A of them).
-            visible_masks: bool (A, N) or A masks of length N; None: all visible.
-            out: optional float32 ``(A, C, H, W)`` array to draw into (overwritten).
-
-        Returns:
-            float32 ``(A, C, H, W)`` in [0, 1].
-        """
-        if out is None:
-            out = np.empty((len(ego_indices), *self._frame_shape), dtype=np.float32)
-        self._draw(snapshot, ego_indices, visible_masks, out)
-        return out
+    @property
+    def frame_shape(self) -> tuple[int, ...]:
+        """``(C, H, W)`` of one VelocityMap."""
+        return self._frame_shape
 
     def _draw(
         self,
