@@ -74,6 +74,8 @@ def resolve(
 
 
 # ---------------------------------------------------------------------- network pools
+#: the most networks one ``gen:A-B`` may name (each is built with netconvert)
+MAX_GENERATED = 1000
 #: where ``gen:A-B`` builds the generator's networks (the default of ``symco generate --out``)
 GENERATED_DIR = Path("runs/generated")
 
@@ -156,6 +158,11 @@ def expand_networks(specs, generated_dir: Path | str = GENERATED_DIR) -> tuple[s
                 raise ScenarioError(
                     f"networks: {text!r}: expected gen:A-B with generator seeds 0 <= A <= B"
                 )
+            if b - a + 1 > MAX_GENERATED:
+                raise ScenarioError(
+                    f"networks: {text!r}: {b - a + 1:,} networks; expected at most {MAX_GENERATED:,} "
+                    "in one gen:A-B (each is built with netconvert)"
+                )
             found = _generated(a, b, Path(generated_dir))
         elif text in names:
             found = [text]
@@ -221,7 +228,12 @@ def draw_network(seed: int, n: int, weights=None) -> int:
     p = np.asarray(weights, dtype=float)
     if p.shape != (n,) or not (np.isfinite(p).all() and (p > 0).all()):
         raise ValueError(f"weights: expected {n} finite numbers > 0, got {list(weights)}")
-    return int(rng.choice(n, p=p / p.sum()))
+    with np.errstate(over="ignore"):
+        total = p.sum()
+    if not np.isfinite(total):  # huge weights: their ratios are what counts
+        p = p / p.max()
+        total = p.sum()
+    return int(rng.choice(n, p=p / total))
 
 
 def network_source(entry: str) -> ScenarioSource:

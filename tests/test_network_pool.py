@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import warnings
 
 import numpy as np
 import pandas as pd
@@ -377,3 +378,31 @@ def test_avs_keep_the_lane_speed_limit_on_a_slow_network(tmp_path, make_env):
         snap = env.snapshot
         assert (snap.speed[snap.role == 1] <= limit + 0.05).all()
     assert not env.last_metrics["crashed"]
+
+
+def test_pool_bad_input_is_one_line(tmp_path):
+    """Huge draw weights are their ratios; a gen:A-B of more than 1,000 networks and an
+    empty --init-from are one-line errors, with nothing built or written."""
+    from symco_sumo.scenarios import draw_network
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no overflow warning either
+        draws = [draw_network(s, 2, [1e308, 1e308]) for s in range(200)]
+    assert draws == [draw_network(s, 2, [1.0, 1.0]) for s in range(200)]
+    r = run_symco(
+        "train",
+        "--networks",
+        "gen:0-100000000",
+        "--out",
+        tmp_path / "r",
+        "--generated-dir",
+        tmp_path / "g",
+    )
+    assert (
+        r.returncode == 2
+        and "at most 1,000" in r.stderr
+        and len(r.stderr.strip().splitlines()) == 1
+    )
+    assert not (tmp_path / "g").exists() and not (tmp_path / "r").exists()
+    r = run_symco("train", "--init-from", "", "--out", tmp_path / "r")
+    assert r.returncode == 2 and "--init-from" in r.stderr and not (tmp_path / "r").exists()
