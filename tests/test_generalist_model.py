@@ -1,4 +1,4 @@
-"""The shipped generalist (`models/generalist_shield_v3.pt`, issue 15) from a clean tree: its
+"""The shipped generalist (`models/generalist_shield_v3.pt`) from a clean tree: its
 card, and `symco evaluate` on a generated 1-lane road it never saw, against v2 there."""
 
 from pathlib import Path

@@ -1,4 +1,4 @@
-"""Pools of networks (issue 15, part 2): ``--networks`` entries, an env that draws one
+"""Pools of networks: ``--networks`` entries, an env that draws one
 network per episode, training over a pool with validation networks apart, and evaluation
 per network."""
 

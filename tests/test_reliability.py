@@ -177,7 +177,7 @@ def reference(tmp_path_factory):
 
 # ---------------------------------------------------------------------- 1. kill -9 while training
 def test_kill_9_before_the_first_checkpoint_then_the_same_command(tmp_path, reference):
-    """Item 1: killed at episode >= 3 of 20 (no checkpoint yet); the same command again
+    """killed at episode >= 3 of 20 (no checkpoint yet); the same command again
     exits 0, logs every episode once and trains the same network as an uninterrupted run."""
     run, scratch = tmp_path / "run", tmp_path / "scratch"
     train, expected = reference
@@ -344,7 +344,7 @@ def _copy(src: Path, dst: Path) -> Path:
     ],
 )
 def test_resume_refuses_a_broken_run_directory(tmp_path, finished_runs, damage):
-    """Item 3: one line naming the file, exit 2, nothing changed. (A log whose last line
+    """one line naming the file, exit 2, nothing changed. (A log whose last line
     was cut short is the one damage --resume repairs: the line is dropped.)"""
     run = _copy(finished_runs["conv3d"], tmp_path / "run")
     file, needle = {
@@ -417,7 +417,7 @@ def test_resume_refuses_another_networks_checkpoint_in_process(tmp_path, finishe
 
 # ---------------------------------------------------------------------- 5. what files look like
 def test_every_run_file_is_0644_and_whole(finished_runs):
-    """Item 5: checkpoints, logs, TensorBoard events: mode 0644 (less the umask) like every
+    """checkpoints, logs, TensorBoard events: mode 0644 (less the umask) like every
     other file; no temporary file left; the logs parse with one row per episode / check."""
     mask = os.umask(0)
     os.umask(mask)
@@ -470,7 +470,7 @@ def test_atomic_write_keeps_the_old_file_on_a_failure(tmp_path):
 
 # ---------------------------------------------------------------------- 6. failures and signals
 def test_a_failed_start_leaves_nothing_behind(tmp_path, monkeypatch):
-    """Item 6: a run that fails before its first checkpoint removes what it wrote
+    """a run that fails before its first checkpoint removes what it wrote
     (config.json, train_log.csv, tb/) and the directory it made; a directory that was
     there stays, empty."""
     from symco_sumo.errors import SimulationError
@@ -509,7 +509,7 @@ def test_a_failed_start_leaves_nothing_behind(tmp_path, monkeypatch):
 
 @pytest.mark.parametrize("command", ["simulate", "evaluate"])
 def test_sigterm_during_simulate_and_evaluate(tmp_path, command):
-    """Item 6: exit 130 with one line, scratch removed, no episodes.csv, no FCD file of the
+    """exit 130 with one line, scratch removed, no episodes.csv, no FCD file of the
     cut episode (complete episodes keep theirs)."""
     out, scratch = tmp_path / "out", tmp_path / "scratch"
     policy = ("--policy", "idle")
@@ -600,7 +600,7 @@ def test_sigterm_during_render_discards_its_pictures(tmp_path):
 
 
 def test_kill_9_during_simulate_leaves_no_complete_looking_fcd(tmp_path):
-    """Item 6: SUMO writes episode_K.xml.part; only an ended episode's file gets its name,
+    """SUMO writes episode_K.xml.part; only an ended episode's file gets its name,
     so every episode_*.xml is whole XML."""
     out, scratch = tmp_path / "out", tmp_path / "scratch"
     proc = start(
@@ -634,7 +634,7 @@ def test_kill_9_during_simulate_leaves_no_complete_looking_fcd(tmp_path):
 
 # ---------------------------------------------------------------------- 4. reruns
 def test_a_rerun_with_fewer_episodes_leaves_only_its_own_fcd(tmp_path):
-    """Item 4: 3 episodes, then 1 into the same --fcd-output: one file, and the same seed
+    """3 episodes, then 1 into the same --fcd-output: one file, and the same seed
     gives byte-identical results."""
     out, fcd, scratch = tmp_path / "out", tmp_path / "fcd", tmp_path / "scratch"
     r = symco_here(

@@ -1,5 +1,5 @@
 """`scripts/bench_networks.py`'s copies arm: a pool of copies of merge_paper plays merge_paper's
-own episodes, so its per-episode ratio holds episode lengths equal (issue 15, part 5)."""
+own episodes, so its per-episode ratio holds episode lengths equal."""
 
 import importlib.util
 from pathlib import Path
