@@ -252,7 +252,7 @@ def cli(*args, capsys) -> subprocess.CompletedProcess:
 
 
 def test_output_paths_that_cannot_be_written(tmp_path, capsys, monkeypatch):
-    """Item 2 and 7: --out a file, under a file, in /proc; --fcd-output a file; a format
+    """--out a file, under a file, in /proc; --fcd-output a file; a format
     without a directory: one line, exit 2, no scratch directory left."""
     import tempfile
 
