@@ -231,3 +231,68 @@ def git_commit(path: str | os.PathLike[str] | None = None) -> str:
     except (OSError, subprocess.SubprocessError):
         return "unknown"
     return head.stdout.strip() + ("-dirty" if dirty else "")
+
+
+LOCK_FILE = ".symco.lock"  # in a folder a command writes: who holds it
+
+
+@contextlib.contextmanager
+def locked_dir(path: str | os.PathLike[str], command: str) -> Iterator[Path]:
+    """Hold ``path`` (a run or output folder) for this process while the block runs: a
+    second command into the same folder at the same time is a ConfigError naming the
+    holder, instead of two writers interleaving one log. The lock is ``fcntl.flock`` on
+    ``path/.symco.lock``, so the kernel releases it with the process, even after ``kill
+    -9``; the file stays (it holds the last holder's pid and command, for the message)."""
+    import fcntl
+
+    path = Path(path)
+    path.mkdir(parents=True, exist_ok=True)
+    lock = path / LOCK_FILE
+    fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            holder = os.read(fd, 200).decode("utf-8", "replace").strip() or "another process"
+            raise ConfigError(
+                f"{path}: in use by {holder}; wait for it to end or choose another folder"
+            ) from None
+        os.ftruncate(fd, 0)
+        os.write(fd, f"pid {os.getpid()} ({command})".encode())
+        yield path
+    finally:
+        os.close(fd)  # releases the lock
+
+
+def ensure_unlocked(path: str | os.PathLike[str]) -> None:
+    """Raise the :func:`locked_dir` error if another process holds ``path`` now (checked
+    before anything else is said about the folder); creates nothing."""
+    import fcntl
+
+    lock = Path(path) / LOCK_FILE
+    try:
+        fd = os.open(lock, os.O_RDONLY)
+    except OSError:
+        return  # no lock file: nobody has held the folder
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+        except BlockingIOError:
+            holder = os.read(fd, 200).decode("utf-8", "replace").strip() or "another process"
+            raise ConfigError(
+                f"{path}: in use by {holder}; wait for it to end or choose another folder"
+            ) from None
+    finally:
+        os.close(fd)
+
+
+def remove_stale_temporaries(path: str | os.PathLike[str]) -> list[Path]:
+    """Remove the temporary files (``.NAME.*.tmp``) that an atomic write killed mid-way
+    left in ``path`` and its subfolders; call it holding :func:`locked_dir`, when no
+    writer of this folder can be alive. Returns what was removed."""
+    removed = []
+    for tmp in Path(path).rglob(".*.tmp"):
+        with contextlib.suppress(FileNotFoundError):
+            tmp.unlink()
+            removed.append(tmp)
+    return removed

@@ -372,7 +372,13 @@ def test_resume_refuses_a_broken_run_directory(tmp_path, finished_runs, damage):
     else:
         with open(path, "ab") as f:
             f.write(b"2,-1.5,Fal")  # a power loss in the middle of a row
-    before = {p.name: p.read_bytes() for p in run.iterdir() if p.is_file()}
+
+    def files():  # the run's own files (.symco.lock names the folder's last holder)
+        return {
+            p.name: p.read_bytes() for p in run.iterdir() if p.is_file() and p.name != ".symco.lock"
+        }
+
+    before = files()
     r = symco_here(
         "train", "--episodes", 3, "--out", run, "--resume", "--quiet", scratch=tmp_path / "scratch"
     )
@@ -381,7 +387,7 @@ def test_resume_refuses_a_broken_run_directory(tmp_path, finished_runs, damage):
         assert list(pd.read_csv(path)["episode"]) == [0, 1, 2]
         return
     one_line_error(r, str(path), needle)
-    assert {p.name: p.read_bytes() for p in run.iterdir() if p.is_file()} == before
+    assert files() == before
     assert scratch_dirs(tmp_path / "scratch") == []
 
 
@@ -775,3 +781,44 @@ def test_scratch_of_live_processes_and_foreign_names_is_left_alone(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
         [f"symco-{os.getpid()}-def", "symco-1-ghi", "symco-xyz", "other-5-x"]
     )
+
+
+def test_a_second_train_into_a_busy_folder_is_refused_naming_the_holder(tmp_path, reference):
+    """One writer per run folder: a second `symco train` into the folder of a running one
+    exits 2 with one line naming the holder, and the first run's log stays its own."""
+    run, scratch = tmp_path / "run", tmp_path / "scratch"
+    train, _ = reference
+    long = (*train, "--episodes", 2000)  # still running when the others knock
+    proc = start(*long, "--out", run, scratch=scratch, log=tmp_path / "first")
+    wait_until(proc, lambda: log_rows(run / "train_log.csv") >= 1, "a logged episode")
+    for extra in ((), ("--resume",)):
+        r = symco(*long, "--out", run, *extra, scratch=scratch)
+        assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+        assert f"in use by pid {proc.pid} (symco train" in r.stderr
+        assert len(r.stderr.strip().splitlines()) == 1
+    proc.send_signal(signal.SIGTERM)  # stops after its episode, with a checkpoint
+    assert proc.wait(timeout=120) == 130
+    episodes = list(pd.read_csv(run / "train_log.csv")["episode"])
+    assert episodes == list(range(len(episodes)))  # no episode twice
+    # free again once it ended (a short time limit: one more episode, then a planned stop)
+    r = symco(*long, "--out", run, "--resume", "--time-limit", 0.001, scratch=scratch)
+    assert r.returncode == 0, r.stderr
+
+
+def test_a_resume_removes_the_temporary_files_a_kill_left(tmp_path, reference):
+    """kill -9 mid-write leaves a `.NAME.*.tmp`; the next run in the folder removes it."""
+    run, scratch = tmp_path / "run", tmp_path / "scratch"
+    train, _ = reference
+    proc = start(
+        *train, "--checkpoint-every", 5, "--out", run, scratch=scratch, log=tmp_path / "first"
+    )
+    wait_until(proc, lambda: (run / "trainer_state.json").exists(), "a checkpoint")
+    proc.kill()
+    proc.wait()
+    stale = [run / ".disseminated.pt.abc123.tmp", run / "policies" / ".policy_000005.pt.x.tmp"]
+    for f in stale:  # as a kill inside atomic_open leaves them
+        f.parent.mkdir(exist_ok=True)
+        f.write_bytes(b"\0" * 1000)
+    r = symco(*train, "--checkpoint-every", 5, "--out", run, "--resume", scratch=scratch)
+    assert r.returncode == 0, r.stderr
+    assert not any(f.exists() for f in stale) and not list(run.rglob("*.tmp"))

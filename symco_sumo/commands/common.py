@@ -8,7 +8,7 @@ import math
 import tempfile
 from pathlib import Path
 
-from symco_sumo.config import FCD_FORMATS, MISSIONS, SETTINGS
+from symco_sumo.config import FCD_FORMATS, MISSIONS, SETTINGS, TrafficConfig
 from symco_sumo.errors import ConfigError
 
 BACKENDS = ("libsumo", "traci")
@@ -31,6 +31,8 @@ def _int_at_least(minimum: int, rule: str):
 
 positive_int = _int_at_least(1, "a positive integer")
 nonneg_int = _int_at_least(0, "an integer >= 0")
+
+_TRAFFIC = TrafficConfig()  # the defaults the help texts quote (one source: TrafficConfig)
 
 
 def finite_float(text: str) -> float:
@@ -152,28 +154,29 @@ def add_scenario_args(
         "--platoon",
         default=None,
         metavar="PATTERN",
-        help="platoon front to back, A = AV, H = HV (default HHAHAHAHAHHHHHHHHHHHHHHH)",
+        help=f"platoon front to back, A = AV, H = HV (default {_TRAFFIC.platoon})",
     )
     g.add_argument(
         "--mission-slot",
         type=nonneg_int,
         default=None,
         metavar="I",
-        help="platoon slot (0 = head) the mission vehicle meets at the merge point (default 6)",
+        help="platoon slot (0 = head) the mission vehicle meets at the merge point "
+        f"(default {_TRAFFIC.mission_slot})",
     )
     g.add_argument(
         "--spacing-m",
         type=positive_float,
         default=None,
         metavar="M",
-        help="platoon centre-to-centre spacing in metres (default 21.5)",
+        help=f"platoon centre-to-centre spacing in metres (default {_TRAFFIC.spacing_m:g})",
     )
     g.add_argument(
         "--platoon-speed",
         type=positive_float,
         default=None,
         metavar="MPS",
-        help="initial platoon speed in m/s (default 25)",
+        help=f"initial platoon speed in m/s (default {_TRAFFIC.platoon_speed_mps:g})",
     )
     g.add_argument(
         "--perception-range-m",

@@ -86,13 +86,21 @@ def _row(seed: int, name: str, spec, verdict: dict | None) -> dict:
 
 
 def run(args) -> int:
+    from symco_sumo.files import locked_dir
+
+    out = make_dir(args.out, "--out")
+    # one writer per folder: a second generate into it would drop the first's rows
+    with locked_dir(out, f"symco generate --out {args.out}"):
+        return _generate(args, out)
+
+
+def _generate(args, out) -> int:
     import pandas as pd
     from tqdm.auto import tqdm
 
     from symco_sumo.files import read_csv_log, write_csv, write_json
     from symco_sumo.sim.generate import MergeSpec, qualify, write_network
 
-    out = make_dir(args.out, "--out")
     csv = out / CSV_NAME
     seeds = list(range(args.seed, args.seed + args.count))
     earlier = read_csv_log(csv, "generated-networks CSV") if csv.exists() else pd.DataFrame()

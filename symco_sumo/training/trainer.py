@@ -50,10 +50,14 @@ from symco_sumo.agents.dqn import DQNAgent, read_checkpoint
 from symco_sumo.config import randomness_name
 from symco_sumo.errors import CheckpointError, ConfigError
 from symco_sumo.files import (
+    LOCK_FILE,
     append_csv_row,
     atomic_write,
+    ensure_unlocked,
+    locked_dir,
     read_csv_log,
     read_json,
+    remove_stale_temporaries,
     write_csv,
     write_json,
     write_torch,
@@ -130,6 +134,7 @@ class Trainer:
         self.vlog_path = self.run_dir / "validation_log.csv"
         if self.run_dir.exists() and not self.run_dir.is_dir():
             raise ConfigError(f"{self.run_dir}: --out is a file, not a directory")
+        ensure_unlocked(self.run_dir)  # another run writing here: say so before anything else
         if resume:
             if not self.ckpt_path.exists():
                 raise ConfigError(f"{self.run_dir}: nothing to resume (no checkpoint.pt)")
@@ -178,6 +183,12 @@ class Trainer:
         "checkpoint"}`` (``signalled``: a signal, not the time limit, stopped it)."""
         fresh, made = self._prepare_directory()
         try:
+            return self._train(fresh, made)
+        finally:
+            self._lock.close()  # the run folder is free for the next command
+
+    def _train(self, fresh: bool, made: bool) -> dict:
+        try:
             agent, episode, frozen, best = self._restore()
             env_steps = self._env_steps
             with (
@@ -217,8 +228,11 @@ class Trainer:
         except BaseException:
             if fresh and not self.ckpt_path.exists():
                 self._remove_run_files()  # a start that failed leaves nothing behind
-                if made:
-                    with contextlib.suppress(OSError):
+                with contextlib.suppress(OSError):
+                    (
+                        self.run_dir / LOCK_FILE
+                    ).unlink()  # held until the run returns: no one waits on it
+                    if made:
                         self.run_dir.rmdir()
             raise
         return {
@@ -243,6 +257,18 @@ class Trainer:
             raise ConfigError(
                 f"{self.run_dir}: cannot write the run directory ({exc.strerror})"
             ) from None
+        # one writer per run folder: a second symco train into it exits naming this one
+        self._lock = contextlib.ExitStack()
+        try:
+            self._lock.enter_context(locked_dir(self.run_dir, f"symco train --out {self.run_dir}"))
+        except ConfigError:
+            if made:
+                with contextlib.suppress(OSError):
+                    (self.run_dir / LOCK_FILE).unlink()
+                    self.run_dir.rmdir()
+            raise
+        # temporary files of a write that a kill -9 cut short: no writer is alive now
+        remove_stale_temporaries(self.run_dir)
         if not self.resume:
             self._remove_run_files()
             self._write_manifest()

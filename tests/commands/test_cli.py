@@ -196,3 +196,14 @@ def test_help_and_usage_errors_load_no_learning_stack():
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0 and r.stdout.strip() == "[]", r.stdout + r.stderr
+
+
+def test_help_quotes_the_real_scenario_defaults(monkeypatch):
+    from symco_sumo.config import TrafficConfig
+
+    monkeypatch.setenv("COLUMNS", "200")
+    traffic = TrafficConfig()
+    for command in ("simulate", "evaluate", "inspect"):
+        text = " ".join(symco(command, "--help").stdout.split())
+        assert f"(default {traffic.platoon})" in text, command
+        assert f"merge point (default {traffic.mission_slot})" in text, command
