@@ -207,3 +207,18 @@ def test_help_quotes_the_real_scenario_defaults(monkeypatch):
         text = " ".join(symco(command, "--help").stdout.split())
         assert f"(default {traffic.platoon})" in text, command
         assert f"merge point (default {traffic.mission_slot})" in text, command
+
+
+def test_generate_into_a_busy_folder_is_refused_naming_the_holder(tmp_path):
+    """Two `symco generate` into one --out would drop each other's rows: the second exits 2."""
+    import os
+
+    from symco_sumo.files import locked_dir
+
+    out = tmp_path / "gen"
+    with locked_dir(out, "symco generate --out gen"):  # as another generate holds it
+        r = symco("generate", "--seed", 0, "--count", 1, "--no-check", "--out", out, "--quiet")
+    assert (
+        r.returncode == 2 and f"in use by pid {os.getpid()} (symco generate --out gen)" in r.stderr
+    )
+    assert len(r.stderr.strip().splitlines()) == 1 and not (out / "generated.csv").exists()
