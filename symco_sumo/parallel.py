@@ -42,6 +42,24 @@ def interrupt_children() -> None:
             os.kill(child.pid, signal.SIGINT)
 
 
+def _worker_init(ignore_sigint: bool) -> None:
+    """A spawned worker's start: it dies with its parent (Linux ``PR_SET_PDEATHSIG``: a
+    ``kill -9`` of the main process leaves no orphan at 100 % CPU); a rollout worker also
+    ignores SIGINT, so that a Ctrl-C to the process group reaches the trainer alone, which
+    stops after its episode with a checkpoint (a trial process keeps SIGINT: it is such a
+    trainer itself)."""
+    if ignore_sigint:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if os.uname().sysname == "Linux":
+        import ctypes
+
+        with contextlib.suppress(OSError, AttributeError):
+            PR_SET_PDEATHSIG = 1
+            ctypes.CDLL("libc.so.6", use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+        if os.getppid() == 1:  # the parent died before the line above ran
+            os._exit(1)
+
+
 def start_ray(address: str):
     """Connect to (``"auto"``, an address) or start (``"local"``) Ray, once per process;
     returns the ``ray`` module.
@@ -86,6 +104,8 @@ class WorkerPool:
                 max_workers=workers,
                 mp_context=mp.get_context("spawn"),
                 max_tasks_per_child=1 if fresh_process else None,
+                initializer=_worker_init,
+                initargs=(not fresh_process,),
             )
 
     @property

@@ -822,3 +822,71 @@ def test_a_resume_removes_the_temporary_files_a_kill_left(tmp_path, reference):
     r = symco(*train, "--checkpoint-every", 5, "--out", run, "--resume", scratch=scratch)
     assert r.returncode == 0, r.stderr
     assert not any(f.exists() for f in stale) and not list(run.rglob("*.tmp"))
+
+
+def _children(pid: int) -> list[int]:
+    try:
+        return [int(c) for c in Path(f"/proc/{pid}/task/{pid}/children").read_text().split()]
+    except OSError:
+        return []
+
+
+def _alive(pid: int) -> bool:
+    """A process that runs (a zombie, waiting for its reaper, does not)."""
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().split(")")[-1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+@pytest.mark.skipif(not Path("/proc/self/task").exists(), reason="reads the Linux process table")
+def test_kill_9_with_workers_leaves_no_orphan(tmp_path, reference):
+    """kill -9 of `symco train --workers 2`: its spawned workers die with it (no orphan
+    10 s later, checked in the process table)."""
+    run, scratch = tmp_path / "run", tmp_path / "scratch"
+    train, _ = reference
+    proc = start(
+        *train,
+        "--episodes",
+        2000,
+        "--workers",
+        2,
+        "--out",
+        run,
+        scratch=scratch,
+        log=tmp_path / "first",
+    )
+    wait_until(proc, lambda: log_rows(run / "train_log.csv") >= 2, "2 logged episodes")
+    workers = _children(proc.pid)
+    assert len(workers) >= 2, workers  # the rollout workers (and multiprocessing's helpers)
+    proc.kill()
+    proc.wait()
+    deadline = time.monotonic() + 10
+    while any(_alive(p) for p in workers) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert not [p for p in workers if _alive(p)]
+
+
+def test_ctrl_c_to_the_process_group_with_workers_checkpoints(tmp_path, reference):
+    """Ctrl-C reaches the whole process group: the workers ignore it, the trainer stops
+    after its episode with a checkpoint, exit 130, no traceback; --resume goes on."""
+    run, scratch = tmp_path / "run", tmp_path / "scratch"
+    train, _ = reference
+    proc = start(
+        *train,
+        "--episodes",
+        2000,
+        "--workers",
+        2,
+        "--out",
+        run,
+        scratch=scratch,
+        log=tmp_path / "first",
+    )
+    wait_until(proc, lambda: log_rows(run / "train_log.csv") >= 2, "2 logged episodes")
+    os.killpg(proc.pid, signal.SIGINT)  # its own session: the group is the command's
+    assert proc.wait(timeout=120) == 130
+    err = (tmp_path / "first.err").read_text()
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err, err
+    state = json.loads((run / "trainer_state.json").read_text())
+    assert state["status"] == "interrupted" and state["episode"] == log_rows(run / "train_log.csv")
