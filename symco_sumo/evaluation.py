@@ -245,6 +245,9 @@ def cross_network(
             "the cross-network table needs at least one checkpoint (--checkpoint PATH)"
         )
     reward = learned[0][1]["reward"] if reward is None else reward
+    # the mission the (first) checkpoint trained with, unless the caller names one: the
+    # scripted rows and every learned row play the same episodes
+    mission = env.pop("mission", None) or learned[0][1]["mission"]
     if Path(out).exists() and not Path(out).is_dir():
         raise ConfigError(f"{out}: --out is a file, not a directory")
     csv = Path(out) / CROSS_CSV
@@ -292,6 +295,7 @@ def cross_network(
                 "observation": obs,
                 "reward": reward,
                 "randomness": randomness,
+                "mission": mission,
             }
             play = MergeParallelEnv(**(fields | shielding))
             try:

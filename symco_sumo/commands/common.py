@@ -134,8 +134,9 @@ def add_scenario_args(
     g.add_argument(
         "--mission",
         choices=MISSIONS,
-        default="hv",
-        help="mission vehicle human-driven (hv) or autonomous (av); default hv",
+        default=None,
+        help="mission vehicle human-driven (hv) or autonomous (av); default hv, or the "
+        "mission a --checkpoint was trained with",
     )
     g.add_argument(
         "--randomness",
@@ -275,6 +276,19 @@ def add_reward_args(p: argparse.ArgumentParser) -> None:
     )
 
 
+def trained_scenario(args, trained: dict) -> dict:
+    """The EnvConfig fields a checkpoint was trained with that its command line does not
+    override: its mission (unless ``--mission``) and its traffic (unless a platoon option
+    is given), so that a network is played in the episodes it learned."""
+    out = {}
+    if getattr(args, "mission", None) is None:
+        out["mission"] = trained["mission"]
+    flags = ("platoon", "mission_slot", "spacing_m", "platoon_speed")
+    if all(getattr(args, f, None) is None for f in flags):
+        out["traffic"] = trained["traffic"]
+    return out
+
+
 def env_options(args) -> dict:
     """EnvConfig fields from the scenario (and reward) options of a command."""
     from symco_sumo.config import RewardConfig, TrafficConfig, parse_randomness
@@ -322,7 +336,7 @@ def env_options(args) -> dict:
         routes_path=args.routes,
         main_route=args.main_route,
         ramp_edge=args.ramp_edge,
-        mission=args.mission,
+        mission=args.mission or "hv",
         randomness=parse_randomness(args.randomness),
         episode_s=args.episode_seconds,
         backend=args.backend,

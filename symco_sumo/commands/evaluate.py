@@ -20,6 +20,7 @@ from symco_sumo.commands.common import (
     remove_partial_fcd,
     shield_note,
     shield_options,
+    trained_scenario,
 )
 from symco_sumo.errors import ConfigError, SymcoError
 from symco_sumo.policies import POLICIES
@@ -157,6 +158,8 @@ def run_baselines(args) -> int:
             "shield_margin_m",
         )
     }
+    if args.mission is None:
+        del env["mission"]  # each table plays the checkpoint's own mission
     csv, md = cross_network(
         args.checkpoint,
         networks,
@@ -208,7 +211,7 @@ def run(args) -> int:
         opts["observation"] = trained["observation"]
         if args.setting is None:
             opts["reward"] = trained["reward"]
-        opts |= shield_options(args, trained)
+        opts |= shield_options(args, trained) | trained_scenario(args, trained)
         policy, agent = greedy_policy(ckpt, device=args.device)
         name = f"checkpoint {ckpt}" + (
             f" ({WEIGHT_NOTES[ckpt.name]})" if ckpt.name in WEIGHT_NOTES else ""
@@ -265,7 +268,9 @@ def run(args) -> int:
         print(per_network_markdown(table))
     print_summary(
         summary,
-        f"{args.episodes} episodes, {name}, mission={args.mission}, "
+        f"{args.episodes} episodes, {name}, mission={opts['mission']}"
+        + (" (as trained)" if trained is not None and args.mission is None else "")
+        + ", "
         f"randomness={randomness_name(opts['randomness'])}" + shield_note(env.config),
     )
     print(

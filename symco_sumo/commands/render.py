@@ -17,6 +17,7 @@ from symco_sumo.commands.common import (
     positive_float,
     positive_int,
     shield_options,
+    trained_scenario,
 )
 from symco_sumo.errors import SymcoError
 from symco_sumo.observe.config import VELOCITY_MAP_PRESETS, VelocityMapConfig, observation_config
@@ -144,7 +145,7 @@ def run(args) -> int:
         ckpt = policy_file(args.checkpoint)
         trained = checkpoint_env(ckpt)
         observation = trained["observation"]
-        opts |= shield_options(args, trained)
+        opts |= shield_options(args, trained) | trained_scenario(args, trained)
         if observation.kind != "velocity_map":
             raise SymcoError(
                 f"--checkpoint {args.checkpoint}: render draws VelocityMaps; this network "

@@ -100,7 +100,7 @@ def run(args) -> int:
     print_summary(
         summary,
         f"{args.episodes} episodes on {env.network.net_path.name}, policy={args.policy}, "
-        f"mission={args.mission}, randomness={randomness_name(opts['randomness'])}"
+        f"mission={opts['mission']}, randomness={randomness_name(opts['randomness'])}"
         + shield_note(env.config),
     )
     print(f"wrote {out / 'episodes.csv'}" + (f" and FCD in {fcd_dir}" if fcd_dir else ""))

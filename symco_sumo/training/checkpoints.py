@@ -57,8 +57,8 @@ def checkpoint_train_config(ckpt: Path) -> TrainConfig:
 
 
 def checkpoint_env(ckpt: Path) -> dict[str, Any]:
-    """The observation, reward and shield a checkpoint was trained with, as EnvConfig
-    fields: ``MergeParallelEnv(networks=..., randomness=..., **checkpoint_env(ckpt))`` plays
+    """The observation, reward, shield, mission and traffic a checkpoint was trained
+    with, as EnvConfig fields: ``MergeParallelEnv(networks=..., randomness=..., **checkpoint_env(ckpt))`` plays
     the network in the env it learned in."""
     env = checkpoint_train_config(ckpt).env
     return {
@@ -66,6 +66,8 @@ def checkpoint_env(ckpt: Path) -> dict[str, Any]:
         "reward": env.reward,
         "shield": env.shield,
         "shield_margin_m": env.shield_margin_m,
+        "mission": env.mission,
+        "traffic": env.traffic,
     }
 
 

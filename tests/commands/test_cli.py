@@ -222,3 +222,29 @@ def test_generate_into_a_busy_folder_is_refused_naming_the_holder(tmp_path):
         r.returncode == 2 and f"in use by pid {os.getpid()} (symco generate --out gen)" in r.stderr
     )
     assert len(r.stderr.strip().splitlines()) == 1 and not (out / "generated.csv").exists()
+
+
+def test_evaluate_plays_the_mission_a_checkpoint_was_trained_with(tmp_path):
+    """models/settings/av_sc_seed0.pt learned an AV mission: evaluate plays that (and says
+    so) unless --mission overrides it."""
+    from tests.conftest import ROOT
+
+    model = ROOT / "models" / "settings" / "av_sc_seed0.pt"
+    r = symco(
+        "evaluate", "--checkpoint", model, "--episodes", 1, "--out", tmp_path / "a", "--quiet"
+    )
+    assert r.returncode == 0, r.stderr
+    assert "mission=av (as trained)" in r.stdout
+    r = symco(
+        "evaluate",
+        "--checkpoint",
+        model,
+        "--mission",
+        "hv",
+        "--episodes",
+        1,
+        "--out",
+        tmp_path / "h",
+        "--quiet",
+    )
+    assert r.returncode == 0 and "mission=hv," in r.stdout, r.stdout
