@@ -54,7 +54,7 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from symco_sumo.config import EnvConfig, RewardConfig, TrafficConfig, observation_from_options
-from symco_sumo.errors import ConfigError
+from symco_sumo.errors import ConfigError, SimulationError
 from symco_sumo.metrics import EpisodeMetrics
 from symco_sumo.observe import Observer, make_observer
 from symco_sumo.policies import action_masks, make_policy
@@ -65,6 +65,31 @@ from symco_sumo.sim.network import analyze_network
 from symco_sumo.snapshot import AV, Snapshot
 
 RENDER_MODES = ("rgb_array", "human")
+
+
+def _check_whole(fcd: Path) -> None:
+    """SUMO ends an FCD file it closed with its closing tag (XML), a newline (CSV) or the
+    Parquet footer; a file without one was cut short (a full disk, a file-size limit), and
+    SUMO does not say so: raise rather than hand on a broken result."""
+    with open(fcd, "rb") as f:
+        f.seek(0, os.SEEK_END)
+        size = f.tell()
+        f.seek(max(0, size - 64))
+        tail = f.read()
+    name = fcd.name
+    whole = (
+        tail.rstrip().endswith(b"</fcd-export>")
+        if ".xml" in name
+        else tail.endswith(b"PAR1")
+        if ".parquet" in name
+        else tail.endswith(b"\n")
+    )
+    if not whole:
+        fcd.unlink()
+        raise SimulationError(
+            f"{fcd.with_suffix('')}: SUMO's FCD file was cut short at {size} bytes (a full disk or a "
+            "file-size limit?); nothing written for this episode"
+        )
 
 
 def _available_render_modes() -> list[str]:
@@ -532,6 +557,7 @@ class MergeParallelEnv(ParallelEnv):
         if not ended:  # the episode was cut short: not a result
             part.unlink()
             return None
+        _check_whole(part)
         final = part.with_suffix("")
         if self.config.fcd_format == "xml.gz":
             from symco_sumo.fcd import gzip_file

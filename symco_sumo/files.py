@@ -18,6 +18,7 @@ Example:
 from __future__ import annotations
 
 import contextlib
+import errno
 import json
 import os
 import tempfile
@@ -72,6 +73,14 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO]:
             os.fsync(f.fileno())
         os.chmod(tmp, _MODE & ~_umask())
         os.replace(tmp, path)
+    except OSError as exc:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        if exc.filename:
+            raise
+        raise OSError(
+            exc.errno, f"cannot write the file ({exc.strerror or exc})", str(path)
+        ) from None
     except BaseException:
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
@@ -105,10 +114,25 @@ def write_csv(path: str | os.PathLike[str], frame, **to_csv: Any) -> Path:
 
 
 def write_torch(path: str | os.PathLike[str], obj: Any) -> Path:
-    """Replace ``path`` with ``torch.save(obj)`` atomically."""
+    """Replace ``path`` with ``torch.save(obj)`` atomically. A write that fails (a full
+    disk, a file-size limit) is an OSError naming the file, ``path`` left as it was:
+    torch reports it as a RuntimeError of its zip writer."""
     import torch
 
-    return atomic_write(path, lambda f: torch.save(obj, f), binary=True)
+    try:
+        return atomic_write(path, lambda f: torch.save(obj, f), binary=True)
+    except (OSError, RuntimeError) as exc:
+        text = str(exc)
+        # torch's zip writer says "PytorchStreamWriter failed writing file", "unexpected pos"
+        torch_write = any(k in text for k in ("inline_container", "StreamWriter", "unexpected pos"))
+        if isinstance(exc, RuntimeError) and not torch_write:
+            raise  # not a write failure: not ours to rename
+        why = exc.strerror if isinstance(exc, OSError) and exc.strerror else "the write failed"
+        raise OSError(
+            errno.EIO,
+            f"cannot write the file ({why}: a full disk or a file-size limit?); the previous one is kept",
+            str(path),
+        ) from None
 
 
 def append_csv_row(path: str | os.PathLike[str], row: dict) -> None:

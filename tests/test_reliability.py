@@ -890,3 +890,63 @@ def test_ctrl_c_to_the_process_group_with_workers_checkpoints(tmp_path, referenc
     assert "Traceback" not in err and "KeyboardInterrupt" not in err, err
     state = json.loads((run / "trainer_state.json").read_text())
     assert state["status"] == "interrupted" and state["episode"] == log_rows(run / "train_log.csv")
+
+
+def test_a_full_disk_is_one_line_and_keeps_the_previous_checkpoint(tmp_path, reference):
+    """A file-size limit (as a full disk) hit while writing a checkpoint: exit 2 with one
+    line naming the file, no temporary file left, the previous checkpoint intact."""
+    import resource
+
+    run, scratch = tmp_path / "run", tmp_path / "scratch"
+    train, _ = reference
+
+    def limit():  # the replay grows: the first checkpoints fit, a later one does not
+        resource.setrlimit(
+            resource.RLIMIT_FSIZE, (2_400_000, 2_400_000)
+        )  # ep 2: 1.9 MB, ep 30: 3.0 MB
+
+    args = (*train, "--episodes", 60, "--checkpoint-every", 2, "--out", run)
+    r = subprocess.run(
+        [sys.executable, "-m", "symco_sumo.commands", *map(str, args)],
+        cwd=ROOT,
+        env=_env(scratch),
+        capture_output=True,
+        text=True,
+        timeout=600,
+        preexec_fn=limit,
+    )
+    assert r.returncode == 2, r.stderr[-2000:]
+    assert len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr
+    assert "cannot write the file" in r.stderr and "checkpoint.pt" in r.stderr
+    assert not list(run.rglob("*.tmp"))
+    state = json.loads((run / "trainer_state.json").read_text())
+    assert 2 <= state["episode"] < 60
+    import torch
+
+    torch.load(run / "checkpoint.pt", map_location="cpu", weights_only=False)  # whole
+
+
+def test_fcd_cut_by_a_full_disk_is_one_line_and_no_file(tmp_path):
+    """SUMO does not say when it could not write its FCD file: the env checks that the file
+    it closed is whole, so `simulate --fcd-output` under a file-size limit exits 2 with
+    one line, and leaves no cut episode file nor episodes.csv."""
+    import resource
+
+    out, scratch = tmp_path / "out", tmp_path / "scratch"
+
+    def limit():
+        resource.setrlimit(resource.RLIMIT_FSIZE, (20_000, 20_000))
+
+    args = ("simulate", "--episodes", 2, "--out", out, "--fcd-output", out / "fcd", "--quiet")
+    r = subprocess.run(
+        [sys.executable, "-m", "symco_sumo.commands", *map(str, args)],
+        cwd=ROOT,
+        env=_env(scratch),
+        capture_output=True,
+        text=True,
+        timeout=300,
+        preexec_fn=limit,
+    )
+    assert r.returncode == 2, r.stderr[-2000:]
+    assert "cut short" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert not list((out / "fcd").glob("episode_*")) and not (out / "episodes.csv").exists()
