@@ -313,3 +313,32 @@ def test_maskable_ppo_reads_the_envs_action_masks(sb3, gym_env):
     for _ in range(20):
         action, _ = model.predict(obs, action_masks=masks, deterministic=False)
         assert masks[int(action)]
+
+
+SUBPROC_PREFIX_SCRIPT = textwrap.dedent(
+    """
+    import numpy as np
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import SubprocVecEnv
+
+    if __name__ == "__main__":  # no `import symco_sumo` here: the id's prefix imports it
+        env = make_vec_env("symco_sumo:symco_sumo/Merge-v0", n_envs=2, vec_env_cls=SubprocVecEnv,
+                           env_kwargs=dict(observation="kinematics"))
+        obs = env.reset()
+        env.step(np.array([1, 1]))
+        print("envs", obs.shape[0])
+        env.close()
+    """
+)
+
+
+def test_subproc_vec_env_with_the_module_prefixed_id(sb3, tmp_path):
+    """A worker process knows a Gymnasium id only once `symco_sumo` is imported there; the
+    `module:id` form makes Gymnasium import it, from a script that does not (docs/sb3.md)."""
+    script = tmp_path / "plain.py"
+    script.write_text(SUBPROC_PREFIX_SCRIPT)
+    r = subprocess.run(
+        [sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True, timeout=240
+    )
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "envs 2" in r.stdout
