@@ -274,18 +274,26 @@ def locked_dir(path: str | os.PathLike[str], command: str) -> Iterator[Path]:
     lock = path / LOCK_FILE
     fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o644)
     try:
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            holder = os.read(fd, 200).decode("utf-8", "replace").strip() or "another process"
-            raise ConfigError(
-                f"{path}: in use by {holder}; wait for it to end or choose another folder"
-            ) from None
+        _flock_or_say_who(fd, fcntl.LOCK_EX, path)
         os.ftruncate(fd, 0)
         os.write(fd, f"pid {os.getpid()} ({command})".encode())
         yield path
     finally:
         os.close(fd)  # releases the lock
+
+
+def _flock_or_say_who(fd: int, mode: int, path) -> None:
+    """``flock(fd, mode)`` without waiting; held by another process: a ConfigError naming
+    the holder the lock file records."""
+    import fcntl
+
+    try:
+        fcntl.flock(fd, mode | fcntl.LOCK_NB)
+    except BlockingIOError:
+        holder = os.read(fd, 200).decode("utf-8", "replace").strip() or "another process"
+        raise ConfigError(
+            f"{path}: in use by {holder}; wait for it to end or choose another folder"
+        ) from None
 
 
 def ensure_unlocked(path: str | os.PathLike[str]) -> None:
@@ -299,13 +307,7 @@ def ensure_unlocked(path: str | os.PathLike[str]) -> None:
     except OSError:
         return  # no lock file: nobody has held the folder
     try:
-        try:
-            fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
-        except BlockingIOError:
-            holder = os.read(fd, 200).decode("utf-8", "replace").strip() or "another process"
-            raise ConfigError(
-                f"{path}: in use by {holder}; wait for it to end or choose another folder"
-            ) from None
+        _flock_or_say_who(fd, fcntl.LOCK_SH, path)
     finally:
         os.close(fd)
 
