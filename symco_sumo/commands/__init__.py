@@ -82,6 +82,26 @@ def _sigterm_as_interrupt(signum, frame):
     raise KeyboardInterrupt
 
 
+def _unraisable(hook):
+    """``sys.unraisablehook`` that does not lose a stop: a signal handler's KeyboardInterrupt
+    raised inside a callback Python cannot raise from (a weakref callback, ``__del__``)
+    would be printed and dropped, and the command would go on. It is delivered again to
+    the main thread instead, once the callback has returned; anything else goes to
+    ``hook``."""
+    import _thread
+
+    def unraisable(info):
+        try:
+            if info.exc_type is KeyboardInterrupt:
+                _thread.interrupt_main()  # a KeyboardInterrupt at the main thread's next step
+                return
+            hook(info)
+        except KeyboardInterrupt:  # another signal while in here: the same, once more
+            _thread.interrupt_main()
+
+    return unraisable
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
@@ -91,6 +111,7 @@ def main(argv: list[str] | None = None) -> int:
 
     warnings.showwarning = one_line_warning
     old = signal.signal(signal.SIGTERM, _sigterm_as_interrupt)
+    old_hook, sys.unraisablehook = sys.unraisablehook, _unraisable(sys.unraisablehook)
     try:
         return int(args.func(args) or 0)
     except SymcoError as exc:
@@ -108,3 +129,4 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_USAGE
     finally:
         signal.signal(signal.SIGTERM, old)
+        sys.unraisablehook = old_hook

@@ -44,3 +44,22 @@ def test_the_result_commands_have_help_pages(command):
     r = run_symco(command, "--help")
     assert r.returncode == 0, r.stderr
     assert f"usage: symco {command}" in r.stdout and "%%" not in r.stdout
+
+
+def test_an_interrupt_python_could_not_raise_is_delivered_again():
+    """A SIGTERM handled inside a weakref callback would be printed and dropped ("Exception
+    ignored in ...") and the command go on: the CLI's unraisable hook delivers it to the
+    main thread again, silently; other unraisable errors go to the previous hook."""
+    import types
+
+    from symco_sumo.commands import _unraisable
+
+    seen = []
+    hook = _unraisable(seen.append)
+    with pytest.raises(KeyboardInterrupt):
+        hook(types.SimpleNamespace(exc_type=KeyboardInterrupt))
+        for _ in range(10**7):  # the interrupt arrives at the main thread's next check
+            pass
+    other = types.SimpleNamespace(exc_type=ValueError)
+    hook(other)
+    assert seen == [other]
