@@ -849,24 +849,21 @@ def _alive(pid: int) -> bool:
         return False
 
 
+def _training_with_workers(tmp_path: Path, reference) -> tuple[subprocess.Popen, Path]:
+    """A long `symco train --workers 2` in the background, 2 episodes logged."""
+    run, scratch = tmp_path / "run", tmp_path / "scratch"
+    train, _ = reference
+    args = (*train, "--episodes", 2000, "--workers", 2, "--out", run)
+    proc = start(*args, scratch=scratch, log=tmp_path / "first")
+    wait_until(proc, lambda: log_rows(run / "train_log.csv") >= 2, "2 logged episodes")
+    return proc, run
+
+
 @pytest.mark.skipif(not Path("/proc/self/task").exists(), reason="reads the Linux process table")
 def test_kill_9_with_workers_leaves_no_orphan(tmp_path, reference):
     """kill -9 of `symco train --workers 2`: its spawned workers die with it (no orphan
     10 s later, checked in the process table)."""
-    run, scratch = tmp_path / "run", tmp_path / "scratch"
-    train, _ = reference
-    proc = start(
-        *train,
-        "--episodes",
-        2000,
-        "--workers",
-        2,
-        "--out",
-        run,
-        scratch=scratch,
-        log=tmp_path / "first",
-    )
-    wait_until(proc, lambda: log_rows(run / "train_log.csv") >= 2, "2 logged episodes")
+    proc, run = _training_with_workers(tmp_path, reference)
     workers = _children(proc.pid)
     assert len(workers) >= 2, workers  # the rollout workers (and multiprocessing's helpers)
     proc.kill()
@@ -880,20 +877,7 @@ def test_kill_9_with_workers_leaves_no_orphan(tmp_path, reference):
 def test_ctrl_c_to_the_process_group_with_workers_checkpoints(tmp_path, reference):
     """Ctrl-C reaches the whole process group: the workers ignore it, the trainer stops
     after its episode with a checkpoint, exit 130, no traceback; --resume goes on."""
-    run, scratch = tmp_path / "run", tmp_path / "scratch"
-    train, _ = reference
-    proc = start(
-        *train,
-        "--episodes",
-        2000,
-        "--workers",
-        2,
-        "--out",
-        run,
-        scratch=scratch,
-        log=tmp_path / "first",
-    )
-    wait_until(proc, lambda: log_rows(run / "train_log.csv") >= 2, "2 logged episodes")
+    proc, run = _training_with_workers(tmp_path, reference)
     os.killpg(proc.pid, signal.SIGINT)  # its own session: the group is the command's
     assert proc.wait(timeout=120) == 130
     err = (tmp_path / "first.err").read_text()
