@@ -54,7 +54,7 @@ def part1(episodes: int) -> None:
     for ep in range(episodes):
         env.reset(seed=100 + ep)
         be, cfg = env.backend, env.config
-        for _ in range(cfg.max_policy_steps - 1):
+        for _ in range(env.max_policy_steps - 1):
             t = [time.perf_counter()]
             hit = be.advance(cfg.substeps)
             t.append(time.perf_counter())

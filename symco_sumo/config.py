@@ -57,11 +57,16 @@ FCD_FORMATS = ("xml", "xml.gz", "csv", "parquet")  # EnvConfig.fcd_format (symco
 class TrafficConfig:
     """Who is spawned where (docs/paper.md, "The authors' code", tuned for SUMO; docs/scenario.md).
 
-    The platoon is a single file on the main road's rightmost through lane, written
-    front to back: ``A`` an AV, ``H`` an HV. The mission vehicle starts on the ramp so
-    that, at equal speeds, it reaches the merge point beside platoon slot
-    ``mission_slot`` (0 = the head). Every spread is a standard deviation, scaled by the
-    randomness level, and each draw is clipped at ``clip_sigmas`` of its spread.
+    The platoon is a single file on the main-road lane the ramp joins (the rightmost
+    through lane, or the leftmost for a ramp on the left), written front to back: ``A`` an
+    AV, ``H`` an HV. Every place is measured backwards from the merge point (the start of
+    the edge the ramp enters) in SUMO's driving distance: the head's centre
+    ``head_to_merge_m`` before it, each slot ``spacing_m`` behind the one ahead. The
+    mission vehicle starts on the ramp so that, at equal speeds, it reaches the merge point
+    beside platoon slot ``mission_slot`` (0 = the head), ``mission_offset_m`` ahead of it.
+    A vehicle whose place lies before its road's start enters there when it would have
+    reached it. Every spread is a standard deviation, scaled by the randomness level, and
+    each draw is clipped at ``clip_sigmas`` of its spread.
     """
 
     # 4 AVs inside 20 HVs (slots 1, 5, 7, 9). The mission meets hv_3 (slot 4, just ahead of
@@ -70,14 +75,18 @@ class TrafficConfig:
     # from the mission or too late. docs/scenario.md has the probes that show it.
     platoon: str = "HAHHHAHAHAHHHHHHHHHHHHHH"
     mission_slot: int = 4  # the HV just ahead of av_1, the guide AV
-    head_position_m: float = 215.0  # [m] platoon head's centre, along the main road, at t=0
+    # [m] the platoon head's centre before the merge point at t = 0 (on merge_paper: 215 m
+    # along its 218.5 m approach, 3 m of junction after it)
+    head_to_merge_m: float = 6.5
     # [m] centre-to-centre: the HVs' IDM equilibrium gap at 25 m/s (tau 0.4 s, v0 30 m/s)
     spacing_m: float = 21.5
     spacing_std_m: float = 0.7
     platoon_speed_mps: float = 25.0
     speed_std_mps: float = 2.0 / 3.0  # the authors' code: ±2 m/s at 3σ (docs/paper.md)
     mission_speed_mps: float = 25.0
-    mission_offset_m: float = 5.0  # [m] extra head start of the mission vehicle (+ = ahead)
+    # [m] head start of the mission vehicle over its slot (+ = ahead), in driving distance
+    # to the merge point (the 5 m this was measured along drawn shapes are 2 m so on merge_paper)
+    mission_offset_m: float = 2.0
     mission_position_std_m: float = (
         5.0 / 3.0
     )  # the authors' code: N(0, 5/3) clipped ±5 m (docs/paper.md)
@@ -94,11 +103,35 @@ class TrafficConfig:
             raise ConfigError(
                 f"{name}.mission_slot: expected < {len(self.platoon)} (platoon length), got {self.mission_slot}"
             )
-        for f in ("head_position_m", "spacing_m", "platoon_speed_mps", "mission_speed_mps"):
+        for f in ("spacing_m", "platoon_speed_mps", "mission_speed_mps"):
             check_number(f"{name}.{f}", getattr(self, f), positive=True)
-        for f in ("spacing_std_m", "speed_std_mps", "mission_position_std_m", "clip_sigmas"):
+        for f in (
+            "head_to_merge_m",
+            "spacing_std_m",
+            "speed_std_mps",
+            "mission_position_std_m",
+            "clip_sigmas",
+        ):
             check_number(f"{name}.{f}", getattr(self, f), nonneg=True)
         check_number(f"{name}.mission_offset_m", self.mission_offset_m)
+
+    @classmethod
+    def from_dict(cls, data: dict) -> TrafficConfig:
+        """A saved traffic config. One saved before placement was measured from the merge
+        point (``head_position_m``: the head 215 m from the main road's start, the mission
+        5 m ahead along drawn shapes) is read as the same episodes on merge_paper: today's
+        ``head_to_merge_m`` 6.5 and ``mission_offset_m`` 2; other values are refused."""
+        data = dict(data)
+        if "head_position_m" in data:
+            old = (data.pop("head_position_m"), data.get("mission_offset_m", 5.0))
+            if old != (215.0, 5.0):
+                raise ConfigError(
+                    f"TrafficConfig.head_position_m: a config from before placement was measured "
+                    f"from the merge point (head_position_m {old[0]:g}, mission_offset_m {old[1]:g}); "
+                    "expected the old defaults 215 and 5, or give head_to_merge_m instead"
+                )
+            data["mission_offset_m"] = 2.0
+        return _from_dict(cls, data, "traffic")
 
     @property
     def n_avs(self) -> int:
@@ -196,7 +229,10 @@ class EnvConfig:
     mission: str = "hv"  # "hv": human-driven mission vehicle; "av": an extra learning AV
     traffic: TrafficConfig = field(default_factory=TrafficConfig)
     randomness: float = 1.0
-    episode_s: float = 18.0  # [s] the authors' code (docs/paper.md)
+    # [s] episode length; None: what the network needs (symco_sumo.sim.traffic.episode_seconds:
+    # until the mission can have used its whole acceleration lane, + 10 s, at least the
+    # authors' 18 s, docs/paper.md)
+    episode_s: float | None = None
     policy_period_s: float = 1.0  # [s] 1 Hz meta-actions
     step_length_s: float = 0.1  # [s] SUMO step
     speed_levels_mps: tuple[float, ...] = (15.0, 25.0, 35.0)
@@ -264,8 +300,9 @@ class EnvConfig:
         if self.mission not in MISSIONS:
             raise ConfigError(f"{name}.mission: expected 'hv' or 'av', got {self.mission!r}")
         object.__setattr__(self, "randomness", parse_randomness(self.randomness))
+        if self.episode_s is not None:
+            check_number(f"{name}.episode_s", self.episode_s, positive=True)
         for f in (
-            "episode_s",
             "policy_period_s",
             "step_length_s",
             "perception_range_m",
@@ -322,9 +359,9 @@ class EnvConfig:
     def substeps(self) -> int:
         return round(self.policy_period_s / self.step_length_s)
 
-    @property
-    def max_policy_steps(self) -> int:
-        return round(self.episode_s / self.policy_period_s)
+    def policy_steps(self, episode_s: float) -> int:
+        """Policy steps of an episode ``episode_s`` long."""
+        return round(episode_s / self.policy_period_s)
 
     def replace(self, **changes) -> EnvConfig:
         return dataclasses.replace(self, **changes)
@@ -347,8 +384,17 @@ class EnvConfig:
         unknown = set(data) - known
         if unknown:
             raise ConfigError(f"EnvConfig: unknown fields {sorted(unknown)}")
-        if isinstance(data.get("traffic"), dict):
-            data["traffic"] = _from_dict(TrafficConfig, data["traffic"], "traffic")
+        traffic = data.get("traffic")
+        if (
+            isinstance(traffic, dict)
+            and "head_position_m" in traffic
+            and data.get("episode_s") == 18.0
+        ):
+            # saved before placement was measured from the merge point, when 18 s was every
+            # network's fixed default: read as the length its network needs (18 s on merge_paper)
+            data["episode_s"] = None
+        if isinstance(traffic, dict):
+            data["traffic"] = TrafficConfig.from_dict(traffic)
         if isinstance(data.get("reward"), dict):
             data["reward"] = _from_dict(RewardConfig, data["reward"], "reward")
         if "speed_levels_mps" in data:

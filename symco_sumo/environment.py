@@ -145,7 +145,7 @@ def make_config(config: EnvConfig | None = None, **options) -> EnvConfig:
             options.get("observation", base.observation), options.pop("observation_options")
         )
     if isinstance(options.get("traffic"), dict):
-        options["traffic"] = TrafficConfig(**options["traffic"])
+        options["traffic"] = TrafficConfig.from_dict(options["traffic"])
     if isinstance(options.get("reward"), dict):
         options["reward"] = RewardConfig(**options["reward"])
     if setting is not None:
@@ -198,6 +198,25 @@ def _check_speeds(cfg: EnvConfig, info) -> None:
             f"({main:g} m/s): departures are capped at the limit",
             UserWarning,
             stacklevel=3,
+        )
+
+
+def _check_episode(cfg: EnvConfig, info) -> None:
+    """An episode_s that ends before the mission vehicle, at its nominal speed, reaches the
+    merge point makes a merge impossible: refuse it, naming the length the network needs.
+    (Shorter than the whole acceleration lane is allowed: a quick look, a test.)"""
+    from symco_sumo.sim.traffic import episode_seconds, merge_times_s
+
+    if cfg.episode_s is None:
+        return
+    t_merge, t_end = merge_times_s(info, cfg.traffic, cfg.mission)
+    if cfg.episode_s <= t_merge:
+        need = episode_seconds(info, cfg.traffic, cfg.mission, cfg.policy_period_s)
+        raise ConfigError(
+            f"EnvConfig.episode_s: {cfg.episode_s:g} s ends before the mission vehicle reaches the "
+            f"merge point of {info.net_path.name} (at {t_merge:.1f} s; the end of its "
+            f"{info.merge_lane_length_m:.0f} m acceleration lane at {t_end:.1f} s); expected more "
+            f"than {t_merge:.1f} s, or leave it unset ({need:g} s, what the network needs)"
         )
 
 
@@ -284,6 +303,7 @@ class MergeParallelEnv(ParallelEnv):
         self._infos = [_network(s.net_path, s.main_route, s.ramp_edge) for s in sources]
         for info in self._infos:
             _check_speeds(cfg, info)
+            _check_episode(cfg, info)
         self._observers: dict[int, Observer] = {}
         n_avs = cfg.traffic.n_avs
         self.possible_agents = [f"av_{i}" for i in range(n_avs)] + (
@@ -307,11 +327,20 @@ class MergeParallelEnv(ParallelEnv):
         self._episode_ended = False  # the current episode reached its end
 
     def _use(self, k: int) -> None:
-        """Make pool network ``k`` the current one (its source, analysis and observer)."""
+        """Make pool network ``k`` the current one (its source, analysis, episode length
+        and observer)."""
+        from symco_sumo.sim.traffic import episode_seconds
+
         self._current = k
         self.source = self._sources[k]
         self.network = self._infos[k]
         self.network_name = self.network_names[k]
+        cfg = self.config
+        #: [s] this network's episode length (EnvConfig.episode_s, or what it needs)
+        self.episode_s = cfg.episode_s or episode_seconds(
+            self.network, cfg.traffic, cfg.mission, cfg.policy_period_s
+        )
+        self.max_policy_steps = cfg.policy_steps(self.episode_s)
         if k not in self._observers:
             observer = make_observer(self.config.observation, self.network.road)
             if hasattr(self, "_obs_space") and observer.space().shape != self._obs_space.shape:
@@ -414,7 +443,7 @@ class MergeParallelEnv(ParallelEnv):
         self._finish_fcd(previous, previous_done)  # the load closed the previous episode's file
         self._episode += 1
         self.seed_used = seed
-        snap = self.backend.snapshot()
+        snap = self._wait_for_agents(specs)
         # agents are named after their SUMO vehicle ids; every AV (and an autonomous
         # mission vehicle) is controlled through meta-actions
         self.agents = [a for a in self.possible_agents if a in snap.ids]
@@ -437,6 +466,29 @@ class MergeParallelEnv(ParallelEnv):
             for a, m in zip(self.agents, allowed, strict=True)
         }
         return observations, infos
+
+    def _wait_for_agents(self, specs) -> Snapshot:
+        """The first snapshot with every agent's vehicle on the road: where a road is too
+        short to hold the platoon or the mission's approach at t = 0, those vehicles enter
+        later (symco_sumo.sim.traffic) and SUMO drives everyone until the last agent is
+        in; the episode's policy steps start there."""
+        due = {v.vid: v.depart_s for v in specs if v.vid in self.possible_agents}
+        snap = self.backend.snapshot()
+        if not due or max(due.values()) == 0.0:
+            return snap
+        deadline = max(due.values()) + 30.0  # [s] SUMO's insertion may wait for room
+        while not all(a in snap.ids for a in due):
+            if snap.time_s > deadline:
+                late = next(a for a in due if a not in snap.ids)
+                raise SimulationError(
+                    f"{self.network.net_path}: agent {late!r} (due at {due[late]:.1f} s) was not on "
+                    f"the road at {deadline:.0f} s: SUMO could not insert it at its road's start, or "
+                    "it had left the road before the last agent entered (a main road too short "
+                    "for the platoon)"
+                )
+            self.backend.advance(1)
+            snap = self.backend.snapshot()
+        return snap
 
     def _masks(self, snap: Snapshot, rows: list[int]) -> np.ndarray:
         """int8 ``(len(rows), N_ACTIONS)``: the rows' action masks (module docstring)."""
@@ -491,7 +543,7 @@ class MergeParallelEnv(ParallelEnv):
         self.step_count += 1
         self.metrics.update(snap)
         crashed = bool(hit)
-        truncated = self.step_count >= cfg.max_policy_steps
+        truncated = self.step_count >= self.max_policy_steps
 
         live = [a for a in self.agents if a in snap.ids]
         rows = [snap.index(a) for a in live]
@@ -523,6 +575,8 @@ class MergeParallelEnv(ParallelEnv):
                 terminations[a] = True
                 truncations[a] = False
                 infos[a] = {"left_network": True}
+                if shielded is not None:  # its last request was shielded like any other
+                    infos[a] |= {"shielded": shielded[a], "applied_action": applied[a]}
                 self.observer.forget(a)
         # the episode also ends when every agent has left the network
         done = crashed or truncated or not live

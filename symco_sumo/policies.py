@@ -101,13 +101,15 @@ def _lane_room(
 
 
 def mission_merge_action(snap: Snapshot, row: int, safe: bool) -> int:
-    """An autonomous mission vehicle on the ramp: change left as soon as the gaps in the
-    main lane are safe (0.5 s headway plus a closing-speed term each way), else hold
-    (or brake when its own gap ahead is not ``safe``)."""
-    gap_a, gap_b, v_a, v_b = lane_gaps(snap, row, LANE_OFFSET_M)
+    """An autonomous mission vehicle on the ramp: change towards the main road (left, or
+    right where the ramp joins on the left: ``snap.ramp_left``) as soon as the gaps in the
+    main lane are safe (0.5 s headway plus a closing-speed term each way), else hold (or
+    brake when its own gap ahead is not ``safe``)."""
+    change, towards = (LANE_RIGHT, -1.0) if snap.ramp_left else (LANE_LEFT, 1.0)
+    gap_a, gap_b, v_a, v_b = lane_gaps(snap, row, towards * snap.left_d * LANE_OFFSET_M)
     v = snap.v_s[row]
     ok_ahead, ok_behind = _lane_room(gap_a, gap_b, v, v_a, v_b, 0.5)
-    return LANE_LEFT if ok_ahead and ok_behind else (IDLE if safe else DECELERATE)
+    return change if ok_ahead and ok_behind else (IDLE if safe else DECELERATE)
 
 
 def action_masks(snap: Snapshot, rows) -> np.ndarray:

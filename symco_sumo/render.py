@@ -390,7 +390,7 @@ def render_episode(
             f"--agent: {agent!r} is not an agent of this environment; "
             f"choose from {', '.join(env.possible_agents)}"
         )
-    last = env.config.max_policy_steps
+    last = env.max_policy_steps
     late = [k for k in steps if k > last]
     if late:
         raise ConfigError(

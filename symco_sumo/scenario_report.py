@@ -13,6 +13,13 @@ together. The report measures it with scripted probes on the same episode seeds:
 
 Each row: merged %, merge failed % and crashed % with 95 % Wilson intervals.
 
+Beside the table the report says what it chose and why (:func:`choices`: the main road,
+the ramp and its kind, the side it joins, where everyone starts, the episode length), and
+checks the placement in SUMO itself (:func:`placement_check`: one idle episode without
+randomness, read from its FCD output: when the mission vehicle and its platoon slot reach
+the merge point, and, where it never merges, who did not reach it and when the episode
+ended).
+
 Example::
 
     symco inspect --scenario merge_paper --episodes 30 --out runs/inspect
@@ -93,18 +100,128 @@ def premise_verdict(table: pd.DataFrame) -> dict:
     return {"checks": checks, "premise_met": all(checks.values())}
 
 
+def choices(env) -> dict:
+    """What the environment chose for its network, each with the rule that chose it."""
+    from symco_sumo.sim.network import PLAYABLE
+    from symco_sumo.sim.traffic import EPISODE_MARGIN_S, EPISODE_MIN_S, merge_times_s
+
+    info, cfg = env.network, env.config
+    t = cfg.traffic
+    t_merge, t_end = merge_times_s(info, t, cfg.mission)
+    return {
+        "main_road": "at each merge, the entering road whose lanes do not run out, then the higher "
+        "priority, speed limit and lane count, the straighter; of the routes so found, the one with "
+        "the longest stretch at >= 80 km/h, then the most on-ramps, then the longest",
+        "ramp": info.ramp_edge,
+        "ramp_rule": "--ramp-edge / scenario.toml"
+        if cfg.ramp_edge or env.source.ramp_edge
+        else f"the first on-ramp of the earliest kind in {', '.join(PLAYABLE)}",
+        "ramp_kind": info.ramp_kind,
+        "ramp_side": info.ramp_side,
+        "lefthand": info.lefthand,
+        "platoon_lanes": {e: info.platoon_lane_index[e] for e in info.main_route},
+        "head_to_merge_m": t.head_to_merge_m,
+        "mission_slot": t.mission_slot,
+        "mission_reaches_merge_s": round(t_merge, 2),
+        "mission_reaches_lane_end_s": round(t_end, 2),
+        "episode_s": env.episode_s,
+        "episode_rule": "EnvConfig.episode_s"
+        if cfg.episode_s is not None
+        else f"the end of the acceleration lane + {EPISODE_MARGIN_S:g} s, at least {EPISODE_MIN_S:g} s",
+    }
+
+
+def placement_check(config: EnvConfig, seed: int = 0) -> dict:
+    """One idle episode without randomness, its FCD read back: when the mission vehicle and
+    its platoon slot reach the merge point (the first FCD step on the merge edge or beyond),
+    who entered the road later, and how and when the episode ended."""
+    import dataclasses
+    import tempfile
+
+    from symco_sumo.environment import MergeParallelEnv
+    from symco_sumo.fcd import read_fcd
+
+    t = config.traffic
+    kind = t.platoon[t.mission_slot]
+    slot = f"{'av' if kind == 'A' else 'hv'}_{t.platoon[: t.mission_slot].count(kind)}"
+    still = dataclasses.replace(t, spacing_std_m=0.0, speed_std_mps=0.0, mission_position_std_m=0.0)
+    with tempfile.TemporaryDirectory(prefix="symco-check-") as tmp:
+        env = MergeParallelEnv(
+            config.replace(observation="kinematics", traffic=still, fcd_dir=tmp, fcd_format="xml")
+        )
+        try:
+            env.reset(seed=seed)
+            assert env.snapshot is not None  # reset took one
+            start_s = env.snapshot.time_s
+            while env.agents:
+                env.step({a: 1 for a in env.agents})
+            metrics, end_s = env.last_metrics or {}, float(env.snapshot.time_s)
+            crashed = bool(metrics.get("crashed"))
+            info = env.network
+            fcd = read_fcd(env.flush_fcd())
+        finally:
+            env.close()
+    beyond = set(info.main_route[info.main_route.index(info.merge_edge) :])
+    edge = fcd["lane"].astype(str).str.rsplit("_", n=1).str[0]
+    at_merge = fcd[edge.isin(beyond)].groupby("id")["time"].min()
+    first_seen = fcd.groupby("id")["time"].min()
+    last = fcd[fcd["id"] == "mission"].tail(1)
+
+    def when(vid):
+        return round(float(at_merge[vid]), 1) if vid in at_merge else None
+
+    mission_t, slot_t = when("mission"), when(slot)
+    out = {
+        "seed": seed,
+        "slot": slot,
+        "mission_at_merge_s": mission_t,
+        "slot_at_merge_s": slot_t,
+        "meeting_gap_s": round(mission_t - slot_t, 1) if None not in (mission_t, slot_t) else None,
+        "entered_later": first_seen[first_seen > 0.15].sort_values().index.tolist(),
+        "control_from_s": round(start_s, 1),
+        "episode_end_s": round(end_s, 1),
+        "ended_by": "a crash" if crashed else "the time limit",
+        "merged": bool(metrics.get("merged")),
+    }
+    if len(last):
+        row = last.iloc[0]
+        out["mission_last"] = {
+            "lane": str(row["lane"]),
+            "speed_mps": round(float(row["speed"]), 1),
+        }
+    return out
+
+
+def why_nothing_merges(check: dict) -> str:
+    """The reason, in one sentence, from a :func:`placement_check` where nothing merged."""
+    end = f"the episode ended at {check['episode_end_s']:g} s ({check['ended_by']})"
+    if check["mission_at_merge_s"] is None:
+        last = check.get("mission_last", {})
+        return (
+            f"the mission vehicle never reached the merge point: {end} with it on lane "
+            f"{last.get('lane', '?')} at {last.get('speed_mps', '?')} m/s"
+        )
+    return (
+        f"the mission vehicle reached the merge point at {check['mission_at_merge_s']:g} s "
+        f"(its slot {check['slot']} at {check['slot_at_merge_s']} s) but found no gap before "
+        f"its lane ended; {end}"
+    )
+
+
 def scenario_report(
     config: EnvConfig, episodes: int = 30, seed: int = 0, progress: bool = True
 ) -> dict:
-    """Geometry, competitiveness table and premise verdict of a scenario."""
+    """Geometry, choices, placement check, competitiveness table and premise verdict."""
     from symco_sumo.environment import MergeParallelEnv
     from symco_sumo.sim.describe import describe_network
 
     env = MergeParallelEnv(config.replace(observation="kinematics"))
     try:
         geometry = describe_network(env.network)
+        chosen = choices(env)
     finally:
         env.close()
+    check = placement_check(config, seed)
     table = competitiveness(config, episodes, seed, progress)
     return {
         "scenario": config.scenario or shown_path(config.net_path or ""),
@@ -120,6 +237,8 @@ def scenario_report(
             "platoon_speed_mps": config.traffic.platoon_speed_mps,
         },
         "geometry": geometry,
+        "choices": chosen,
+        "placement_check": check,
         "probes": table.to_dict(orient="records"),
         "premise": premise_verdict(table),
         "shield": config.shield,
@@ -176,6 +295,8 @@ def report_markdown(report: dict) -> str:
         f"- merge edge `{g['merge_edge']}`, merge point at s = {g['merge_point_m']} m, acceleration lane "
         f"{g['acceleration_lane_m']} m",
         "",
+        *_choices_markdown(report),
+        "",
         "## Competitiveness (merged / merge failed / crashed %, 95 % CI)",
         "",
         table(
@@ -190,6 +311,12 @@ def report_markdown(report: dict) -> str:
             ]
         ),
     ]
+    if (
+        report["probes"]
+        and "placement_check" in report
+        and all(row["merged_pct"] == 0 for row in report["probes"])
+    ):
+        lines += ["", f"Nothing merges: {why_nothing_merges(report['placement_check'])}."]
     checks = report["premise"]["checks"]
     lines += ["", "## Premise (one yielding AV is not enough)", ""]
     lines += [f"- {'yes' if ok else 'NO'}: {name}" for name, ok in checks.items()]
@@ -199,6 +326,39 @@ def report_markdown(report: dict) -> str:
         f"(thresholds: {PREMISE}).",
     ]
     return "\n".join(lines) + "\n"
+
+
+def _choices_markdown(report: dict) -> list[str]:
+    if "choices" not in report:  # a report written before it had them
+        return []
+    c, k = report["choices"], report["placement_check"]
+    lanes = ", ".join(f"`{e}` {i}" for e, i in c["platoon_lanes"].items())
+    meet = (
+        f"the mission vehicle reaches the merge point at {k['mission_at_merge_s']:g} s, its slot "
+        f"`{k['slot']}` at {k['slot_at_merge_s']:g} s ({k['meeting_gap_s']:+.1f} s)"
+        if k["meeting_gap_s"] is not None
+        else f"the mission vehicle at the merge point: {k['mission_at_merge_s']}, its slot "
+        f"`{k['slot']}`: {k['slot_at_merge_s']} (s)"
+    )
+    later = ", ".join(f"`{v}`" for v in k["entered_later"]) or "nobody"
+    return [
+        "## Choices",
+        "",
+        f"- main road: {c['main_road']}",
+        f"- ramp `{c['ramp']}` ({c['ramp_rule']}): {c['ramp_kind']}, joining on the "
+        f"{c['ramp_side']} (lane indices){'; left-hand traffic' if c['lefthand'] else ''}",
+        f"- platoon lane (index) on each main-road edge: {lanes}",
+        f"- placement, backwards from the merge point in SUMO's driving distance: the head "
+        f"{c['head_to_merge_m']:g} m before it, the mission vehicle beside slot {c['mission_slot']}; "
+        f"at nominal speed it reaches the merge point at {c['mission_reaches_merge_s']:g} s and "
+        f"the end of its acceleration lane at {c['mission_reaches_lane_end_s']:g} s",
+        f"- episode: {c['episode_s']:g} s ({c['episode_rule']})",
+        "",
+        f"Placement check (one idle episode, no randomness, seed {k['seed']}, from SUMO's FCD): "
+        f"{meet}; entered the road later: {later}; the AVs took control at "
+        f"{k['control_from_s']:g} s; the episode ended at {k['episode_end_s']:g} s "
+        f"({k['ended_by']}).",
+    ]
 
 
 def write_report(report: dict, out) -> tuple[Path, Path]:

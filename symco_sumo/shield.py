@@ -136,13 +136,10 @@ def safe_requests(
         return out
     near = _neighbours(snap, rows)
     own = near[0.0, True]
+    left = snap.left_d * LANE_OFFSET_M  # where a LANE_LEFT change goes, in d
     sides = {
-        LANE_LEFT: (snap.can_change_left, near[LANE_OFFSET_M, True], near[LANE_OFFSET_M, False]),
-        LANE_RIGHT: (
-            snap.can_change_right,
-            near[-LANE_OFFSET_M, True],
-            near[-LANE_OFFSET_M, False],
-        ),
+        LANE_LEFT: (snap.can_change_left, near[left, True], near[left, False]),
+        LANE_RIGHT: (snap.can_change_right, near[-left, True], near[-left, False]),
     }
     for k, row in enumerate(rows):
         v = max(0.0, float(snap.v_s[row]))

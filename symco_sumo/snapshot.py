@@ -95,6 +95,11 @@ class Snapshot:
     )  # [m/s] a controlled vehicle's lane speed limit (SUMO's allowed speed); NaN else
     mission_merged: bool = False  # the mission vehicle drives on a main lane past merge_s
     mission_present: bool = True  # the mission vehicle is in the simulation
+    # the ramp joins the main road at its higher lane indices: merging is a LANE_RIGHT change
+    ramp_left: bool = False
+    # the sign of d towards higher lane indices (a LANE_LEFT change): +1, or -1 in a
+    # left-hand-traffic network (SUMO's lefthand="true": lane 0 is the left one)
+    left_d: float = 1.0
     extras: dict = field(default_factory=dict)
 
     def __len__(self) -> int:
@@ -170,6 +175,8 @@ class Snapshot:
             speed_limit_mps=col("speed_limit_mps", np.inf),
             mission_merged=bool(columns.pop("mission_merged", False)),
             mission_present=bool(columns.pop("mission_present", True)),
+            ramp_left=bool(columns.pop("ramp_left", False)),
+            left_d=float(columns.pop("left_d", 1.0)),
         )
         if columns:
             raise TypeError(f"unknown snapshot columns: {sorted(columns)}")

@@ -78,14 +78,14 @@ def test_render_a_shipped_model(tmp_path):
         "--steps",
         "0",
         "--episode-seconds",
-        3,
+        4,
         "--dpi",
         40,
         "--quiet",
     )
     assert r.returncode == 0, r.stderr
     assert f"policy=checkpoint {model.name}" in r.stdout
-    assert iio.imread(out / "episode.gif").shape[0] == 4
+    assert iio.imread(out / "episode.gif").shape[0] == 5
     r = symco(
         "render", "--checkpoint", model, "--preset", "paper", "--out", tmp_path / "x", "--quiet"
     )

@@ -34,6 +34,14 @@ def version() -> str:
     return f"symco-sumo {number}"
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """A usage error is one line naming the command, the problem and where help is (not
+    argparse's usage block), with exit status 2; ``--help`` is argparse's page."""
+
+    def error(self, message: str):
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see `{self.prog} --help`)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     from symco_sumo.commands import (
         ensemble,
@@ -41,6 +49,7 @@ def build_parser() -> argparse.ArgumentParser:
         experiment,
         export,
         generate,
+        import_net,
         inspect,
         render,
         scenarios,
@@ -49,7 +58,7 @@ def build_parser() -> argparse.ArgumentParser:
         train,
     )
 
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         prog="symco",
         description="SymCoDrive on SUMO: altruistic AVs merging a mission vehicle into mixed traffic.",
     )
@@ -63,6 +72,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub.required = True
     for module in (
         scenarios,
+        import_net,
         inspect,
         generate,
         simulate,

@@ -147,9 +147,10 @@ def add_scenario_args(
     g.add_argument(
         "--episode-seconds",
         type=positive_float,
-        default=18.0,
+        default=None,
         metavar="S",
-        help="episode length in simulated seconds; default 18",
+        help="episode length in simulated seconds; default: what the network needs "
+        "(until the mission can have driven its acceleration lane, + 10 s; at least 18)",
     )
     g.add_argument(
         "--platoon",
@@ -328,7 +329,7 @@ def env_options(args) -> dict:
         networks = expand_networks(networks, args.generated_dir)
     opts = dict(
         networks=networks or (),
-        traffic=TrafficConfig(**traffic),
+        traffic=TrafficConfig.from_dict(traffic),
         perception_range_m=args.perception_range_m,
         v2v=not args.no_v2v,
         scenario=None if (args.net or networks) else (args.scenario or "merge_paper"),

@@ -320,8 +320,15 @@ class SumoBackend:
         the speed level nearest ``speed_mps``; the current snapshot's control columns
         (``speed_level``, ``target_speed_mps``, ``can_change_left`` / ``_right``,
         ``speed_level_top``) are updated to say so."""
+        from symco_sumo.sim.control import AV_SPEED_MODE, YIELDING_SPEED_MODE
+        from symco_sumo.sim.network import YIELD, ZIPPER
+        from symco_sumo.sim.traffic import MISSION_ID
+
         ctl = self.controller
-        ctl.take_control(self.conn, vid, speed_mps)
+        gives_way = vid == MISSION_ID and self.info.ramp_kind in (YIELD, ZIPPER)
+        ctl.take_control(
+            self.conn, vid, speed_mps, YIELDING_SPEED_MODE if gives_way else AV_SPEED_MODE
+        )
         snap = self._last_snapshot
         if snap is not None and vid in snap.ids:
             row = snap.ids.index(vid)
@@ -568,6 +575,8 @@ class SumoBackend:
             speed_limit_mps=limit,
             mission_merged=merged,
             mission_present=mission_present,
+            ramp_left=self.info.ramp_side == "left",
+            left_d=-1.0 if self.info.lefthand else 1.0,
         )
         self._last_snapshot = snap
         return snap

@@ -34,6 +34,10 @@ N_ACTIONS = 5
 # SUMO TraCI speed mode bits: 1 regard safe speed, 2 max accel, 4 max decel,
 # 8 right of way at junctions, 16 brake hard for red lights. 6 = accel limits only.
 AV_SPEED_MODE = 6
+# An autonomous mission vehicle on a ramp that meets a main lane at a junction (a yield or
+# zipper ramp) keeps bit 8: it gives way there as a human driver would, instead of driving
+# into the traffic with the right of way (its actions still set its speed).
+YIELDING_SPEED_MODE = AV_SPEED_MODE | 8
 # Lane-change mode 0: no strategic / cooperative / speed-gain / keep-right changes of
 # SUMO's own, and TraCI requests carried out without respecting others' safe gaps.
 AV_LANE_CHANGE_MODE = 0
@@ -92,9 +96,12 @@ class Controller:
     # network's, so fixed for the controller's life
     _targets: dict[str, tuple[int | None, int | None]] = field(default_factory=dict, repr=False)
 
-    def take_control(self, conn, vid: str, speed_mps: float) -> None:
-        """Switch off SUMO's safety checks for ``vid`` and hold its current speed level."""
-        conn.vehicle.setSpeedMode(vid, AV_SPEED_MODE)
+    def take_control(
+        self, conn, vid: str, speed_mps: float, speed_mode: int = AV_SPEED_MODE
+    ) -> None:
+        """Switch off SUMO's safety checks for ``vid`` (``speed_mode``: SUMO's speed-mode
+        bits it keeps) and hold its current speed level."""
+        conn.vehicle.setSpeedMode(vid, speed_mode)
         conn.vehicle.setLaneChangeMode(vid, AV_LANE_CHANGE_MODE)
         level = min(
             range(len(self.speed_levels_mps)),

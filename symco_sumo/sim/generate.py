@@ -45,7 +45,6 @@ from pathlib import Path
 
 import numpy as np
 
-from symco_sumo.config import TrafficConfig
 from symco_sumo.errors import ConfigError, ScenarioError, SymcoError
 from symco_sumo.files import shown_path
 
@@ -68,11 +67,10 @@ END_JUNCTION_M = 4.0
 #: 0.5° already cleared all of them).
 RAMP_END_ANGLE_DEG = 1.0
 
-_TRAFFIC = TrafficConfig()
-#: [m] shortest road before the merge point: the platoon's head (TrafficConfig.head_position_m,
-#: 215 m) and its body must start before it, as on merge_paper (220 m); the rest of the
-#: platoon enters at the road's start as time goes on (symco_sumo.sim.traffic).
-MIN_BEFORE_M = math.ceil(_TRAFFIC.head_position_m + 5.0)
+#: [m] shortest road before the merge point the generator draws: merge_paper's 220 m (the
+#: platoon no longer needs it: vehicles placed before a road's start enter there later,
+#: symco_sumo.sim.traffic; kept so that every generator seed draws the road it drew)
+MIN_BEFORE_M = 220
 
 #: Range of every parameter, (low, high) inclusive, in the unit of the field's name.
 #: ``before_m`` stops at 300 m: the mission vehicle meets its platoon slot (slot 4, 129 m

@@ -52,6 +52,29 @@ _PASSENGER = "passenger"
 MIN_MERGE_LANE_M = 7.0
 #: [m] how far :func:`_lane_runs_out` follows a lane before it counts as continuing.
 _RUN_OUT_LOOKAHEAD_M = 1000.0
+#: [m] a road entering the main road that starts at the network's fringe less than this
+#: before the merge, where the main road starts too, and has no acceleration lane is a lane
+#: feeder drawn to fill the road's start, not an on-ramp.
+FEEDER_MAX_M = 100.0
+#: [m/s] a speed limit from which a road counts as fast (80 km/h): the main road is the
+#: route with the longest fast stretch (a motorway among town streets)
+FAST_MPS = 22.0
+
+# How an on-ramp joins the main road (OnRamp.kind):
+ACCEL = "acceleration lane"  # a lane of its own beside the main lanes that ends (or drops)
+GAIN = "lane gain"  # its lanes go on as main-road lanes: nothing to merge into
+ZIPPER = "zipper"  # its lane and a main lane meet at a zipper junction and take turns
+YIELD = "yield"  # it meets a main lane at a priority junction and must wait for a gap
+FEEDER = "feeder"  # a short stub at the network's fringe (FEEDER_MAX_M): not a ramp
+RAMP_KINDS = (ACCEL, GAIN, ZIPPER, YIELD, FEEDER)
+#: the kinds a mission vehicle can merge from, in the order the default ramp is chosen (the
+#: first ramp, upstream first, of the earliest kind here): an acceleration lane is the merge
+#: the task is about; at a zipper SUMO lets the ramp's vehicles in by turns; a lane gain
+#: leaves nothing to merge into. A feeder is not a ramp at all, and a yield ramp is not
+#: played: its mission vehicle stops at the ramp's end, and no AV can stop the main road for
+#: it (the lowest speed level is 15 m/s), so no merge can be learned there; netconvert's
+#: --ramps.guess gives such imports the acceleration lanes they lack.
+PLAYABLE = (ACCEL, ZIPPER, GAIN)
 
 
 @dataclass(frozen=True)
@@ -127,7 +150,9 @@ class OnRamp:
     accel_lane_m: float  # [m] acceleration-lane length along s (0: lane gain / zipper)
     merge_s: float  # [m] merge point (start of ``merge_edge``) along the reference line
     accel_lanes: tuple[str, ...]  # lane ids of its acceleration lane (empty for a zipper)
-    default: bool  # the one used without ramp_edge: the first downstream of the road's start
+    default: bool  # the one used without ramp_edge (module docstring)
+    kind: str = ACCEL  # how it joins the main road: one of RAMP_KINDS
+    side: str = "right"  # which side of the main road it joins: "right" or "left"
 
 
 @dataclass(frozen=True)
@@ -153,6 +178,24 @@ class NetworkInfo:
     ramp_lane_index: dict = field(default_factory=dict)
     # acceleration lanes of every on-ramp: neither main-road lanes nor platoon lanes
     dead_end_lanes: frozenset[str] = frozenset()
+    # main-route edge id -> index of the lane the ramp joins (the platoon's lane): the
+    # rightmost through lane, or the leftmost where the ramp joins on the left
+    platoon_lane_index: dict = field(default_factory=dict)
+    ramp_side: str = "right"  # which side of the main road the ramp in use joins
+    ramp_kind: str = "acceleration lane"  # how the ramp in use joins it (RAMP_KINDS)
+    lefthand: bool = False  # a left-hand-traffic network (lefthand="true"; lane 0 on the left)
+    # [m] SUMO's driving distance (lane lengths and junctions) from the main route's start
+    # to each main-route edge's start, along the platoon's lane
+    main_start_m: dict = field(default_factory=dict)
+    # [m] the same from the ramp chain's start, along the mission's lanes, to each ramp
+    # edge's start and to the merge edge's start
+    ramp_start_m: dict = field(default_factory=dict)
+    merge_lane_length_m: float = 0.0  # [m] the acceleration lane's lane length (0: zipper)
+    # edge id -> [m/s] the lowest speed limit from its end into the next edge (the junction's
+    # internal lanes and the next lane): a vehicle departing faster could not brake for it
+    ahead_speed_mps: dict = field(default_factory=dict)
+    # edge id -> length [m] of the lane driven on it (platoon lane; mission lane on the ramp)
+    lane_length_m: dict = field(default_factory=dict)
     # edge id -> length [m] (main route and ramp chain); set by analyze_network
     _edge_len: dict = field(init=False, repr=False, compare=False)
 
@@ -292,6 +335,47 @@ def _main_key(edge, into):
         -_edge_speed(edge),
         -len(_car_lanes(edge)),
         _turn_into(edge, into),
+    )
+
+
+#: [m/s] netconvert's --ramps.min-highway-speed default: --ramps.guess adds acceleration
+#: lanes only where the main road is at least this fast
+RAMPS_GUESS_MIN_MPS = 21.9444
+
+
+def _yield_advice(net_path: Path, route_edges: list) -> str:
+    """What fixes a network whose ramps meet the main road at plain junctions."""
+    fastest = max(_edge_speed(e) for e in route_edges)
+    if fastest >= RAMPS_GUESS_MIN_MPS:
+        return (
+            f"rebuild it with acceleration lanes: `symco import {net_path.name} --out DIR` "
+            "(netconvert --ramps.guess)"
+        )
+    return (
+        f"its main road's limit ({fastest:.1f} m/s) is below the {RAMPS_GUESS_MIN_MPS:.1f} m/s from "
+        "which netconvert --ramps.guess adds acceleration lanes: draw one in netedit"
+    )
+
+
+def _default_ramp(ramps: list, kind_of: dict):
+    """The on-ramp used without ``ramp_edge``: the first (upstream first) of the earliest
+    kind in :data:`PLAYABLE`; None if none is playable."""
+    playable = [ir for ir in ramps if kind_of[(ir[0], ir[1].getID())] in PLAYABLE]
+    if not playable:
+        return None
+    return min(playable, key=lambda ir: (PLAYABLE.index(kind_of[(ir[0], ir[1].getID())]), ir[0]))
+
+
+def _main_in(edge):
+    """The main road among the edges entering ``edge`` (:func:`_main_key`)."""
+    return min(_normal_incoming(edge), key=functools.partial(_main_key, into=edge))
+
+
+def _follows_main_roads(route, edges: dict) -> bool:
+    """Whether every edge of ``route`` is entered from its main road (:func:`_main_in`)."""
+    return all(
+        len(_normal_incoming(edges[b])) < 2 or _main_in(edges[b]).getID() == a
+        for a, b in zip(route, route[1:], strict=False)
     )
 
 
@@ -448,19 +532,26 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
                 f"{net_path}: no on-ramp found (no edge is entered from two roads); "
                 "pass --ramp-edge / --main-route or a scenario.toml"
             )
-        routes, covered = [], set()
+        routes: dict[tuple[str, ...], None] = {}
         for m in candidates:
-            if m.getID() in covered:
-                continue
-            r = _route_through(
-                m, min(_normal_incoming(m), key=functools.partial(_main_key, into=m))
+            r = _route_through(m, _main_in(m))
+            routes.setdefault(tuple(r))
+        # a route that enters one of its edges from a road that is not that edge's main
+        # road (a ramp chain taken for the road) is not a main road; of the rest, the one
+        # with the longest fast stretch (a motorway among town streets), then the most
+        # on-ramps, then the longest
+        main_roads = [r for r in routes if _follows_main_roads(r, edges)] or list(routes)
+        route = list(
+            max(
+                main_roads,
+                key=lambda r: (
+                    round(
+                        sum(edges[e].getLength() for e in r if _edge_speed(edges[e]) >= FAST_MPS)
+                    ),
+                    len(_ramps_along(list(r), edges)),
+                    sum(edges[e].getLength() for e in r),
+                ),
             )
-            covered |= set(r)
-            routes.append(r)
-        # separate roads: the one with the most on-ramps, then the longest
-        route = max(
-            routes,
-            key=lambda r: (len(_ramps_along(r, edges)), sum(edges[e].getLength() for e in r)),
         )
 
     # 2. the on-ramp in use: ramp_edge, else the first one downstream of the road's start
@@ -496,8 +587,32 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
             f"{net_path}: no on-ramp joins the main route ({route_text()}); "
             "expected an edge that enters one of its edges from off the route"
         )
+    route_edges = [edges[e] for e in route]
+    accel_of = {
+        (i, r.getID()): tuple(sorted(ln.getID() for ln in _accel_lanes(route_edges, i, r)))
+        for i, r in ramps
+    }
+    kind_of = {
+        (i, r.getID()): _ramp_kind(route_edges, i, r, accel_of[(i, r.getID())]) for i, r in ramps
+    }
     if not ramp_edge:
-        merge_idx, ramp = ramps[0]
+        if not any(k in PLAYABLE for k in kind_of.values()) and YIELD not in kind_of.values():
+            found = ", ".join(f"{r.getID()!r}" for _, r in ramps)
+            raise ScenarioError(
+                f"{net_path}: no on-ramp joins the main road; what enters it ({found}) are lane "
+                f"feeders: roads that, like the main road, start at the network's fringe less than "
+                f"{FEEDER_MAX_M:g} m before they join it (pass --ramp-edge to play one as a ramp anyway)"
+            )
+        if not any(k in PLAYABLE for k in kind_of.values()):
+            found = ", ".join(
+                f"{r.getID()!r}" for _, r in ramps if kind_of[(_, r.getID())] == YIELD
+            )
+            raise ScenarioError(
+                f"{net_path}: every on-ramp of the main road ({found}) meets a main lane at a "
+                "priority junction without an acceleration lane, where the mission vehicle stops "
+                f"at the ramp's end; {_yield_advice(net_path, route_edges)}"
+            )
+        merge_idx, ramp = _default_ramp(ramps, kind_of)
         merge = edges[route[merge_idx]]
         ramp_path = [ramp]
     merge_idx = route.index(merge.getID())
@@ -506,26 +621,30 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
             f"{net_path}: the main route starts at the merge edge {merge.getID()!r}; "
             "no road upstream of the merge"
         )
+    if kind_of.get((merge_idx, ramp.getID())) == YIELD:
+        raise ScenarioError(
+            f"{net_path}: ramp {ramp.getID()!r} meets the main road at a priority junction without "
+            "an acceleration lane, where the mission vehicle stops at the ramp's end; "
+            f"{_yield_advice(net_path, route_edges)}"
+        )
 
     # 3. the ramp chain upstream (for the mission vehicle's route)
     seen = set(route) | {e.getID() for e in ramp_path}
     ramp_chain = _upstream_chain(ramp_path[0], seen) + [e.getID() for e in ramp_path[1:]]
 
     # 4. acceleration lanes of every on-ramp; the one in use decides the merge lane
-    route_edges = [edges[e] for e in route]
-    accel_of = {
-        (i, r.getID()): tuple(sorted(ln.getID() for ln in _accel_lanes(route_edges, i, r)))
-        for i, r in ramps
-    }
     accel = accel_of[(merge_idx, ramp.getID())]
     dead_ends = frozenset(lid for lanes in accel_of.values() for lid in lanes)
     main_targets = {ln.getID() for ln in _reached_lanes(route_edges[merge_idx - 1], merge)}
+    side_of = {(i, r.getID()): _ramp_side(route_edges, i, r) for i, r in ramps}
+    joins_right = side_of[(merge_idx, ramp.getID())] == "right"
 
     # 5. the reference line: rightmost through lane of each main-route edge
     pts: list[tuple[float, float]] = []
     offsets: dict[str, float] = {}
     edge_len = {}
     through = []
+    platoon = []  # the lane the ramp joins: the rightmost through lane, or the leftmost
     for k, eid in enumerate(route):
         e = edges[eid]
         edge_len[eid] = e.getLength()
@@ -550,6 +669,7 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
                 )
         lane = lanes[0]
         through.append(lane)
+        platoon.append(lanes[0] if joins_right else lanes[-1])
         for p in lane.getShape():
             if not pts or math.dist(pts[-1], p) > 1e-6:
                 pts.append(p)
@@ -603,6 +723,7 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
             f"{merge_end_s - merge_s:.1f} m long; expected at least {MIN_MERGE_LANE_M:.0f} m (one car, 5 m, "
             "plus its 2 m minGap) so that the mission vehicle can enter it"
         )
+    default = _default_ramp(ramps, kind_of)
     on_ramps = []
     for i, r in ramps:
         ramp_lanes = accel_of[(i, r.getID())]
@@ -616,22 +737,33 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
                 accel_lane_m=round(merge_end(ramp_lanes, m_s) - m_s, 3),
                 merge_s=round(m_s, 3),
                 accel_lanes=ramp_lanes,
-                default=(i, r) == ramps[0],
+                default=(i, r) == default,
+                kind=kind_of[(i, r.getID())],
+                side=side_of[(i, r.getID())],
             )
         )
 
     # the mission drives on the ramp lane nearest the main road: the left one where the
     # ramp joins on the right of the main lanes (lower lane indices), else the right one
-    ramp_idx = [ln.getIndex() for ln in _reached_lanes(ramp, merge)]
-    joins_right = (
-        not main_targets
-        or not ramp_idx
-        or max(ramp_idx) < min(net.getLane(lid).getIndex() for lid in main_targets)
-    )
     ramp_lane_index = {}
     for eid in ramp_chain:
         idx = [ln.getIndex() for ln in _car_lanes(edges[eid])]
         ramp_lane_index[eid] = max(idx) if joins_right else min(idx)
+
+    # SUMO's driving distances (lane lengths, junctions' internal lanes included), which
+    # every departure position and time is computed from (symco_sumo.sim.traffic)
+    platoon_lanes = _lane_path(route_edges, merge_idx, platoon, joins_right)
+    main_start_m = _distances(net, [(eid, platoon_lanes[eid]) for eid in route])
+    ramp_lanes_used = [(eid, edges[eid].getLane(ramp_lane_index[eid])) for eid in ramp_chain] + [
+        (merge.getID(), platoon_lanes[merge.getID()])
+    ]
+    ramp_start_m = _distances(net, ramp_lanes_used)
+    ahead = _speeds_ahead(net, [(eid, platoon_lanes[eid]) for eid in route])
+    ahead |= _speeds_ahead(net, ramp_lanes_used)
+    accel_len = 0.0
+    for eid in route[merge_idx:]:
+        on_edge = [net.getLane(lid).getLength() for lid in accel if lane_edge.get(lid) == eid]
+        accel_len += max(on_edge, default=0.0)
 
     s_all = np.concatenate([st.s for st in strips])
     road = RoadGeometry(
@@ -664,9 +796,164 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
         },
         ramp_lane_index=ramp_lane_index,
         dead_end_lanes=dead_ends,
+        platoon_lane_index={eid: lane.getIndex() for eid, lane in platoon_lanes.items()},
+        ramp_side="right" if joins_right else "left",
+        ramp_kind=kind_of.get((merge_idx, ramp.getID()), ACCEL),
+        lefthand=lefthand_network(net_path),
+        main_start_m=main_start_m,
+        ramp_start_m=ramp_start_m,
+        merge_lane_length_m=accel_len,
+        ahead_speed_mps=ahead,
+        lane_length_m={eid: lane.getLength() for eid, lane in platoon_lanes.items()}
+        | {eid: lane.getLength() for eid, lane in ramp_lanes_used[:-1]},
     )
     object.__setattr__(info, "_edge_len", edge_len | {e: edges[e].getLength() for e in ramp_chain})
     return info
+
+
+def _lane_path(route_edges: list, merge_idx: int, fallback: list, joins_right: bool) -> dict:
+    """edge id -> the lane the platoon drives on: one lane path along the main route, so
+    that vehicles that never change lanes (the AVs) can drive it through. It starts at the
+    merge edge's main lane beside the ramp (``fallback[merge_idx]``) and follows the
+    connections upstream and downstream, at each edge taking the connected lane nearest
+    the ramp's side; ``fallback`` (each edge's through lane on that side) where none connects."""
+    near = min if joins_right else max
+    path = {merge_idx: fallback[merge_idx]}
+    for k in range(merge_idx - 1, -1, -1):  # upstream: lanes that lead to the next one
+        nxt = path[k + 1]
+        feeding = [
+            ln
+            for ln in route_edges[k].getLanes()
+            if ln.allows(_PASSENGER) and any(c.getToLane() is nxt for c in ln.getOutgoing())
+        ]
+        path[k] = near(feeding, key=lambda ln: ln.getIndex()) if feeding else fallback[k]
+    for k in range(merge_idx + 1, len(route_edges)):  # downstream: where the lane leads
+        reached = [
+            c.getToLane()
+            for c in path[k - 1].getOutgoing()
+            if c.getTo() is route_edges[k] and c.getToLane().allows(_PASSENGER)
+        ]
+        path[k] = near(reached, key=lambda ln: ln.getIndex()) if reached else fallback[k]
+    return {route_edges[k].getID(): path[k] for k in range(len(route_edges))}
+
+
+def lefthand_network(path: Path) -> bool:
+    """Whether the network drives on the left (the ``lefthand`` attribute of ``<net>``;
+    sumolib does not read it)."""
+    import gzip
+    import re
+
+    opener = gzip.open if path.name.endswith(".gz") else open
+    with opener(path, "rb") as f:
+        head = f.read(65536).decode("utf-8", "replace")
+    tag = re.search(r"<net\b[^>]*>", head)
+    return bool(tag and re.search(r'lefthand="(?:true|1)"', tag.group()))
+
+
+def _distances(net, lanes: list) -> dict[str, float]:
+    """[m] SUMO's driving distance from the start of the first edge to the start of each
+    edge of a chain ``[(edge id, the lane driven on it), ...]``: lane lengths plus the
+    internal lanes that cross each junction (the shortest connection between the two edges;
+    the lane's ``length`` attribute, which SUMO drives by, not its drawn shape)."""
+    out, at = {}, 0.0
+    for k, (eid, lane) in enumerate(lanes):
+        out[eid] = at
+        if k + 1 < len(lanes):
+            at += lane.getLength() + _junction_length(
+                net, lane.getEdge(), lanes[k + 1][1].getEdge()
+            )
+    return out
+
+
+def _speeds_ahead(net, lanes: list) -> dict[str, float]:
+    """edge id -> the lowest speed limit [m/s] a vehicle meets from the end of its lane
+    into the next one of the chain ``[(edge id, lane), ...]``: the internal lanes crossing
+    the junction and the next lane itself (inf for the last)."""
+    out = {}
+    for k, (eid, lane) in enumerate(lanes):
+        if k + 1 == len(lanes):
+            out[eid] = math.inf
+            continue
+        nxt = lanes[k + 1][1]
+        speeds = [nxt.getSpeed()]
+        for c in lane.getOutgoing():
+            if c.getToLane() is not nxt:
+                continue
+            via, seen = c.getViaLaneID(), set()
+            while via and via not in seen:
+                seen.add(via)
+                internal = net.getLane(via)
+                speeds.append(internal.getSpeed())
+                via = next(
+                    (o.getViaLaneID() for o in internal.getOutgoing() if o.getToLane() is nxt), ""
+                )
+        out[eid] = min(speeds)
+    return out
+
+
+def _junction_length(net, src, dst) -> float:
+    """[m] length of the internal lanes a vehicle drives from ``src`` to ``dst`` (the
+    shortest connection; 0 in a network built without internal links)."""
+    best = math.inf
+    for lane in src.getLanes():
+        for c in lane.getOutgoing():
+            if c.getTo() is not dst:
+                continue
+            total, via, seen = 0.0, c.getViaLaneID(), set()
+            while via and via not in seen:
+                seen.add(via)
+                internal = net.getLane(via)
+                total += internal.getLength()
+                via = next(
+                    (o.getViaLaneID() for o in internal.getOutgoing() if o.getTo() is dst), ""
+                )
+            best = min(best, total)
+    return 0.0 if best == math.inf else best
+
+
+def _ramp_side(route_edges: list, i: int, ramp) -> str:
+    """Which side of the main road ``ramp`` joins at ``route_edges[i]``, in lane indices:
+    "left" where the lanes it reaches lie above the main road's own (higher indices: the
+    left in right-hand traffic), else "right". A ramp that shares a main lane (a zipper or
+    a yield junction) joins the side of the lowest lane it meets."""
+    merge = route_edges[i]
+    ramp_idx = [ln.getIndex() for ln in _reached_lanes(ramp, merge)]
+    main_idx = [ln.getIndex() for ln in _reached_lanes(route_edges[i - 1], merge)]
+    if not ramp_idx or not main_idx or min(ramp_idx) <= min(main_idx):
+        return "right"
+    return "left" if min(ramp_idx) > max(main_idx) or max(ramp_idx) >= max(main_idx) else "right"
+
+
+def _starts_at_fringe(edge, within_m: float) -> bool:
+    """Whether ``edge`` and its single chain upstream start at the network's fringe (an
+    edge nothing enters) within ``within_m`` of driving."""
+    total, cur, seen = 0.0, edge, set()
+    while True:
+        total += cur.getLength()
+        if total >= within_m:
+            return False
+        seen.add(cur.getID())
+        prev = [e for e in _normal_incoming(cur) if e.getID() not in seen]
+        if not prev:
+            return True
+        if len(prev) > 1:
+            return False
+        cur = prev[0]
+
+
+def _ramp_kind(route_edges: list, i: int, ramp, accel: tuple) -> str:
+    """How ``ramp`` joins ``route_edges[i]`` (:data:`RAMP_KINDS`)."""
+    merge = route_edges[i]
+    if accel:
+        return ACCEL
+    upstream = sum(e.getLength() for e in route_edges[:i])
+    if upstream < FEEDER_MAX_M and _starts_at_fringe(ramp, FEEDER_MAX_M):
+        return FEEDER  # it and the main road both start at the fringe, just before the merge
+    reached = _reached_lanes(ramp, merge)
+    main = _reached_lanes(route_edges[i - 1], merge)
+    if reached and not any(ln in main for ln in reached):
+        return GAIN
+    return ZIPPER if merge.getFromNode().getType() == "zipper" else YIELD
 
 
 def _resample(shape, step_m: float) -> tuple[np.ndarray, np.ndarray]:

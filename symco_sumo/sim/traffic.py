@@ -75,13 +75,24 @@ def vtype_speed_factors(path: Path = VTYPES_PATH) -> dict[str, float]:
 
 
 def departure_cap_mps(
-    info: NetworkInfo, vtype: str, edge: str, lane: int, vtypes: Path = VTYPES_PATH
+    info: NetworkInfo,
+    vtype: str,
+    edge: str,
+    lane: int,
+    vtypes: Path = VTYPES_PATH,
+    ahead: bool = True,
 ) -> float:
     """The highest departure speed SUMO accepts for ``vtype`` on lane ``lane`` of
     ``edge``: min(limit × speedFactor, maxSpeed), rounded down to 3 decimals (the route
-    file's precision, so that writing it never rounds above the limit)."""
+    file's precision, so that writing it never rounds above the limit). The limit is the
+    lane's, or the lower one of the junction and lane after it (SUMO refuses a departure
+    that could not brake for it: "slow lane ahead"); ``ahead=False``: the lane's own, the
+    speed a vehicle drives along it (travel times)."""
+    limit = info.lane_speed(edge, lane)
+    if ahead:
+        limit = min(limit, info.ahead_speed_mps.get(edge, math.inf))
     cap = min(
-        info.lane_speed(edge, lane) * vtype_speed_factors(vtypes).get(vtype, 1.0),
+        limit * vtype_speed_factors(vtypes).get(vtype, 1.0),
         vtype_max_speeds(vtypes).get(vtype, math.inf),
     )
     return math.floor(cap * 1000.0) / 1000.0
@@ -89,7 +100,8 @@ def departure_cap_mps(
 
 @dataclass(frozen=True)
 class VehicleSpec:
-    """One vehicle to insert at t = 0."""
+    """One vehicle of an episode: inserted at t = 0, or later where its place lies before
+    its road's start (``depart_s``)."""
 
     vid: str
     vtype: str  # HV, AV, mission_HV, mission_AV
@@ -97,7 +109,7 @@ class VehicleSpec:
     depart_pos_m: float  # [m] front bumper position on the departure edge
     depart_lane: int
     depart_speed_mps: float
-    depart_s: float = 0.0  # [s] > 0 for the platoon's tail, which enters at the road start
+    depart_s: float = 0.0  # [s] > 0: it enters at its road's start then
 
 
 def _clipped(rng: np.random.Generator, std: float, clip_sigmas: float) -> float:
@@ -108,26 +120,63 @@ def _clipped(rng: np.random.Generator, std: float, clip_sigmas: float) -> float:
 
 
 def _locate(
-    info: NetworkInfo, route: tuple[str, ...], offset_m: float, lane_of
+    info: NetworkInfo, route: tuple[str, ...], starts: dict, offset_m: float, lane_of
 ) -> tuple[tuple[str, ...], float, int]:
-    """A distance along ``route`` -> (remaining route, position on its first edge, lane)."""
-    pos = offset_m
-    for i, eid in enumerate(route):
-        length = info.route_length([eid])
-        if pos < length or i == len(route) - 1:
-            if pos < 0 or pos > length:
-                total = info.route_length(route)
-                missing = -offset_m if offset_m < 0 else offset_m - total
+    """A driving distance along ``route`` (``starts``: each edge's start, internal lanes
+    included) -> (remaining route, position on its first edge, lane). A distance inside a
+    junction is the end of the edge before it."""
+    for i in range(len(route) - 1, -1, -1):
+        eid = route[i]
+        if offset_m >= starts[eid] or i == 0:
+            pos = offset_m - starts[eid]
+            length = info.lane_length_m[eid]
+            if pos < 0 or (i == len(route) - 1 and pos > length):
+                end = starts[route[-1]] + info.lane_length_m[route[-1]]
+                missing = -offset_m if offset_m < 0 else offset_m - end
                 raise ScenarioError(
                     f"{info.net_path}: a vehicle would start {offset_m:.1f} m along {' '.join(route)}, "
-                    f"outside the route (length {total:.1f} m): {missing:.1f} m of road missing"
+                    f"outside the route (length {end:.1f} m): {missing:.1f} m of road missing"
                 )
-            return route[i:], pos, lane_of(eid)
-        pos -= length
+            return route[i:], min(pos, length), lane_of(eid)
     raise AssertionError("unreachable")
 
 
 _HALF_BODY_M = 2.5  # SUMO positions are front bumpers; bodies are 5 m (vtypes)
+#: [m] the mission vehicle's front starts at least this far along the ramp's first edge
+#: (its whole body on it); one that would start further back enters there later
+_RAMP_ENTRY_M = 5.0
+
+
+def _main_segments(info: NetworkInfo, centre_m: float) -> list[tuple[str, float]]:
+    """(edge, driving metres on it) from ``centre_m`` (main-road distance; negative: before
+    the road's start, counted on its first edge) to the merge point."""
+    main = info.main_route
+    before = main[: main.index(info.merge_edge)]
+    starts = info.main_start_m
+    out = []
+    for k, eid in enumerate(before):
+        lo = starts[eid] if k else -math.inf
+        hi = starts[main[k + 1]]
+        if hi > max(lo, centre_m):
+            out.append((eid, hi - max(lo, centre_m)))
+    return out
+
+
+def slot_time_s(
+    info: NetworkInfo,
+    traffic: TrafficConfig,
+    centre_m: float,
+    vtype: str,
+    vtypes: Path = VTYPES_PATH,
+) -> float:
+    """[s] how long a platoon vehicle whose centre starts ``centre_m`` along the main road
+    takes to reach the merge point at the platoon speed, capped edge by edge."""
+    lanes = info.platoon_lane_index
+    v_p = traffic.platoon_speed_mps
+    return sum(
+        d / min(v_p, departure_cap_mps(info, vtype, eid, lanes[eid], vtypes, ahead=False))
+        for eid, d in _main_segments(info, centre_m)
+    )
 
 
 def mission_distance_m(
@@ -139,37 +188,30 @@ def mission_distance_m(
     vtypes: Path = VTYPES_PATH,
 ) -> float:
     """How far before the merge point the mission vehicle's centre starts (before
-    ``mission_offset_m`` and the jitter).
+    ``mission_offset_m`` and the jitter), in SUMO's driving distance along the ramp.
 
-    Uncapped, it is the slot's own distance to the merge point (``merge_s - slot_centre_m``,
-    returned as is): at equal speeds both arrive together. Where a speed limit or a
-    ``maxSpeed`` caps a nominal speed on the way — the slot's (``platoon_speed_mps``) on the
-    main road, or the mission vehicle's (``mission_speed_mps``) on the ramp — the
-    placement is by time: the mission vehicle needs the time it needed uncapped
-    (distance / ``mission_speed_mps``), stretched by the slot's own delay from its caps,
-    and is placed where, edge by edge at its capped speeds, that time brings it to the
-    merge point.
+    Uncapped, it is the slot's own distance to the merge point (``merge - slot_centre_m``
+    along the main road, returned as is): at equal speeds both arrive together. Where a
+    speed limit or a ``maxSpeed`` caps a nominal speed on the way — the slot's
+    (``platoon_speed_mps``) on the main road, or the mission vehicle's
+    (``mission_speed_mps``) on the ramp — the placement is by time: the mission vehicle
+    needs the time it needed uncapped (distance / ``mission_speed_mps``), stretched by the
+    slot's own delay from its caps, and is placed where, edge by edge at its capped
+    speeds, that time brings it to the merge point. Beyond the ramp's start, the distance
+    goes on at the first ramp edge's speed (the vehicle enters later: :func:`spawn`).
     """
-    gap = info.merge_s - slot_centre_m
-    main = info.main_route
-    lanes = info.through_lane_index
+    gap = info.main_start_m[info.merge_edge] - slot_centre_m
+    lanes = info.platoon_lane_index
     v_p = traffic.platoon_speed_mps
     v_m = traffic.mission_speed_mps
 
     def travel(vtype: str, eid: str, lane: int, nominal: float) -> float:
-        return min(nominal, departure_cap_mps(info, vtype, eid, lane, vtypes))
+        return min(nominal, departure_cap_mps(info, vtype, eid, lane, vtypes, ahead=False))
 
-    # the slot's way to the merge point, edge by edge (route coordinates: edge lengths)
-    segments = []  # (length [m], capped speed [m/s])
-    if slot_centre_m < 0:  # the tail enters at the road's start: its virtual approach
-        segments.append((-slot_centre_m, travel(slot_vtype, main[0], lanes[main[0]], v_p)))
-    start = 0.0
-    for eid in main[: main.index(info.merge_edge)]:
-        end = start + info.route_length([eid])
-        lo = max(start, slot_centre_m)
-        if end > lo:
-            segments.append((end - lo, travel(slot_vtype, eid, lanes[eid], v_p)))
-        start = end
+    segments = [
+        (d, travel(slot_vtype, eid, lanes[eid], v_p))
+        for eid, d in _main_segments(info, slot_centre_m)
+    ]
     ramp = info.ramp_route
     speed = {eid: travel(mission_vtype, eid, info.ramp_lane_index.get(eid, 0), v_m) for eid in ramp}
     if all(v >= v_p for _, v in segments) and all(v >= v_m for v in speed.values()):
@@ -178,14 +220,50 @@ def mission_distance_m(
         (sum(d / v for d, v in segments) / sum(d / v_p for d, _ in segments)) if segments else 1.0
     )
     remaining = stretch * gap / v_m  # [s] the mission vehicle's time to the merge point
+    starts = info.ramp_start_m
     distance = 0.0
-    for eid in reversed(ramp):
-        length = info.route_length([eid])
+    ends = [starts[e] for e in ramp[1:]] + [starts[info.merge_edge]]
+    for eid, end in zip(reversed(ramp), reversed(ends), strict=True):
+        length = end - starts[eid]
         if remaining * speed[eid] <= length:
             return distance + remaining * speed[eid]
         distance += length
         remaining -= length / speed[eid]
-    return distance + remaining * speed[ramp[0]]  # beyond the ramp's start: spawn() refuses it
+    return distance + remaining * speed[ramp[0]]
+
+
+#: [s] the shortest episode: the authors' 18 s (docs/paper.md, "The authors' code")
+EPISODE_MIN_S = 18.0
+#: [s] the time an episode goes on after the mission vehicle, at its nominal speed, has
+#: reached the end of its acceleration lane (:func:`episode_seconds`)
+EPISODE_MARGIN_S = 10.0
+
+
+def merge_times_s(info: NetworkInfo, traffic: TrafficConfig, mission: str) -> tuple[float, float]:
+    """[s] when, with no randomness and nobody braking, the mission vehicle reaches the
+    merge point (with its platoon slot) and the end of its acceleration lane."""
+    slot = traffic.mission_slot
+    centre = info.main_start_m[info.merge_edge] - traffic.head_to_merge_m - slot * traffic.spacing_m
+    slot_vtype = "AV" if traffic.platoon[slot] == "A" else "HV"
+    t_merge = slot_time_s(info, traffic, centre, slot_vtype)
+    vtype = "mission_AV" if mission == "av" else "mission_HV"
+    lane = info.platoon_lane_index[info.merge_edge]
+    v = min(
+        traffic.mission_speed_mps,
+        departure_cap_mps(info, vtype, info.merge_edge, lane, ahead=False),
+    )
+    return t_merge, t_merge + info.merge_lane_length_m / v
+
+
+def episode_seconds(
+    info: NetworkInfo, traffic: TrafficConfig, mission: str, policy_period_s: float
+) -> float:
+    """The episode length a network needs: until the mission vehicle, at its nominal
+    speed, reaches the end of its acceleration lane (:func:`merge_times_s`), plus
+    :data:`EPISODE_MARGIN_S`, in whole policy periods, and at least :data:`EPISODE_MIN_S`."""
+    _, t_end = merge_times_s(info, traffic, mission)
+    periods = math.floor((t_end + EPISODE_MARGIN_S) / policy_period_s + 0.5)
+    return max(EPISODE_MIN_S, periods * policy_period_s)
 
 
 def spawn(
@@ -196,26 +274,19 @@ def spawn(
     randomness: float,
     rng: np.random.Generator,
 ) -> list[VehicleSpec]:
-    """Draw one episode's vehicles."""
+    """Draw one episode's vehicles, placed backwards from the merge point (module
+    docstring); a vehicle whose place lies before its road's start enters there later."""
     main = info.main_route
     r = randomness
-    lanes = info.through_lane_index
+    lanes = info.platoon_lane_index
 
     def lane_of(eid):
         return lanes[eid]
 
-    main_len = info.route_length(main)
-    head = traffic.head_position_m
-    if head + _HALF_BODY_M > main_len:
-        raise ScenarioError(
-            f"{info.net_path}: the main road ({' '.join(main)}) is {main_len:.1f} m long; the platoon's head "
-            f"starts {head + _HALF_BODY_M:.1f} m along it (TrafficConfig.head_position_m {head:g} m + half a "
-            f"body): {head + _HALF_BODY_M - main_len:.1f} m of main road missing"
-        )
-
+    merge_at = info.main_start_m[info.merge_edge]
     specs: list[VehicleSpec] = []
     hv_i = av_i = 0
-    centre = head
+    centre = merge_at - traffic.head_to_merge_m
     slot_centre = None
     speed_base = traffic.platoon_speed_mps
     for slot, kind in enumerate(traffic.platoon):
@@ -235,12 +306,11 @@ def spawn(
         speed = max(1.0, speed_base + _clipped(rng, traffic.speed_std_mps * r, traffic.clip_sigmas))
         depart = 0.0
         if front < 0:
-            # The tail of a platoon longer than the road upstream of the merge enters
-            # at the road's start when it would have reached it at platoon speed (capped
-            # by the speed allowed there).
+            # Before the road's start: it enters there when it would have reached it at
+            # platoon speed (capped by the speed allowed there).
             v_in = min(speed_base, departure_cap_mps(info, vtype, main[0], lane_of(main[0])))
             depart, front = -front / v_in, 0.0
-        edges, pos, lane = _locate(info, main, front, lane_of)
+        edges, pos, lane = _locate(info, main, info.main_start_m, front, lane_of)
         speed = min(speed, departure_cap_mps(info, vtype, edges[0], lane))
         specs.append(VehicleSpec(vid, vtype, edges, pos, lane, speed, depart))
 
@@ -248,39 +318,33 @@ def spawn(
     # equal speeds both arrive together (by time where speed limits cap the speeds:
     # mission_distance_m); plus its head start and its own clipped-Gaussian jitter.
     assert slot_centre is not None  # TrafficConfig keeps mission_slot inside the platoon
-    if slot_centre >= info.merge_s:
-        raise ScenarioError(
-            f"{info.net_path}: the main road before the merge point is {info.merge_s:.1f} m long; platoon slot "
-            f"{traffic.mission_slot} (where the mission vehicle merges) starts {slot_centre:.1f} m along it, "
-            f"past the merge point: more than {slot_centre - info.merge_s:.1f} m of road before the merge point "
-            "missing (or lower TrafficConfig.head_position_m / mission_slot)"
-        )
     vtype = "mission_AV" if mission == "av" else "mission_HV"
     slot_vtype = "AV" if traffic.platoon[traffic.mission_slot] == "A" else "HV"
     gap_to_merge = mission_distance_m(info, traffic, slot_centre, slot_vtype, vtype)
-    ramp_len = info.route_length(info.ramp_route)
-    needed = gap_to_merge - traffic.mission_offset_m + _HALF_BODY_M  # its whole body on the ramp
-    if needed > ramp_len:
-        raise ScenarioError(
-            f"{info.net_path}: the ramp ({' '.join(info.ramp_route)}) is {ramp_len:.1f} m long; to reach the "
-            f"merge point beside platoon slot {traffic.mission_slot} the mission vehicle must start "
-            f"{gap_to_merge:.1f} m before it, less TrafficConfig.mission_offset_m ({traffic.mission_offset_m:g} m), "
-            f"with its 5 m body on the ramp: {needed - ramp_len:.1f} m of ramp missing "
-            "(or a lower TrafficConfig.mission_slot)"
-        )
+    ramp = info.ramp_route
+    starts = info.ramp_start_m
+    ramp_end = starts[ramp[-1]] + info.lane_length_m[ramp[-1]]
     jitter = _clipped(rng, traffic.mission_position_std_m * r, traffic.clip_sigmas)
-    mission_centre = ramp_len - gap_to_merge + traffic.mission_offset_m + jitter
-    mission_front = float(np.clip(mission_centre + _HALF_BODY_M, 5.0, ramp_len - 0.1))
-    ramp_route = tuple(info.ramp_route) + tuple(main[main.index(info.merge_edge) :])
-    edges, pos, lane = _locate(
-        info, ramp_route, mission_front, lambda eid: info.ramp_lane_index.get(eid, 0)
-    )
+    mission_centre = starts[info.merge_edge] - gap_to_merge + traffic.mission_offset_m + jitter
+    mission_front = min(mission_centre + _HALF_BODY_M, ramp_end - 0.1)
     speed = max(
         0.0,
         traffic.mission_speed_mps + _clipped(rng, traffic.speed_std_mps * r, traffic.clip_sigmas),
     )
+    entry = min(_RAMP_ENTRY_M, info.lane_length_m[ramp[0]])
+    depart = 0.0
+    if mission_front < entry:
+        # before the ramp's start: it enters there when it would have reached it
+        v_in = min(
+            speed, departure_cap_mps(info, vtype, ramp[0], info.ramp_lane_index.get(ramp[0], 0))
+        )
+        depart, mission_front = (entry - mission_front) / max(v_in, 1.0), entry
+    edges, pos, lane = _locate(
+        info, tuple(ramp), starts, mission_front, lambda eid: info.ramp_lane_index.get(eid, 0)
+    )
+    edges += tuple(main[main.index(info.merge_edge) :])
     speed = min(speed, departure_cap_mps(info, vtype, edges[0], lane))
-    specs.append(VehicleSpec(MISSION_ID, vtype, edges, pos, lane, speed))
+    specs.append(VehicleSpec(MISSION_ID, vtype, edges, pos, lane, speed, depart))
     return specs
 
 

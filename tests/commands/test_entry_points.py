@@ -36,7 +36,11 @@ def test_python_dash_m_symco_sumo_is_symco():
         timeout=120,
         cwd=ROOT,
     )
-    assert r.returncode == 2 and "usage: symco select" in r.stderr and "Traceback" not in r.stderr
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    # one line: the command, the problem, where the help is (not argparse's usage block)
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("symco select: error: "), lines
+    assert lines[0].endswith("(see `symco select --help`)")
 
 
 @pytest.mark.parametrize("command", ["select", "ensemble", "export"])

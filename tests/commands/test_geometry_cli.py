@@ -63,7 +63,7 @@ def _refused(r, *needles):
         assert needle in r.stderr, r.stderr
 
 
-def test_contradictions_and_short_ramps_are_one_line(tmp_path, nets):
+def test_contradictions_and_short_episodes_are_one_line(tmp_path, nets):
     out = tmp_path / "out"
     _refused(
         symco("simulate", "--net", nets["ramp2"], "--ramp-edge", "main_in", "--out", out),
@@ -71,11 +71,15 @@ def test_contradictions_and_short_ramps_are_one_line(tmp_path, nets):
         "expected an on-ramp (r1)",
     )
     _refused(
-        symco("simulate", "--net", nets["stub"], "--episodes", 1, "--out", out, "--quiet"),
-        "the ramp (r1) is",
-        "m of ramp missing",
+        symco("simulate", "--episode-seconds", 3, "--episodes", 1, "--out", out, "--quiet"),
+        "EnvConfig.episode_s: 3 s ends before the mission vehicle reaches the merge point of "
+        "merge_paper.net.xml (at 3.7 s",
+        "expected more than 3.7 s, or leave it unset (18 s",
     )
     assert not (out / "episodes.csv").exists()
+    # a ramp too short for the mission's approach at t = 0 is played: it enters later
+    r = symco("simulate", "--net", nets["stub"], "--episodes", 1, "--out", out, "--quiet")
+    assert r.returncode == 0, r.stderr
 
 
 def test_a_platoon_speed_no_vehicle_can_drive_is_refused(tmp_path):

@@ -83,6 +83,10 @@ def merge_net(
     ramp_speed_mps: float = 40.0,
     main_speed_mps: float = 40.0,
     second_ramp: dict | None = None,
+    side: str = "right",
+    main_in_length_m: float | None = None,
+    merge_node: str = "priority",
+    feeder_m: float | None = None,
 ) -> Path:
     """A straight highway ``main_in -> m1 -> out`` with the on-ramp ``r1`` into ``m1``,
     whose ``accel_lanes`` rightmost lanes end; the ramp's lanes j go to lane
@@ -90,7 +94,17 @@ def merge_net(
 
     ``second_ramp`` (``{"id": ..., "gap_m": ..., "merge_len_m": ..., "lanes": ...}``) adds a
     second on-ramp downstream: ``m1 -> mid -> m2 -> out``, ``mid`` ``gap_m`` long.
+    ``side="left"``: the ramp comes from the left and its acceleration lane is ``m1``'s
+    highest lane index (one lane; no second ramp). ``accel_lanes=0``: the ramp meets main
+    lane 0 at the junction ``n_m1`` of type ``merge_node`` ("priority": a yield ramp,
+    "zipper"). ``main_in_length_m``: a ``length`` attribute for ``main_in`` that differs
+    from its drawn shape (SUMO drives by it). ``feeder_m``: a one-lane stub ``f0`` of that
+    length that starts at the fringe and meets main lane 0 40 m into the road.
     """
+    if side == "left":
+        return _left_merge_net(
+            Path(folder), name, main_lanes, upstream_m, merge_len_m, after_m, ramp_len_m
+        )
     n, top = main_lanes, W / 2
     x_m1 = upstream_m
     x_e1 = x_m1 + merge_len_m
@@ -109,9 +123,25 @@ def merge_net(
         for i in range(n)
     ]
     cons += [
-        f'<connection from="r1" to="m1" fromLane="{j}" toLane="{min(j, accel_lanes - 1)}"/>'
+        f'<connection from="r1" to="m1" fromLane="{j}" toLane="{max(0, min(j, accel_lanes - 1))}"/>'
         for j in range(ramp_lanes)
     ]
+    if main_in_length_m is not None:
+        edges[0] = edges[0].replace("/>", f' length="{main_in_length_m}"/>')
+    if feeder_m is not None:
+        # main_in starts 40 m into the road, where the stub f0 joins main lane 0
+        nodes["n_f"] = (40.0, top)
+        nodes["f_src"] = (40.0 - feeder_m, top - n * W - 6.0)
+        edges[0] = edges[0].replace('from="start"', 'from="n_f"')
+        edges += [
+            f'<edge id="main_0" from="start" to="n_f" numLanes="{n}" speed="{main_speed_mps}" width="{W}" spreadType="right"/>',
+            f'<edge id="f0" from="f_src" to="n_f" numLanes="1" speed="{main_speed_mps}" width="{W}" spreadType="center"/>',
+        ]
+        cons += [
+            f'<connection from="main_0" to="main_in" fromLane="{i}" toLane="{i}"/>'
+            for i in range(n)
+        ]
+        cons += ['<connection from="f0" to="main_in" fromLane="0" toLane="0"/>']
     last, last_node, x_last = "m1", "n_e1", x_e1
     if second_ramp:
         rid, gap, mlen = (
@@ -151,6 +181,44 @@ def merge_net(
         for i in range(n)
     ]
     node_lines = [
-        f'<node id="{nid}" x="{x}" y="{y}" type="priority"/>' for nid, (x, y) in nodes.items()
+        f'<node id="{nid}" x="{x}" y="{y}" type="{merge_node if nid == "n_m1" else "priority"}"/>'
+        for nid, (x, y) in nodes.items()
     ]
     return netconvert(Path(folder), name, node_lines, edges, cons)
+
+
+def _left_merge_net(
+    folder: Path,
+    name: str,
+    n: int,
+    upstream_m: float,
+    merge_len_m: float,
+    after_m: float,
+    ramp_len_m: float,
+) -> Path:
+    """:func:`merge_net` mirrored: the ramp joins on the left, its lane ``m1_<n>``."""
+    top = W / 2
+    x_m1, x_e1 = upstream_m, upstream_m + merge_len_m
+    y_end = top + W / 2  # the centre of m1's extra lane, above the main lanes
+    nodes = {
+        "start": (0.0, top),
+        "n_m1": (x_m1, top),
+        "n_e1": (x_e1, top),
+        "r1_src": (x_m1 - ramp_len_m, y_end + 10.5),
+        "end": (x_e1 + after_m, top),
+    }
+    edges = [
+        f'<edge id="main_in" from="start" to="n_m1" numLanes="{n}" speed="40" width="{W}" spreadType="right"/>',
+        f'<edge id="m1" from="n_m1" to="n_e1" numLanes="{n + 1}" speed="40" width="{W}" spreadType="right" '
+        f'shape="{x_m1},{top + W} {x_e1},{top + W}"/>',
+        f'<edge id="r1" from="r1_src" to="n_m1" numLanes="1" speed="40" width="{W}" '
+        f'spreadType="center" shape="{_ramp_shape(x_m1, ramp_len_m, y_end + 10.5, y_end)}"/>',
+        f'<edge id="out" from="n_e1" to="end" numLanes="{n}" speed="40" width="{W}" spreadType="right"/>',
+    ]
+    cons = [f'<connection from="main_in" to="m1" fromLane="{i}" toLane="{i}"/>' for i in range(n)]
+    cons += [f'<connection from="r1" to="m1" fromLane="0" toLane="{n}"/>']
+    cons += [f'<connection from="m1" to="out" fromLane="{i}" toLane="{i}"/>' for i in range(n)]
+    node_lines = [
+        f'<node id="{nid}" x="{x}" y="{y}" type="priority"/>' for nid, (x, y) in nodes.items()
+    ]
+    return netconvert(folder, name, node_lines, edges, cons)

@@ -1,16 +1,16 @@
 """Departures that fit the road: speeds within the lane's limit and the vType's maxSpeed,
-the mission vehicle placed by time where limits cap the speeds, and networks too short
-for the platoon or the mission's approach refused with the missing length."""
+the mission vehicle placed by time where limits cap the speeds, and roads too short for
+the platoon or the mission's approach played with later entries."""
 
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from symco_sumo.config import TrafficConfig
-from symco_sumo.errors import ScenarioError
 from symco_sumo.sim.network import analyze_network
 from symco_sumo.sim.traffic import (
     departure_cap_mps,
@@ -24,8 +24,7 @@ from tests.conftest import NETS
 from tests.sim.netbuild import merge_net
 
 SLOW_RAMP_MPS = 22.22  # 80 km/h: below the mission's nominal 25 m/s
-# the placement these tests compute by hand (slot centre 215 - 4 x 21.5 = 129 m)
-PLACED = dict(head_position_m=215.0, mission_slot=4, spacing_m=21.5, mission_offset_m=5.0)
+MERGE_PAPER_ROUTES_SHA256 = "e135afc70522e2ecf41d9a90ed8fb637fd5640f426e538dccaf1a72d8d7a06ea"
 
 
 @pytest.fixture(scope="module")
@@ -91,7 +90,7 @@ def test_uncapped_placement_is_the_slot_distance_exactly():
     traffic = TrafficConfig()
     for slot_centre in (129.0, 86.0, -40.0):
         d = mission_distance_m(info, traffic, slot_centre, _slot_vtype(traffic), "mission_HV")
-        assert d == info.merge_s - slot_centre
+        assert d == info.main_start_m[info.merge_edge] - slot_centre
 
 
 def test_capped_mission_is_placed_by_time(slow_ramp):
@@ -144,48 +143,75 @@ def test_the_original_failure_now_runs(make_env, slow_ramp):
     assert not df["crashed"].any()
 
 
-def _missing(message: str) -> float:
-    return float(
-        re.search(
-            r"([0-9.]+) m of (?:main road|ramp|road before the merge point) missing", message
-        )[1]
+def _meeting(env, slot_id: str, limit_s: float = 40.0) -> dict:
+    """Simulation time at which the mission vehicle and ``slot_id`` reach the merge point
+    (the start of the merge edge), read lane by lane from SUMO."""
+    merge = env.network.merge_edge
+    crossed: dict = {}
+    while len(crossed) < 2 and env.backend.time_s() < limit_s:
+        for vid in ("mission", slot_id):
+            if vid in crossed or vid not in env.backend.conn.vehicle.getIDList():
+                continue
+            if env.backend.conn.vehicle.getRoadID(vid) == merge:
+                crossed[vid] = env.backend.time_s()
+        env.backend.advance(1)
+    return crossed
+
+
+STILL = dict(speed_std_mps=0.0, mission_position_std_m=0.0, spacing_std_m=0.0)
+
+
+@pytest.mark.parametrize(
+    "shape",
+    [
+        dict(upstream_m=100.0),  # the platoon's tail and av_1 enter the main road later
+        dict(ramp_len_m=40.0),  # the mission vehicle enters the ramp later
+        dict(upstream_m=60.0, ramp_len_m=30.0, merge_len_m=60.0),
+    ],
+    ids=["short_main", "short_ramp", "both_short"],
+)
+def test_short_roads_are_played_with_later_entries(make_env, tmp_path, shape):
+    """Roads too short to hold the platoon or the mission's approach at t = 0 are
+    accepted: the vehicles placed before a road's start enter there when they would
+    have reached it, every agent is on the road at reset, and the mission vehicle meets
+    its slot at the merge point within 1 s."""
+    net = merge_net(tmp_path, "short", **shape)
+    traffic = TrafficConfig(mission_offset_m=0.0, **STILL)
+    specs = spawn(
+        analyze_network(net), traffic, mission="hv", randomness=0.0, rng=np.random.default_rng(0)
     )
+    late = [v for v in specs if v.depart_s > 0]
+    assert late, "this road should be too short for someone at t = 0"
+    assert all(v.depart_pos_m <= 5.0 for v in late)  # at the start of their road
+    env = make_env(net_path=net, traffic=traffic)
+    obs, _ = env.reset(seed=0)
+    assert set(obs) == set(env.possible_agents)
+    k, kind = traffic.mission_slot, traffic.platoon[traffic.mission_slot]
+    slot_id = f"{'av' if kind == 'A' else 'hv'}_{traffic.platoon[:k].count(kind)}"
+    crossed = _meeting(env, slot_id)
+    assert set(crossed) == {"mission", slot_id}, crossed
+    assert abs(crossed["mission"] - crossed[slot_id]) <= 1.0, crossed
 
 
-def test_network_too_short_for_the_platoon_head(tmp_path):
-    info = analyze_network(
-        merge_net(tmp_path, "short", upstream_m=100.0, merge_len_m=50.0, after_m=40.0)
-    )
-    length = info.route_length(info.main_route)
-    with pytest.raises(
-        ScenarioError, match="the main road .* is .* m long; the platoon's head"
-    ) as exc:
-        spawn(
-            info,
-            TrafficConfig(**PLACED),
-            mission="hv",
-            randomness=1.0,
-            rng=np.random.default_rng(0),
-        )
-    assert _missing(str(exc.value)) == pytest.approx(215.0 + 2.5 - length, abs=0.05)
+def test_merge_paper_episodes_are_unchanged():
+    """Placement measured from the merge point leaves the default scenario's route files
+    byte for byte as they were (sha256 over 50 seeds x 3 levels x 2 missions, taken
+    before the change)."""
+    import hashlib
+    import tempfile
 
-
-def test_slot_past_the_merge_point(tmp_path):
-    info = analyze_network(merge_net(tmp_path, "early", upstream_m=100.0))
-    traffic = TrafficConfig(**PLACED)  # slot centre 129 m > merge point at ~100 m
-    with pytest.raises(
-        ScenarioError, match=r"platoon slot \d+ .* past the merge point: more than ([0-9.]+) m"
-    ):
-        spawn(info, traffic, mission="hv", randomness=0.0, rng=np.random.default_rng(0))
-
-
-def test_ramp_too_short_for_the_mission_approach(tmp_path):
-    info = analyze_network(merge_net(tmp_path, "stub", ramp_len_m=60.0))
-    traffic = TrafficConfig(**PLACED)
-    slot_centre = traffic.head_position_m - traffic.mission_slot * traffic.spacing_m
-    need = info.merge_s - slot_centre - traffic.mission_offset_m + 2.5
-    with pytest.raises(ScenarioError, match=r"the ramp \(r1\) is .* m long; .* must start") as exc:
-        spawn(info, traffic, mission="hv", randomness=0.0, rng=np.random.default_rng(0))
-    assert _missing(str(exc.value)) == pytest.approx(
-        need - info.route_length(info.ramp_route), abs=0.05
-    )
+    info = analyze_network(NETS["merge_paper"])
+    h = hashlib.sha256()
+    with tempfile.TemporaryDirectory() as tmp:
+        for mission in ("hv", "av"):
+            for r in (1.0, 2.0, 4.0):
+                for seed in range(50):
+                    specs = spawn(
+                        info,
+                        TrafficConfig(),
+                        mission=mission,
+                        randomness=r,
+                        rng=np.random.default_rng(seed),
+                    )
+                    h.update(write_routes(specs, Path(tmp) / "e.rou.xml").read_bytes())
+    assert h.hexdigest() == MERGE_PAPER_ROUTES_SHA256

@@ -7,7 +7,6 @@ import dataclasses
 
 import pytest
 
-from symco_sumo.config import TrafficConfig
 from symco_sumo.sim.network import OnRamp, analyze_network
 from tests.conftest import NETS
 from tests.sim.netbuild import merge_net
@@ -60,12 +59,11 @@ def test_ramp_edge_picks_another_on_ramp(two_ramps):
 
 
 def test_an_episode_on_the_second_ramp(make_env, two_ramps):
-    """Spawned against the second merge point (platoon head moved downstream so that the
-    mission's slot is upstream of it and the 150 m ramp is long enough), idle runs."""
+    """Spawned against the second merge point with the default traffic (placement is
+    measured from the merge point in use), idle runs."""
     from symco_sumo.rollout import run_episodes
 
-    traffic = TrafficConfig(head_position_m=450.0, mission_slot=4, spacing_m=21.5)
-    env = make_env(net_path=two_ramps, ramp_edge="a_ramp", traffic=traffic)
+    env = make_env(net_path=two_ramps, ramp_edge="a_ramp")
     df = run_episodes(env, lambda e, o: {a: 1 for a in e.agents}, 2, seed=0, progress=False)
     assert not df["crashed"].any()
     env.reset(seed=0)

@@ -508,10 +508,13 @@ def test_train_cli_takes_the_recipe_options(tmp_path):
 def test_paper_preset_maps_the_papers_iterations_onto_its_episodes():
     """720,000 gradient steps over 15,000 full episodes of 4 AVs x 18 policy steps, with the
     DQN variant and schedule that learn here (docs/training.md names each deviation)."""
+    from symco_sumo.environment import MergeParallelEnv
     from symco_sumo.training.config import PAPER_ITERATIONS
 
     cfg = TrainConfig.preset("paper")
-    per_episode = cfg.env.traffic.n_avs * round(cfg.env.episode_s / cfg.env.policy_period_s)
+    env = MergeParallelEnv(cfg.env.replace(observation="kinematics"))  # the network's 18 s
+    per_episode = cfg.env.traffic.n_avs * env.max_policy_steps
+    env.close()
     assert cfg.episodes * per_episode * cfg.updates_per_step == pytest.approx(PAPER_ITERATIONS)
     assert cfg.schedule == "simultaneous" and cfg.dqn.double_dqn and cfg.dqn.loss == "huber"
     assert cfg.env.observation.stack_shape == (4, 10, 512, 64) and cfg.dqn.batch_size == 32
