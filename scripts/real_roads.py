@@ -4,9 +4,10 @@ with its `symco inspect` report.
 
     python scripts/real_roads.py [--episodes 30] [--out docs/results/real_roads] [NAME ...]
 
-Writes OUT/<name>.md and .json (the inspect reports), OUT/../real_roads.csv and
-OUT/../real_roads.md (one row per network: kind of ramp, episode length, the placement
-check's meeting gap, the probes, whether the premise holds and the targets are met).
+Writes OUT/<name>_<mode>.md and .json (the inspect reports, platoon and demand mode),
+OUT/../real_roads.csv and OUT/../real_roads.md (one row per network and mode: kind of ramp,
+episode length, the placement check's meeting gap, the probes, whether the premise holds
+and the targets are met).
 """
 
 from __future__ import annotations
@@ -26,9 +27,12 @@ REAL = ROOT / "networks" / "real"
 MEET_S, NEED_IDLE_FAILED, FORMATION_MERGED, FORMATION_CRASHED = 1.0, 80.0, 90.0, 5.0
 
 
-def _row(name: str, source: dict, report: dict | None, status: str, reason: str = "") -> dict:
+def _row(
+    name: str, source: dict, report: dict | None, status: str, reason: str = "", demand: str = ""
+) -> dict:
     row = {
         "network": name,
+        "traffic_mode": demand,
         "country": source["country"].split(" (")[0],
         "traffic": "left" if source["lefthand"] else "right",
         "status": status,
@@ -68,7 +72,7 @@ def main(argv=None) -> int:
     from symco_sumo.environment import make_config
     from symco_sumo.errors import ScenarioError
     from symco_sumo.markdown import table
-    from symco_sumo.scenario_report import report_markdown, scenario_report, write_report
+    from symco_sumo.scenario_report import report_markdown, scenario_report
     from symco_sumo.sim.importer import import_scenario
     from symco_sumo.sim.network import analyze_network
 
@@ -96,18 +100,19 @@ def main(argv=None) -> int:
                     continue
                 played = import_scenario(net, Path(tmp) / name).scenario_path
                 status = "imported (symco import)"
-            config = make_config(net_path=str(played))
-            report = scenario_report(config, args.episodes, 0, progress=False)
-            report["scenario"] = f"networks/real/{name}" + (
-                " (symco import)" if played != net else ""
-            )
-            write_report(report, Path(tmp) / "r")
-            (args.out / f"{name}.md").write_text(report_markdown(report), encoding="utf-8")
-            (args.out / f"{name}.json").write_text(
-                json.dumps(report, indent=2) + "\n", encoding="utf-8"
-            )
-            rows.append(_row(name, sources[name], report, status, reason))
-            print(f"{name}: {status}: {rows[-1]}", flush=True)
+            for demand in ("platoon", "flow"):
+                config = make_config(net_path=str(played), traffic={"demand": demand})
+                report = scenario_report(config, args.episodes, 0, progress=False)
+                report["scenario"] = f"networks/real/{name}" + (
+                    " (symco import)" if played != net else ""
+                )
+                stem = f"{name}_{demand}"
+                (args.out / f"{stem}.md").write_text(report_markdown(report), encoding="utf-8")
+                (args.out / f"{stem}.json").write_text(
+                    json.dumps(report, indent=2) + "\n", encoding="utf-8"
+                )
+                rows.append(_row(name, sources[name], report, status, reason, demand))
+                print(f"{name} ({demand}): {status}", flush=True)
     import pandas as pd
 
     df = pd.DataFrame(rows)
@@ -117,8 +122,10 @@ def main(argv=None) -> int:
         "",
         f"`python scripts/real_roads.py --episodes {args.episodes}`; sources, commits and licences: "
         "`networks/real/SOURCES.md`; each network's full `symco inspect` report: "
-        "`docs/results/real_roads/<name>.md`. Platoon mode (the default traffic), HV mission, "
-        f"low randomness, {args.episodes} episodes per probe, seeds 0..{args.episodes - 1}. "
+        "`docs/results/real_roads/<name>_<mode>.md`. Each network in the platoon mode (the "
+        "default traffic) and in demand mode (`--demand flow`: 1200 veh/h on each main lane, "
+        "300 veh/h on the ramp, AV share 0.2), HV mission, low randomness, "
+        f"{args.episodes} episodes per probe, seeds 0..{args.episodes - 1}. "
         f"Targets: the mission vehicle meets its slot at the merge point within {MEET_S:g} s "
         "(placement check: one idle episode without randomness, from FCD); where idle fails "
         f">= {NEED_IDLE_FAILED:g} %, the formation merges >= {FORMATION_MERGED:g} % with "

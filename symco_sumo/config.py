@@ -51,6 +51,8 @@ def parse_randomness(value) -> float:
 
 
 FCD_FORMATS = ("xml", "xml.gz", "csv", "parquet")  # EnvConfig.fcd_format (symco_sumo.fcd)
+DEMANDS = ("platoon", "flow")  # TrafficConfig.demand
+MAX_FLOW_VEH_H_LANE = 2400.0  # [veh/h/lane] about a motorway lane's capacity
 
 
 @dataclass(frozen=True)
@@ -91,9 +93,36 @@ class TrafficConfig:
         5.0 / 3.0
     )  # the authors' code: N(0, 5/3) clipped ±5 m (docs/paper.md)
     clip_sigmas: float = 3.0
+    # "platoon": the paper's platoon on the lane the ramp joins, nothing else; "flow": human
+    # traffic on every main lane and on the ramp at flow_veh_h_lane / ramp_flow_veh_h, a
+    # share av_share of it automated, driver types from routes/demand.add.xml; the agents
+    # are the n_avs AVs nearest the mission's meeting point (docs/scenario.md, "Demand mode")
+    demand: str = "platoon"
+    flow_veh_h_lane: float = 1200.0  # [veh/h/lane] on every main lane (flow)
+    ramp_flow_veh_h: float = 300.0  # [veh/h] behind the mission vehicle on the ramp (flow)
+    av_share: float = 0.2  # AV penetration of the flow traffic, agents aside (flow)
 
     def __post_init__(self):
         name = "TrafficConfig"
+        if self.demand not in DEMANDS:
+            raise ConfigError(
+                f"{name}.demand: expected one of {', '.join(DEMANDS)}, got {self.demand!r}"
+            )
+        check_number(f"{name}.flow_veh_h_lane", self.flow_veh_h_lane, positive=True)
+        if self.flow_veh_h_lane > MAX_FLOW_VEH_H_LANE:
+            raise ConfigError(
+                f"{name}.flow_veh_h_lane: expected at most {MAX_FLOW_VEH_H_LANE:g} veh/h per lane "
+                f"(a motorway lane's capacity), got {self.flow_veh_h_lane:g}"
+            )
+        check_number(f"{name}.ramp_flow_veh_h", self.ramp_flow_veh_h, nonneg=True)
+        if self.ramp_flow_veh_h > MAX_FLOW_VEH_H_LANE:
+            raise ConfigError(
+                f"{name}.ramp_flow_veh_h: expected at most {MAX_FLOW_VEH_H_LANE:g} veh/h, got "
+                f"{self.ramp_flow_veh_h:g}"
+            )
+        check_number(f"{name}.av_share", self.av_share, nonneg=True)
+        if self.av_share > 1:
+            raise ConfigError(f"{name}.av_share: expected a share in [0, 1], got {self.av_share:g}")
         if not self.platoon or set(self.platoon) - {"A", "H"}:
             raise ConfigError(
                 f"{name}.platoon: expected a string of 'A' (AV) and 'H' (HV), got {self.platoon!r}"

@@ -62,7 +62,7 @@ from symco_sumo.reward import compute_rewards, visibility
 from symco_sumo.scenarios import draw_network, network_source, resolve
 from symco_sumo.sim.control import ACTION_NAMES, N_ACTIONS, check_action
 from symco_sumo.sim.network import analyze_network
-from symco_sumo.snapshot import AV, Snapshot
+from symco_sumo.snapshot import Snapshot
 
 RENDER_MODES = ("rgb_array", "human")
 
@@ -383,12 +383,13 @@ class MergeParallelEnv(ParallelEnv):
     def backend(self):
         if self._backend is None:
             from symco_sumo.sim.backend import SumoBackend
-            from symco_sumo.sim.traffic import VTYPES_PATH
+            from symco_sumo.sim.traffic import DEMAND_PATH, VTYPES_PATH
 
             cfg = self.config
             self._backend = SumoBackend(
                 self.network,
                 vtypes=VTYPES_PATH,
+                more_vtypes=(DEMAND_PATH,) if cfg.traffic.demand == "flow" else (),
                 step_length_s=cfg.step_length_s,
                 backend=cfg.backend,
                 gui=cfg.gui,
@@ -424,7 +425,12 @@ class MergeParallelEnv(ParallelEnv):
             self._backend.use_network(self.network, self.source.routes_path)
         rng = np.random.default_rng(seed)
         specs = spawn(
-            self.network, cfg.traffic, mission=cfg.mission, randomness=randomness, rng=rng
+            self.network,
+            cfg.traffic,
+            mission=cfg.mission,
+            randomness=randomness,
+            rng=rng,
+            horizon_s=self.episode_s,
         )
         routes = write_routes(specs, self._tmp / "episode.rou.xml")
         fcd = None
@@ -444,11 +450,12 @@ class MergeParallelEnv(ParallelEnv):
         self._episode += 1
         self.seed_used = seed
         snap = self._wait_for_agents(specs)
-        # agents are named after their SUMO vehicle ids; every AV (and an autonomous
-        # mission vehicle) is controlled through meta-actions
+        # agents are named after their SUMO vehicle ids; each agent (the platoon's AVs, or
+        # in demand mode the AVs nearest the meeting point, and an autonomous mission
+        # vehicle) is controlled through meta-actions; other AVs drive as SUMO drives them
         self.agents = [a for a in self.possible_agents if a in snap.ids]
         for row, vid in enumerate(snap.ids):
-            if snap.role[row] == AV or vid in self.agents:
+            if vid in self.agents:
                 self.backend.take_control(vid, float(snap.speed[row]))
         self.snapshot = snap
         self.step_count = 0

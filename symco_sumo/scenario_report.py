@@ -120,6 +120,7 @@ def choices(env) -> dict:
         "ramp_side": info.ramp_side,
         "lefthand": info.lefthand,
         "platoon_lanes": {e: info.platoon_lane_index[e] for e in info.main_route},
+        "merge_edge": info.merge_edge,
         "head_to_merge_m": t.head_to_merge_m,
         "mission_slot": t.mission_slot,
         "mission_reaches_merge_s": round(t_merge, 2),
@@ -140,10 +141,16 @@ def placement_check(config: EnvConfig, seed: int = 0) -> dict:
 
     from symco_sumo.environment import MergeParallelEnv
     from symco_sumo.fcd import read_fcd
+    from symco_sumo.sim.traffic import merge_times_s
 
     t = config.traffic
     kind = t.platoon[t.mission_slot]
-    slot = f"{'av' if kind == 'A' else 'hv'}_{t.platoon[: t.mission_slot].count(kind)}"
+    # demand mode has no platoon: the mission vehicle meets a point, at its planned time
+    slot = (
+        f"{'av' if kind == 'A' else 'hv'}_{t.platoon[: t.mission_slot].count(kind)}"
+        if t.demand == "platoon"
+        else None
+    )
     still = dataclasses.replace(t, spacing_std_m=0.0, speed_std_mps=0.0, mission_position_std_m=0.0)
     with tempfile.TemporaryDirectory(prefix="symco-check-") as tmp:
         env = MergeParallelEnv(
@@ -170,7 +177,8 @@ def placement_check(config: EnvConfig, seed: int = 0) -> dict:
     def when(vid):
         return round(float(at_merge[vid]), 1) if vid in at_merge else None
 
-    mission_t, slot_t = when("mission"), when(slot)
+    mission_t = when("mission")
+    slot_t = when(slot) if slot else round(merge_times_s(info, t, config.mission)[0], 1)
     out = {
         "seed": seed,
         "slot": slot,
@@ -230,6 +238,9 @@ def scenario_report(
         "episodes": episodes,
         "first_seed": seed,
         "traffic": {
+            "demand": config.traffic.demand,
+            "flow_veh_h_lane": config.traffic.flow_veh_h_lane,
+            "av_share": config.traffic.av_share,
             "platoon": config.traffic.platoon,
             "mission_slot": config.traffic.mission_slot,
             "mission_offset_m": config.traffic.mission_offset_m,
@@ -259,8 +270,8 @@ def report_markdown(report: dict) -> str:
         "",
         f"{report['episodes']} episodes per probe (seeds {report['first_seed']}–"
         f"{report['first_seed'] + report['episodes'] - 1}), {report['mission'].upper()} mission, "
-        f"{report['randomness']} randomness; platoon `{report['traffic']['platoon']}`, mission slot "
-        f"{report['traffic']['mission_slot']}, offset {report['traffic']['mission_offset_m']:g} m"
+        f"{report['randomness']} randomness; "
+        + _traffic_text(report["traffic"])
         + (
             "; every probe's AVs drive through the safety shield (`--shield`)."
             if report.get("shield")
@@ -271,9 +282,12 @@ def report_markdown(report: dict) -> str:
         "",
         f"- network: `{g['net']}`, reference line {g['length_m']} m, {g['main_lanes']} main lane(s)",
         "- main road: "
-        + ", ".join(
-            f"`{e['edge']}` ({e['lanes']} lanes, {e['length_m']} m, {e['speed_limit_mps']} m/s)"
-            for e in g["main_road"]
+        + _around_merge(
+            [
+                f"`{e['edge']}` ({e['lanes']} lanes, {e['length_m']} m, {e['speed_limit_mps']} m/s)"
+                for e in g["main_road"]
+            ],
+            [e["edge"] for e in g["main_road"]].index(g["merge_edge"]),
         ),
         "- on-ramps found (in road order): "
         + ", ".join(
@@ -311,6 +325,12 @@ def report_markdown(report: dict) -> str:
             ]
         ),
     ]
+    if any(row["merged_pct"] + row["merge_failed_pct"] > 100.0 + 1e-9 for row in report["probes"]):
+        lines += [
+            "",
+            "merged % and merge failed % overlap: an episode where the mission vehicle merged and "
+            "then crashed within 3 s counts as merged and as a failed merge (symco_sumo.metrics).",
+        ]
     if (
         report["probes"]
         and "placement_check" in report
@@ -328,14 +348,48 @@ def report_markdown(report: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
+#: a long road's edges are listed around the merge edge only, this many on each side
+_AROUND = 4
+
+
+def _around_merge(items: list[str], k: int) -> str:
+    """``items`` joined; of a long list only those within :data:`_AROUND` of ``k``."""
+    if len(items) <= 2 * _AROUND + 3:
+        return ", ".join(items)
+    lo, hi = max(0, k - _AROUND), min(len(items), k + _AROUND + 1)
+    return (
+        ("… " if lo else "")
+        + ", ".join(items[lo:hi])
+        + (" …" if hi < len(items) else "")
+        + f" ({len(items)} edges; those around the merge edge shown)"
+    )
+
+
+def _traffic_text(t: dict) -> str:
+    if t.get("demand", "platoon") == "flow":
+        return (
+            f"demand mode: {t['flow_veh_h_lane']:g} veh/h on each main lane, AV share "
+            f"{t['av_share']:g}, the agents the AVs nearest the meeting point"
+        )
+    return (
+        f"platoon `{t['platoon']}`, mission slot {t['mission_slot']}, offset "
+        f"{t['mission_offset_m']:g} m"
+    )
+
+
 def _choices_markdown(report: dict) -> list[str]:
     if "choices" not in report:  # a report written before it had them
         return []
     c, k = report["choices"], report["placement_check"]
-    lanes = ", ".join(f"`{e}` {i}" for e, i in c["platoon_lanes"].items())
+    edges = list(c["platoon_lanes"])
+    lanes = _around_merge(
+        [f"`{e}` {i}" for e, i in c["platoon_lanes"].items()],
+        edges.index(c.get("merge_edge", edges[0])) if c.get("merge_edge") in edges else 0,
+    )
+    slot = f"its slot `{k['slot']}`" if k["slot"] else "its planned meeting time (no platoon)"
     meet = (
-        f"the mission vehicle reaches the merge point at {k['mission_at_merge_s']:g} s, its slot "
-        f"`{k['slot']}` at {k['slot_at_merge_s']:g} s ({k['meeting_gap_s']:+.1f} s)"
+        f"the mission vehicle reaches the merge point at {k['mission_at_merge_s']:g} s, {slot} "
+        f"at {k['slot_at_merge_s']:g} s ({k['meeting_gap_s']:+.1f} s)"
         if k["meeting_gap_s"] is not None
         else f"the mission vehicle at the merge point: {k['mission_at_merge_s']}, its slot "
         f"`{k['slot']}`: {k['slot_at_merge_s']} (s)"

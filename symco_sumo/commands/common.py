@@ -181,6 +181,36 @@ def add_scenario_args(
         help=f"initial platoon speed in m/s (default {_TRAFFIC.platoon_speed_mps:g})",
     )
     g.add_argument(
+        "--demand",
+        choices=("platoon", "flow"),
+        default=None,
+        help="traffic: the paper's platoon on the lane the ramp joins (platoon, the default), "
+        "or human traffic on every main lane and the ramp with AVs among it (flow; "
+        "docs/scenario.md)",
+    )
+    g.add_argument(
+        "--flow",
+        type=positive_float,
+        default=None,
+        metavar="VEH_H",
+        help=f"flow: vehicles per hour on each main lane (default {_TRAFFIC.flow_veh_h_lane:g})",
+    )
+    g.add_argument(
+        "--ramp-flow",
+        type=nonneg_float,
+        default=None,
+        metavar="VEH_H",
+        help=f"flow: vehicles per hour behind the mission vehicle on the ramp (default "
+        f"{_TRAFFIC.ramp_flow_veh_h:g})",
+    )
+    g.add_argument(
+        "--av-share",
+        type=unit_float,
+        default=None,
+        metavar="P",
+        help=f"flow: the share of AVs in the traffic, the agents aside (default {_TRAFFIC.av_share:g})",
+    )
+    g.add_argument(
         "--perception-range-m",
         type=positive_float,
         default=100.0,
@@ -284,7 +314,16 @@ def trained_scenario(args, trained: dict) -> dict:
     out = {}
     if getattr(args, "mission", None) is None:
         out["mission"] = trained["mission"]
-    flags = ("platoon", "mission_slot", "spacing_m", "platoon_speed")
+    flags = (
+        "platoon",
+        "mission_slot",
+        "spacing_m",
+        "platoon_speed",
+        "demand",
+        "flow",
+        "ramp_flow",
+        "av_share",
+    )
     if all(getattr(args, f, None) is None for f in flags):
         out["traffic"] = trained["traffic"]
     return out
@@ -314,6 +353,10 @@ def env_options(args) -> dict:
             ("mission_slot", args.mission_slot),
             ("spacing_m", args.spacing_m),
             ("platoon_speed_mps", args.platoon_speed),
+            ("demand", getattr(args, "demand", None)),
+            ("flow_veh_h_lane", getattr(args, "flow", None)),
+            ("ramp_flow_veh_h", getattr(args, "ramp_flow", None)),
+            ("av_share", getattr(args, "av_share", None)),
         )
         if v is not None
     }

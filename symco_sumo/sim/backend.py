@@ -94,6 +94,7 @@ class SumoBackend:
         info: NetworkInfo,
         *,
         vtypes: Path,
+        more_vtypes: tuple[Path, ...] = (),
         step_length_s: float = 0.1,
         backend: str = "libsumo",
         gui: bool = False,
@@ -108,6 +109,7 @@ class SumoBackend:
             tuple(speed_levels_mps), frozenset(info.dead_end_lanes), hold_s=hold_s
         )
         self.vtypes = Path(vtypes)
+        self.more_vtypes = tuple(Path(p) for p in more_vtypes)  # e.g. the demand mode's drivers
         self.step_length_s = step_length_s
         self.backend = backend
         self.gui = gui
@@ -190,7 +192,7 @@ class SumoBackend:
             "-n",
             str(self.info.net_path),
             "-a",
-            str(self.vtypes),
+            ",".join(str(p) for p in (self.vtypes, *self.more_vtypes)),
             "-r",
             ",".join(route_files),
             "--step-length",

@@ -108,7 +108,7 @@ class VehicleSpec:
     edges: tuple[str, ...]  # route, starting with the departure edge
     depart_pos_m: float  # [m] front bumper position on the departure edge
     depart_lane: int
-    depart_speed_mps: float
+    depart_speed_mps: float  # NaN: the highest SUMO finds safe there ("max")
     depart_s: float = 0.0  # [s] > 0: it enters at its road's start then
 
 
@@ -273,9 +273,18 @@ def spawn(
     mission: str,
     randomness: float,
     rng: np.random.Generator,
+    horizon_s: float | None = None,
 ) -> list[VehicleSpec]:
     """Draw one episode's vehicles, placed backwards from the merge point (module
-    docstring); a vehicle whose place lies before its road's start enters there later."""
+    docstring); a vehicle whose place lies before its road's start enters there later.
+    ``horizon_s``: the episode's length (demand mode draws later entries until then;
+    default: what the network needs, :func:`episode_seconds`)."""
+    if traffic.demand == "flow":
+        if horizon_s is None:
+            horizon_s = episode_seconds(info, traffic, mission, 1.0)
+        return spawn_flow(
+            info, traffic, mission=mission, randomness=randomness, rng=rng, horizon_s=horizon_s
+        )
     main = info.main_route
     r = randomness
     lanes = info.platoon_lane_index
@@ -318,8 +327,24 @@ def spawn(
     # equal speeds both arrive together (by time where speed limits cap the speeds:
     # mission_distance_m); plus its head start and its own clipped-Gaussian jitter.
     assert slot_centre is not None  # TrafficConfig keeps mission_slot inside the platoon
-    vtype = "mission_AV" if mission == "av" else "mission_HV"
     slot_vtype = "AV" if traffic.platoon[traffic.mission_slot] == "A" else "HV"
+    specs.append(_mission(info, traffic, mission, slot_centre, slot_vtype, r, rng))
+    return specs
+
+
+def _mission(
+    info: NetworkInfo,
+    traffic: TrafficConfig,
+    mission: str,
+    slot_centre: float,
+    slot_vtype: str,
+    r: float,
+    rng: np.random.Generator,
+) -> VehicleSpec:
+    """The mission vehicle, placed to meet a platoon vehicle whose centre starts
+    ``slot_centre`` along the main road at the merge point (two draws: position, speed)."""
+    main = info.main_route
+    vtype = "mission_AV" if mission == "av" else "mission_HV"
     gap_to_merge = mission_distance_m(info, traffic, slot_centre, slot_vtype, vtype)
     ramp = info.ramp_route
     starts = info.ramp_start_m
@@ -344,7 +369,145 @@ def spawn(
     )
     edges += tuple(main[main.index(info.merge_edge) :])
     speed = min(speed, departure_cap_mps(info, vtype, edges[0], lane))
-    specs.append(VehicleSpec(MISSION_ID, vtype, edges, pos, lane, speed, depart))
+    return VehicleSpec(MISSION_ID, vtype, edges, pos, lane, speed, depart)
+
+
+# ---------------------------------------------------------------------- demand mode
+DEMAND_PATH = data_dirs().routes / "demand.add.xml"
+#: [m] the shortest centre-to-centre spacing of two drawn vehicles at t = 0: a body (5 m),
+#: the longest minGap (2.5 m) and half a second at the platoon speed's order (12.5 m)
+_MIN_SPACING_M = 20.0
+#: [s] later entries are drawn until this long after the episode's end
+_HORIZON_PAD_S = 5.0
+
+
+@functools.lru_cache(maxsize=4)
+def driver_types(path: Path = DEMAND_PATH) -> tuple[tuple[str, ...], tuple[float, ...]]:
+    """(vType ids, probabilities) of the ``HV_mix`` vTypeDistribution in ``path``."""
+    import xml.etree.ElementTree as ET
+
+    dist = next(
+        (d for d in ET.parse(path).getroot().iter("vTypeDistribution") if d.get("id") == "HV_mix"),
+        None,
+    )
+    if dist is None:
+        raise ScenarioError(f"{path}: no vTypeDistribution with id 'HV_mix'")
+    members = [(v.get("id", ""), float(v.get("probability", "1"))) for v in dist.iter("vType")]
+    total = sum(p for _, p in members)
+    return tuple(m for m, _ in members), tuple(p / total for _, p in members)
+
+
+@dataclass
+class _Drawn:
+    """One vehicle of demand mode's draw, before it is named and placed."""
+
+    j: int  # lanes away from the platoon's lane (away from the ramp)
+    x: float | None  # [m] its centre along the main road at t = 0; None: it enters later
+    depart: float  # [s]
+    av: bool
+    name: str | None = None
+
+
+def _lane_on(info: NetworkInfo, eid: str, j: int) -> int | None:
+    """The lane ``j`` lanes away from the platoon's lane (away from the ramp) on ``eid``,
+    or None where that edge has no such lane for cars."""
+    step = 1 if info.ramp_side == "right" else -1
+    lane = info.platoon_lane_index[eid] + j * step
+    lanes = info.lane_speeds_mps[eid]
+    if not 0 <= lane < len(lanes) or f"{eid}_{lane}" in info.dead_end_lanes:
+        return None
+    return lane
+
+
+def spawn_flow(
+    info: NetworkInfo,
+    traffic: TrafficConfig,
+    *,
+    mission: str,
+    randomness: float,
+    rng: np.random.Generator,
+    horizon_s: float,
+) -> list[VehicleSpec]:
+    """Demand mode: a stream on every main lane at ``flow_veh_h_lane`` (spacings a shifted
+    exponential, at least :data:`_MIN_SPACING_M`), filled at t = 0 from as far back as can
+    reach the merge point within ``horizon_s`` to just past it, and entering at the road's
+    start after; each vehicle an AV with probability ``av_share``, else an HV of a driver
+    type drawn from ``HV_mix``. The agents ``av_0 ..`` (front to back) are the ``n_avs``
+    AVs on the platoon's lane nearest the meeting point, where the mission's slot would be
+    in platoon mode (HVs there are made AVs if the draw left too few; on a road too short
+    to hold them at t = 0, the next vehicles to enter that lane). The mission vehicle
+    meets that point; HVs follow it up the ramp at ``ramp_flow_veh_h``."""
+    r = randomness
+    main = info.main_route
+    v = traffic.platoon_speed_mps
+    merge_at = info.main_start_m[info.merge_edge]
+    meet = merge_at - traffic.head_to_merge_m - traffic.mission_slot * traffic.spacing_m
+    types, probs = driver_types()
+    horizon = horizon_s + _HORIZON_PAD_S
+    mean = v * 3600.0 / traffic.flow_veh_h_lane  # [m] mean centre-to-centre spacing
+    x_lo, x_hi = max(0.0, merge_at - v * horizon), merge_at + _MIN_SPACING_M
+    drawn: list[_Drawn] = []
+    for j in range(info.main_lane_count):
+        x = x_hi - rng.uniform(0.0, mean)
+        while x >= x_lo:
+            drawn.append(_Drawn(j, x, 0.0, bool(rng.random() < traffic.av_share)))
+            x -= _MIN_SPACING_M + rng.exponential(max(mean - _MIN_SPACING_M, 1e-6))
+        if x_lo == 0.0 and _lane_on(info, main[0], j) is not None:  # later entries
+            t = rng.exponential(3600.0 / traffic.flow_veh_h_lane)
+            while t < horizon:
+                drawn.append(_Drawn(j, None, t, bool(rng.random() < traffic.av_share)))
+                t += rng.exponential(3600.0 / traffic.flow_veh_h_lane)
+    # the agents: the n_avs AVs at t = 0 on the platoon's lane nearest the meeting point
+    on_lane = sorted(
+        (d for d in drawn if d.j == 0 and d.x is not None), key=lambda d: abs(d.x - meet)
+    )
+    n = traffic.n_avs
+    agents = [d for d in on_lane if d.av][:n]
+    later = sorted((d for d in drawn if d.j == 0 and d.x is None), key=lambda d: d.depart)
+    for d in on_lane + later:  # too few AVs there: the nearest HVs (then the next to enter)
+        if len(agents) >= n:
+            break
+        if not d.av or d.x is None:
+            d.av = True
+            if d not in agents:
+                agents.append(d)
+    for k, d in enumerate(sorted(agents, key=lambda d: (d.depart, -(d.x or 0.0)))):
+        d.name = f"av_{k}"
+    specs: list[VehicleSpec] = []
+    counts = {"hv": 0, "bg": 0}
+    for d in sorted(drawn, key=lambda d: (d.depart, -(d.x or 0.0))):
+        if d.av:
+            vtype, vtypes = "AV", VTYPES_PATH
+            if d.name is None:
+                d.name = f"bg_av_{counts['bg']}"
+                counts["bg"] += 1
+        else:
+            vtype, vtypes = types[int(rng.choice(len(types), p=probs))], DEMAND_PATH
+            d.name = f"hv_{counts['hv']}"
+            counts["hv"] += 1
+        speed = max(1.0, v + _clipped(rng, traffic.speed_std_mps * r, traffic.clip_sigmas))
+        front = 0.0 if d.x is None else d.x + _HALF_BODY_M
+        edges, pos, _ = _locate(info, main, info.main_start_m, front, info.platoon_lane_index.get)
+        lane = _lane_on(info, edges[0], d.j)
+        if lane is None:  # this edge has no such lane: the vehicle is not drawn
+            continue
+        speed = min(speed, departure_cap_mps(info, vtype, edges[0], lane, vtypes))
+        specs.append(VehicleSpec(d.name, vtype, edges, pos, lane, speed, d.depart))
+    slot_centre = meet
+    specs.append(_mission(info, traffic, mission, slot_centre, "HV", r, rng))
+    # HVs following the mission vehicle up the ramp
+    ramp = info.ramp_route
+    ramp_route = tuple(ramp) + tuple(main[main.index(info.merge_edge) :])
+    if traffic.ramp_flow_veh_h > 0:
+        t = specs[-1].depart_s + rng.exponential(3600.0 / traffic.ramp_flow_veh_h) + 2.0
+        k = 0
+        while t < horizon:
+            vtype = types[int(rng.choice(len(types), p=probs))]
+            lane = info.ramp_lane_index.get(ramp[0], 0)
+            # SUMO's safe speed there ("max"): a ramp's first metres may end at a junction
+            specs.append(VehicleSpec(f"ramp_hv_{k}", vtype, ramp_route, 0.0, lane, math.nan, t))
+            k += 1
+            t += rng.exponential(3600.0 / traffic.ramp_flow_veh_h)
     return specs
 
 
@@ -352,6 +515,11 @@ def spawn(
 def _attr(text: str) -> str:
     """An XML attribute value, quoted (the same few ids and routes every episode)."""
     return quoteattr(text)
+
+
+def _speed(v: float) -> str:
+    """A departure speed as the route file writes it; NaN: SUMO's safe speed ("max")."""
+    return "max" if math.isnan(v) else f"{v:.3f}"
 
 
 def write_routes(specs: list[VehicleSpec], path: Path) -> Path:
@@ -364,7 +532,7 @@ def write_routes(specs: list[VehicleSpec], path: Path) -> Path:
         lines.append(
             f'    <vehicle id={_attr(v.vid)} type={_attr(v.vtype)} depart="{v.depart_s:.2f}" '
             f'departPos="{v.depart_pos_m:.3f}" departLane="{v.depart_lane}" '
-            f'departSpeed="{v.depart_speed_mps:.3f}"{checks}>'
+            f'departSpeed="{_speed(v.depart_speed_mps)}"{checks}>'
         )
         lines.append(f"        <route edges={_attr(' '.join(v.edges))}/>")
         lines.append("    </vehicle>")

@@ -14,6 +14,12 @@ SMOKE = {
     "bench_agents.py": ["--iters-cpu", "2", "--skip-paper", "--networks", "conv3d"],
     "bench_breakdown.py": ["--episodes", "1"],
     "bench_env.py": ["--episodes", "1", "--rounds", "1"],
+    "bench_import.py": [
+        "--episodes",
+        "1",
+        "--net",
+        str(ROOT / "networks" / "real" / "de_bad_hersfeld_a4" / "de_bad_hersfeld_a4.net.xml"),
+    ],
     "bench_learner.py": ["--iters", "2", "--variants", "baseline"],
     "bench_observe.py": ["--reps", "2"],
     "bench_replay.py": ["--sizes", "100", "--repeats", "2"],

@@ -1,0 +1,41 @@
+"""The result scripts run at a tiny size and write their tables (smoke tests)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _run(*args):
+    return subprocess.run(
+        [sys.executable, *map(str, args)], capture_output=True, text=True, cwd=ROOT, timeout=600
+    )
+
+
+def test_real_roads_writes_a_row_per_network_and_mode(tmp_path):
+    out = tmp_path / "real_roads"
+    r = _run(
+        ROOT / "scripts" / "real_roads.py", "--episodes", 1, "--out", out,
+        "de_bad_hersfeld_a4", "au_fremantle_stirling_hwy",
+    )  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    df = pd.read_csv(tmp_path / "real_roads.csv")
+    assert df["status"].tolist() == ["as it comes", "as it comes", "refused"]
+    assert df["traffic_mode"].fillna("").tolist() == ["platoon", "flow", ""]
+    assert (out / "de_bad_hersfeld_a4_flow.md").is_file()
+    assert "| de_bad_hersfeld_a4" in (tmp_path / "real_roads.md").read_text()
+
+
+def test_demand_premise_writes_its_grid(tmp_path):
+    r = _run(
+        ROOT / "scripts" / "demand_premise.py", "--episodes", 1, "--networks", "merge_paper",
+        "--out", tmp_path,
+    )  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    df = pd.read_csv(tmp_path / "premise.csv")
+    assert len(df) == 9 and set(df["av_share"]) == {0.0, 0.2, 0.5}
