@@ -629,11 +629,13 @@ class MergeParallelEnv(ParallelEnv):
         self.fcd_paths.append(final)
         return final
 
-    def render(self):
-        """``rgb_array``: the top view that ``symco render`` draws — the road around the
-        guide AV (the nearest AV behind the mission vehicle) above its VelocityMap — as an
-        ``(H, W, 3)`` uint8 array. ``human``: sumo-gui shows the simulation (nothing is
-        returned). None without a render mode or before :meth:`reset`."""
+    def render(self, agent: str | None = None):
+        """``rgb_array``: the road around ``agent`` (default: the guide AV, the nearest AV
+        behind the mission vehicle) above its VelocityMap, as an ``(H, W, 3)`` uint8 array
+        drawn in a few milliseconds (:meth:`symco_sumo.render.EpisodeRenderer.quick_frame`;
+        ``symco render`` draws the labelled version). ``human``: sumo-gui shows the
+        simulation (nothing is returned). None without a render mode or before
+        :meth:`reset`."""
         if self.render_mode != "rgb_array" or self.snapshot is None:
             return None
         from symco_sumo.observe import VelocityMapConfig, VelocityMapRasterizer
@@ -647,13 +649,16 @@ class MergeParallelEnv(ParallelEnv):
                 self.network, VelocityMapRasterizer(vm, self.network.road)
             )
         agents = [a for a in self.possible_agents if a in snap.ids]
-        if not agents:
-            return self._renderer.animation_frame(snap, "", None, self.step_count, "")
-        agent = guide_agent(snap, agents)
+        if agent is None:
+            if not agents:
+                return self._renderer.quick_frame(snap, "", None)
+            agent = guide_agent(snap, agents)
+        if agent not in snap.ids:  # it left the network: the road where it was
+            return self._renderer.quick_frame(snap, agent, None)
         row = snap.index(agent)
         mask = visibility(snap, [row], self.config.perception_range_m, self.config.v2v)[0]
         frame = self._renderer.raster.render(snap, row, mask)
-        return self._renderer.animation_frame(snap, agent, frame, self.step_count, "")
+        return self._renderer.quick_frame(snap, agent, frame)
 
     def close(self):
         """Close SUMO and remove temporary files; safe to call twice."""
@@ -752,8 +757,8 @@ class MergeGymEnv(gym.Env):
         return dict(zip(others, self.others(snap, rows, levels), strict=True))
 
     def render(self):
-        """See :meth:`MergeParallelEnv.render`."""
-        return self.parallel.render()
+        """See :meth:`MergeParallelEnv.render`: the view of this env's own agent."""
+        return self.parallel.render(agent=self.agent)
 
     def close(self):
         self.parallel.close()

@@ -49,6 +49,12 @@ MAP_COLOURS = np.array(
     ]
 )
 DEFAULT_STEPS = (0, 4, 8, 12)
+# the quick rgb_array frame (EpisodeRenderer.quick_frame): pixels per metre along s and d,
+# the VelocityMap strip's height, and the role colours as RGB
+QUICK_PX_PER_M_S = 3.0
+QUICK_PX_PER_M_D = 6.0
+QUICK_MAP_HEIGHT_PX = 96
+QUICK_ROLE_COLOURS = {HV: (31, 119, 180), AV: (44, 160, 44), MISSION: (255, 127, 14)}
 COMPOSITE_MIN_BRIGHTNESS = 0.5  # of a vehicle pixel in the animation's composite map
 
 
@@ -134,6 +140,7 @@ class EpisodeRenderer:
         self.s_lim = (road.s_min, road.s_max)
         self._fig = None
         self._window: tuple[float, float, float, float] | None = None
+        self._quick: list | None = None
 
     # ------------------------------------------------------------- frame geometry
     def frame_extent(self, snap: Snapshot, row: int) -> tuple[float, float, float, float]:
@@ -338,6 +345,89 @@ class EpisodeRenderer:
         bottom.tick_params(labelsize=7)
         fig.canvas.draw()
         return np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
+
+    # ------------------------------------------------------------- quick frame
+    def quick_frame(self, snap: Snapshot, agent: str, frame: np.ndarray | None) -> np.ndarray:
+        """The top view and the agent's VelocityMap as one RGB uint8 array, drawn with
+        numpy alone (no text): what ``render_mode="rgb_array"`` returns, in a few
+        milliseconds (``scripts/bench_render.py``) where :meth:`animation_frame` takes
+        matplotlib's second. Road grey (ramps beige), HV blue, AV green, mission orange,
+        the agent outlined in black; the frame's window dashed green; below it the
+        VelocityMap composite (:func:`composite`), aligned along s."""
+        row = snap.index(agent) if agent in snap.ids else None
+        if row is not None:
+            s0, s1, d0, d1 = self._window = self.frame_extent(snap, row)
+        elif self._window is not None:
+            s0, s1, d0, d1 = self._window
+        else:
+            s0, s1 = self.s_lim[0], self.s_lim[0] + self.cfg.length_m
+            d0 = d1 = 0.0
+        pad = 0.25 * (s1 - s0)
+        lo = max(self.s_lim[0] - 5.0, s0 - pad)
+        hi = lo + (s1 - s0) + 2 * pad
+        dl, dh = self.d_lim
+        width = int(round((hi - lo) * QUICK_PX_PER_M_S))
+        height = max(1, int(round((dh - dl) * QUICK_PX_PER_M_D)))
+        top = np.full((height, width, 3), 255, np.uint8)
+
+        def col(s):
+            return np.clip(((np.asarray(s) - lo) * QUICK_PX_PER_M_S).astype(int), 0, width - 1)
+
+        def rowpx(d):  # d grows upwards: row 0 is the top
+            return np.clip(((dh - np.asarray(d)) * QUICK_PX_PER_M_D).astype(int), 0, height - 1)
+
+        ys = np.arange(height)
+        for strip, colour in self._quick_lanes:
+            keep = (strip[0] >= lo - 2.0) & (strip[0] <= hi + 2.0)
+            if not keep.any():
+                continue
+            s, d, half = strip[0][keep], strip[1][keep], strip[2][keep]
+            r0, r1 = rowpx(d + half), rowpx(d - half)
+            inside = (ys[None, :] >= r0[:, None]) & (ys[None, :] <= r1[:, None])
+            k, y = np.nonzero(inside)
+            c = col(s)[k]
+            for dx in range(int(np.ceil(QUICK_PX_PER_M_S)) + 1):  # 1 m samples, no gaps
+                top[y, np.minimum(c + dx, width - 1)] = colour
+        merge = int(col(self.network.merge_s))
+        top[::4, merge] = (140, 140, 140)
+        for i in np.flatnonzero((snap.s >= lo - 10.0) & (snap.s <= hi + 10.0)):
+            half_l, half_w = 0.5 * float(snap.length[i]), 0.5 * float(snap.width[i])
+            c0, c1 = col(snap.s[i] - half_l), col(snap.s[i] + half_l)
+            r0, r1 = rowpx(snap.d[i] + half_w), rowpx(snap.d[i] - half_w)
+            if snap.ids[i] == agent or snap.collided[i]:
+                top[max(r0 - 1, 0) : r1 + 2, max(c0 - 1, 0) : c1 + 2] = 0
+            top[r0 : r1 + 1, c0 : c1 + 1] = QUICK_ROLE_COLOURS[int(snap.role[i])]
+        if row is not None:  # the frame's window, dashed
+            c0, c1, r0, r1 = int(col(s0)), int(col(s1)), int(rowpx(d1)), int(rowpx(d0))
+            top[r0, c0:c1:3] = top[r1, c0:c1:3] = (44, 160, 44)
+            top[r0:r1:3, c0] = top[r0:r1:3, c1] = (44, 160, 44)
+        if frame is None or row is None:
+            bottom = np.zeros((QUICK_MAP_HEIGHT_PX, width, 3), np.uint8)
+        else:
+            rgb = composite(frame, speed_channel=self.cfg.speed_channel)  # (s, d, 3)
+            image = (np.transpose(rgb, (1, 0, 2))[::-1] * 255).astype(np.uint8)  # (d up, s, 3)
+            c0, c1 = int(col(s0)), int(col(s1))
+            xs = np.linspace(0, image.shape[1] - 1, max(c1 - c0, 1)).astype(int)
+            ys_map = np.linspace(0, image.shape[0] - 1, QUICK_MAP_HEIGHT_PX).astype(int)
+            bottom = np.zeros((QUICK_MAP_HEIGHT_PX, width, 3), np.uint8)
+            bottom[:, c0 : c0 + len(xs)] = image[ys_map][:, xs]
+        return np.concatenate([top, np.full((2, width, 3), 255, np.uint8), bottom])
+
+    @property
+    def _quick_lanes(self) -> list[tuple[np.ndarray, tuple[int, int, int]]]:
+        """Per lane: (s, d, half width) samples and its colour, computed once."""
+        if self._quick is None:
+            out = []
+            for lane, _ in self.lanes:
+                s, d = np.asarray(lane.s, float), np.asarray(lane.d, float)
+                if s.size < 2:
+                    continue
+                half = np.full(s.size, 0.5 * lane.width_m)
+                out.append(
+                    (np.stack([s, d, half]), (217, 217, 217) if lane.is_main else (232, 224, 204))
+                )
+            self._quick = out
+        return self._quick
 
     def close(self) -> None:
         if self._fig is not None:

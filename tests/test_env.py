@@ -386,3 +386,19 @@ def _crash(seed: int) -> tuple[int, list[str]]:
 def test_env_reports_each_agents_collision():
     _, collided = _crash(7)
     assert 0 < len(collided) < 4  # some AVs were in the crash, some were not
+
+
+def test_the_gymnasium_view_renders_its_own_agent():
+    """The Gymnasium env's frame follows its agent (av_2 here), not the guide AV, and is
+    the quick numpy frame (a uint8 RGB array)."""
+    from symco_sumo.environment import MergeGymEnv
+
+    env = MergeGymEnv(agent="av_2", render_mode="rgb_array", observation="kinematics")
+    try:
+        env.reset(seed=0)
+        frame = env.render()
+        renderer, snap = env.parallel._renderer, env.parallel.snapshot
+        assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
+        assert renderer._window == renderer.frame_extent(snap, snap.index("av_2"))
+    finally:
+        env.close()

@@ -20,6 +20,7 @@ SMOKE = {
         "--net",
         str(ROOT / "networks" / "real" / "de_bad_hersfeld_a4" / "de_bad_hersfeld_a4.net.xml"),
     ],
+    "bench_render.py": ["--frames", "2"],
     "bench_learner.py": ["--iters", "2", "--variants", "baseline"],
     "bench_observe.py": ["--reps", "2"],
     "bench_replay.py": ["--sizes", "100", "--repeats", "2"],
