@@ -47,6 +47,7 @@ import os
 import shutil
 import tempfile
 from pathlib import Path
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -284,7 +285,9 @@ class MergeParallelEnv(ParallelEnv):
         if render_mode == "human":  # sumo-gui draws the simulation itself (traci)
             options.update(backend="traci", gui=True)
         self.render_mode = render_mode
-        self._renderer = None
+        self._renderer: Any = (
+            None  # a symco_sumo.render.EpisodeRenderer, made on the first render()
+        )
         self.config = make_config(config, **options)
         cfg = self.config
         if cfg.networks:
@@ -644,21 +647,22 @@ class MergeParallelEnv(ParallelEnv):
         snap = self.snapshot
         if self._renderer is None:
             obs = self.config.observation
-            vm = obs if obs.kind == "velocity_map" else VelocityMapConfig.cpu()
+            vm = obs if isinstance(obs, VelocityMapConfig) else VelocityMapConfig.cpu()
             self._renderer = EpisodeRenderer(
                 self.network, VelocityMapRasterizer(vm, self.network.road)
             )
+        renderer: EpisodeRenderer = self._renderer
         agents = [a for a in self.possible_agents if a in snap.ids]
         if agent is None:
             if not agents:
-                return self._renderer.quick_frame(snap, "", None)
+                return renderer.quick_frame(snap, "", None)
             agent = guide_agent(snap, agents)
         if agent not in snap.ids:  # it left the network: the road where it was
-            return self._renderer.quick_frame(snap, agent, None)
+            return renderer.quick_frame(snap, agent, None)
         row = snap.index(agent)
         mask = visibility(snap, [row], self.config.perception_range_m, self.config.v2v)[0]
-        frame = self._renderer.raster.render(snap, row, mask)
-        return self._renderer.quick_frame(snap, agent, frame)
+        frame = renderer.raster.render(snap, row, mask)
+        return renderer.quick_frame(snap, agent, frame)
 
     def close(self):
         """Close SUMO and remove temporary files; safe to call twice."""
