@@ -33,6 +33,7 @@ def main(argv=None) -> int:
     import pandas as pd
 
     from symco_sumo.environment import make_config
+    from symco_sumo.files import git_commit
     from symco_sumo.markdown import table
     from symco_sumo.scenario_report import competitiveness
 
@@ -71,7 +72,8 @@ def main(argv=None) -> int:
     text = [
         "# Demand mode: density, AV share and the premise",
         "",
-        f"`python scripts/demand_premise.py --episodes {args.episodes}`: the premise probes in "
+        f"`python scripts/demand_premise.py --episodes {args.episodes}` at commit {git_commit()}: "
+        "the premise probes in "
         f"demand mode, {args.episodes} episodes each (seeds 0..{args.episodes - 1}), HV mission, "
         "low randomness, 300 veh/h behind the mission vehicle on the ramp; *cooperation "
         "needed*: idle AVs and every single yielding AV fail >= 80 % of the merges.",

@@ -71,6 +71,7 @@ def _row(
 def main(argv=None) -> int:
     from symco_sumo.environment import make_config
     from symco_sumo.errors import ScenarioError
+    from symco_sumo.files import git_commit
     from symco_sumo.markdown import table
     from symco_sumo.scenario_report import report_markdown, scenario_report
     from symco_sumo.sim.importer import import_scenario
@@ -120,7 +121,7 @@ def main(argv=None) -> int:
     lines = [
         "# Real roads: the published networks as they come",
         "",
-        f"`python scripts/real_roads.py --episodes {args.episodes}`; sources, commits and licences: "
+        f"`python scripts/real_roads.py --episodes {args.episodes}` at commit {git_commit()}; sources, commits and licences: "
         "`networks/real/SOURCES.md`; each network's full `symco inspect` report: "
         "`docs/results/real_roads/<name>_<mode>.md`. Each network in the platoon mode (the "
         "default traffic) and in demand mode (`--demand flow`: 1200 veh/h on each main lane, "
