@@ -192,3 +192,50 @@ def test_an_osm_extract_without_a_motorway_is_refused(tmp_path):
     r = _symco("import", osm, "--out", tmp_path / "t")
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
     assert "town.osm" in r.stderr and not (tmp_path / "t").exists()
+
+
+def _osm(path: Path) -> Path:
+    """A hand-written OSM extract: a 2-lane motorway (120 km/h) running east for 1.2 km,
+    and a motorway_link that joins it from the south-west 500 m along (no acceleration
+    lane drawn: netconvert's --ramps.guess adds it)."""
+    lat0, lon0, m = 52.0, 13.0, 1.0 / 111_320.0  # degrees per metre (lat; lon at cos 52 deg)
+    lon_m = m / 0.6157
+
+    def node(i, x, y):
+        return f'<node id="{i}" lat="{lat0 + y * m:.7f}" lon="{lon0 + x * lon_m:.7f}"/>'
+
+    nodes = [node(1, 0, 0), node(2, 500, 0), node(3, 1200, 0), node(4, 100, -60), node(5, 350, -20)]
+    ways = [
+        '<way id="10"><nd ref="1"/><nd ref="2"/><nd ref="3"/><tag k="highway" v="motorway"/>'
+        '<tag k="oneway" v="yes"/><tag k="lanes" v="2"/><tag k="maxspeed" v="120"/></way>',
+        '<way id="11"><nd ref="4"/><nd ref="5"/><nd ref="2"/><tag k="highway" v="motorway_link"/>'
+        '<tag k="oneway" v="yes"/><tag k="lanes" v="1"/><tag k="maxspeed" v="80"/></way>',
+    ]
+    path.write_text('<?xml version="1.0"?><osm version="0.6">' + "".join(nodes + ways) + "</osm>")
+    return path
+
+
+def test_an_osm_motorway_is_imported_and_plays(make_env, tmp_path):
+    out = tmp_path / "osm_road"
+    r = _symco("import", _osm(tmp_path / "road.osm"), "--out", out)
+    assert r.returncode == 0, r.stderr
+    info = analyze_network(out / "road.net.xml", ramp_edge=None)
+    assert info.ramp_kind == ACCEL and info.merge_lane_length_m > 50  # guessed by netconvert
+    toml = (out / "scenario.toml").read_text()
+    assert "--ramps.guess" in toml and str(tmp_path) not in toml  # no machine path
+    env = make_env(net_path=out / "scenario.toml", episode_s=6.0)
+    env.reset(seed=0)
+    while env.agents:
+        env.step({a: 1 for a in env.agents})
+
+
+def test_inspect_says_why_nothing_merges():
+    """An episode that ends right after the mission vehicle reaches the merge point: no
+    probe merges, and the report says who reached the merge point and when it ended."""
+    from symco_sumo.environment import make_config
+    from symco_sumo.scenario_report import report_markdown, scenario_report
+
+    report = scenario_report(make_config(episode_s=4.0), episodes=1, progress=False)
+    md = report_markdown(report)
+    assert "Nothing merges: the mission vehicle reached the merge point at" in md
+    assert "the episode ended at 4.1 s (the time limit)" in md
