@@ -73,6 +73,7 @@ def start_ray(address: str):
     if not ray.is_initialized():
         if address == "local":
             os.environ.setdefault("RAY_worker_niceness", "0")  # the raylet reads it at start
+            _watch_local_ray()  # before ray.init: a kill during its start is covered too
         ray.init(
             address=None if address == "local" else address,
             include_dashboard=False,
@@ -80,6 +81,64 @@ def start_ray(address: str):
             log_to_driver=False,
         )
     return ray
+
+
+# A local Ray's own processes (gcs_server, raylet, its agents and workers) outlive a driver
+# killed with SIGKILL: the raylet's agents (ray::DashboardAgent, ray::RuntimeEnvAgent) are
+# not fate-shared with it. This watchdog, a child of the driver, keeps a list of the
+# driver's descendants (from /proc) while it lives and kills what is left of them once it
+# is gone; after a normal exit Ray has stopped them and it finds nothing to kill.
+_WATCHDOG = """
+import os, signal, sys, time
+signal.signal(signal.SIGINT, signal.SIG_IGN)  # a Ctrl-C is the driver's to handle
+driver, me, seen = int(sys.argv[1]), os.getpid(), {}
+
+def started(pid):  # the start time in /proc/PID/stat: a reused pid has another
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[19]
+    except OSError:
+        return None
+
+def children(pid):
+    try:
+        with open(f"/proc/{pid}/task/{pid}/children") as f:
+            return [int(c) for c in f.read().split()]
+    except OSError:
+        return []
+
+while os.getppid() == driver:
+    todo = children(driver)
+    while todo:
+        pid = todo.pop()
+        if pid != me and pid not in seen:
+            seen[pid] = started(pid)
+        todo += children(pid)
+    time.sleep(1.0)
+for pid, start in seen.items():
+    if start is not None and started(pid) == start:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except OSError:
+            pass
+"""
+
+
+def _watch_local_ray() -> None:
+    """Start the watchdog of :data:`_WATCHDOG` (Linux: it reads /proc)."""
+    import subprocess
+    import sys
+
+    if not os.path.exists(f"/proc/{os.getpid()}/task"):
+        return
+
+    subprocess.Popen(
+        [sys.executable, "-c", _WATCHDOG, str(os.getpid())],
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        close_fds=True,
+    )
 
 
 class WorkerPool:

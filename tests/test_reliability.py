@@ -13,6 +13,7 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import shutil
 import signal
 import stat
 import subprocess
@@ -944,3 +945,57 @@ def test_fcd_cut_by_a_full_disk_is_one_line_and_no_file(tmp_path):
     assert r.returncode == 2, r.stderr[-2000:]
     assert "cut short" in r.stderr and len(r.stderr.strip().splitlines()) == 1
     assert not list((out / "fcd").glob("episode_*")) and not (out / "episodes.csv").exists()
+
+
+@pytest.mark.skipif(not Path("/proc/self/task").exists(), reason="reads the Linux process table")
+def test_kill_9_with_a_local_ray_leaves_no_orphan(tmp_path):
+    """kill -9 of `symco experiment --ray local`: Ray's processes (its agents among them,
+    which Ray does not take down) are gone 10 s later, checked in the process table."""
+    import tempfile
+
+    pytest.importorskip("ray")
+    out = tmp_path / "exp"
+    # a short TMPDIR: Ray's socket paths under it must stay within AF_UNIX's 107 bytes
+    scratch = Path(tempfile.mkdtemp(prefix="r", dir="/tmp"))
+    proc = start(
+        "experiment", "settings", "--budget", "tiny", "--episodes", 500, "--seeds", "1",
+        "--settings", "HV+E", "--randomness-levels", "low", "--ray", "local", "--out", out,
+        "--quiet",
+        scratch=scratch, log=tmp_path / "first",
+    )  # fmt: skip
+    deadline = time.monotonic() + 120
+    ray_names = ("raylet", "gcs_server", "ray::")
+    while time.monotonic() < deadline:
+        family = _descendants(proc.pid)
+        agents = [p for p in family if any(n in _cmdline(p) for n in ray_names)]
+        if any("ray::run_trial" in _cmdline(p) for p in agents):  # a trial runs on Ray
+            break
+        time.sleep(0.5)
+    else:
+        pytest.fail("no local Ray started")
+    time.sleep(2.0)  # the watchdog's first look at the family
+    family = _descendants(proc.pid)
+    proc.kill()
+    proc.wait()
+    deadline = time.monotonic() + 10
+    while any(_alive(p) for p in family) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    left = [(p, _cmdline(p)) for p in family if _alive(p)]
+    shutil.rmtree(scratch, ignore_errors=True)
+    assert not left
+
+
+def _descendants(pid: int) -> list[int]:
+    out, todo = [], [pid]
+    while todo:
+        kids = _children(todo.pop())
+        out += kids
+        todo += kids
+    return out
+
+
+def _cmdline(pid: int) -> str:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode()
+    except OSError:
+        return ""
