@@ -584,11 +584,13 @@ def test_sigterm_during_an_experiment_checkpoints_every_trial(tmp_path, workers)
     assert scratch_dirs(scratch) == []
 
 
-# slow (out of the default run): SIGTERM to `symco render` is intermittently lost (the
-# render goes on and exits 0, or a resent signal prints "Exception ignored"); open, see
-# the hardening issue's note. Run it with `-m slow`.
+# slow (out of the default run): a lost SIGTERM was found and fixed (a KeyboardInterrupt
+# in a __del__, re-delivered from inside the unraisable hook, was taken there and dropped
+# again: 1 of 20 signals at a random moment before, 0 of 60 after), but this test still
+# failed once in 44 runs after the fix, cause not found. Run it with `-m slow`.
 @pytest.mark.slow
 def test_sigterm_during_render_discards_its_pictures(tmp_path):
+    """One SIGTERM stops `symco render` (exit 130, one line) and leaves no picture."""
     out, scratch = tmp_path / "out", tmp_path / "scratch"
     proc = start(
         "render",
@@ -603,13 +605,7 @@ def test_sigterm_during_render_discards_its_pictures(tmp_path):
     wait_until(
         proc, lambda: len(list(out.glob("velocity_map_*.png"))) >= 2, "the first channel PNGs"
     )
-    # a signal is resent while the render runs: one was seen lost (the render then went on
-    # to exit 0); what is checked is that a render stopped by SIGTERM leaves nothing
-    for _ in range(60):
-        proc.send_signal(signal.SIGTERM)
-        with contextlib.suppress(subprocess.TimeoutExpired):
-            proc.wait(timeout=0.5)
-            break
+    proc.send_signal(signal.SIGTERM)
     assert proc.wait(timeout=60) == 130
     assert (tmp_path / "run.err").read_text().strip() == "symco render: interrupted"
     assert list(out.iterdir()) == []

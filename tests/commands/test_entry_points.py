@@ -54,16 +54,18 @@ def test_an_interrupt_python_could_not_raise_is_delivered_again():
     """A SIGTERM handled inside a weakref callback would be printed and dropped ("Exception
     ignored in ...") and the command go on: the CLI's unraisable hook delivers it to the
     main thread again, silently; other unraisable errors go to the previous hook."""
+    import time
     import types
 
     from symco_sumo.commands import _unraisable
 
     seen = []
     hook = _unraisable(seen.append)
+    # the hook itself returns (a KeyboardInterrupt raised inside it would be dropped too);
+    # the interrupt arrives at the main thread a moment later
+    hook(types.SimpleNamespace(exc_type=KeyboardInterrupt))
     with pytest.raises(KeyboardInterrupt):
-        hook(types.SimpleNamespace(exc_type=KeyboardInterrupt))
-        for _ in range(10**7):  # the interrupt arrives at the main thread's next check
-            pass
+        time.sleep(5)
     other = types.SimpleNamespace(exc_type=ValueError)
     hook(other)
     assert seen == [other]
