@@ -39,7 +39,8 @@ def test_the_set_records_its_sources():
     assert {s["name"] for s in SOURCES} == names and len(names) >= 6
     for s in SOURCES:
         assert len(s["commit"]) == 40 and s["repo"].count("/") == 1 and s["licence"], s
-        assert _net(s["name"]).is_file()
+        head = _net(s["name"]).read_text(encoding="utf-8", errors="replace")[:4000]
+        assert 'value="/' not in head, s["name"]  # no machine's absolute path in the header
     assert len({s["country"] for s in SOURCES}) >= 3
     assert {s["lefthand"] for s in SOURCES} == {True, False}
 

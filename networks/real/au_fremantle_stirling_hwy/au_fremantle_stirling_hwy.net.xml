@@ -4,7 +4,7 @@
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <osm-files value="/tmp/nets/input.osm"/>
+        <osm-files value="tests/src/fremantle_placement/input.osm"/>
     </input>
 
     <output>

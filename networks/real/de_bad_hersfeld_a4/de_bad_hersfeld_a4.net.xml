@@ -4,7 +4,7 @@
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <sumo-net-file value="/tmp/nets/osm_edited.net.xml.gz"/>
+        <sumo-net-file value="BadHersfeld/osm/osm_edited.net.xml.gz"/>
     </input>
 
     <output>
