@@ -308,6 +308,7 @@ class MergeParallelEnv(ParallelEnv):
             _check_speeds(cfg, info)
             _check_episode(cfg, info)
         self._observers: dict[int, Observer] = {}
+        self._episode_lengths: dict[int, float] = {}
         n_avs = cfg.traffic.n_avs
         self.possible_agents = [f"av_{i}" for i in range(n_avs)] + (
             ["mission"] if cfg.mission == "av" else []
@@ -339,10 +340,12 @@ class MergeParallelEnv(ParallelEnv):
         self.network = self._infos[k]
         self.network_name = self.network_names[k]
         cfg = self.config
-        #: [s] this network's episode length (EnvConfig.episode_s, or what it needs)
-        self.episode_s = cfg.episode_s or episode_seconds(
-            self.network, cfg.traffic, cfg.mission, cfg.policy_period_s
-        )
+        if k not in self._episode_lengths:  # [s] EnvConfig.episode_s, or what it needs
+            self._episode_lengths[k] = cfg.episode_s or episode_seconds(
+                self.network, cfg.traffic, cfg.mission, cfg.policy_period_s
+            )
+        #: [s] this network's episode length
+        self.episode_s = self._episode_lengths[k]
         self.max_policy_steps = cfg.policy_steps(self.episode_s)
         if k not in self._observers:
             observer = make_observer(self.config.observation, self.network.road)

@@ -148,6 +148,23 @@ class EpisodeRenderer:
         s0, d0 = self.raster.frame_origin_m(float(snap.s[row]), float(snap.d[row]))
         return s0, s0 + self.cfg.length_m, d0, d0 + self.cfg.width_m
 
+    def _view(
+        self, snap: Snapshot, row: int | None
+    ) -> tuple[tuple[float, float, float, float], tuple[float, float]]:
+        """The agent's frame (s0, s1, d0, d1) and the s range a top view shows around it
+        (a quarter of the frame's length on either side); where the agent has left, where
+        it was last."""
+        if row is not None:
+            s0, s1, d0, d1 = self._window = self.frame_extent(snap, row)
+        elif self._window is not None:  # the agent left: keep looking where it was
+            s0, s1, d0, d1 = self._window
+        else:
+            s0, s1 = self.s_lim[0], self.s_lim[0] + self.cfg.length_m
+            d0 = d1 = 0.0
+        pad = 0.25 * (s1 - s0)
+        lo = max(self.s_lim[0] - 5.0, s0 - pad)
+        return (s0, s1, d0, d1), (lo, lo + (s1 - s0) + 2 * pad)
+
     # ------------------------------------------------------------- channel PNG
     def channels_png(
         self, frame: np.ndarray, snap: Snapshot, row: int, title: str, path: Path
@@ -215,18 +232,7 @@ class EpisodeRenderer:
         top.clear()
         bottom.clear()
         row = snap.index(agent) if agent in snap.ids else None
-
-        # window: the agent's frame with some road on either side
-        if row is not None:
-            s0, s1, d0, d1 = self._window = self.frame_extent(snap, row)
-        elif self._window is not None:  # the agent left: keep looking where it was
-            s0, s1, d0, d1 = self._window
-        else:
-            s0, s1 = self.s_lim[0], self.s_lim[0] + self.cfg.length_m
-            d0 = d1 = 0.0
-        pad = 0.25 * (s1 - s0)
-        lo = max(self.s_lim[0] - 5.0, s0 - pad)
-        hi = lo + (s1 - s0) + 2 * pad
+        (s0, s1, d0, d1), (lo, hi) = self._view(snap, row)
 
         for lane, poly in self.lanes:
             if len(poly):
@@ -355,16 +361,7 @@ class EpisodeRenderer:
         the agent outlined in black; the frame's window dashed green; below it the
         VelocityMap composite (:func:`composite`), aligned along s."""
         row = snap.index(agent) if agent in snap.ids else None
-        if row is not None:
-            s0, s1, d0, d1 = self._window = self.frame_extent(snap, row)
-        elif self._window is not None:
-            s0, s1, d0, d1 = self._window
-        else:
-            s0, s1 = self.s_lim[0], self.s_lim[0] + self.cfg.length_m
-            d0 = d1 = 0.0
-        pad = 0.25 * (s1 - s0)
-        lo = max(self.s_lim[0] - 5.0, s0 - pad)
-        hi = lo + (s1 - s0) + 2 * pad
+        (s0, s1, d0, d1), (lo, hi) = self._view(snap, row)
         dl, dh = self.d_lim
         width = int(round((hi - lo) * QUICK_PX_PER_M_S))
         height = max(1, int(round((dh - dl) * QUICK_PX_PER_M_D)))

@@ -586,7 +586,8 @@ def test_sigterm_during_an_experiment_checkpoints_every_trial(tmp_path, workers)
 
 # slow (out of the default run): a lost SIGTERM was found and fixed (a KeyboardInterrupt
 # in a __del__, re-delivered from inside the unraisable hook, was taken there and dropped
-# again: 1 of 20 signals at a random moment before, 0 of 60 after), but this test still
+# again: 1 of 20 signals at a random moment before, 0 of 60 after, as measured by
+# `python scripts/probe_render_sigterm.py`), but this test still
 # failed once in 44 runs after the fix, cause not found. Run it with `-m slow`.
 @pytest.mark.slow
 def test_sigterm_during_render_discards_its_pictures(tmp_path):
@@ -883,6 +884,19 @@ def test_ctrl_c_to_the_process_group_with_workers_checkpoints(tmp_path, referenc
     assert state["status"] == "interrupted" and state["episode"] == log_rows(run / "train_log.csv")
 
 
+def _symco_limited(args, scratch: Path, limit, timeout: float) -> subprocess.CompletedProcess:
+    """`symco ARGS` in a subprocess that calls ``limit`` (a resource limit) before it runs."""
+    return subprocess.run(
+        [sys.executable, "-m", "symco_sumo.commands", *map(str, args)],
+        cwd=ROOT,
+        env=_env(scratch),
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        preexec_fn=limit,
+    )
+
+
 def test_a_full_disk_is_one_line_and_keeps_the_previous_checkpoint(tmp_path, reference):
     """A file-size limit (as a full disk) hit while writing a checkpoint: exit 2 with one
     line naming the file, no temporary file left, the previous checkpoint intact."""
@@ -897,15 +911,7 @@ def test_a_full_disk_is_one_line_and_keeps_the_previous_checkpoint(tmp_path, ref
         )  # ep 2: 1.9 MB, ep 30: 3.0 MB
 
     args = (*train, "--episodes", 60, "--checkpoint-every", 2, "--out", run)
-    r = subprocess.run(
-        [sys.executable, "-m", "symco_sumo.commands", *map(str, args)],
-        cwd=ROOT,
-        env=_env(scratch),
-        capture_output=True,
-        text=True,
-        timeout=600,
-        preexec_fn=limit,
-    )
+    r = _symco_limited(args, scratch, limit, timeout=600)
     assert r.returncode == 2, r.stderr[-2000:]
     assert len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr
     assert "cannot write the file" in r.stderr and "checkpoint.pt" in r.stderr
@@ -929,15 +935,7 @@ def test_fcd_cut_by_a_full_disk_is_one_line_and_no_file(tmp_path):
         resource.setrlimit(resource.RLIMIT_FSIZE, (20_000, 20_000))
 
     args = ("simulate", "--episodes", 2, "--out", out, "--fcd-output", out / "fcd", "--quiet")
-    r = subprocess.run(
-        [sys.executable, "-m", "symco_sumo.commands", *map(str, args)],
-        cwd=ROOT,
-        env=_env(scratch),
-        capture_output=True,
-        text=True,
-        timeout=300,
-        preexec_fn=limit,
-    )
+    r = _symco_limited(args, scratch, limit, timeout=300)
     assert r.returncode == 2, r.stderr[-2000:]
     assert "cut short" in r.stderr and len(r.stderr.strip().splitlines()) == 1
     assert not list((out / "fcd").glob("episode_*")) and not (out / "episodes.csv").exists()

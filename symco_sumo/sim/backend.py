@@ -39,8 +39,9 @@ from typing import Any
 import numpy as np
 
 from symco_sumo.errors import SimulationError
-from symco_sumo.sim.control import Controller, check_action
-from symco_sumo.sim.network import NetworkInfo
+from symco_sumo.sim.control import AV_SPEED_MODE, YIELDING_SPEED_MODE, Controller, check_action
+from symco_sumo.sim.network import ZIPPER, NetworkInfo
+from symco_sumo.sim.traffic import MISSION_ID
 from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
 
 _ACTIVE_LIBSUMO: list = []  # the one live libsumo backend of this process, if any
@@ -322,12 +323,8 @@ class SumoBackend:
         the speed level nearest ``speed_mps``; the current snapshot's control columns
         (``speed_level``, ``target_speed_mps``, ``can_change_left`` / ``_right``,
         ``speed_level_top``) are updated to say so."""
-        from symco_sumo.sim.control import AV_SPEED_MODE, YIELDING_SPEED_MODE
-        from symco_sumo.sim.network import YIELD, ZIPPER
-        from symco_sumo.sim.traffic import MISSION_ID
-
         ctl = self.controller
-        gives_way = vid == MISSION_ID and self.info.ramp_kind in (YIELD, ZIPPER)
+        gives_way = vid == MISSION_ID and self.info.ramp_kind == ZIPPER
         ctl.take_control(
             self.conn, vid, speed_mps, YIELDING_SPEED_MODE if gives_way else AV_SPEED_MODE
         )

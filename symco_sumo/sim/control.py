@@ -34,9 +34,9 @@ N_ACTIONS = 5
 # SUMO TraCI speed mode bits: 1 regard safe speed, 2 max accel, 4 max decel,
 # 8 right of way at junctions, 16 brake hard for red lights. 6 = accel limits only.
 AV_SPEED_MODE = 6
-# An autonomous mission vehicle on a ramp that meets a main lane at a junction (a yield or
-# zipper ramp) keeps bit 8: it gives way there as a human driver would, instead of driving
-# into the traffic with the right of way (its actions still set its speed).
+# An autonomous mission vehicle on a ramp that meets a main lane at a zipper junction keeps
+# bit 8: it takes its turn there as a human driver would, instead of driving into the
+# traffic with the right of way (its actions still set its speed).
 YIELDING_SPEED_MODE = AV_SPEED_MODE | 8
 # Lane-change mode 0: no strategic / cooperative / speed-gain / keep-right changes of
 # SUMO's own, and TraCI requests carried out without respecting others' safe gaps.

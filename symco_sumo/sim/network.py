@@ -169,8 +169,6 @@ class NetworkInfo:
     frame: FrenetFrame
     road: RoadGeometry
     main_lane_count: int
-    main_start_offsets_m: dict  # main-route edge id -> distance of its start along the route
-    through_lane_index: dict  # main-route edge id -> index of its rightmost through lane
     on_ramps: tuple[OnRamp, ...] = ()  # every on-ramp of the main road, upstream first
     # edge id -> speed limit of each lane [m/s] (main route and ramp chain)
     lane_speeds_mps: dict = field(default_factory=dict)
@@ -196,8 +194,6 @@ class NetworkInfo:
     ahead_speed_mps: dict = field(default_factory=dict)
     # edge id -> length [m] of the lane driven on it (platoon lane; mission lane on the ramp)
     lane_length_m: dict = field(default_factory=dict)
-    # edge id -> length [m] (main route and ramp chain); set by analyze_network
-    _edge_len: dict = field(init=False, repr=False, compare=False)
 
     @property
     def ramp_edge(self) -> str:
@@ -215,9 +211,6 @@ class NetworkInfo:
     @property
     def merge_end_s(self) -> float:
         return self.road.merge_end_s
-
-    def route_length(self, edges) -> float:
-        return sum(self._edge_len[e] for e in edges)
 
     def summary(self) -> dict:
         return {
@@ -642,12 +635,10 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
     # 5. the reference line: rightmost through lane of each main-route edge
     pts: list[tuple[float, float]] = []
     offsets: dict[str, float] = {}
-    edge_len = {}
     through = []
     platoon = []  # the lane the ramp joins: the rightmost through lane, or the leftmost
     for k, eid in enumerate(route):
         e = edges[eid]
-        edge_len[eid] = e.getLength()
         lanes = [ln for ln in e.getLanes() if ln.getID() not in dead_ends and ln.allows(_PASSENGER)]
         if not lanes:
             raise ScenarioError(
@@ -787,8 +778,6 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
         main_lane_count=len(
             [ln for ln in edges[route[merge_idx - 1]].getLanes() if ln.allows(_PASSENGER)]
         ),
-        main_start_offsets_m=offsets,
-        through_lane_index={eid: lane.getIndex() for eid, lane in zip(route, through, strict=True)},
         on_ramps=tuple(on_ramps),
         lane_speeds_mps={
             eid: tuple(ln.getSpeed() for ln in edges[eid].getLanes())
@@ -807,7 +796,6 @@ def analyze_network(net_path, main_route=None, ramp_edge: str | None = None) -> 
         lane_length_m={eid: lane.getLength() for eid, lane in platoon_lanes.items()}
         | {eid: lane.getLength() for eid, lane in ramp_lanes_used[:-1]},
     )
-    object.__setattr__(info, "_edge_len", edge_len | {e: edges[e].getLength() for e in ramp_chain})
     return info
 
 

@@ -162,6 +162,27 @@ def _main_segments(info: NetworkInfo, centre_m: float) -> list[tuple[str, float]
     return out
 
 
+def _travel_mps(
+    info: NetworkInfo, vtype: str, eid: str, lane: int, nominal: float, vtypes: Path
+) -> float:
+    """The speed ``vtype`` drives along lane ``lane`` of ``eid``: ``nominal``, capped by the
+    lane's limit and the vType's maxSpeed."""
+    return min(nominal, departure_cap_mps(info, vtype, eid, lane, vtypes, ahead=False))
+
+
+def _slot_legs(
+    info: NetworkInfo, traffic: TrafficConfig, centre_m: float, vtype: str, vtypes: Path
+) -> list[tuple[float, float]]:
+    """(driving metres, capped speed) of each edge a platoon vehicle whose centre starts
+    ``centre_m`` along the main road drives to the merge point at the platoon speed."""
+    lanes = info.platoon_lane_index
+    v_p = traffic.platoon_speed_mps
+    return [
+        (d, _travel_mps(info, vtype, eid, lanes[eid], v_p, vtypes))
+        for eid, d in _main_segments(info, centre_m)
+    ]
+
+
 def slot_time_s(
     info: NetworkInfo,
     traffic: TrafficConfig,
@@ -171,12 +192,7 @@ def slot_time_s(
 ) -> float:
     """[s] how long a platoon vehicle whose centre starts ``centre_m`` along the main road
     takes to reach the merge point at the platoon speed, capped edge by edge."""
-    lanes = info.platoon_lane_index
-    v_p = traffic.platoon_speed_mps
-    return sum(
-        d / min(v_p, departure_cap_mps(info, vtype, eid, lanes[eid], vtypes, ahead=False))
-        for eid, d in _main_segments(info, centre_m)
-    )
+    return sum(d / v for d, v in _slot_legs(info, traffic, centre_m, vtype, vtypes))
 
 
 def mission_distance_m(
@@ -201,19 +217,14 @@ def mission_distance_m(
     goes on at the first ramp edge's speed (the vehicle enters later: :func:`spawn`).
     """
     gap = info.main_start_m[info.merge_edge] - slot_centre_m
-    lanes = info.platoon_lane_index
     v_p = traffic.platoon_speed_mps
     v_m = traffic.mission_speed_mps
-
-    def travel(vtype: str, eid: str, lane: int, nominal: float) -> float:
-        return min(nominal, departure_cap_mps(info, vtype, eid, lane, vtypes, ahead=False))
-
-    segments = [
-        (d, travel(slot_vtype, eid, lanes[eid], v_p))
-        for eid, d in _main_segments(info, slot_centre_m)
-    ]
+    segments = _slot_legs(info, traffic, slot_centre_m, slot_vtype, vtypes)
     ramp = info.ramp_route
-    speed = {eid: travel(mission_vtype, eid, info.ramp_lane_index.get(eid, 0), v_m) for eid in ramp}
+    speed = {
+        eid: _travel_mps(info, mission_vtype, eid, info.ramp_lane_index.get(eid, 0), v_m, vtypes)
+        for eid in ramp
+    }
     if all(v >= v_p for _, v in segments) and all(v >= v_m for v in speed.values()):
         return gap
     stretch = (

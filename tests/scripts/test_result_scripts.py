@@ -1,4 +1,4 @@
-"""The result scripts run at a tiny size and write their tables (smoke tests)."""
+"""The result and probe scripts run at a tiny size and write what they measure (smoke tests)."""
 
 from __future__ import annotations
 
@@ -39,3 +39,9 @@ def test_demand_premise_writes_its_grid(tmp_path):
     assert r.returncode == 0, r.stderr
     df = pd.read_csv(tmp_path / "premise.csv")
     assert len(df) == 9 and set(df["av_share"]) == {0.0, 0.2, 0.5}
+
+
+def test_the_render_sigterm_probe_counts_its_signals():
+    r = _run(ROOT / "scripts" / "probe_render_sigterm.py", "--runs", 1)
+    assert r.returncode == 0, r.stderr
+    assert "signals sent: " in r.stdout and "not stopping the render: " in r.stdout

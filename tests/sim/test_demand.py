@@ -22,6 +22,7 @@ def two_lanes():
 
 def test_every_main_lane_carries_traffic_and_the_agents_are_fixed(two_lanes):
     info = two_lanes
+    ramp_hvs = 0
     for seed in range(20):
         specs = spawn(info, FLOW, mission="hv", randomness=1.0, rng=np.random.default_rng(seed))
         names = [v.vid for v in specs]
@@ -35,7 +36,8 @@ def test_every_main_lane_carries_traffic_and_the_agents_are_fixed(two_lanes):
         at_zero = [v for v in specs if v.depart_s == 0 and v.vid != "mission"]
         upstream = {v.depart_lane for v in at_zero if v.edges[0] == "main_in"}
         assert upstream == {0, 1}  # both main lanes
-        assert any(v.vid.startswith("ramp_hv_") for v in specs) or seed > 0
+        ramp_hvs += sum(v.vid.startswith("ramp_hv_") for v in specs)
+    assert ramp_hvs > 0  # HVs follow the mission vehicle up the ramp (300 veh/h)
 
 
 def test_av_share_and_driver_types_follow_the_config(two_lanes):

@@ -5,7 +5,6 @@ the platoon or the mission's approach played with later entries."""
 from __future__ import annotations
 
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -193,25 +192,23 @@ def test_short_roads_are_played_with_later_entries(make_env, tmp_path, shape):
     assert abs(crossed["mission"] - crossed[slot_id]) <= 1.0, crossed
 
 
-def test_merge_paper_episodes_are_unchanged():
+def test_merge_paper_episodes_are_unchanged(tmp_path):
     """Placement measured from the merge point leaves the default scenario's route files
     byte for byte as they were (sha256 over 50 seeds x 3 levels x 2 missions, taken
     before the change)."""
     import hashlib
-    import tempfile
 
     info = analyze_network(NETS["merge_paper"])
     h = hashlib.sha256()
-    with tempfile.TemporaryDirectory() as tmp:
-        for mission in ("hv", "av"):
-            for r in (1.0, 2.0, 4.0):
-                for seed in range(50):
-                    specs = spawn(
-                        info,
-                        TrafficConfig(),
-                        mission=mission,
-                        randomness=r,
-                        rng=np.random.default_rng(seed),
-                    )
-                    h.update(write_routes(specs, Path(tmp) / "e.rou.xml").read_bytes())
+    for mission in ("hv", "av"):
+        for r in (1.0, 2.0, 4.0):
+            for seed in range(50):
+                specs = spawn(
+                    info,
+                    TrafficConfig(),
+                    mission=mission,
+                    randomness=r,
+                    rng=np.random.default_rng(seed),
+                )
+                h.update(write_routes(specs, tmp_path / "e.rou.xml").read_bytes())
     assert h.hexdigest() == MERGE_PAPER_ROUTES_SHA256

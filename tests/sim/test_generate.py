@@ -150,7 +150,9 @@ def test_generated_networks_are_analysed_without_overrides(tmp_path, case):
             [spec.main_speed_kmh / 3.6] * len(info.lane_speeds_mps[eid]), abs=0.01
         )
     assert ramp.speed_limit_mps == pytest.approx(spec.ramp_speed_kmh / 3.6, abs=0.01)
-    assert info.route_length(info.ramp_route) == pytest.approx(spec.ramp_length_m, abs=5.0)
+    assert sum(info.lane_length_m[e] for e in info.ramp_route) == pytest.approx(
+        spec.ramp_length_m, abs=5.0
+    )
     # the whole road is found (its reference line): before + acceleration lane + after
     assert info.frame.length == pytest.approx(
         spec.before_m + spec.accel_lane_m + generate.END_JUNCTION_M + spec.after_m, abs=3.0

@@ -40,7 +40,7 @@ def test_the_main_road_is_the_road_that_goes_on(nets, name):
     assert info.ramp_route == ("r1",) and info.merge_edge == "m1"
     assert info.accel_lanes == tuple(f"m1_{i}" for i in range(accel))
     assert info.main_lane_count == main
-    assert info.through_lane_index["m1"] == accel  # the platoon drives on the first main lane
+    assert info.platoon_lane_index["m1"] == accel  # the platoon drives on the first main lane
     assert info.ramp_lane_index == {
         "r1": ramp - 1
     }  # the mission on the ramp lane nearest the main road

@@ -31,7 +31,7 @@ def test_paper_geometry_lengths():
     info = analyze_network(NETS["merge_paper"])
     assert info.merge_s == pytest.approx(221.5, abs=2)  # 100 + 120 m before the merge
     assert info.frame.length == pytest.approx(220 + 110 + 1100, abs=10)
-    ramp = info.route_length(info.ramp_route)
+    ramp = sum(info.lane_length_m[e] for e in info.ramp_route)
     assert 215 < ramp < 225  # 100 m straight + ~120 m curve
 
 

@@ -44,7 +44,7 @@ def test_every_on_ramp_is_listed_in_road_order(two_ramps):
     assert info.summary()["on_ramps"] == "r1 a_ramp"
     # the other ramp's acceleration lane is not a main lane, and no platoon lane
     assert "m2_0" in info.dead_end_lanes and "m2_0" not in info.main_lanes_downstream
-    assert info.through_lane_index["m2"] == 1
+    assert info.platoon_lane_index["m2"] == 1
 
 
 def test_ramp_edge_picks_another_on_ramp(two_ramps):
