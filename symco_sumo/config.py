@@ -240,6 +240,80 @@ class RewardConfig:
 
 
 @dataclass(frozen=True)
+class SafetyConfig:
+    """What the safety metrics measure (symco_sumo.metrics; docs/benchmark.md).
+
+    ``ssm``: the mission vehicle and the ``ssm_humans`` humans that start nearest its
+    meeting point (those the merge concerns first) carry SUMO's SSM device (surrogate
+    safety measures; each one costs about 1.5 % of a policy step, docs/performance.md), which
+    follows each encounter with a vehicle within ``ssm_range_m`` on a conflicting path
+    (same lane ahead or behind, merging, crossing): time-to-collision (TTC: the gap over
+    the closing speed), deceleration rate to avoid a crash (DRAC: the closing speed squared
+    over twice the gap) and post-encroachment time (PET: the time between one vehicle
+    leaving a merge or crossing area and the other entering it). The thresholds are SUMO's
+    defaults: below (TTC, PET) or above (DRAC) them SUMO writes a *conflict*; the metrics
+    report the extremes whatever their value. A brake beyond ``hard_braking_mps2`` (a
+    deceleration, > 0) on any SUMO step counts as one hard-braking event of that vehicle.
+    The humans counted for hard braking and time loss are those that came within
+    ``near_merge_m`` of the merge area (from the merge point to the end of the acceleration
+    lane); the ``hv_*`` SSM metrics are over the equipped humans among them.
+    """
+
+    ssm: bool = True
+    ssm_humans: int = 4
+    ttc_threshold_s: float = 3.0
+    drac_threshold_mps2: float = 3.0
+    pet_threshold_s: float = 2.0
+    ssm_range_m: float = 50.0
+    hard_braking_mps2: float = 4.0
+    near_merge_m: float = 100.0
+
+    def __post_init__(self):
+        if not isinstance(self.ssm, bool):
+            raise ConfigError(f"SafetyConfig.ssm: expected true or false, got {self.ssm!r}")
+        for f in (
+            "ttc_threshold_s",
+            "drac_threshold_mps2",
+            "pet_threshold_s",
+            "ssm_range_m",
+            "hard_braking_mps2",
+        ):
+            check_number(f"SafetyConfig.{f}", getattr(self, f), positive=True)
+        check_number("SafetyConfig.near_merge_m", self.near_merge_m, nonneg=True)
+        check_number("SafetyConfig.ssm_humans", self.ssm_humans, nonneg=True, integer=True)
+
+
+@dataclass(frozen=True)
+class CommsConfig:
+    """How the AVs' V2V messages reach each other (symco_sumo.v2v; docs/observations.md).
+
+    ``share``: each AV (the agents and the traffic's AVs) is connected with this
+    probability, drawn per episode; an AV that is not sees only its own range and shares
+    nothing. ``delay_steps``: what a connected AV receives from another was seen that many
+    policy steps ago (the vehicles it reports drawn where they were then). ``loss``: each
+    message (one sender to one receiver, one policy step) is lost with this probability.
+    The defaults are perfect sharing: every AV's view now, the paper's V2V.
+    """
+
+    share: float = 1.0
+    delay_steps: int = 0
+    loss: float = 0.0
+
+    def __post_init__(self):
+        for f in ("share", "loss"):
+            value = getattr(self, f)
+            check_number(f"CommsConfig.{f}", value, nonneg=True)
+            if value > 1:
+                raise ConfigError(f"CommsConfig.{f}: expected a share in [0, 1], got {value:g}")
+        check_number("CommsConfig.delay_steps", self.delay_steps, nonneg=True, integer=True)
+
+    @property
+    def perfect(self) -> bool:
+        """Every AV connected, nothing late, nothing lost."""
+        return self.share == 1.0 and self.delay_steps == 0 and self.loss == 0.0
+
+
+@dataclass(frozen=True)
 class EnvConfig:
     """One merge environment: scenario, traffic, timing, control, perception, reward."""
 
@@ -266,7 +340,9 @@ class EnvConfig:
     step_length_s: float = 0.1  # [s] SUMO step
     speed_levels_mps: tuple[float, ...] = (15.0, 25.0, 35.0)
     perception_range_m: float = 100.0
-    v2v: bool = True
+    v2v: bool = True  # the AVs share what they see (the paper's V2V-extended view)
+    comms: CommsConfig = field(default_factory=CommsConfig)  # V2V realism: share, delay, loss
+    safety: SafetyConfig = field(default_factory=SafetyConfig)  # SSM, hard braking (metrics)
     # the safety shield (symco_sumo/shield.py): an AV's request that would leave it unable
     # to brake behind its leader (or a lane change, its new follower behind it) is replaced
     # before it reaches SUMO; shield_margin_m [m]: the gap it keeps when matching speeds
@@ -426,6 +502,9 @@ class EnvConfig:
             data["traffic"] = TrafficConfig.from_dict(traffic)
         if isinstance(data.get("reward"), dict):
             data["reward"] = _from_dict(RewardConfig, data["reward"], "reward")
+        for key, kind in (("comms", CommsConfig), ("safety", SafetyConfig)):
+            if isinstance(data.get(key), dict):
+                data[key] = _from_dict(kind, data[key], key)
         if "speed_levels_mps" in data:
             data["speed_levels_mps"] = tuple(data["speed_levels_mps"])
         return cls(**data)

@@ -5,9 +5,10 @@ One policy step (``policy_period_s``, 1 s by default) is:
 1. each agent's meta-action reaches SUMO (``SumoBackend.apply`` ->
    :class:`symco_sumo.sim.control.Controller`);
 2. SUMO runs ``policy_period_s / step_length_s`` steps, stopping at a collision;
-3. one :class:`~symco_sumo.snapshot.Snapshot` is read and handed to the observer
-   (:mod:`symco_sumo.observe`), the reward (:mod:`symco_sumo.reward`) and the metrics
-   (:mod:`symco_sumo.metrics`). Nothing else reads SUMO: speed levels, lane changes and
+3. one :class:`~symco_sumo.snapshot.Snapshot` is read; the V2V channel
+   (:mod:`symco_sumo.v2v`) says what each agent knows of it, and it is handed to the
+   observer (:mod:`symco_sumo.observe`), the reward (:mod:`symco_sumo.reward`) and the
+   metrics (:mod:`symco_sumo.metrics`). Nothing else reads SUMO: speed levels, lane changes and
    odometers travel in the snapshot too.
 
 Agents are the AVs of the platoon (``av_0`` … front to back) and, with
@@ -64,6 +65,7 @@ from symco_sumo.scenarios import draw_network, network_source, resolve
 from symco_sumo.sim.control import ACTION_NAMES, N_ACTIONS, check_action
 from symco_sumo.sim.network import analyze_network
 from symco_sumo.snapshot import Snapshot
+from symco_sumo.v2v import V2VChannel
 
 RENDER_MODES = ("rgb_array", "human")
 
@@ -308,6 +310,7 @@ class MergeParallelEnv(ParallelEnv):
             _check_speeds(cfg, info)
             _check_episode(cfg, info)
         self._observers: dict[int, Observer] = {}
+        self._v2v = V2VChannel(cfg.perception_range_m, cfg.v2v, cfg.comms)
         self._episode_lengths: dict[int, float] = {}
         n_avs = cfg.traffic.n_avs
         self.possible_agents = [f"av_{i}" for i in range(n_avs)] + (
@@ -404,6 +407,7 @@ class MergeParallelEnv(ParallelEnv):
                 reader=cfg.sumo_reader,
                 speed_levels_mps=cfg.speed_levels_mps,
                 hold_s=cfg.policy_period_s,
+                safety=cfg.safety,
             )
         return self._backend
 
@@ -438,7 +442,8 @@ class MergeParallelEnv(ParallelEnv):
             rng=rng,
             horizon_s=self.episode_s,
         )
-        routes = write_routes(specs, self._tmp / "episode.rou.xml")
+        ssm_ids = self._ssm_ids(specs)
+        routes = write_routes(specs, self._tmp / "episode.rou.xml", ssm_ids)
         fcd = None
         if cfg.fcd_dir is not None:
             Path(cfg.fcd_dir).mkdir(parents=True, exist_ok=True)
@@ -451,7 +456,7 @@ class MergeParallelEnv(ParallelEnv):
         # episode ends
         previous, previous_done = self._fcd_part, self._episode_ended
         self._fcd_part, self._episode_ended = fcd, False
-        self.backend.reset(sumo_seed(seed), routes, fcd)
+        self.backend.reset(sumo_seed(seed), routes, fcd, ssm_ids)
         self._finish_fcd(previous, previous_done)  # the load closed the previous episode's file
         self._episode += 1
         self.seed_used = seed
@@ -466,12 +471,18 @@ class MergeParallelEnv(ParallelEnv):
         self.snapshot = snap
         self.step_count = 0
         self.shield_replaced = 0  # requests the safety shield replaced this episode
-        self.metrics = EpisodeMetrics(start_time_s=snap.time_s)
+        self.metrics = EpisodeMetrics(
+            start_time_s=snap.time_s,
+            merge_s=self.network.merge_s,
+            merge_end_s=self.network.merge_end_s,
+            policy_period_s=cfg.policy_period_s,
+            safety=cfg.safety,
+        )
         self.metrics.update(snap)
         self.last_metrics = None
         rows = [snap.index(a) for a in self.agents]
-        masks = visibility(snap, rows, cfg.perception_range_m, cfg.v2v)
-        obs = self.observer.reset(snap, rows, masks)
+        self._v2v.reset(seed)
+        obs = self._observe(snap, rows, reset=True)[1]
         observations = {a: obs[r] for a, r in zip(self.agents, rows, strict=True)}
         allowed = self._masks(snap, rows)
         infos = {
@@ -479,6 +490,17 @@ class MergeParallelEnv(ParallelEnv):
             for a, m in zip(self.agents, allowed, strict=True)
         }
         return observations, infos
+
+    def _ssm_ids(self, specs) -> tuple[str, ...]:
+        """Who carries SUMO's SSM device this episode: the mission vehicle and the
+        ``safety.ssm_humans`` humans that start nearest its meeting point (SafetyConfig)."""
+        from symco_sumo.sim.traffic import MISSION_ID, humans_nearest_meeting
+
+        safety = self.config.safety
+        if not safety.ssm:
+            return ()
+        near = humans_nearest_meeting(specs, self.network, self.config.traffic, safety.ssm_humans)
+        return (MISSION_ID, *near)
 
     def _wait_for_agents(self, specs) -> Snapshot:
         """The first snapshot with every agent's vehicle on the road: where a road is too
@@ -502,6 +524,19 @@ class MergeParallelEnv(ParallelEnv):
             self.backend.advance(1)
             snap = self.backend.snapshot()
         return snap
+
+    def _observe(self, snap: Snapshot, rows: list[int], reset: bool = False):
+        """``(masks, observations by row)``: who each agent knows of and what it observes,
+        through the V2V channel (symco_sumo.v2v); ``reset``: the episode's first."""
+        masks, perceived = self._v2v.views(snap, rows)
+        if perceived is None:  # every agent's view drawn from the snapshot itself
+            call = self.observer.reset if reset else self.observer.observe
+            return masks, call(snap, rows, masks)
+        obs: dict[int, np.ndarray] = {}
+        for k, row in enumerate(rows):  # reported vehicles where their messages put them
+            call = self.observer.reset if reset and k == 0 else self.observer.observe
+            obs |= call(perceived[k], [row], masks[k : k + 1])
+        return masks, obs
 
     def _masks(self, snap: Snapshot, rows: list[int]) -> np.ndarray:
         """int8 ``(len(rows), N_ACTIONS)``: the rows' action masks (module docstring)."""
@@ -560,9 +595,10 @@ class MergeParallelEnv(ParallelEnv):
 
         live = [a for a in self.agents if a in snap.ids]
         rows = [snap.index(a) for a in live]
-        masks = visibility(snap, rows, cfg.perception_range_m, cfg.v2v)
+        masks, obs_rows = (
+            self._observe(snap, rows) if rows else (np.zeros((0, len(snap)), bool), {})
+        )
         terms = compute_rewards(snap, rows, masks, cfg.reward)
-        obs_rows = self.observer.observe(snap, rows, masks) if rows else {}
         allowed = self._masks(snap, rows)
 
         observations, rewards, terminations, truncations, infos = {}, {}, {}, {}, {}

@@ -121,11 +121,19 @@ _SUMMARY = (
     ("mean_speed_av_mps", "AV speed m/s", False),
     ("mean_speed_hv_mps", "HV speed m/s", False),
     ("mean_speed_mission_mps", "mission speed m/s", False),
+    ("mission_min_ttc_s", "mission min TTC s", False),
+    ("hv_min_ttc_s", "HV min TTC s", False),
+    ("hv_max_drac_mps2", "HV max DRAC m/s²", False),
+    ("ttc_conflicts", "TTC conflicts", False),
+    ("hv_hard_brakes", "HV hard brakes", False),
+    ("hv_time_loss_s", "HV time loss s", False),
+    ("throughput_vph", "throughput veh/h", False),
 )
 
 
 def summarize(df: pd.DataFrame) -> pd.DataFrame:
-    """Crash %, merge-failed %, distance travelled and speeds, with 95 % CIs."""
+    """Crash %, merge-failed %, distance travelled, speeds and the safety metrics
+    (symco_sumo.metrics), with 95 % CIs; a mean over the episodes that have the value."""
     out = []
     for col, label, pct in _SUMMARY:
         if col not in df:

@@ -93,6 +93,14 @@ class Snapshot:
     speed_limit_mps: (
         np.ndarray
     )  # [m/s] a controlled vehicle's lane speed limit (SUMO's allowed speed); NaN else
+    # Safety, humans and the mission vehicle only (NaN / 0 for AVs), read from SUMO: its SSM
+    # device's extremes over the encounters active now (NaN: none, or the device is off;
+    # symco_sumo.config.SafetyConfig) ...
+    ssm_min_ttc_s: np.ndarray  # [s] time-to-collision
+    ssm_max_drac_mps2: np.ndarray  # [m/s^2] deceleration rate to avoid a crash
+    ssm_min_pet_s: np.ndarray  # [s] post-encroachment time
+    time_loss_s: np.ndarray  # [s] SUMO's time loss since departure (against free flow)
+    hard_brakes: np.ndarray  # int32: its hard-braking onsets this episode, every SUMO step
     mission_merged: bool = False  # the mission vehicle drives on a main lane past merge_s
     mission_present: bool = True  # the mission vehicle is in the simulation
     # the ramp joins the main road at its higher lane indices: merging is a LANE_RIGHT change
@@ -173,6 +181,11 @@ class Snapshot:
             can_change_right=col("can_change_right", False, bool),
             speed_level_top=col("speed_level_top", 2, np.int8),
             speed_limit_mps=col("speed_limit_mps", np.inf),
+            ssm_min_ttc_s=col("ssm_min_ttc_s", np.nan),
+            ssm_max_drac_mps2=col("ssm_max_drac_mps2", np.nan),
+            ssm_min_pet_s=col("ssm_min_pet_s", np.nan),
+            time_loss_s=col("time_loss_s", np.nan),
+            hard_brakes=col("hard_brakes", 0, np.int32),
             mission_merged=bool(columns.pop("mission_merged", False)),
             mission_present=bool(columns.pop("mission_present", True)),
             ramp_left=bool(columns.pop("ramp_left", False)),

@@ -44,6 +44,7 @@ class OneLineParser(argparse.ArgumentParser):
 
 def build_parser() -> argparse.ArgumentParser:
     from symco_sumo.commands import (
+        benchmark,
         ensemble,
         evaluate,
         experiment,
@@ -83,6 +84,7 @@ def build_parser() -> argparse.ArgumentParser:
         ensemble,
         export,
         experiment,
+        benchmark,
     ):
         module.register(sub)
     return parser

@@ -221,6 +221,32 @@ def add_scenario_args(
         "--no-v2v", action="store_true", help="each AV sees only its own perception range"
     )
     g.add_argument(
+        "--v2v-share",
+        type=unit_float,
+        default=None,
+        metavar="P",
+        help="V2V: the share of AVs that are connected, drawn per episode (default 1: all)",
+    )
+    g.add_argument(
+        "--v2v-delay",
+        type=nonneg_int,
+        default=None,
+        metavar="STEPS",
+        help="V2V: messages arrive this many policy steps late (default 0)",
+    )
+    g.add_argument(
+        "--v2v-loss",
+        type=unit_float,
+        default=None,
+        metavar="P",
+        help="V2V: each message is lost with this probability (default 0)",
+    )
+    g.add_argument(
+        "--no-ssm",
+        action="store_true",
+        help="no SUMO SSM device: the TTC, DRAC and PET metrics stay empty (a little faster)",
+    )
+    g.add_argument(
         "--backend",
         choices=BACKENDS,
         default="libsumo",
@@ -331,7 +357,13 @@ def trained_scenario(args, trained: dict) -> dict:
 
 def env_options(args) -> dict:
     """EnvConfig fields from the scenario (and reward) options of a command."""
-    from symco_sumo.config import RewardConfig, TrafficConfig, parse_randomness
+    from symco_sumo.config import (
+        CommsConfig,
+        RewardConfig,
+        SafetyConfig,
+        TrafficConfig,
+        parse_randomness,
+    )
 
     if args.gui and args.backend != "traci":
         raise ConfigError("--gui needs --backend traci")
@@ -375,6 +407,18 @@ def env_options(args) -> dict:
         traffic=TrafficConfig.from_dict(traffic),
         perception_range_m=args.perception_range_m,
         v2v=not args.no_v2v,
+        comms=CommsConfig(
+            **{
+                k: v
+                for k, v in (
+                    ("share", getattr(args, "v2v_share", None)),
+                    ("delay_steps", getattr(args, "v2v_delay", None)),
+                    ("loss", getattr(args, "v2v_loss", None)),
+                )
+                if v is not None
+            }
+        ),
+        safety=SafetyConfig(ssm=not getattr(args, "no_ssm", False)),
         scenario=None if (args.net or networks) else (args.scenario or "merge_paper"),
         net_path=args.net,
         routes_path=args.routes,

@@ -97,8 +97,17 @@ def run_plot(args) -> int:
     from symco_sumo.experiments.tables import write_results
 
     out = Path(args.dir)
+    if (out / "benchmark.json").is_file():  # a `symco benchmark` folder
+        from symco_sumo.benchmark.report import write_report
+
+        for p in write_report(out):
+            print(f"wrote {p}")
+        return 0
     if not (out / "trials").is_dir():
-        raise SymcoError(f"{out}: not an experiment directory (no trials/)")
+        raise SymcoError(
+            f"{out}: not an experiment directory (no trials/) nor a benchmark folder "
+            "(no benchmark.json)"
+        )
     unfinished = unfinished_trials(out)
     if unfinished:
         print(
@@ -287,13 +296,16 @@ def register(sub) -> None:
 
     p = sub.add_parser(
         "plot",
-        help="remake results.csv/md and figures of an experiment directory",
+        help="remake results.csv/md and figures of an experiment directory or a benchmark folder",
         description="Rebuild OUT/results.csv, OUT/results.md, OUT/verdicts.md (H1-H3, when "
         "their groups are there), OUT/cost.csv|md and OUT/figures/*.png|pdf from the trials "
-        "found in DIR (figures whose data is missing are skipped).",
+        "found in DIR (figures whose data is missing are skipped). A `symco benchmark` folder (DIR/"
+        "benchmark.json): its tables, results.md and heat maps, from its episodes.csv.",
     )
     p.add_argument(
-        "dir", metavar="DIR", help="an experiment directory (the --out of `symco experiment`)"
+        "dir",
+        metavar="DIR",
+        help="an experiment directory (the --out of `symco experiment`) or a benchmark folder",
     )
     p.add_argument("--quiet", action="store_true", help="do not print the table")
     p.add_argument(

@@ -38,6 +38,7 @@ from typing import Any
 
 import numpy as np
 
+from symco_sumo.config import SafetyConfig
 from symco_sumo.errors import SimulationError
 from symco_sumo.sim.control import AV_SPEED_MODE, YIELDING_SPEED_MODE, Controller, check_action
 from symco_sumo.sim.network import ZIPPER, NetworkInfo
@@ -104,8 +105,14 @@ class SumoBackend:
         reader: str = "auto",
         speed_levels_mps: tuple[float, ...] = (15.0, 25.0, 35.0),
         hold_s: float = 1.0,
+        safety: SafetyConfig | None = None,
     ):
         self.info = info
+        # SUMO's SSM device (TTC, DRAC, PET) and the hard-braking count; None: neither
+        self.safety = safety
+        self.ssm_file: Path | None = (
+            None  # where the SSM device writes its conflicts (None: nowhere)
+        )
         self.controller = Controller(
             tuple(speed_levels_mps), frozenset(info.dead_end_lanes), hold_s=hold_s
         )
@@ -136,6 +143,8 @@ class SumoBackend:
         self._ctx_range = info.frame.length + 1000.0
         self._last_accel: dict[str, float] = {}  # acceleration at the previous snapshot
         self._last_snapshot: Snapshot | None = None
+        self._braking: set[str] = set()  # vehicles braking beyond the threshold on the last step
+        self._hard_brakes: dict[str, int] = {}  # vehicle id -> hard-braking onsets this episode
 
     def _set_module(self, backend: str) -> None:
         self.backend = backend
@@ -188,6 +197,7 @@ class SumoBackend:
 
     # ------------------------------------------------------------------ lifecycle
     def _args(self, seed: int, routes: Path, fcd_path: Path | None) -> list[str]:
+        """SUMO's command line for one episode."""
         route_files = [str(routes)] + ([str(self.extra_routes)] if self.extra_routes else [])
         args = [
             "-n",
@@ -244,10 +254,38 @@ class SumoBackend:
                     "--output.column-separator",
                     ",",
                 ]
+        if self.safety is not None and self._ssm_ids:
+            args += self._ssm_args()
         return args
 
-    def reset(self, seed: int, routes: Path, fcd_path: Path | None = None) -> None:
-        """Load a fresh episode: the network, ``routes`` and a concrete seed."""
+    def _ssm_args(self) -> list[str]:
+        """SUMO's SSM device (a passive device: the traffic is the same with it or without;
+        the route file equips the vehicles, sim/traffic.write_routes): TTC, DRAC and PET at
+        SUMO's thresholds; its conflict file ``ssm_file`` (None: discarded, the metrics read
+        the device itself)."""
+        cfg = self.safety
+        assert cfg is not None  # only called with safety metrics on
+        return [
+            "--device.ssm.measures",
+            "TTC DRAC PET",
+            "--device.ssm.thresholds",
+            f"{cfg.ttc_threshold_s:g} {cfg.drac_threshold_mps2:g} {cfg.pet_threshold_s:g}",
+            "--device.ssm.range",
+            f"{cfg.ssm_range_m:g}",
+            "--device.ssm.file",
+            str(self.ssm_file) if self.ssm_file is not None else os.devnull,
+        ]
+
+    def reset(
+        self,
+        seed: int,
+        routes: Path,
+        fcd_path: Path | None = None,
+        ssm_ids: tuple[str, ...] = (),
+    ) -> None:
+        """Load a fresh episode: the network, ``routes`` and a concrete seed; ``ssm_ids``:
+        the vehicles of ``routes`` that carry SUMO's SSM device (with ``safety``)."""
+        self._ssm_ids = tuple(ssm_ids) if self.safety is not None and self.safety.ssm else ()
         args = self._args(seed, routes, fcd_path)
         try:
             if self._conn is None:
@@ -266,10 +304,22 @@ class SumoBackend:
         self._vtype.clear()
         if self._anchor is None:
             self._anchor = self._conn.edge.getFromJunction(self.info.merge_edge)
+        if self.safety is not None and self.reader == "subscription":
+            # every vehicle's acceleration on every SUMO step, for the hard-braking count: one
+            # context subscription (anchored on the merge edge, not the junction whose context
+            # the snapshot arms) read once per step, not a socket round trip per vehicle
+            self._conn.edge.subscribeContext(
+                self.info.merge_edge,
+                self._const.CMD_GET_VEHICLE_VARIABLE,
+                self._ctx_range,
+                (self._const.VAR_ACCELERATION,),
+            )
         self._collided.clear()
         self.collisions = []
         self._last_accel = {}
         self._last_snapshot = None
+        self._braking.clear()
+        self._hard_brakes.clear()
         self.controller.reset()
         self.advance(1)  # inserts the t = 0 vehicles
 
@@ -373,6 +423,8 @@ class SumoBackend:
                 sim.step()
             except Exception as exc:  # libsumo / traci fatal errors: no half-run episode
                 raise SimulationError(f"SUMO stopped at t={self._safe_time()} s: {exc}") from None
+            if self.safety is not None:
+                self._count_hard_braking()
             if sim.getCollidingVehiclesNumber():
                 for col in sim.getCollisions():
                     hit.update((col.collider, col.victim))
@@ -381,6 +433,45 @@ class SumoBackend:
                 break
         self._collided |= hit
         return hit
+
+    def _count_hard_braking(self) -> None:
+        """After one SUMO step: count each vehicle's onsets of braking harder than the
+        threshold (a step below ``-hard_braking_mps2`` after a step above it). Read on every
+        SUMO step, not only on policy steps: a brake lasts less than a policy step."""
+        assert self.safety is not None  # only called with safety metrics on
+        limit = -self.safety.hard_braking_mps2
+        if self.reader == "subscription":
+            accel = self._const.VAR_ACCELERATION
+            got = self.conn.edge.getContextSubscriptionResults(self.info.merge_edge)
+            now = {vid for vid, r in got.items() if r[accel] < limit}
+        else:
+            v = self.conn.vehicle
+            now = {vid for vid in v.getIDList() if v.getAcceleration(vid) < limit}
+        for vid in now - self._braking:
+            self._hard_brakes[vid] = self._hard_brakes.get(vid, 0) + 1
+        self._braking = now
+
+    def _safety_columns(self, ids, role) -> tuple[np.ndarray, ...]:
+        """(min TTC [s], max DRAC [m/s²], min PET [s], time loss [s], hard brakes) per row,
+        for the humans and the mission vehicle: SUMO's SSM device over its encounters active
+        now (NaN: none, or it carries no device), its time loss since departure, and its
+        hard-braking onsets this episode; NaN / 0 for AVs."""
+        n = len(ids)
+        ttc, drac, pet = (np.full(n, math.nan) for _ in range(3))
+        loss = np.full(n, math.nan)
+        brakes = np.zeros(n, np.int32)
+        v = self.conn.vehicle
+        equipped = self._ssm_ids
+        for row in np.flatnonzero(role != AV).tolist():
+            vid = ids[row]
+            loss[row] = v.getTimeLoss(vid)
+            brakes[row] = self._hard_brakes.get(vid, 0)
+            if vid in equipped:
+                for out, key in ((ttc, "minTTC"), (drac, "maxDRAC"), (pet, "minPET")):
+                    value = v.getParameter(vid, f"device.ssm.{key}")
+                    if value:
+                        out[row] = float(value)
+        return ttc, drac, pet, loss, brakes
 
     def _safe_time(self) -> str:
         try:
@@ -543,6 +634,7 @@ class SumoBackend:
         )
         mission_present = self._mission_row is not None
         merged = bool(mission_present and on_main[self._mission_row])
+        ttc, drac, pet, time_loss, hard_brakes = self._safety_columns(ids, role)
         snap = Snapshot(
             time_s=now,
             ids=ids,
@@ -572,6 +664,11 @@ class SumoBackend:
             can_change_right=can_right,
             speed_level_top=top,
             speed_limit_mps=limit,
+            ssm_min_ttc_s=ttc,
+            ssm_max_drac_mps2=drac,
+            ssm_min_pet_s=pet,
+            time_loss_s=time_loss,
+            hard_brakes=hard_brakes,
             mission_merged=merged,
             mission_present=mission_present,
             ramp_left=self.info.ramp_side == "left",

@@ -430,6 +430,36 @@ def _lane_on(info: NetworkInfo, eid: str, j: int) -> int | None:
     return lane
 
 
+def meeting_point_m(info: NetworkInfo, traffic: TrafficConfig) -> float:
+    """[m] Where the mission vehicle's platoon slot starts (t = 0), in driving distance from
+    the main road's start (negative: before it, the slot enters later)."""
+    merge_at = info.main_start_m[info.merge_edge]
+    return merge_at - traffic.head_to_merge_m - traffic.mission_slot * traffic.spacing_m
+
+
+def humans_nearest_meeting(
+    specs: list[VehicleSpec], info: NetworkInfo, traffic: TrafficConfig, k: int
+) -> list[str]:
+    """The ``k`` main-road humans of ``specs`` whose start (t = 0; a later entry where it
+    would have been then at its speed) is nearest the mission's meeting point: those the
+    merge concerns first. Ties go to the one ahead."""
+    meet = meeting_point_m(info, traffic)
+    start = info.main_start_m
+
+    def where(spec: VehicleSpec) -> float:
+        if spec.depart_s > 0:
+            return -spec.depart_s * (spec.depart_speed_mps if spec.depart_speed_mps > 0 else 25.0)
+        return start[spec.edges[0]] + spec.depart_pos_m - _HALF_BODY_M
+
+    humans = [
+        sp
+        for sp in specs
+        if sp.vtype not in ("AV", "mission_AV", "mission_HV") and sp.edges[0] in start
+    ]
+    humans.sort(key=lambda sp: (abs(where(sp) - meet), -where(sp)))
+    return [sp.vid for sp in humans[:k]]
+
+
 def spawn_flow(
     info: NetworkInfo,
     traffic: TrafficConfig,
@@ -445,14 +475,16 @@ def spawn_flow(
     start after; each vehicle an AV with probability ``av_share``, else an HV of a driver
     type drawn from ``HV_mix``. The agents ``av_0 ..`` (front to back) are the ``n_avs``
     AVs on the platoon's lane nearest the meeting point, where the mission's slot would be
-    in platoon mode (HVs there are made AVs if the draw left too few; on a road too short
-    to hold them at t = 0, the next vehicles to enter that lane). The mission vehicle
+    in platoon mode (HVs there are made AVs if the draw left too few; where the lane holds
+    too few vehicles at t = 0, the missing agents are added at their platoon places, moved
+    back to keep the minimum spacing; on a road too short even for that, the next vehicles
+    to enter that lane). The mission vehicle
     meets that point; HVs follow it up the ramp at ``ramp_flow_veh_h``."""
     r = randomness
     main = info.main_route
     v = traffic.platoon_speed_mps
     merge_at = info.main_start_m[info.merge_edge]
-    meet = merge_at - traffic.head_to_merge_m - traffic.mission_slot * traffic.spacing_m
+    meet = meeting_point_m(info, traffic)
     types, probs = driver_types()
     horizon = horizon_s + _HORIZON_PAD_S
     mean = v * 3600.0 / traffic.flow_veh_h_lane  # [m] mean centre-to-centre spacing
@@ -469,19 +501,44 @@ def spawn_flow(
                 drawn.append(_Drawn(j, None, t, bool(rng.random() < traffic.av_share)))
                 t += rng.exponential(3600.0 / traffic.flow_veh_h_lane)
     # the agents: the n_avs AVs at t = 0 on the platoon's lane nearest the meeting point
+    at_zero = {id(d): d.x for d in drawn if d.j == 0 and d.x is not None}
     on_lane = sorted(
-        (d for d in drawn if d.j == 0 and d.x is not None), key=lambda d: abs(d.x - meet)
+        (d for d in drawn if id(d) in at_zero), key=lambda d: abs(at_zero[id(d)] - meet)
     )
     n = traffic.n_avs
     agents = [d for d in on_lane if d.av][:n]
-    later = sorted((d for d in drawn if d.j == 0 and d.x is None), key=lambda d: d.depart)
-    for d in on_lane + later:  # too few AVs there: the nearest HVs (then the next to enter)
+    for d in on_lane:  # too few AVs there: the nearest HVs
         if len(agents) >= n:
             break
-        if not d.av or d.x is None:
+        if not d.av:
             d.av = True
-            if d not in agents:
-                agents.append(d)
+            agents.append(d)
+    # too few vehicles there at all (a short road, a thin stream): the missing agents join
+    # at their platoon places, each moved back until it keeps the minimum spacing, so that
+    # every agent is on the road when the episode starts
+    taken = [at_zero[id(d)] for d in on_lane]
+    head = merge_at - traffic.head_to_merge_m
+    places = sorted(
+        (head - k * traffic.spacing_m for k, kind in enumerate(traffic.platoon) if kind == "A"),
+        key=lambda x: abs(x - meet),
+    )
+    for x in places:
+        if len(agents) >= n:
+            break
+        while any(abs(x - y) < _MIN_SPACING_M for y in taken):
+            x = min(y for y in taken if abs(x - y) < _MIN_SPACING_M) - _MIN_SPACING_M
+        if x - _HALF_BODY_M < 0:  # before the road's start
+            continue
+        d = _Drawn(0, x, 0.0, True)
+        drawn.append(d)
+        agents.append(d)
+        taken.append(x)
+    later = sorted((d for d in drawn if d.j == 0 and d.x is None), key=lambda d: d.depart)
+    for d in later:  # a road too short to hold them: the next vehicles to enter that lane
+        if len(agents) >= n:
+            break
+        d.av = True
+        agents.append(d)
     for k, d in enumerate(sorted(agents, key=lambda d: (d.depart, -(d.x or 0.0)))):
         d.name = f"av_{k}"
     specs: list[VehicleSpec] = []
@@ -533,8 +590,11 @@ def _speed(v: float) -> str:
     return "max" if math.isnan(v) else f"{v:.3f}"
 
 
-def write_routes(specs: list[VehicleSpec], path: Path) -> Path:
-    """Write the episode's vehicles as a SUMO route file."""
+def write_routes(specs: list[VehicleSpec], path: Path, ssm_ids: tuple[str, ...] = ()) -> Path:
+    """Write the episode's vehicles as a SUMO route file; the vehicles ``ssm_ids`` carry
+    SUMO's SSM device (a ``has.ssm.device`` parameter: SUMO keeps its option
+    ``--device.ssm.explicit`` from the first load of a process)."""
+    equipped = set(ssm_ids)
     lines = ["<routes>"]
     for v in sorted(specs, key=lambda v: v.depart_s):  # SUMO wants departures sorted
         # The t = 0 vehicles are inserted unchecked: the spawn chose their spacing, SUMO
@@ -546,6 +606,8 @@ def write_routes(specs: list[VehicleSpec], path: Path) -> Path:
             f'departSpeed="{_speed(v.depart_speed_mps)}"{checks}>'
         )
         lines.append(f"        <route edges={_attr(' '.join(v.edges))}/>")
+        if v.vid in equipped:
+            lines.append('        <param key="has.ssm.device" value="true"/>')
         lines.append("    </vehicle>")
     lines.append("</routes>")
     path.write_text("\n".join(lines) + "\n")

@@ -21,6 +21,7 @@ SMOKE = {
         str(ROOT / "networks" / "real" / "de_bad_hersfeld_a4" / "de_bad_hersfeld_a4.net.xml"),
     ],
     "bench_render.py": ["--frames", "2"],
+    "bench_safety.py": ["--episodes", "1", "--repeats", "1"],
     "bench_learner.py": ["--iters", "2", "--variants", "baseline"],
     "bench_observe.py": ["--reps", "2"],
     "bench_replay.py": ["--sizes", "100", "--repeats", "2"],

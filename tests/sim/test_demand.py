@@ -28,8 +28,7 @@ def test_every_main_lane_carries_traffic_and_the_agents_are_fixed(two_lanes):
         names = [v.vid for v in specs]
         assert len(names) == len(set(names))
         agents = [v for v in specs if v.vid.startswith("av_")]
-        # the platoon's n_avs agents, front to back, on the platoon's lane (merge_2lane's
-        # 230 m before the merge hold too few vehicles at t = 0: the next ones to enter)
+        # the platoon's n_avs agents, front to back, on the platoon's lane
         assert sorted(v.vid for v in agents) == [f"av_{k}" for k in range(FLOW.n_avs)]
         assert all(v.vtype == "AV" for v in agents)
         assert all(v.depart_lane == info.platoon_lane_index[v.edges[0]] for v in agents)
@@ -91,3 +90,27 @@ def test_the_cli_takes_the_demand_options(tmp_path):
     r = run_symco("simulate", "--av-share", "2", "--out", tmp_path / "x")
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
     assert "--av-share" in r.stderr and not (tmp_path / "x").exists()
+
+
+def test_every_agent_is_on_the_road_when_a_thin_stream_leaves_too_few_vehicles(two_lanes):
+    # 600 veh/h on merge_2lane's 230 m approach: about one vehicle per 150 m on the lane; the
+    # missing agents join at their platoon places, the minimum spacing kept, none enters later
+    from symco_sumo.sim.traffic import _MIN_SPACING_M, meeting_point_m
+
+    thin = TrafficConfig(demand="flow", flow_veh_h_lane=600.0, av_share=0.0)
+    info = two_lanes
+    for seed in range(30):
+        specs = spawn(info, thin, mission="hv", randomness=1.0, rng=np.random.default_rng(seed))
+        agents = [v for v in specs if v.vid.startswith("av_")]
+        assert len(agents) == thin.n_avs and all(v.depart_s == 0 for v in agents)
+        lane = [
+            info.main_start_m[v.edges[0]] + v.depart_pos_m
+            for v in specs
+            if v.depart_s == 0
+            and v.vid != "mission"
+            and v.depart_lane == info.platoon_lane_index.get(v.edges[0])
+        ]
+        lane.sort()
+        assert all(b - a >= _MIN_SPACING_M - 1e-6 for a, b in zip(lane, lane[1:], strict=False))
+        fronts = [info.main_start_m[v.edges[0]] + v.depart_pos_m for v in agents]
+        assert max(abs(f - meeting_point_m(info, thin)) for f in fronts) < 250.0
