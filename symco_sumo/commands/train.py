@@ -107,6 +107,28 @@ def register(sub) -> None:
     )
     g.add_argument("--mission", choices=MISSIONS, default=None, help="mission vehicle (default hv)")
     g.add_argument(
+        "--demand",
+        choices=("platoon", "flow"),
+        default=None,
+        help="traffic: the paper's platoon (default) or traffic on every lane (flow; "
+        "docs/scenario.md, \"Demand mode\")",
+    )
+    g.add_argument(
+        "--flow",
+        type=positive_float,
+        default=None,
+        metavar="VEH_H",
+        help="flow: vehicles per hour on each main lane (default 1200)",
+    )
+    g.add_argument(
+        "--av-share",
+        dest="av_share",
+        type=unit_float,
+        default=None,
+        metavar="P",
+        help="flow: the AV share of the traffic, the agents aside (default 0.2)",
+    )
+    g.add_argument(
         "--setting",
         type=str.upper,
         choices=tuple(SETTINGS),
@@ -496,6 +518,17 @@ def config_from_args(args):
         changes["validate_networks"] = expand_networks(args.validate_networks, args.generated_dir)
     if args.mission:
         env = env.replace(mission=args.mission)
+    traffic = {
+        k: v
+        for k, v in (
+            ("demand", args.demand),
+            ("flow_veh_h_lane", args.flow),
+            ("av_share", args.av_share),
+        )
+        if v is not None
+    }
+    if traffic:
+        env = env.replace(traffic=dataclasses.replace(env.traffic, **traffic))
     env = env.replace(**shield_options(args))
     if args.setting:
         keep = {
