@@ -163,3 +163,32 @@ def test_the_shipped_suites_hold_three_densities_and_three_shares():
     assert "merge_paper" in standard and any(n.startswith("gen:") for n in standard)
     assert sum("networks/real/" in n for n in standard) == 5
     assert isinstance(SUITES["quick"], Suite)
+
+
+def test_an_sb3_policy_plays_every_av(tiny, tmp_path):
+    sb3 = pytest.importorskip("stable_baselines3")
+    import gymnasium as gym
+
+    import symco_sumo  # noqa: F401  (registers symco_sumo/Merge-v0)
+
+    env = gym.make("symco_sumo/Merge-v0")
+    model = sb3.DQN(
+        "MlpPolicy", env, buffer_size=10, learning_starts=10**6, policy_kwargs={"net_arch": [8]}
+    )
+    env.close()
+    model.save(tmp_path / "dqn.zip")
+    out = tmp_path / "b"
+    bench(
+        "--suite",
+        tiny,
+        "--policies",
+        "idle",
+        f"sb3:DQN:{tmp_path / 'dqn.zip'}",
+        "--out",
+        out,
+        "--episodes",
+        1,
+    )
+    df = pd.read_csv(out / "episodes.csv")
+    assert sorted(df.policy.unique()) == sorted(["idle", f"sb3:DQN:{tmp_path / 'dqn.zip'}"])
+    assert len(df) == 8
