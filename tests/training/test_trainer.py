@@ -709,3 +709,30 @@ def test_removed_options_read_at_their_old_defaults_and_refused_otherwise():
         DQNConfig.from_dict(old["dqn"] | {"return_bound": 1.0})
     r = symco("train", "--out", "unused", "--explorers", "1")
     assert r.returncode == 2 and "--explorers" in r.stderr
+
+
+def test_train_in_demand_mode(tmp_path):
+    run = tmp_path / "run"
+    r = symco(
+        "train",
+        "--demand",
+        "flow",
+        "--flow",
+        900,
+        "--av-share",
+        0.1,
+        "--episodes",
+        1,
+        "--out",
+        run,
+        "--quiet",
+    )
+    assert r.returncode == 0, r.stderr
+    traffic = json.loads((run / "config.json").read_text())["config"]["env"]["traffic"]
+    assert (traffic["demand"], traffic["flow_veh_h_lane"], traffic["av_share"]) == (
+        "flow",
+        900,
+        0.1,
+    )
+    log = pd.read_csv(run / "train_log.csv")
+    assert len(log) == 1
