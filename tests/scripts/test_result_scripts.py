@@ -45,3 +45,24 @@ def test_the_render_sigterm_probe_counts_its_signals():
     r = _run(ROOT / "scripts" / "probe_render_sigterm.py", "--runs", 1)
     assert r.returncode == 0, r.stderr
     assert "signals sent: " in r.stdout and "not stopping the render: " in r.stdout
+
+
+def test_h2_av_mission_judges_from_the_committed_episodes(tmp_path):
+    import shutil
+
+    src = ROOT / "docs" / "results" / "av_mission"
+    for name in ("h2_episodes.csv", "h2_runs.csv", "h2_results.md"):
+        shutil.copy(src / name, tmp_path / name)
+    r = _run(ROOT / "scripts" / "h2_av_mission.py", "--out", tmp_path)
+    assert r.returncode == 0, r.stderr
+    verdicts = (tmp_path / "h2_verdicts.md").read_text()
+    assert "| low " in verdicts and "holds" in verdicts
+    table = pd.read_csv(tmp_path / "h2_results.csv")
+    assert set(table.setting) >= {"E", "C", "SC"} and set(table.randomness) == {
+        "low",
+        "medium",
+        "high",
+    }
+    assert (table.episodes == 200).all()
+    # the committed tables are what the script makes of the committed episodes
+    assert verdicts == (src / "h2_verdicts.md").read_text()
