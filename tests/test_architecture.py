@@ -10,7 +10,7 @@ import symco_sumo
 
 PKG = Path(symco_sumo.__file__).parent
 SUMO = ("libsumo", "traci", "sumolib")
-PURE = ("observe", "reward.py", "metrics.py", "shield.py", "snapshot.py")
+PURE = ("observe", "reward.py", "metrics.py", "v2v.py", "shield.py", "snapshot.py")
 
 
 def _imports(path: Path) -> set[str]:
