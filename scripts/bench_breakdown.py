@@ -15,6 +15,9 @@ step (the env's default with traci); the same with a 10 m range; one getter call
 
 Part 3 — ms per ``env.reset``, and how much of it is SUMO's own ``libsumo.load``; the
 per-episode route file's write to the system temp dir and to ``/dev/shm``.
+
+The env runs without SUMO's SSM device (the raw runs replay its route files; the
+device's cost: scripts/bench_safety.py).
 """
 
 from __future__ import annotations
@@ -26,10 +29,11 @@ import numpy as np
 
 
 def part1(episodes: int) -> None:
+    from symco_sumo.config import SafetyConfig
     from symco_sumo.environment import MergeParallelEnv
     from symco_sumo.reward import compute_rewards, visibility
 
-    env = MergeParallelEnv(observation="kinematics")
+    env = MergeParallelEnv(observation="kinematics", safety=SafetyConfig(ssm=False))
     env.reset(seed=0)
     total, n = 0.0, 0
     for ep in range(episodes):
@@ -83,9 +87,10 @@ def part1(episodes: int) -> None:
 def part2(episodes: int) -> None:
     import libsumo
 
+    from symco_sumo.config import SafetyConfig
     from symco_sumo.environment import MergeParallelEnv
 
-    env = MergeParallelEnv(observation="kinematics")
+    env = MergeParallelEnv(observation="kinematics", safety=SafetyConfig(ssm=False))
     env.reset(seed=0)
     be = env.backend
     anchor = be._anchor
@@ -173,9 +178,10 @@ def part3(episodes: int) -> None:
 
     import libsumo
 
+    from symco_sumo.config import SafetyConfig
     from symco_sumo.environment import MergeParallelEnv
 
-    env = MergeParallelEnv(observation="kinematics")
+    env = MergeParallelEnv(observation="kinematics", safety=SafetyConfig(ssm=False))
     env.reset(seed=0)
     load = 0.0
     real_load = libsumo.load

@@ -12,7 +12,9 @@ policy step = 10 SUMO steps of 0.1 s):
 - env, paper-size VelocityMap stacks (10 x 4 x 512 x 64) for all 4 AVs (uint8);
 - optionally highway-env ``merge-v0`` with its default observation (pip install highway-env).
 
-Ratios are against the raw run measured in this same process.
+Ratios are against the raw run measured in this same process. The env runs without
+SUMO's SSM device (the raw runs replay its route files; the device's cost:
+scripts/bench_safety.py).
 """
 
 from __future__ import annotations
@@ -24,9 +26,10 @@ import time
 def bench_env(episodes: int, **options) -> tuple[float, list[tuple[int, str, int]], float]:
     """Env policy steps/s; each episode's (seed, route file text, policy steps); and the
     mean number of vehicles in the simulation per policy step."""
+    from symco_sumo.config import SafetyConfig
     from symco_sumo.environment import MergeParallelEnv
 
-    env = MergeParallelEnv(**options)
+    env = MergeParallelEnv(safety=SafetyConfig(ssm=False), **options)
     env.reset(seed=0)  # warm-up: starts SUMO
     steps = 0
     vehicles = 0

@@ -111,7 +111,7 @@ def register(sub) -> None:
         choices=("platoon", "flow"),
         default=None,
         help="traffic: the paper's platoon (default) or traffic on every lane (flow; "
-        "docs/scenario.md, \"Demand mode\")",
+        'docs/scenario.md, "Demand mode")',
     )
     g.add_argument(
         "--flow",

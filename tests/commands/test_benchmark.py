@@ -192,3 +192,26 @@ def test_an_sb3_policy_plays_every_av(tiny, tmp_path):
     df = pd.read_csv(out / "episodes.csv")
     assert sorted(df.policy.unique()) == sorted(["idle", f"sb3:DQN:{tmp_path / 'dqn.zip'}"])
     assert len(df) == 8
+
+
+def test_ray_local_plays_the_same_episodes(tiny, tmp_path):
+    pytest.importorskip("ray")
+    import subprocess
+    import sys
+
+    bench("--suite", tiny, "--policies", "idle", "--out", tmp_path / "here", "--episodes", 1)
+    r = subprocess.run(
+        [sys.executable, "-m", "symco_sumo.commands", "benchmark", "--suite", str(tiny),
+         "--policies", "idle", "--episodes", "1", "--ray", "local", "--quiet",
+         "--out", str(tmp_path / "ray")],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    keys = ["flow_veh_h_lane", "av_share", "seed"]
+    a = pd.read_csv(tmp_path / "here" / "episodes.csv").sort_values(keys).reset_index(drop=True)
+    b = pd.read_csv(tmp_path / "ray" / "episodes.csv").sort_values(keys).reset_index(drop=True)
+    pd.testing.assert_frame_equal(a, b)
+    assert (
+        json.loads((tmp_path / "ray" / "benchmark.json").read_text())["sittings"][0]["ray"]
+        == "local"
+    )
