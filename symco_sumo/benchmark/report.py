@@ -11,8 +11,8 @@ plot`` remakes them; docs/benchmark.md):
   only one of the two failed);
 - ``cells.csv``: every policy in every cell;
 - ``networks.csv``: merge failed % and crashed % per policy and network;
-- ``figures/heatmap_<policy>.png``: merge failed % and TTC-conflict % over density × AV
-  share, every network and randomness level pooled;
+- ``figures/heatmap_<policy>.png``: merge failed %, TTC-conflict % and the median minimum
+  TTC over density × AV share, every network and randomness level pooled;
 - ``results.md``: all of it, with the suite and the sittings that made it.
 """
 
@@ -95,8 +95,24 @@ def _safe(label: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", label).strip("_") or "policy"
 
 
+# the heat maps' panels: (column, title, reduce over a cell's episodes, colour range, reversed)
+PANELS = (
+    ("merge_failed", "merge failed %", lambda x: 100.0 * x.astype(float).mean(), 100.0, False),
+    (
+        "ttc_conflict",
+        "episodes with TTC < 3 s, %",
+        lambda x: 100.0 * x.astype(float).mean(),
+        100.0,
+        False,
+    ),
+    ("min_ttc_s", "median min TTC, s", lambda x: x.dropna().median(), 10.0, True),
+)
+
+
 def heatmap(df: pd.DataFrame, policy: str, out: Path) -> Path:
-    """Merge failed % and TTC-conflict % of ``policy`` over density × AV share."""
+    """Merge failed %, TTC-conflict % and the median minimum TTC of ``policy`` over
+    density × AV share (the minimum TTC: of the mission vehicle and the equipped humans,
+    over the episodes that had an encounter)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -104,32 +120,32 @@ def heatmap(df: pd.DataFrame, policy: str, out: Path) -> Path:
 
     from symco_sumo.files import atomic_write
 
-    d = df[df.policy == policy]
+    d = df[df.policy == policy].assign(
+        min_ttc_s=lambda x: x[["mission_min_ttc_s", "hv_min_ttc_s"]].min(axis=1)
+    )
     flows = sorted(d.flow_veh_h_lane.unique())
     shares = sorted(d.av_share.unique())
-    fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.6))
-    for ax, (col, title) in zip(
-        axes,
-        (("merge_failed", "merge failed %"), ("ttc_conflict", "episodes with TTC < 3 s, %")),
-        strict=True,
-    ):
+    fig, axes = plt.subplots(1, len(PANELS), figsize=(13.5, 3.6))
+    for ax, (col, title, reduce, top, low_is_bad) in zip(axes, PANELS, strict=True):
         grid = np.full((len(shares), len(flows)), np.nan)
         for i, s in enumerate(shares):
             for j, f in enumerate(flows):
                 cell = d[(d.av_share == s) & (d.flow_veh_h_lane == f)][col]
                 if len(cell):
-                    grid[i, j] = 100.0 * cell.astype(float).mean()
-        im = ax.imshow(grid, origin="lower", cmap="magma_r", vmin=0, vmax=100)
+                    grid[i, j] = reduce(cell)
+        cmap = "magma" if low_is_bad else "magma_r"
+        im = ax.imshow(grid, origin="lower", cmap=cmap, vmin=0, vmax=top)
         for i in range(len(shares)):
             for j in range(len(flows)):
                 if not math.isnan(grid[i, j]):
+                    dark = grid[i, j] < top / 2 if low_is_bad else grid[i, j] > top / 2
                     ax.text(
                         j,
                         i,
-                        f"{grid[i, j]:.0f}",
+                        f"{grid[i, j]:.1f}" if low_is_bad else f"{grid[i, j]:.0f}",
                         ha="center",
                         va="center",
-                        color="w" if grid[i, j] > 50 else "k",
+                        color="w" if dark else "k",
                     )
         ax.set_xticks(range(len(flows)), [f"{f:g}" for f in flows])
         ax.set_yticks(range(len(shares)), [f"{s:g}" for s in shares])
