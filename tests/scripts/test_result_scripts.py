@@ -66,3 +66,25 @@ def test_h2_av_mission_judges_from_the_committed_episodes(tmp_path):
     assert (table.episodes == 200).all()
     # the committed tables are what the script makes of the committed episodes
     assert verdicts == (src / "h2_verdicts.md").read_text()
+
+
+def test_transfer_verdict_judges_each_cell_against_the_formation(tmp_path):
+    import shutil
+
+    shutil.copy(
+        ROOT / "docs" / "results" / "transfer" / "test" / "cells.csv", tmp_path / "cells.csv"
+    )
+    r = _run(
+        ROOT / "scripts" / "transfer_verdict.py", "generalist_shield_v3", "--results", tmp_path
+    )
+    assert r.returncode == 0, r.stderr
+    df = pd.read_csv(tmp_path / "verdict.csv")
+    assert len(df) == 6  # three roads x two densities
+    counted = df[df["needs cooperation"] == "yes"]
+    assert set(counted["generalist_shield_v3 meets the targets"]) <= {"yes", "no"}
+    assert (
+        df[df["needs cooperation"] == "no"]["generalist_shield_v3 meets the targets"]
+        == "(not counted)"
+    ).all()
+    r = _run(ROOT / "scripts" / "transfer_verdict.py", "nosuch", "--results", tmp_path)
+    assert r.returncode == 2 and "no rows" in r.stderr
