@@ -153,7 +153,10 @@ def load_suite(spec: str) -> Suite:
     data.setdefault("name", path.stem)
     # networks given relative to the suite file are found from it
     data["networks"] = [_beside(path, n) for n in data["networks"]]
-    return Suite(**data)
+    try:
+        return Suite(**data)
+    except ConfigError as exc:
+        raise ConfigError(f"{path}: {exc}") from None
 
 
 def _beside(suite_file: Path, entry) -> str:
