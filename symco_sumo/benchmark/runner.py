@@ -78,9 +78,18 @@ def _imported(source: str, folder: Path) -> str:
     return str(scenario)
 
 
-def play_cell(c: Contender, network: str, cell: dict, episodes: int, seed: int, ssm: bool):
-    """One job: ``episodes`` episodes of policy ``c`` in one cell; ``(rows, seconds)``."""
+def play_cell(
+    c: Contender, network: str, cell: dict, episodes: int, seed: int, ssm: bool, worker: bool
+):
+    """One job: ``episodes`` episodes of policy ``c`` in one cell; ``(rows, seconds)``.
+    ``worker``: in a process of a pool, where torch keeps to one thread (two workers' torch
+    thread pools on two cores spin against each other: a cell took 8x as long)."""
     import warnings
+
+    if worker:
+        import torch
+
+        torch.set_num_threads(1)
 
     from symco_sumo.config import SafetyConfig, TrafficConfig
     from symco_sumo.environment import MergeParallelEnv
@@ -172,6 +181,7 @@ def run_benchmark(
             for cell in suite.grid()
         ]
         jobs, keys = [], []
+        pooled = workers > 1 or ray is not None  # the cells run in worker processes
         for c in contenders:
             for cell in expanded:
                 key = (
@@ -183,7 +193,7 @@ def run_benchmark(
                 )
                 if key in done:
                     continue
-                jobs.append((c, cell["_entry"], cell, suite.episodes, suite.seed, ssm))
+                jobs.append((c, cell["_entry"], cell, suite.episodes, suite.seed, ssm, pooled))
                 keys.append(key)
         sitting = {
             "commit": git_commit(),
