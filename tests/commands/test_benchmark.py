@@ -215,3 +215,31 @@ def test_ray_local_plays_the_same_episodes(tiny, tmp_path):
         json.loads((tmp_path / "ray" / "benchmark.json").read_text())["sittings"][0]["ray"]
         == "local"
     )
+
+
+def test_a_worker_keeps_torch_to_one_thread():
+    import torch
+
+    from symco_sumo.benchmark.contenders import contender
+    from symco_sumo.benchmark.runner import play_cell
+
+    cell = {
+        "flow_veh_h_lane": 1200.0,
+        "av_share": 0.0,
+        "randomness": "low",
+        "ramp_flow_veh_h": 300.0,
+    }
+    before = torch.get_num_threads()
+    try:
+        rows, _ = play_cell(
+            contender("idle"),
+            "merge_paper",
+            cell | {"network": "merge_paper"},
+            1,
+            10000,
+            False,
+            True,
+        )
+        assert torch.get_num_threads() == 1 and len(rows) == 1
+    finally:
+        torch.set_num_threads(before)
