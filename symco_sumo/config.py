@@ -120,9 +120,7 @@ class TrafficConfig:
                 f"{name}.ramp_flow_veh_h: expected at most {MAX_FLOW_VEH_H_LANE:g} veh/h, got "
                 f"{self.ramp_flow_veh_h:g}"
             )
-        check_number(f"{name}.av_share", self.av_share, nonneg=True)
-        if self.av_share > 1:
-            raise ConfigError(f"{name}.av_share: expected a share in [0, 1], got {self.av_share:g}")
+        check_number(f"{name}.av_share", self.av_share, share=True)
         if not self.platoon or set(self.platoon) - {"A", "H"}:
             raise ConfigError(
                 f"{name}.platoon: expected a string of 'A' (AV) and 'H' (HV), got {self.platoon!r}"
@@ -301,10 +299,7 @@ class CommsConfig:
 
     def __post_init__(self):
         for f in ("share", "loss"):
-            value = getattr(self, f)
-            check_number(f"CommsConfig.{f}", value, nonneg=True)
-            if value > 1:
-                raise ConfigError(f"CommsConfig.{f}: expected a share in [0, 1], got {value:g}")
+            check_number(f"CommsConfig.{f}", getattr(self, f), share=True)
         check_number("CommsConfig.delay_steps", self.delay_steps, nonneg=True, integer=True)
 
     @property

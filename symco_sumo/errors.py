@@ -91,14 +91,21 @@ def field_checker(obj: Any, owner: str) -> Callable[[bool, str, str], None]:
 
 
 def check_number(
-    where: str, value: Any, *, positive: bool = False, nonneg: bool = False, integer: bool = False
+    where: str,
+    value: Any,
+    *,
+    positive: bool = False,
+    nonneg: bool = False,
+    integer: bool = False,
+    share: bool = False,
 ) -> None:
-    """A finite int or float (not a bool); optionally whole, > 0 or >= 0."""
+    """A finite int or float (not a bool); optionally whole, > 0, >= 0 or a share in [0, 1]."""
     need(not isinstance(value, bool) and isinstance(value, (int, float)), where, "a number", value)
     need(math.isfinite(value), where, "a finite number", value, show=str)
     need(not integer or int(value) == value, where, "an integer", value, show=str)
     need(not positive or value > 0, where, "> 0", value, show=str)
     need(not nonneg or value >= 0, where, ">= 0", value, show=str)
+    need(not share or 0 <= value <= 1, where, "a share in [0, 1]", value, show=str)
 
 
 def must(ok: bool, name: str, rule: str, value: Any, *, show: Callable[[Any], str] = repr) -> None:

@@ -91,9 +91,10 @@ class V2VChannel:
             return masks, None  # the first messages are still on their way
         then = self._sent[0]
         here = {vid: k for k, vid in enumerate(snap.ids)}
+        there = {vid: j for j, vid in enumerate(then.ids)}
         # senders: the AVs connected (by id) that were on the road when the messages left
         then_av = np.flatnonzero(then.role == AV)
-        then_agents = [then.ids.index(snap.ids[r]) for r in rows if snap.ids[r] in then.ids]
+        then_agents = [there[snap.ids[r]] for r in rows if snap.ids[r] in there]
         senders = np.union1d(then_av, np.asarray(then_agents, np.intp))
         senders = np.array(
             [j for j in senders.tolist() if self._connected.get(then.ids[j], False)], np.intp
@@ -102,8 +103,7 @@ class V2VChannel:
         for k, row in enumerate(rows.tolist()):
             if not connected[row] or seen_then is None:
                 continue
-            me = then.ids.index(snap.ids[row]) if snap.ids[row] in then.ids else -1
-            keep = senders != me
+            keep = senders != there.get(snap.ids[row], -1)
             if self.comms.loss > 0:
                 keep &= self._rng.random(len(senders)) >= self.comms.loss
             if not keep.any():

@@ -48,7 +48,7 @@ def _episodes(out: Path) -> pd.DataFrame:
     df = read_csv_log(out / "episodes.csv", "benchmark episodes")
     df["ttc_conflict"] = df["ttc_conflicts"].fillna(0) > 0
     for col in ("crashed", "merge_failed", "merged"):
-        df[col] = df[col].astype(str).str.lower().eq("true") | df[col].eq(True)
+        df[col] = df[col].astype(str).str.lower().eq("true")  # bools, or their CSV text
     return df
 
 
@@ -79,12 +79,7 @@ def _paired(df: pd.DataFrame, policy: str, reference: str) -> dict | None:
         ("hv_time_loss_s", 1.0),
     ):
         d = (a[col].astype(float) - b[col].astype(float)).dropna() * unit
-        m, lo, hi = (
-            mean_ci(d)
-            if len(d) > 1
-            else (float(d.mean()) if len(d) else math.nan, math.nan, math.nan)
-        )
-        row[f"d_{col}"], row[f"d_{col}_ci_low"], row[f"d_{col}_ci_high"] = m, lo, hi
+        row[f"d_{col}"], row[f"d_{col}_ci_low"], row[f"d_{col}_ci_high"] = mean_ci(d)
     fa, fb = a["merge_failed"].astype(bool), b["merge_failed"].astype(bool)
     row["only_policy_failed"] = int((fa & ~fb).sum())
     row["only_reference_failed"] = int((~fa & fb).sum())

@@ -15,7 +15,6 @@ included); a folder of another suite is refused. Tables and figures: :mod:`.repo
 
 from __future__ import annotations
 
-import os
 import time
 from pathlib import Path
 
@@ -184,13 +183,7 @@ def run_benchmark(
         pooled = workers > 1 or ray is not None  # the cells run in worker processes
         for c in contenders:
             for cell in expanded:
-                key = (
-                    c.label,
-                    cell["network"],
-                    cell["flow_veh_h_lane"],
-                    cell["av_share"],
-                    cell["randomness"],
-                )
+                key = (c.label, *(cell[k] for k in CELL_KEYS))
                 if key in done:
                     continue
                 jobs.append((c, cell["_entry"], cell, suite.episodes, suite.seed, ssm, pooled))
@@ -217,22 +210,8 @@ def run_benchmark(
                 with WorkerPool(min(workers, len(jobs)), ray=ray) as pool:
                     for i, (rows, seconds) in pool.as_completed(play_cell, jobs):
                         frames.append(pd.DataFrame(rows))
-                        policy, network, flow, share, level = keys[i]
-                        timings.append(
-                            pd.DataFrame(
-                                [
-                                    {
-                                        "policy": policy,
-                                        "network": network,
-                                        "flow_veh_h_lane": flow,
-                                        "av_share": share,
-                                        "randomness": level,
-                                        "seconds": round(seconds, 3),
-                                        "pid": os.getpid() if pool.in_process else None,
-                                    }
-                                ]
-                            )
-                        )
+                        row = dict(zip(("policy", *CELL_KEYS), keys[i], strict=True))
+                        timings.append(pd.DataFrame([row | {"seconds": round(seconds, 3)}]))
                         write_csv(episodes_path, pd.concat(frames, ignore_index=True))
                         write_csv(timing_path, pd.concat(timings, ignore_index=True))
                         bar.update(suite.episodes)

@@ -66,9 +66,7 @@ class Suite:
                     f"per lane, got {flow:g}"
                 )
         for share in self.av_shares:
-            check_number(f"{where}: av_shares", share, nonneg=True)
-            if share > 1:
-                raise ConfigError(f"{where}: av_shares: expected shares in [0, 1], got {share:g}")
+            check_number(f"{where}: av_shares", share, share=True)
         for level in self.randomness:
             try:
                 parse_randomness(level)

@@ -110,9 +110,9 @@ class SumoBackend:
         self.info = info
         # SUMO's SSM device (TTC, DRAC, PET) and the hard-braking count; None: neither
         self.safety = safety
-        self.ssm_file: Path | None = (
-            None  # where the SSM device writes its conflicts (None: nowhere)
-        )
+        # where the SSM device writes its conflicts (None: nowhere; the metrics read the device)
+        self.ssm_file: Path | None = None
+        self._ssm_ids: tuple[str, ...] = ()  # the vehicles that carry it this episode
         self.controller = Controller(
             tuple(speed_levels_mps), frozenset(info.dead_end_lanes), hold_s=hold_s
         )
@@ -254,7 +254,7 @@ class SumoBackend:
                     "--output.column-separator",
                     ",",
                 ]
-        if self.safety is not None and self._ssm_ids:
+        if self._ssm_ids:
             args += self._ssm_args()
         return args
 
