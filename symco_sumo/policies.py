@@ -15,6 +15,9 @@ from symco_sumo.sim.control import ACCELERATE, DECELERATE, IDLE, LANE_LEFT, LANE
 from symco_sumo.snapshot import MISSION, Snapshot
 
 POLICIES = ("idle", "random", "cooperative", "careful")  # plus yield_K (K = an AV's index)
+# the policies a network can imitate (TrainConfig.teacher): deterministic functions of the
+# snapshot, so that a state has one label
+TEACHERS = ("cooperative", "careful")
 
 
 SAME_LANE_M = 1.8  # [m] |Δd| under which two vehicles count as sharing a lane

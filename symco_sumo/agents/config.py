@@ -17,7 +17,7 @@ NETWORK_NAMES = ("conv3d", "mnih2013", "egorov2016", "toghi2021", "mlp")
 #: The paper's four architectures, for image stacks ``(C, T, H, W)`` (VelocityMaps).
 IMAGE_NETWORKS = ("conv3d", "mnih2013", "egorov2016", "toghi2021")
 
-LOSSES = ("mse", "huber")
+LOSSES = ("mse", "huber", "imitation")
 CLIP_MODES = ("value", "norm", "none")
 REPLAYS = ("uniform", "merge_aware")
 # learner options that did not pay, removed (docs/journal/README.md, "Removed features"),
@@ -90,7 +90,9 @@ class DQNConfig:
     lr_decay_steps: int = 0
     """Gradient steps of the linear decay to ``lr_end`` (0 = none; both or neither)."""
     loss: str = "mse"
-    """TD loss: "mse" (authors' code) or "huber" (smooth L1, delta 1)."""
+    """TD loss: "mse" (authors' code) or "huber" (smooth L1, delta 1); "imitation" is no
+    TD loss: the cross-entropy of the network's outputs, read as logits, against the
+    stored action, a teacher's label (``TrainConfig.teacher``, DAgger)."""
     double_dqn: bool = False
     """Select the bootstrap action with the online network (van Hasselt et al. 2016)."""
     reward_scale: float = 1.0

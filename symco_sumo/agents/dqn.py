@@ -360,7 +360,9 @@ class DQNAgent:
         Returns:
             ``{}`` before ``learning_starts`` transitions are stored; else ``loss``,
             ``q_mean``, ``q_max``, ``target_mean``, ``td_abs_mean``, ``grad_norm`` (before
-            clipping), ``epsilon`` and ``grad_steps``.
+            clipping), ``epsilon`` and ``grad_steps``. With the ``imitation`` loss,
+            ``target_mean`` is the batch's agreement with the labels (the share of rows
+            whose argmax is the label) and ``td_abs_mean`` 0.
         """
         if self.config.ensemble > 1:
             raise ConfigError(
@@ -375,14 +377,21 @@ class DQNAgent:
         actions = torch.from_numpy(batch.actions).to(dev)
         weights = torch.from_numpy(batch.weights).to(dev)
 
-        q = self.q_network(obs).gather(1, actions[:, None]).squeeze(1)
-        target = self.td_target(batch)
-        td = q - target
-        if cfg.loss == "mse":
-            per_sample = td.pow(2)
+        if cfg.loss == "imitation":  # DAgger: the stored actions are a teacher's labels
+            logits = self.q_network(obs)
+            loss = F.cross_entropy(logits, actions)
+            q = logits.detach().gather(1, actions[:, None]).squeeze(1)
+            target = (logits.detach().argmax(dim=1) == actions).float()  # agreement
+            td = torch.zeros_like(q)
         else:
-            per_sample = F.smooth_l1_loss(q, target, reduction="none")
-        loss = (weights * per_sample).mean()
+            q = self.q_network(obs).gather(1, actions[:, None]).squeeze(1)
+            target = self.td_target(batch)
+            td = q - target
+            if cfg.loss == "mse":
+                per_sample = td.pow(2)
+            else:
+                per_sample = F.smooth_l1_loss(q, target, reduction="none")
+            loss = (weights * per_sample).mean()
 
         self.optimizer.zero_grad(set_to_none=True)
         loss.backward()

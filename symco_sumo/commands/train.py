@@ -24,6 +24,7 @@ from symco_sumo.commands.common import (
 from symco_sumo.config import MISSIONS, SETTINGS, RewardConfig
 from symco_sumo.errors import ConfigError
 from symco_sumo.observe.config import OBSERVATIONS
+from symco_sumo.policies import TEACHERS
 from symco_sumo.presets import DEFAULT_PRESET, PRESETS
 from symco_sumo.training.config import SCHEDULES
 
@@ -240,6 +241,23 @@ def register(sub) -> None:
         help="warm start from a run directory or weights file (same network)",
     )
     g.add_argument("--loss", choices=("mse", "huber"), default=None, help="TD loss (default mse)")
+    g.add_argument(
+        "--teacher",
+        choices=TEACHERS,
+        default=None,
+        help="imitate this scripted policy instead of learning from the reward (DAgger: "
+        "its action in each state the AVs reach is the label, cross-entropy loss; "
+        "docs/training.md, 'Imitation')",
+    )
+    g.add_argument(
+        "--teacher-episodes",
+        dest="teacher_episodes",
+        type=nonneg_int,
+        default=None,
+        metavar="N",
+        help="with --teacher: the teacher drives episode e with probability 1 - e/N, the "
+        "network the rest (default 200)",
+    )
     g.add_argument(
         "--lr",
         type=positive_float,
@@ -488,6 +506,8 @@ def config_from_args(args):
             "validate_randomness",
             "train_randomness",
             "updates_per_step",
+            "teacher",
+            "teacher_episodes",
         )
         if getattr(args, name, None) is not None
     }
@@ -590,6 +610,12 @@ def config_from_args(args):
         )
         if getattr(args, k) is not None
     }
+    if args.teacher is not None:
+        if args.loss is not None:
+            raise ConfigError("--loss: a --teacher's labels are learned with their own loss")
+        learner["loss"] = "imitation"
+    elif args.teacher_episodes is not None:
+        raise ConfigError("--teacher-episodes: expected --teacher too")
     if learner:
         dqn = dqn.replace(**learner)
     if args.init_from is not None:

@@ -111,6 +111,14 @@ class TrainConfig:
     # or a deployed models/*.pt of the same network, width and observation shape); the
     # optimizer, exploration schedule and replay start fresh. None: random initialisation
     init_from: str | None = None
+    # imitation (DAgger, Ross et al. 2011): a scripted policy (symco_sumo.policies) whose
+    # action in every learning AV's state is stored as the transition's label, learned with
+    # DQNConfig.loss "imitation" (the two go together). Training episode e is driven by the
+    # teacher with probability 1 - e / teacher_episodes (none after), else by the network
+    # (epsilon-greedy), so that the labels come from the states the network itself reaches.
+    # None: reinforcement learning from the reward
+    teacher: str | None = None
+    teacher_episodes: int = 200
 
     def __post_init__(self):
         need = field_checker(self, "TrainConfig")
@@ -195,6 +203,21 @@ class TrainConfig:
             "a weights file path or None",
         )
         need(is_int(self.seed) and self.seed >= 0, "seed", "an integer >= 0")
+        need(
+            is_int(self.teacher_episodes) and self.teacher_episodes >= 0,
+            "teacher_episodes",
+            "an integer >= 0 (0: the network drives every episode)",
+        )
+        if self.teacher is not None:
+            from symco_sumo.policies import TEACHERS
+
+            need(self.teacher in TEACHERS, "teacher", f"one of {', '.join(TEACHERS)} or None")
+        if (self.teacher is None) != (self.dqn.loss != "imitation"):
+            raise ConfigError(
+                "TrainConfig.teacher: a teacher's labels are learned with dqn.loss "
+                f"'imitation' and only with it; got teacher {self.teacher!r}, "
+                f"loss {self.dqn.loss!r}"
+            )
         need(isinstance(self.env, EnvConfig), "env", "an EnvConfig")
         need(isinstance(self.dqn, DQNConfig), "dqn", "a DQNConfig")
         if self.dqn.ensemble != 1:
@@ -319,6 +342,16 @@ class TrainConfig:
         )
         # every job names its network, so the pool's own draw weights play no part
         return self.env.replace(networks=pool, network_weights=(), scenario=None, net_path=None)
+
+    def teacher_drives(self, episode: int) -> bool:
+        """Whether the teacher drives training episode ``episode`` (imitation only): with
+        probability ``1 - episode / teacher_episodes``, drawn from the episode's seed."""
+        if self.teacher is None or episode >= self.teacher_episodes:
+            return False
+        import numpy as np
+
+        u = np.random.default_rng([self.seed, train_seed(self.seed, episode), 7]).random()
+        return bool(u >= episode / self.teacher_episodes)
 
     def episode_network(self, seed: int) -> str | None:
         """The network of the training episode of seed ``seed`` (None: the env's one)."""

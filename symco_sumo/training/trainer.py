@@ -174,6 +174,7 @@ class Trainer:
             float(config.dqn.network_width),
             config.dqn.dueling,
             config.dqn.action_mask,
+            config.teacher,
         )
 
     # ------------------------------------------------------------------ the loop
@@ -358,6 +359,7 @@ class Trainer:
                         seed,
                         cfg.episode_randomness(e),
                         cfg.episode_network(seed),
+                        cfg.teacher_drives(e),
                     ),
                 )
             )

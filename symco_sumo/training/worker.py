@@ -39,6 +39,7 @@ class WorkerSpec:
     network_width: float = 1.0  # DQNConfig.network_width
     dueling: bool = False  # DQNConfig.dueling
     action_mask: bool = False  # DQNConfig.action_mask: act among the env's open actions only
+    teacher: str | None = None  # TrainConfig.teacher: its actions are the transitions' labels
 
     @property
     def key(self) -> str:
@@ -52,6 +53,7 @@ class WorkerSpec:
                 self.network_width,
                 self.dueling,
                 self.action_mask,
+                self.teacher,
             ],
             sort_keys=True,
             default=str,
@@ -72,6 +74,7 @@ class EpisodeJob:
     seed: int
     randomness: float | None = None
     network: str | None = None
+    teacher_drives: bool = False  # the spec's teacher drives every AV (imitation)
 
 
 class RolloutWorker:
@@ -97,6 +100,11 @@ class RolloutWorker:
             ).eval()
             for _ in range(2)
         )
+        self.teacher = None
+        if spec.teacher is not None:
+            from symco_sumo.policies import make_policy
+
+            self.teacher = make_policy(spec.teacher)
 
     def _q(self, net, batch: np.ndarray) -> np.ndarray:
         import torch
@@ -106,7 +114,8 @@ class RolloutWorker:
 
     def run(self, job: EpisodeJob) -> dict[str, Any]:
         """Play one episode; returns the learning agents' transitions, the episode's
-        metrics, its policy steps, the agents' mean return and its timing."""
+        metrics, its policy steps, the agents' mean return and its timing. With the spec's
+        teacher each transition's action is the teacher's in that state (whoever drove)."""
         import torch
 
         self.net.load_state_dict({k: torch.as_tensor(v) for k, v in job.weights.items()})
@@ -145,6 +154,14 @@ class RolloutWorker:
                 q = masked_q(q, allowed)
             chosen = epsilon_greedy(q, job.epsilon, rng, explore=learning, allowed=allowed)
             actions = dict(zip(live, chosen.tolist(), strict=True))
+            labels = actions
+            if self.teacher is not None:  # imitation: the teacher's action is the label
+                snap = env.snapshot
+                rows = [snap.index(a) for a in live]
+                taught = self.teacher(snap, rows, snap.speed_level[rows].tolist())
+                labels = dict(zip(live, taught, strict=True))
+                if job.teacher_drives:
+                    actions = labels
             t_env = time.perf_counter()
             nxt, rewards, terms, _, infos = env.step(actions)
             env_s += time.perf_counter() - t_env
@@ -155,7 +172,7 @@ class RolloutWorker:
                     transitions.append(
                         Transition(
                             obs[a],
-                            actions[a],
+                            labels[a],
                             rewards[a],
                             nxt[a],
                             bool(terms[a]),

@@ -1,0 +1,144 @@
+"""Imitation (DAgger): a scripted teacher labels the states the AVs reach; the network learns
+the labels with the cross-entropy loss."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from symco_sumo.agents.dqn import DQNAgent, DQNConfig
+from symco_sumo.config import EnvConfig
+from symco_sumo.errors import ConfigError
+from symco_sumo.observe.config import VelocityMapConfig
+from symco_sumo.training import TrainConfig
+from symco_sumo.training.worker import EpisodeJob, RolloutWorker, WorkerSpec
+from tests.conftest import run_symco
+
+ENV = EnvConfig(observation=VelocityMapConfig.cpu(dtype="uint8"))
+
+
+def _worker(teacher="cooperative"):
+    from symco_sumo.agents.networks import make_network, stack_shape
+    from symco_sumo.environment import MergeParallelEnv
+
+    env = MergeParallelEnv(ENV)
+    shape = env.observation_space(env.possible_agents[0]).shape
+    n_actions = env.action_space(env.possible_agents[0]).n
+    env.close()
+    spec = WorkerSpec(ENV.to_dict(), "conv3d", tuple(shape), n_actions, 0, 0.5, teacher=teacher)
+    weights = {
+        k: v.numpy()
+        for k, v in make_network("conv3d", stack_shape(shape), n_actions, width=0.5)
+        .state_dict()
+        .items()
+    }
+    return RolloutWorker(spec), weights
+
+
+def test_the_labels_are_the_teachers_actions_whoever_drives(monkeypatch):
+    import symco_sumo.policies as policies
+
+    given = []
+
+    class Recording(policies.CooperativePolicy):
+        def __call__(self, snap, rows, levels=None):
+            out = super().__call__(snap, rows, levels)
+            given.extend(out)
+            return out
+
+    monkeypatch.setattr(policies, "make_policy", lambda name, seed=None: Recording())
+    worker, weights = _worker()
+    try:
+        # the network drives, exploring at random: the labels are still the teacher's
+        res = worker.run(EpisodeJob(weights, None, 1.0, None, 5))
+        labels = [t.action for t in res["transitions"]]
+        assert labels == given and len(labels) > 8
+        # the teacher drives: the episode is the scripted formation's own
+        given.clear()
+        taught = worker.run(EpisodeJob(weights, None, 1.0, None, 5, teacher_drives=True))
+        assert [t.action for t in taught["transitions"]] == given
+    finally:
+        worker.close()
+    from symco_sumo.environment import MergeParallelEnv
+    from symco_sumo.rollout import run_episodes, scripted
+
+    env = MergeParallelEnv(ENV)
+    try:
+        formation = run_episodes(env, scripted(policies.CooperativePolicy()), 1, 5, progress=False)
+    finally:
+        env.close()
+    row = formation.iloc[0]
+    assert taught["metrics"]["merged"] == row["merged"]
+    assert taught["metrics"]["distance_travelled_m"] == pytest.approx(row["distance_travelled_m"])
+    assert res["metrics"]["distance_travelled_m"] != pytest.approx(row["distance_travelled_m"])
+
+
+def test_the_imitation_loss_learns_the_labels():
+    """On a fixed batch of teacher-labelled observations the agreement of the network's
+    argmax with the labels rises from chance to nearly all."""
+    rng = np.random.default_rng(0)
+    shape = (2, 2, 8, 4)
+    cfg = DQNConfig.cpu().replace(
+        loss="imitation", learning_starts=32, batch_size=32, device="cpu", network_width=0.5
+    )
+    agent = DQNAgent(cfg, shape, 5, seed=0)
+    from symco_sumo.agents.replay import Transition
+
+    obs = rng.integers(0, 256, size=(64, *shape), dtype=np.uint8)
+    labels = rng.integers(0, 5, size=64)
+    for o, a in zip(obs, labels, strict=True):
+        agent.observe(Transition(o, int(a), 0.0, o, False, 10.0, stream=0))
+    before = float(np.mean(agent.act(obs, greedy=True) == labels))
+    stats = [agent.train_step() for _ in range(300)]
+    after = float(np.mean(agent.act(obs, greedy=True) == labels))
+    assert before < 0.5 and after > 0.9
+    assert stats[-1]["loss"] < stats[0]["loss"]
+    assert stats[-1]["target_mean"] > 0.9  # the batch's agreement
+
+
+def test_the_teacher_drives_fewer_episodes_as_training_goes_on():
+    cfg = TrainConfig(
+        teacher="cooperative", teacher_episodes=400, dqn=DQNConfig.cpu().replace(loss="imitation")
+    )
+    drives = np.array([cfg.teacher_drives(e) for e in range(600)])
+    assert drives[:100].mean() > 0.6 and drives[300:400].mean() < 0.4 and not drives[400:].any()
+    assert [cfg.teacher_drives(e) for e in range(100)] == drives[:100].tolist()  # from the seed
+    assert not any(TrainConfig().teacher_drives(e) for e in range(10))
+
+
+@pytest.mark.parametrize(
+    "changes, match",
+    [
+        ({"teacher": "cooperative"}, "only with it"),
+        ({"dqn": DQNConfig.cpu().replace(loss="imitation")}, "teacher None"),
+        ({"teacher": "idle", "dqn": DQNConfig.cpu().replace(loss="imitation")}, "teacher"),
+        ({"teacher_episodes": -1}, "teacher_episodes"),
+    ],
+)
+def test_a_teacher_goes_with_the_imitation_loss(changes, match):
+    with pytest.raises(ConfigError, match=match):
+        TrainConfig(**changes)
+
+
+def test_train_cli_imitates_a_teacher(tmp_path):
+    run = tmp_path / "run"
+    r = run_symco(
+        "train", "--scenario", "merge_paper", "--teacher", "cooperative",
+        "--teacher-episodes", "2", "--episodes", "3", "--learning-starts", "16",
+        "--validate-every", "0", "--quiet", "--out", str(run),
+    )  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    import json
+
+    saved = json.loads((run / "config.json").read_text())
+    saved = saved.get("config", saved)
+    assert saved["teacher"] == "cooperative" and saved["dqn"]["loss"] == "imitation"
+    log = pd.read_csv(run / "train_log.csv")
+    assert len(log) == 3 and log["grad_steps"].iloc[-1] > 0
+    for args, msg in (
+        (["--teacher-episodes", "5"], "expected --teacher too"),
+        (["--teacher", "cooperative", "--loss", "huber"], "--loss"),
+        (["--teacher", "idle"], "invalid choice"),
+    ):
+        bad = run_symco("train", *args, "--episodes", "1", "--out", str(tmp_path / "bad"))
+        assert bad.returncode == 2 and msg in bad.stderr, bad.stderr
+        assert not (tmp_path / "bad").exists()
