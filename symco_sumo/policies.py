@@ -14,10 +14,13 @@ import numpy as np
 from symco_sumo.sim.control import ACCELERATE, DECELERATE, IDLE, LANE_LEFT, LANE_RIGHT, N_ACTIONS
 from symco_sumo.snapshot import MISSION, Snapshot
 
-POLICIES = ("idle", "random", "cooperative", "careful")  # plus yield_K (K = an AV's index)
+# plus yield_K (K = an AV's index)
+POLICIES = ("idle", "random", "cooperative", "cooperative_tight", "careful")
 # the policies a network can imitate (TrainConfig.teacher): deterministic functions of the
 # snapshot, so that a state has one label
-TEACHERS = ("cooperative", "careful")
+TEACHERS = ("cooperative", "cooperative_tight", "careful")
+# [s] the headway down to which cooperative_tight's AVs ahead of the mission close up
+TIGHT_OPEN_HEADWAY_S = 0.2
 
 
 SAME_LANE_M = 1.8  # [m] |Δd| under which two vehicles count as sharing a lane
@@ -168,7 +171,8 @@ class CooperativePolicy:
     While the mission vehicle has not merged: the AV nearest behind it (the *guide AV*)
     decelerates and so slows the vehicles behind it; the AVs ahead of it accelerate to
     open the gap, as long as their own gap ahead allows (``headway_s`` plus a term for
-    closing speed); AVs further back only keep a safe distance. An autonomous mission
+    closing speed; ``open_headway_s``, default the same); AVs further back only keep a
+    safe distance. An autonomous mission
     vehicle changes left as soon as the gaps in the main lane are safe. Once the mission
     vehicle has merged, every AV returns to the middle speed level.
     """
@@ -177,9 +181,13 @@ class CooperativePolicy:
 
     # headway 0.5 s: the platoon drives 0.66 s apart; with 1 s the AVs ahead would brake at
     # t = 0 instead of opening the gap (measured: 8 % merged on merge_paper, docs/scenario.md)
-    def __init__(self, headway_s: float = 0.5, middle_level: int = 1):
+    def __init__(
+        self, headway_s: float = 0.5, middle_level: int = 1, open_headway_s: float | None = None
+    ):
         self.headway_s = headway_s
         self.middle_level = middle_level
+        # the headway the AVs ahead of the mission keep while they open its gap
+        self.open_headway_s = headway_s if open_headway_s is None else open_headway_s
 
     def __call__(
         self, snap: Snapshot, rows: list[int], levels: list[int] | None = None
@@ -201,11 +209,25 @@ class CooperativePolicy:
             elif snap.role[r] == MISSION:
                 a = IDLE if safe else DECELERATE
             elif snap.s[r] > s_m:
+                if self.open_headway_s != self.headway_s:
+                    safe = gap_allows(snap, r, self.open_headway_s)
                 a = ACCELERATE if safe else DECELERATE
             else:
                 a = IDLE if safe else DECELERATE
             actions.append(int(a))
         return actions
+
+
+class TightCooperativePolicy(CooperativePolicy):
+    """The formation whose AVs ahead of the mission close up to
+    :data:`TIGHT_OPEN_HEADWAY_S` (0.2 s) to open its gap, the rest as
+    :class:`CooperativePolicy`. It merges where the formation does not when the mission
+    vehicle arrives off its slot (docs/scenario.md, "The tight formation")."""
+
+    name = "cooperative_tight"
+
+    def __init__(self, headway_s: float = 0.5, middle_level: int = 1):
+        super().__init__(headway_s, middle_level, open_headway_s=TIGHT_OPEN_HEADWAY_S)
 
 
 class CarefulPolicy:
@@ -379,8 +401,8 @@ class PerturbedPolicy:
 
 
 def make_policy(name: str, seed: int | None = None):
-    """A scripted policy by name (``idle``, ``random``, ``cooperative``, ``careful`` or
-    ``yield_K``)."""
+    """A scripted policy by name (``idle``, ``random``, ``cooperative``,
+    ``cooperative_tight``, ``careful`` or ``yield_K``)."""
     from symco_sumo.errors import ConfigError
 
     if name == "idle":
@@ -389,6 +411,8 @@ def make_policy(name: str, seed: int | None = None):
         return RandomPolicy(seed)
     if name == "cooperative":
         return CooperativePolicy()
+    if name == "cooperative_tight":
+        return TightCooperativePolicy()
     if name == "careful":
         return CarefulPolicy()
     if name.startswith("yield_") and name[6:].isdigit():
