@@ -318,6 +318,15 @@ def card(
         + (f", warm start from `{shown(cfg.init_from)}`" if cfg.init_from else ""),
         *(
             [
+                f"- imitation (DAgger, docs/training.md): the labels are the scripted `{cfg.teacher}`'s "
+                f"actions, the teacher drove episode e with probability 1 − e/{cfg.teacher_episodes}; "
+                "no reward was learned (λ plays no part)"
+            ]
+            if cfg.teacher
+            else []
+        ),
+        *(
+            [
                 f"- safety shield on (`--shield`, margin {cfg.env.shield_margin_m:g} m; docs/scenario.md): in training, "
                 "validation and every test below, the scripted rows too; `symco evaluate` and `render` use it by default, "
                 "`--no-shield` turns it off"
