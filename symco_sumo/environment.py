@@ -28,7 +28,8 @@ Networks: ``EnvConfig.networks`` names a pool (:func:`symco_sumo.scenarios.expan
 each reset then draws one network from the episode's seed (:func:`draw_network`; in
 proportion to ``EnvConfig.network_weights`` when given), or takes
 ``options={"network": NAME}``. Every network is analysed once, and observed in its own
-road frame; ``env.network_name`` says which one the episode runs on.
+road frame; ``env.network_name`` says which one the episode runs on. In demand mode
+``options={"flow": F}`` sets one episode's veh/h per main lane (``TrainConfig.train_flows``).
 
 Seeds: any integer >= 0 (64-bit included) seeds an episode; SUMO's own ``--seed`` takes
 the seed itself below 2**31 - 1 and a fixed hash of it above (:func:`sumo_seed`).
@@ -135,6 +136,19 @@ def _network(net_path, main_route, ramp_edge):
     if key not in _NETWORK_CACHE:
         _NETWORK_CACHE[key] = analyze_network(net_path, main_route=main_route, ramp_edge=ramp_edge)
     return _NETWORK_CACHE[key]
+
+
+def _episode_flow(traffic: TrafficConfig, flow) -> TrafficConfig:
+    """``traffic`` with the flow of ``reset(options={"flow": F})`` (demand mode only)."""
+    from dataclasses import replace
+
+    if traffic.demand != "flow":
+        raise ConfigError(
+            f"reset option flow: the traffic is {traffic.demand!r}; a flow needs demand 'flow'"
+        )
+    if isinstance(flow, bool) or not isinstance(flow, (int, float)) or not 0 < flow < np.inf:
+        raise ConfigError(f"reset option flow: expected veh/h per lane > 0, got {flow!r}")
+    return replace(traffic, flow_veh_h_lane=float(flow))
 
 
 def make_config(config: EnvConfig | None = None, **options) -> EnvConfig:
@@ -425,6 +439,9 @@ class MergeParallelEnv(ParallelEnv):
             from symco_sumo.config import parse_randomness
 
             randomness = parse_randomness(options["randomness"])
+        traffic = cfg.traffic
+        if options and options.get("flow") is not None:  # demand mode: this episode's density
+            traffic = _episode_flow(traffic, options["flow"])
         k = self._pick(seed, options)
         if k != self._current:
             self._use(k)
@@ -436,7 +453,7 @@ class MergeParallelEnv(ParallelEnv):
         rng = np.random.default_rng(seed)
         specs = spawn(
             self.network,
-            cfg.traffic,
+            traffic,
             mission=cfg.mission,
             randomness=randomness,
             rng=rng,

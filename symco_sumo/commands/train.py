@@ -152,6 +152,15 @@ def register(sub) -> None:
         metavar="LEVELS",
         help="levels training episodes cycle through (default low)",
     )
+    g.add_argument(
+        "--train-flows",
+        dest="train_flows",
+        type=flow_list,
+        default=None,
+        metavar="VEH_H,...",
+        help="demand mode: flows (veh/h per main lane) training episodes cycle through, "
+        "e.g. 600,1200,1800 (default: --flow for every episode and every check)",
+    )
     add_shield_args(g, "default off", short=True)
 
     g = p.add_argument_group("observation and network")
@@ -452,6 +461,19 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
+def flow_list(text: str) -> tuple[float, ...]:
+    """``--train-flows``: comma-separated flows in veh/h per lane, each > 0."""
+    try:
+        flows = tuple(float(v) for v in text.split(","))
+    except ValueError:
+        flows = ()
+    if not flows or not all(0 < f < float("inf") for f in flows):
+        raise argparse.ArgumentTypeError(
+            f"expected comma-separated flows in veh/h per lane > 0, e.g. 600,1200,1800; got {text!r}"
+        )
+    return flows
+
+
 def load_config_file(path: str) -> dict:
     """A JSON or TOML file as a dict; a missing, binary or malformed file is a ConfigError."""
     from symco_sumo.files import read_json
@@ -508,6 +530,7 @@ def config_from_args(args):
             "updates_per_step",
             "teacher",
             "teacher_episodes",
+            "train_flows",
         )
         if getattr(args, name, None) is not None
     }

@@ -82,6 +82,10 @@ class TrainConfig:
     # randomness levels the training episodes cycle through (episode e plays
     # levels[e % len]); empty: every episode at env.randomness
     train_randomness: tuple[float, ...] = ()
+    # demand mode: the flows [veh/h per main lane] training episodes cycle through (episode
+    # e plays flows[e % len]); empty: every episode at env.traffic.flow_veh_h_lane, the flow
+    # of the validation checks too
+    train_flows: tuple[float, ...] = ()
     # model selection: every `validate_every` episodes (0 = never) the current network runs
     # greedily in every AV on `validate_episodes` validation seeds (VALIDATION_SEED + i, apart
     # from training and test seeds); the best one so far is kept as best.pt
@@ -178,6 +182,22 @@ class TrainConfig:
                     f"or positive numbers), got {getattr(self, name)!r}"
                 ) from e
             object.__setattr__(self, name, levels)
+        flows = self.train_flows
+        need(
+            not isinstance(flows, (str, int, float))
+            and all(
+                not isinstance(f, bool) and isinstance(f, (int, float)) and 0 < f < math.inf
+                for f in flows
+            ),
+            "train_flows",
+            "a list of flows in veh/h per lane > 0",
+        )
+        object.__setattr__(self, "train_flows", tuple(float(f) for f in flows))
+        if self.train_flows and self.env.traffic.demand != "flow":
+            raise ConfigError(
+                "TrainConfig.train_flows: flows need demand mode (env.traffic.demand 'flow'); "
+                f"the traffic is {self.env.traffic.demand!r}"
+            )
         need(
             not isinstance(self.validate_networks, str)
             and all(isinstance(n, str) and n for n in self.validate_networks),
@@ -316,6 +336,11 @@ class TrainConfig:
         levels = self.train_randomness
         return levels[episode % len(levels)] if levels else self.env.randomness
 
+    def episode_flow(self, episode: int) -> float | None:
+        """The demand-mode flow of training episode ``episode`` (None: the env's own)."""
+        flows = self.train_flows
+        return flows[episode % len(flows)] if flows else None
+
     @property
     def validation_levels(self) -> tuple[float, ...]:
         """The randomness levels of every validation check."""
@@ -375,6 +400,7 @@ class TrainConfig:
         d["network_weights"] = list(self.network_weights)
         d["env"] = self.env.to_dict()
         d["train_randomness"] = list(self.train_randomness)
+        d["train_flows"] = list(self.train_flows)
         d["validate_randomness"] = list(self.validate_randomness)
         d["dqn"] = self.dqn.to_dict()
         return d

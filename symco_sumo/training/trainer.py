@@ -360,6 +360,7 @@ class Trainer:
                         cfg.episode_randomness(e),
                         cfg.episode_network(seed),
                         cfg.teacher_drives(e),
+                        cfg.episode_flow(e),
                     ),
                 )
             )

@@ -75,6 +75,7 @@ class EpisodeJob:
     randomness: float | None = None
     network: str | None = None
     teacher_drives: bool = False  # the spec's teacher drives every AV (imitation)
+    flow: float | None = None  # demand mode: the episode's veh/h per main lane (None: the env's)
 
 
 class RolloutWorker:
@@ -127,7 +128,11 @@ class RolloutWorker:
         rng = np.random.default_rng([self.spec.seed, job.seed])
         options = {
             k: v
-            for k, v in (("randomness", job.randomness), ("network", job.network))
+            for k, v in (
+                ("randomness", job.randomness),
+                ("network", job.network),
+                ("flow", job.flow),
+            )
             if v is not None
         }
         t0 = time.perf_counter()
