@@ -157,9 +157,8 @@ def register(sub) -> None:
         dest="train_flows",
         type=flow_list,
         default=None,
-        metavar="VEH_H,...",
-        help="demand mode: flows (veh/h per main lane) training episodes cycle through, "
-        "e.g. 600,1200,1800 (default: --flow for every episode and every check)",
+        metavar="F,...",
+        help="demand mode: veh/h/lane the episodes cycle",
     )
     add_shield_args(g, "default off", short=True)
 
@@ -254,9 +253,8 @@ def register(sub) -> None:
         "--teacher",
         choices=TEACHERS,
         default=None,
-        help="imitate this scripted policy instead of learning from the reward (DAgger: "
-        "its action in each state the AVs reach is the label, cross-entropy loss; "
-        "docs/training.md, 'Imitation')",
+        metavar="POLICY",
+        help="imitate POLICY: cooperative[_tight] or careful",
     )
     g.add_argument(
         "--teacher-episodes",
@@ -264,8 +262,7 @@ def register(sub) -> None:
         type=nonneg_int,
         default=None,
         metavar="N",
-        help="with --teacher: the teacher drives episode e with probability 1 - e/N, the "
-        "network the rest (default 200)",
+        help="teacher drives episode e w.p. 1-e/N (def. 200)",
     )
     g.add_argument(
         "--lr",

@@ -162,6 +162,7 @@ class RolloutWorker:
             labels = actions
             if self.teacher is not None:  # imitation: the teacher's action is the label
                 snap = env.snapshot
+                assert snap is not None  # the episode is running
                 rows = [snap.index(a) for a in live]
                 taught = self.teacher(snap, rows, snap.speed_level[rows].tolist())
                 labels = dict(zip(live, taught, strict=True))

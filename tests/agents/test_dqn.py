@@ -99,7 +99,10 @@ def test_paper_preset_values() -> None:
         ({"batch_size": 2.5}, "DQNConfig.batch_size: expected an int > 0, got 2.5"),
         ({"target_period": -1}, "DQNConfig.target_period: expected an int > 0, got -1"),
         ({"eps_start": 1.5}, r"DQNConfig.eps_start: expected in \[0, 1\], got 1.5"),
-        ({"loss": "l1"}, r"DQNConfig.loss: expected one of \('mse', 'huber'\), got 'l1'"),
+        (
+            {"loss": "l1"},
+            r"DQNConfig.loss: expected one of \('mse', 'huber', 'imitation'\), got 'l1'",
+        ),
         ({"replay": "per"}, "DQNConfig.replay: expected one of .*got 'per'"),
         ({"network": "resnet"}, "DQNConfig.network: expected one of .*got 'resnet'"),
         ({"grad_clip_mode": "max"}, "DQNConfig.grad_clip_mode: expected one of .*got 'max'"),
