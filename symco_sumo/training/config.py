@@ -182,17 +182,12 @@ class TrainConfig:
                     f"or positive numbers), got {getattr(self, name)!r}"
                 ) from e
             object.__setattr__(self, name, levels)
-        flows = self.train_flows
         need(
-            not isinstance(flows, (str, int, float))
-            and all(
-                not isinstance(f, bool) and isinstance(f, (int, float)) and 0 < f < math.inf
-                for f in flows
-            ),
+            _positive_numbers(self.train_flows),
             "train_flows",
             "a list of flows in veh/h per lane > 0",
         )
-        object.__setattr__(self, "train_flows", tuple(float(f) for f in flows))
+        object.__setattr__(self, "train_flows", tuple(float(f) for f in self.train_flows))
         if self.train_flows and self.env.traffic.demand != "flow":
             raise ConfigError(
                 "TrainConfig.train_flows: flows need demand mode (env.traffic.demand 'flow'); "
@@ -207,11 +202,7 @@ class TrainConfig:
         object.__setattr__(self, "validate_networks", tuple(self.validate_networks))
         weights = self.network_weights
         need(
-            not isinstance(weights, (str, int, float))
-            and all(
-                not isinstance(w, bool) and isinstance(w, (int, float)) and 0 < w < math.inf
-                for w in weights
-            ),
+            _positive_numbers(weights),
             "network_weights",
             "a list of finite numbers > 0, one per training network",
         )
@@ -423,6 +414,13 @@ class TrainConfig:
         if isinstance(data.get("dqn"), dict):
             data["dqn"] = DQNConfig.from_dict(data["dqn"])
         return cls(**data)
+
+
+def _positive_numbers(values) -> bool:
+    """A list (not one number or a string) of finite numbers > 0, no bools."""
+    return not isinstance(values, (str, int, float)) and all(
+        not isinstance(v, bool) and isinstance(v, (int, float)) and 0 < v < math.inf for v in values
+    )
 
 
 def _known(changes: dict, cls: type, where: str) -> None:
