@@ -1,0 +1,89 @@
+"""How often the mission vehicle lies inside an agent's VelocityMap frame before it merges.
+
+    python scripts/mission_in_frame.py NETWORK [NETWORK ...] [--flow 1800] [--episodes 10]
+        [--frame -38.4:89.6 --frame -128:512]
+
+The formation (``cooperative``) drives demand-mode episodes (AV share 0.25, HV mission,
+validation seeds 500,000..); at every policy step before the mission vehicle has merged,
+for every agent, the mission's Frenet offset ``s_mission - s_agent`` is compared with each
+``--frame BEHIND:AHEAD`` (metres, behind negative; a VelocityMap of length L and behind
+fraction b spans ``-b L .. (1 - b) L``). Prints one line per network: the decision steps,
+the share inside each frame, and the offset's 5th / 50th / 95th percentiles. The default
+frames are the cpu map (128 m, 30 % behind) and the 640 m map of 20 % behind.
+"""
+
+from __future__ import annotations
+
+import argparse
+import warnings
+
+import numpy as np
+
+
+def _frame(text: str) -> tuple[float, float]:
+    lo, _, hi = text.partition(":")
+    try:
+        lo_m, hi_m = float(lo), float(hi)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected BEHIND:AHEAD in metres, got {text!r}")
+    if not lo_m < hi_m:
+        raise argparse.ArgumentTypeError(f"expected BEHIND < AHEAD, got {text!r}")
+    return lo_m, hi_m
+
+
+def offsets(network: str, flow: float, episodes: int) -> np.ndarray:
+    """The mission's offsets ahead of each agent at each step before it merged [m]."""
+    from symco_sumo.config import TrafficConfig
+    from symco_sumo.environment import MergeParallelEnv
+    from symco_sumo.policies import CooperativePolicy
+    from symco_sumo.rollout import scripted
+    from symco_sumo.snapshot import MISSION
+
+    env = MergeParallelEnv(
+        networks=(network,),
+        traffic=TrafficConfig(demand="flow", flow_veh_h_lane=flow, av_share=0.25),
+        mission="hv",
+    )
+    act = scripted(CooperativePolicy())
+    found: list[float] = []
+    try:
+        for ep in range(episodes):
+            obs, _ = env.reset(seed=500_000 + ep)
+            while env.agents:
+                snap = env.snapshot
+                mission = np.flatnonzero(snap.role == MISSION)
+                if len(mission) and not snap.mission_merged:
+                    s_m = snap.s[mission[0]]
+                    found += [float(s_m - snap.s[snap.index(a)]) for a in env.agents]
+                obs, *_ = env.step(act(env, obs))
+    finally:
+        env.close()
+    return np.asarray(found)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("networks", nargs="+", help="networks (any form --networks takes)")
+    ap.add_argument("--flow", type=float, default=1800.0, help="veh/h per main lane")
+    ap.add_argument("--episodes", type=int, default=10, help="episodes per network")
+    ap.add_argument(
+        "--frame", type=_frame, action="append", help="BEHIND:AHEAD [m] (repeatable)"
+    )
+    args = ap.parse_args(argv)
+    frames = args.frame or [(-38.4, 89.6), (-128.0, 512.0)]
+    warnings.simplefilter("ignore", RuntimeWarning)
+    for net in args.networks:
+        ds = offsets(net, args.flow, args.episodes)
+        inside = ", ".join(
+            f"{lo:g}..{hi:g} m: {np.mean((ds >= lo) & (ds <= hi)):.1%}" for lo, hi in frames
+        )
+        p5, p50, p95 = np.percentile(ds, [5, 50, 95])
+        print(
+            f"{net} at {args.flow:g} veh/h: {len(ds)} agent steps; inside {inside}; "
+            f"offset p5 / p50 / p95 {p5:.0f} / {p50:.0f} / {p95:.0f} m"
+        )
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
