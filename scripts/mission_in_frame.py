@@ -1,13 +1,13 @@
 """How often the mission vehicle lies inside an agent's VelocityMap frame before it merges.
 
     python scripts/mission_in_frame.py NETWORK [NETWORK ...] [--flow 1800] [--episodes 10]
-        [--frame -38.4:89.6 --frame -128:512]
+        [--frame=-38.4:89.6 --frame=-128:512]
 
 The formation (``cooperative``) drives demand-mode episodes (AV share 0.25, HV mission,
 validation seeds 500,000..); at every policy step before the mission vehicle has merged,
 for every agent, the mission's Frenet offset ``s_mission - s_agent`` is compared with each
-``--frame BEHIND:AHEAD`` (metres, behind negative; a VelocityMap of length L and behind
-fraction b spans ``-b L .. (1 - b) L``). Prints one line per network: the decision steps,
+``--frame=BEHIND:AHEAD`` (metres, behind negative, hence the ``=``; a VelocityMap of
+length L and behind fraction b spans ``-b L .. (1 - b) L``). Prints one line per network: the decision steps,
 the share inside each frame, and the offset's 5th / 50th / 95th percentiles. The default
 frames are the cpu map (128 m, 30 % behind) and the 640 m map of 20 % behind.
 """
@@ -15,6 +15,7 @@ frames are the cpu map (128 m, 30 % behind) and the 640 m map of 20 % behind.
 from __future__ import annotations
 
 import argparse
+import sys
 import warnings
 
 import numpy as np
@@ -25,7 +26,7 @@ def _frame(text: str) -> tuple[float, float]:
     try:
         lo_m, hi_m = float(lo), float(hi)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected BEHIND:AHEAD in metres, got {text!r}")
+        raise argparse.ArgumentTypeError(f"expected BEHIND:AHEAD in metres, got {text!r}") from None
     if not lo_m < hi_m:
         raise argparse.ArgumentTypeError(f"expected BEHIND < AHEAD, got {text!r}")
     return lo_m, hi_m
@@ -66,14 +67,20 @@ def main(argv=None) -> int:
     ap.add_argument("networks", nargs="+", help="networks (any form --networks takes)")
     ap.add_argument("--flow", type=float, default=1800.0, help="veh/h per main lane")
     ap.add_argument("--episodes", type=int, default=10, help="episodes per network")
-    ap.add_argument(
-        "--frame", type=_frame, action="append", help="BEHIND:AHEAD [m] (repeatable)"
-    )
+    ap.add_argument("--frame", type=_frame, action="append", help="BEHIND:AHEAD [m] (repeatable)")
     args = ap.parse_args(argv)
     frames = args.frame or [(-38.4, 89.6), (-128.0, 512.0)]
+    if args.episodes < 1:
+        ap.error(f"--episodes: expected an integer >= 1, got {args.episodes}")
+    from symco_sumo.errors import SymcoError
+
     warnings.simplefilter("ignore", RuntimeWarning)
     for net in args.networks:
-        ds = offsets(net, args.flow, args.episodes)
+        try:
+            ds = offsets(net, args.flow, args.episodes)
+        except SymcoError as e:
+            print(f"mission_in_frame.py: error: {e}", file=sys.stderr)
+            return 2
         inside = ", ".join(
             f"{lo:g}..{hi:g} m: {np.mean((ds >= lo) & (ds <= hi)):.1%}" for lo, hi in frames
         )

@@ -1,0 +1,37 @@
+"""`scripts/mission_in_frame.py` in a subprocess: shares inside frames, bad input."""
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+SCRIPT = ROOT / "scripts" / "mission_in_frame.py"
+
+
+def run(*args):
+    return subprocess.run(
+        [sys.executable, str(SCRIPT), *map(str, args)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=ROOT,
+    )
+
+
+def test_a_frame_over_the_whole_road_holds_every_step_a_point_frame_few():
+    r = run("merge_paper", "--episodes", 2, "--frame=-10000:10000", "--frame=-1:1")
+    assert r.returncode == 0, r.stderr
+    line = r.stdout.strip().splitlines()[-1]
+    steps = int(re.search(r"(\d+) agent steps", line).group(1))
+    assert steps > 0
+    shares = [float(x) for x in re.findall(r"m: ([\d.]+)%", line)]
+    assert shares[0] == 100.0
+    assert shares[1] < 50.0
+
+
+def test_bad_input_exits_2_with_one_line():
+    for args in (("merge_paper", "--frame", "5:1"), ("no_such_network",)):
+        r = run(*args, "--episodes", 1)
+        assert r.returncode == 2, (args, r.stderr)
+        assert "Traceback" not in r.stderr
