@@ -97,8 +97,10 @@ class Selection:
 
 
 def short(net: str) -> str:
-    """A network's name for the table: ``gen_18`` for ``runs/generated/gen_18/gen_18.net.xml``."""
-    return Path(net).name.removesuffix(".net.xml")
+    """A network's name for the table: ``gen_18`` for ``runs/generated/gen_18/gen_18.net.xml``,
+    ``a4`` for ``roads/a4/scenario.toml`` (a scenario file is named by its folder)."""
+    path = Path(net)
+    return path.parent.name if path.suffix == ".toml" else path.name.removesuffix(".net.xml")
 
 
 def candidates(run: Path, top: int, extra: tuple[int, ...] = ()) -> list[tuple[int, Path, dict]]:

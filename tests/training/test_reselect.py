@@ -444,3 +444,9 @@ def test_combine_ranks_the_candidates_of_several_folders_together(tmp_path):
     assert r.returncode == 2 and "--networks: required with --run" in r.stderr
     r = select("--combine", tmp_path / "rs_a", "--networks", "n1", "--out", tmp_path / "bad")
     assert r.returncode == 2 and "--combine: plays nothing" in r.stderr
+
+
+def test_networks_are_named_by_file_or_by_a_scenario_files_folder():
+    assert mod.short("runs/generated/gen_18/gen_18.net.xml") == "gen_18"
+    assert mod.short("merge_paper") == "merge_paper"
+    assert mod.short("roads/uk_eccles_ramp2/scenario.toml") == "uk_eccles_ramp2"
