@@ -107,6 +107,11 @@ class VelocityMapConfig:
         ramp_layout_value: layout value of the lanes that are not the main road's (the
             ramp, the acceleration lane) [-]; 1 = every lane alike (the paper). Below 1,
             one main lane beside its acceleration lane no longer looks like two main lanes.
+        background_avs: the channel of the AVs that are not agents (demand mode's
+            SUMO-driven AVs, ``bg_av_K``: a snapshot row with ``speed_level`` -1):
+            ``"av"`` (default) with the agents, ``"hv"`` with the humans, so an agent can
+            tell the AVs that drive its policy from those that do not. In platoon mode
+            every AV is an agent and the two are the same map.
         alpha: log-map scale [s/m].
         beta: log-map gain [-].
         v0_mps: relative speed below which Z = 1 [m/s].
@@ -127,6 +132,7 @@ class VelocityMapConfig:
     speed_channel: bool = False
     speed_range_mps: float = 40.0
     ramp_layout_value: float = 1.0
+    background_avs: Literal["av", "hv"] = "av"
     alpha: float = DEFAULT_ALPHA
     beta: float = DEFAULT_BETA
     v0_mps: float = DEFAULT_V0_MPS
@@ -158,6 +164,10 @@ class VelocityMapConfig:
         ):
             raise ConfigError(
                 f"ramp_layout_value must lie in (0, 1], actual value: {self.ramp_layout_value!r}"
+            )
+        if self.background_avs not in ("av", "hv"):
+            raise ConfigError(
+                f"background_avs must be 'av' or 'hv', actual value: {self.background_avs!r}"
             )
         _check_positive("alpha", self.alpha)
         _check_non_negative("beta", self.beta)

@@ -32,6 +32,8 @@ Frame geometry, in the Frenet frame of the main reference line (see
   enabled, otherwise in the AV channel, with value 1 (its relative speed is 0). An ego
   that is the mission vehicle is drawn in the mission channel too, so that it can tell.
   Other mission vehicles appear in the mission channel only;
+* ``background_avs="hv"`` draws the AVs that are not agents (``speed_level`` -1) in the
+  HV channel;
 * the speed channel, when enabled, draws every vehicle of the other channels, the ego
   included, with its own speed ``clip(v_s / speed_range_mps, vehicle_floor, 1)``.
 """
@@ -303,6 +305,8 @@ class VelocityMapRasterizer(Rasterizer):
 
         channel = np.empty((n_egos, n), dtype=np.intp)
         channel[...] = _ROLE_CHANNEL[snap.role]
+        if self.config.background_avs == "hv":  # AVs no agent drives look like humans
+            channel[:, (snap.role == AV) & (snap.speed_level < 0)] = HV_CHANNEL
         channel[ar, egos] = self._self_channel
         v_s = snap.v_s
         value = velocity_value(v_s[None, :] - v_s[egos][:, None], self.config)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -382,6 +383,7 @@ def test_presets():
         ({"vehicle_floor": 0.0}, "0.0"),
         ({"speed_channel": 1}, "speed_channel"),
         ({"speed_range_mps": 0.0}, "speed_range_mps"),
+        ({"background_avs": "mission"}, "background_avs"),
     ],
 )
 def test_config_errors_state_the_value(kwargs, fragment):
@@ -483,3 +485,29 @@ def test_ramp_layout_value_dims_the_lanes_off_the_main_road():
     np.testing.assert_array_equal(dim > 0, plain > 0)  # the same road, dimmer off the main lanes
     with pytest.raises(ValueError, match="ramp_layout_value"):
         VelocityMapConfig(ramp_layout_value=0.0)
+
+
+@pytest.mark.parametrize("background", ["av", "hv"])
+def test_background_avs_join_the_humans_only_when_asked(background):
+    """An agent AV (speed_level >= 0) stays in the AV channel; a traffic AV (-1) moves to
+    the HV channel with background_avs="hv"; the ego and the humans never move."""
+    raster = VelocityMapRasterizer(
+        dataclasses.replace(VelocityMapConfig.paper(), background_avs=background), make_straight_road()
+    )
+    s = snap(
+        ids=["ego", "av_1", "bg_av_0", "hv"],
+        s=[100.0, 120.0, 140.0, 60.0],
+        d=[0.0, 0.0, 0.0, 0.0],
+        role=[AV, AV, AV, HV],
+        v_s=[25.0] * 4,
+        speed=[25.0] * 4,
+        speed_level=[1, 1, -1, -1],
+    )
+    frame = raster.render(s, 0)
+    # rows: ego 149..158, av_1 189..198, bg_av_0 229..238, hv 69..78 (2 px/m from s = 23)
+    assert frame[AV_CHANNEL, 149:159].any() and frame[AV_CHANNEL, 189:199].any()
+    assert frame[HV_CHANNEL, 69:79].any()
+    bg_in_av = frame[AV_CHANNEL, 229:239].any()
+    bg_in_hv = frame[HV_CHANNEL, 229:239].any()
+    assert (bg_in_av, bg_in_hv) == ((True, False) if background == "av" else (False, True))
+    assert not frame[HV_CHANNEL, 149:199].any()
