@@ -1,0 +1,100 @@
+"""Where a network parts from the formation: action agreement on the states it reaches itself.
+
+    python scripts/imitation_agreement.py POLICY NETWORK [--flow 1200] [--episodes 20]
+
+POLICY (a run directory, a weights file or a shipped model's name, as `symco benchmark
+--policies` takes) drives every agent in demand traffic (AV share 0.25, HV mission, seeds
+600,000.., the observation, shield and reward it trained with); at each step before the
+mission vehicle has merged, the formation (``cooperative``) is asked what it would do in
+the same state. Prints, per role the formation gives the agent (``guide``: the agent
+nearest behind the mission, which brakes; ``ahead``: agents ahead of it, which open the
+gap; ``behind``: the others) and per whether the mission lies inside the cpu map's frame
+(38 m behind to 90 m ahead: ``near``, else ``far``), the agent steps and the share in which
+the network chose the formation's action, then the most frequent (role, formation's action,
+network's action) triples. Actions: 0 lane left, 1 idle, 2 lane right, 3 faster, 4 slower.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import sys
+import warnings
+
+import numpy as np
+
+NEAR_M = (-38.4, 89.6)  # the cpu VelocityMap's frame: 128 m, 30 % behind
+
+
+def agreement(policy: str, network: str, flow: float, episodes: int):
+    """``(steps, agreed, triples)``: Counters by (role, near/far) and (role, teacher, net)."""
+    from symco_sumo.benchmark.contenders import contender, make_player
+    from symco_sumo.config import TrafficConfig
+    from symco_sumo.environment import MergeParallelEnv
+    from symco_sumo.policies import CooperativePolicy
+    from symco_sumo.rollout import scripted
+    from symco_sumo.snapshot import MISSION
+
+    c = contender(policy)
+    env = MergeParallelEnv(
+        networks=(network,),
+        traffic=TrafficConfig(demand="flow", flow_veh_h_lane=flow, av_share=0.25),
+        **({"mission": "hv"} | c.env),
+    )
+    student, teacher = make_player(c, env), scripted(CooperativePolicy())
+    steps: collections.Counter = collections.Counter()
+    agreed: collections.Counter = collections.Counter()
+    triples: collections.Counter = collections.Counter()
+    try:
+        for ep in range(episodes):
+            obs, _ = env.reset(seed=600_000 + ep)
+            while env.agents:
+                snap = env.snapshot
+                chosen = student(env, obs)
+                mission = np.flatnonzero(snap.role == MISSION)
+                if len(mission) and not snap.mission_merged:
+                    asked = teacher(env, obs)
+                    s_m = snap.s[mission[0]]
+                    s = {a: snap.s[snap.index(a)] for a in env.agents}
+                    behind = [a for a in env.agents if s[a] < s_m]
+                    guide = max(behind, key=s.get) if behind else None
+                    for a in env.agents:
+                        role = "guide" if a == guide else "ahead" if s[a] > s_m else "behind"
+                        near = NEAR_M[0] <= s_m - s[a] <= NEAR_M[1]
+                        key = (role, "near" if near else "far")
+                        steps[key] += 1
+                        agreed[key] += int(chosen[a] == asked[a])
+                        triples[(role, int(asked[a]), int(chosen[a]))] += 1
+                obs, *_ = env.step(chosen)
+    finally:
+        env.close()
+    return steps, agreed, triples
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("policy", help="a run directory, weights file or shipped model")
+    ap.add_argument("network", help="a network (any form --networks takes)")
+    ap.add_argument("--flow", type=float, default=1200.0, help="veh/h per main lane")
+    ap.add_argument("--episodes", type=int, default=20, help="episodes")
+    args = ap.parse_args(argv)
+    if args.episodes < 1:
+        ap.error(f"--episodes: expected an integer >= 1, got {args.episodes}")
+    from symco_sumo.errors import SymcoError
+
+    warnings.simplefilter("ignore", RuntimeWarning)
+    try:
+        steps, agreed, triples = agreement(args.policy, args.network, args.flow, args.episodes)
+    except SymcoError as e:
+        print(f"imitation_agreement.py: error: {e}", file=sys.stderr)
+        return 2
+    for key in sorted(steps):
+        print(f"{key[0]:6} {key[1]:4} {steps[key]:6} steps, agree {agreed[key] / steps[key]:.0%}")
+    print("(role, formation's action, network's action): steps")
+    for key, n in triples.most_common(12):
+        print(f"{key}: {n}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

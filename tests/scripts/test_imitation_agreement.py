@@ -1,0 +1,42 @@
+"""`scripts/imitation_agreement.py` in a subprocess: the formation agrees with itself, idle
+AVs do not, bad input is one line."""
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+SCRIPT = ROOT / "scripts" / "imitation_agreement.py"
+
+
+def run(*args):
+    return subprocess.run(
+        [sys.executable, str(SCRIPT), *map(str, args)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=ROOT,
+    )
+
+
+def shares(stdout: str) -> dict[str, float]:
+    rows = re.findall(r"^(\w+)\s+(near|far)\s+(\d+) steps, agree (\d+)%", stdout, re.M)
+    return {f"{role} {where}": float(pct) for role, where, n, pct in rows if int(n) > 0}
+
+
+def test_the_formation_agrees_with_itself_and_idle_avs_do_not():
+    same = run("cooperative", "merge_paper", "--episodes", 2)
+    assert same.returncode == 0, same.stderr
+    assert shares(same.stdout) and set(shares(same.stdout).values()) == {100.0}
+    idle = run("idle", "merge_paper", "--episodes", 2)
+    assert idle.returncode == 0, idle.stderr
+    assert min(shares(idle.stdout).values()) < 100.0  # the guide brakes, idle AVs do not
+    assert "(role, formation's action, network's action)" in idle.stdout
+
+
+def test_bad_input_exits_2_with_one_line():
+    for args in (("no_such_policy", "merge_paper"), ("idle", "no_such_network")):
+        r = run(*args, "--episodes", 1)
+        assert r.returncode == 2, (args, r.stderr)
+        assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
