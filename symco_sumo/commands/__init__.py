@@ -107,8 +107,11 @@ def _unraisable(hook):
 
     def unraisable(info):
         if info.exc_type is KeyboardInterrupt:
-            # a KeyboardInterrupt at the main thread's next step, once it has left the hook
-            threading.Timer(0.02, _thread.interrupt_main).start()
+            # a KeyboardInterrupt at the main thread's next step, once it has left the hook;
+            # through SIGTERM's handler when it is Python's (the CLI's): a job started in the
+            # background by a shell ignores SIGINT, and interrupt_main() then does nothing
+            signum = signal.SIGTERM if callable(signal.getsignal(signal.SIGTERM)) else signal.SIGINT
+            threading.Timer(0.02, _thread.interrupt_main, args=(signum,)).start()
             return
         hook(info)
 

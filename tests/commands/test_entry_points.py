@@ -54,18 +54,27 @@ def test_an_interrupt_python_could_not_raise_is_delivered_again():
     """A SIGTERM handled inside a weakref callback would be printed and dropped ("Exception
     ignored in ...") and the command go on: the CLI's unraisable hook delivers it to the
     main thread again, silently; other unraisable errors go to the previous hook."""
+    import signal
     import time
     import types
 
-    from symco_sumo.commands import _unraisable
+    from symco_sumo.commands import _sigterm_as_interrupt, _unraisable
 
     seen = []
     hook = _unraisable(seen.append)
-    # the hook itself returns (a KeyboardInterrupt raised inside it would be dropped too);
-    # the interrupt arrives at the main thread a moment later
-    hook(types.SimpleNamespace(exc_type=KeyboardInterrupt))
-    with pytest.raises(KeyboardInterrupt):
-        time.sleep(5)
+    # as in main(): SIGTERM raises KeyboardInterrupt (and SIGINT ignored, as in a job a shell
+    # started in the background: the interrupt must still arrive)
+    old_term = signal.signal(signal.SIGTERM, _sigterm_as_interrupt)
+    old_int = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        # the hook itself returns (a KeyboardInterrupt raised inside it would be dropped
+        # too); the interrupt arrives at the main thread a moment later
+        hook(types.SimpleNamespace(exc_type=KeyboardInterrupt))
+        with pytest.raises(KeyboardInterrupt):
+            time.sleep(5)
+    finally:
+        signal.signal(signal.SIGTERM, old_term)
+        signal.signal(signal.SIGINT, old_int)
     other = types.SimpleNamespace(exc_type=ValueError)
     hook(other)
     assert seen == [other]
