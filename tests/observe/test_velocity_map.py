@@ -492,7 +492,8 @@ def test_background_avs_join_the_humans_only_when_asked(background):
     """An agent AV (speed_level >= 0) stays in the AV channel; a traffic AV (-1) moves to
     the HV channel with background_avs="hv"; the ego and the humans never move."""
     raster = VelocityMapRasterizer(
-        dataclasses.replace(VelocityMapConfig.paper(), background_avs=background), make_straight_road()
+        dataclasses.replace(VelocityMapConfig.paper(), background_avs=background),
+        make_straight_road(),
     )
     s = snap(
         ids=["ego", "av_1", "bg_av_0", "hv"],
