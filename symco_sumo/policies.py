@@ -15,12 +15,15 @@ from symco_sumo.sim.control import ACCELERATE, DECELERATE, IDLE, LANE_LEFT, LANE
 from symco_sumo.snapshot import MISSION, Snapshot
 
 # plus yield_K (K = an AV's index)
-POLICIES = ("idle", "random", "cooperative", "cooperative_tight", "careful")
+POLICIES = ("idle", "random", "cooperative", "cooperative_tight", "cooperative_view", "careful")
 # the policies a network can imitate (TrainConfig.teacher): deterministic functions of the
 # snapshot, so that a state has one label
-TEACHERS = ("cooperative", "cooperative_tight", "careful")
+TEACHERS = ("cooperative", "cooperative_tight", "cooperative_view", "careful")
 # [s] the headway down to which cooperative_tight's AVs ahead of the mission close up
 TIGHT_OPEN_HEADWAY_S = 0.2
+# [m] how far behind and ahead of an AV cooperative_view's AVs see the mission vehicle: the
+# default (cpu) VelocityMap's frame, 128 m with 30 % behind the ego's centre
+VIEW_SIGHT_M = (38.4, 89.6)
 
 
 SAME_LANE_M = 1.8  # [m] |Δd| under which two vehicles count as sharing a lane
@@ -175,6 +178,14 @@ class CooperativePolicy:
     safe distance. An autonomous mission
     vehicle changes left as soon as the gaps in the main lane are safe. Once the mission
     vehicle has merged, every AV returns to the middle speed level.
+
+    ``sight_m = (behind, ahead)`` limits the formation to what each AV's frame shows: an
+    AV counts the mission vehicle only while it lies between ``behind`` metres behind and
+    ``ahead`` metres ahead of it (along ``s``), and the guide is the nearest AV behind the
+    mission among those; an AV that does not see it drives as after the merge (middle
+    level, safe distance). Every AV between a guide and the mission is then in the guide's
+    frame too, so each role is a function of what the AV's VelocityMap draws
+    (``cooperative_view``, a teacher a network can copy from its own view).
     """
 
     name = "cooperative"
@@ -182,12 +193,24 @@ class CooperativePolicy:
     # headway 0.5 s: the platoon drives 0.66 s apart; with 1 s the AVs ahead would brake at
     # t = 0 instead of opening the gap (measured: 8 % merged on merge_paper, docs/scenario.md)
     def __init__(
-        self, headway_s: float = 0.5, middle_level: int = 1, open_headway_s: float | None = None
+        self,
+        headway_s: float = 0.5,
+        middle_level: int = 1,
+        open_headway_s: float | None = None,
+        sight_m: tuple[float, float] | None = None,
     ):
         self.headway_s = headway_s
         self.middle_level = middle_level
         # the headway the AVs ahead of the mission keep while they open its gap
         self.open_headway_s = headway_s if open_headway_s is None else open_headway_s
+        self.sight_m = None if sight_m is None else (float(sight_m[0]), float(sight_m[1]))
+
+    def _sees(self, snap: Snapshot, row: int, s_m: float) -> bool:
+        """Whether the AV ``row`` counts the mission vehicle at ``s_m`` (always, unsighted)."""
+        if self.sight_m is None:
+            return True
+        behind, ahead = self.sight_m
+        return bool(-behind <= s_m - snap.s[row] <= ahead)
 
     def __call__(
         self, snap: Snapshot, rows: list[int], levels: list[int] | None = None
@@ -195,14 +218,15 @@ class CooperativePolicy:
         levels = levels if levels is not None else [self.middle_level] * len(rows)
         mission = np.flatnonzero(snap.role == MISSION)
         s_m = snap.s[mission[0]] if len(mission) else None
-        behind = [r for r in rows if s_m is not None and snap.s[r] < s_m]
+        sees = {r: s_m is not None and self._sees(snap, r, s_m) for r in rows}
+        behind = [r for r in rows if sees[r] and snap.s[r] < s_m]
         guide = max(behind, key=lambda r: snap.s[r]) if behind else None
         actions = []
         for r, level in zip(rows, levels, strict=True):
             safe = gap_allows(snap, r, self.headway_s)
             if snap.role[r] == MISSION and not snap.on_main[r]:
                 a = mission_merge_action(snap, r, safe)
-            elif s_m is None or snap.mission_merged:
+            elif s_m is None or snap.mission_merged or not sees[r]:
                 a = toward_level(level, self.middle_level, safe)
             elif r == guide:
                 a = DECELERATE
@@ -228,6 +252,21 @@ class TightCooperativePolicy(CooperativePolicy):
 
     def __init__(self, headway_s: float = 0.5, middle_level: int = 1):
         super().__init__(headway_s, middle_level, open_headway_s=TIGHT_OPEN_HEADWAY_S)
+
+
+class ViewCooperativePolicy(CooperativePolicy):
+    """The formation limited to each AV's frame (``sight_m``, default
+    :data:`VIEW_SIGHT_M`, the default VelocityMap's): see :class:`CooperativePolicy`."""
+
+    name = "cooperative_view"
+
+    def __init__(
+        self,
+        headway_s: float = 0.5,
+        middle_level: int = 1,
+        sight_m: tuple[float, float] | None = None,
+    ):
+        super().__init__(headway_s, middle_level, sight_m=sight_m or VIEW_SIGHT_M)
 
 
 class CarefulPolicy:
@@ -400,9 +439,10 @@ class PerturbedPolicy:
         return speed_noise(self.rng, self.base(snap, rows, levels), self.epsilon)
 
 
-def make_policy(name: str, seed: int | None = None):
+def make_policy(name: str, seed: int | None = None, sight_m: tuple[float, float] | None = None):
     """A scripted policy by name (``idle``, ``random``, ``cooperative``,
-    ``cooperative_tight``, ``careful`` or ``yield_K``)."""
+    ``cooperative_tight``, ``cooperative_view``, ``careful`` or ``yield_K``); ``sight_m``:
+    ``cooperative_view``'s frame (behind, ahead) [m], default :data:`VIEW_SIGHT_M`."""
     from symco_sumo.errors import ConfigError
 
     if name == "idle":
@@ -413,6 +453,8 @@ def make_policy(name: str, seed: int | None = None):
         return CooperativePolicy()
     if name == "cooperative_tight":
         return TightCooperativePolicy()
+    if name == "cooperative_view":
+        return ViewCooperativePolicy(sight_m=sight_m)
     if name == "careful":
         return CarefulPolicy()
     if name.startswith("yield_") and name[6:].isdigit():

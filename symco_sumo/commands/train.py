@@ -254,7 +254,7 @@ def register(sub) -> None:
         choices=TEACHERS,
         default=None,
         metavar="POLICY",
-        help="imitate POLICY: cooperative[_tight] or careful",
+        help="imitate: cooperative[_tight|_view] or careful",
     )
     g.add_argument(
         "--teacher-episodes",

@@ -103,9 +103,15 @@ class RolloutWorker:
         )
         self.teacher = None
         if spec.teacher is not None:
+            from symco_sumo.observe.config import VelocityMapConfig
             from symco_sumo.policies import make_policy
 
-            self.teacher = make_policy(spec.teacher)
+            view = self.env.config.observation  # cooperative_view sees what the frame shows
+            sight = None
+            if isinstance(view, VelocityMapConfig):
+                b = view.behind_fraction
+                sight = (b * view.length_m, (1 - b) * view.length_m)
+            self.teacher = make_policy(spec.teacher, sight_m=sight)
 
     def _q(self, net, batch: np.ndarray) -> np.ndarray:
         import torch

@@ -45,7 +45,7 @@ def test_the_labels_are_the_teachers_actions_whoever_drives(monkeypatch):
             given.extend(out)
             return out
 
-    monkeypatch.setattr(policies, "make_policy", lambda name, seed=None: Recording())
+    monkeypatch.setattr(policies, "make_policy", lambda name, seed=None, sight_m=None: Recording())
     worker, weights = _worker()
     try:
         # the network drives, exploring at random: the labels are still the teacher's
@@ -70,6 +70,15 @@ def test_the_labels_are_the_teachers_actions_whoever_drives(monkeypatch):
     assert taught["metrics"]["merged"] == row["merged"]
     assert taught["metrics"]["distance_travelled_m"] == pytest.approx(row["distance_travelled_m"])
     assert res["metrics"]["distance_travelled_m"] != pytest.approx(row["distance_travelled_m"])
+
+
+def test_the_view_teacher_sees_the_runs_own_frame():
+    worker, _ = _worker("cooperative_view")
+    try:
+        assert worker.teacher.name == "cooperative_view"
+        assert worker.teacher.sight_m == pytest.approx((38.4, 89.6))  # the cpu map's frame
+    finally:
+        worker.close()
 
 
 def test_the_imitation_loss_learns_the_labels():
