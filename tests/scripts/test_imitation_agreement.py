@@ -2,22 +2,12 @@
 AVs do not, bad input is one line."""
 
 import re
-import subprocess
-import sys
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
-SCRIPT = ROOT / "scripts" / "imitation_agreement.py"
+from tests.scripts.run_script import run_script
 
 
 def run(*args):
-    return subprocess.run(
-        [sys.executable, str(SCRIPT), *map(str, args)],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        cwd=ROOT,
-    )
+    return run_script("imitation_agreement.py", *args)
 
 
 def shares(stdout: str) -> dict[str, float]:

@@ -1,22 +1,12 @@
 """`scripts/mission_in_frame.py` in a subprocess: shares inside frames, bad input."""
 
 import re
-import subprocess
-import sys
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
-SCRIPT = ROOT / "scripts" / "mission_in_frame.py"
+from tests.scripts.run_script import run_script
 
 
 def run(*args):
-    return subprocess.run(
-        [sys.executable, str(SCRIPT), *map(str, args)],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        cwd=ROOT,
-    )
+    return run_script("mission_in_frame.py", *args)
 
 
 def test_a_frame_over_the_whole_road_holds_every_step_a_point_frame_few():

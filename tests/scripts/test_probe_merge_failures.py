@@ -1,25 +1,16 @@
 """`scripts/probe_merge_failures.py` in a subprocess: arrival slots at low randomness, bad input."""
 
 import re
-import subprocess
-import sys
-from pathlib import Path
 
 import pandas as pd
 
-ROOT = Path(__file__).resolve().parents[2]
-SCRIPT = ROOT / "scripts" / "probe_merge_failures.py"
+from tests.scripts.run_script import ROOT, run_script
+
 MODEL = ROOT / "models" / "archive" / "sc_hv_simultaneous_v2.pt"
 
 
 def probe(*args):
-    return subprocess.run(
-        [sys.executable, str(SCRIPT), *map(str, args)],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        cwd=ROOT,
-    )
+    return run_script("probe_merge_failures.py", *args)
 
 
 def test_low_randomness_mission_arrives_beside_its_slot(tmp_path):

@@ -1,21 +1,10 @@
 """`scripts/view_sight.py` in a subprocess: an unlimited sight is the formation, bad input."""
 
-import subprocess
-import sys
-from pathlib import Path
-
-ROOT = Path(__file__).resolve().parents[2]
-SCRIPT = ROOT / "scripts" / "view_sight.py"
+from tests.scripts.run_script import run_script
 
 
 def run(*args):
-    return subprocess.run(
-        [sys.executable, str(SCRIPT), *map(str, args)],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        cwd=ROOT,
-    )
+    return run_script("view_sight.py", *args)
 
 
 def test_a_sight_over_the_whole_road_is_the_formation():
