@@ -12,6 +12,9 @@ gap; ``behind``: the others) and per whether the mission lies inside the cpu map
 (38 m behind to 90 m ahead: ``near``, else ``far``), the agent steps and the share in which
 the network chose the formation's action, then the most frequent (role, formation's action,
 network's action) triples. Actions: 0 lane left, 1 idle, 2 lane right, 3 faster, 4 slower.
+Actions are compared by what they do: a speed step past the end of the agent's speed levels
+(slower at the lowest, faster at the top under the lane's limit) keeps its speed and counts
+as idle.
 """
 
 from __future__ import annotations
@@ -24,6 +27,16 @@ import warnings
 import numpy as np
 
 NEAR_M = (-38.4, 89.6)  # the cpu VelocityMap's frame: 128 m, 30 % behind
+
+
+def effective(action: int, level: int, top: int) -> int:
+    """``action`` as the controller carries it out at speed level ``level`` under the top
+    level ``top`` (the lane limit's): a speed step that changes no speed is idle."""
+    from symco_sumo.sim.control import ACCELERATE, DECELERATE, IDLE
+
+    if (action == DECELERATE and level <= 0) or (action == ACCELERATE and level >= top):
+        return IDLE
+    return int(action)
 
 
 def agreement(policy: str, network: str, flow: float, episodes: int):
@@ -59,12 +72,15 @@ def agreement(policy: str, network: str, flow: float, episodes: int):
                     behind = [a for a in env.agents if s[a] < s_m]
                     guide = max(behind, key=s.get) if behind else None
                     for a in env.agents:
+                        i = snap.index(a)
+                        lv, top = int(snap.speed_level[i]), int(snap.speed_level_top[i])
+                        net, formation = effective(chosen[a], lv, top), effective(asked[a], lv, top)
                         role = "guide" if a == guide else "ahead" if s[a] > s_m else "behind"
                         near = NEAR_M[0] <= s_m - s[a] <= NEAR_M[1]
                         key = (role, "near" if near else "far")
                         steps[key] += 1
-                        agreed[key] += int(chosen[a] == asked[a])
-                        triples[(role, int(asked[a]), int(chosen[a]))] += 1
+                        agreed[key] += int(net == formation)
+                        triples[(role, formation, net)] += 1
                 obs, *_ = env.step(chosen)
     finally:
         env.close()

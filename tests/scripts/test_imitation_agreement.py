@@ -30,3 +30,22 @@ def test_bad_input_exits_2_with_one_line():
         r = run(*args, "--episodes", 1)
         assert r.returncode == 2, (args, r.stderr)
         assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_a_speed_step_that_keeps_the_speed_counts_as_idle():
+    import importlib.util
+
+    from tests.scripts.run_script import ROOT
+
+    spec = importlib.util.spec_from_file_location(
+        "imitation_agreement", ROOT / "scripts" / "imitation_agreement.py"
+    )
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    idle, faster, slower, left = 1, 3, 4, 0
+    assert mod.effective(slower, 0, 2) == idle  # the lowest level: no slower speed
+    assert mod.effective(slower, 1, 2) == slower
+    assert mod.effective(faster, 2, 2) == idle  # the top under the lane's limit
+    assert mod.effective(faster, 2, 1) == idle  # above a lower limit's top: the same speed
+    assert mod.effective(faster, 0, 2) == faster
+    assert mod.effective(left, 0, 2) == left and mod.effective(idle, 0, 0) == idle
