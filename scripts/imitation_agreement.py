@@ -13,8 +13,8 @@ gap; ``behind``: the others) and per whether the mission lies inside the cpu map
 the network chose the formation's action, then the most frequent (role, formation's action,
 network's action) triples. Actions: 0 lane left, 1 idle, 2 lane right, 3 faster, 4 slower.
 Actions are compared by what they do: a speed step past the end of the agent's speed levels
-(slower at the lowest, faster at the top under the lane's limit) keeps its speed and counts
-as idle.
+(slower at the lowest, faster at the top under the lane's limit) keeps its speed, and a lane
+change where there is no lane to go to keeps its lane; both count as idle.
 """
 
 from __future__ import annotations
@@ -29,12 +29,18 @@ import numpy as np
 NEAR_M = (-38.4, 89.6)  # the cpu VelocityMap's frame: 128 m, 30 % behind
 
 
-def effective(action: int, level: int, top: int) -> int:
+def effective(
+    action: int, level: int, top: int, can_left: bool = True, can_right: bool = True
+) -> int:
     """``action`` as the controller carries it out at speed level ``level`` under the top
-    level ``top`` (the lane limit's): a speed step that changes no speed is idle."""
-    from symco_sumo.sim.control import ACCELERATE, DECELERATE, IDLE
+    level ``top`` (the lane limit's), with or without a lane to change to on each side
+    (the snapshot's ``can_change_left`` / ``can_change_right``): a speed step that changes
+    no speed and a lane change that changes no lane are idle."""
+    from symco_sumo.sim.control import ACCELERATE, DECELERATE, IDLE, LANE_LEFT, LANE_RIGHT
 
     if (action == DECELERATE and level <= 0) or (action == ACCELERATE and level >= top):
+        return IDLE
+    if (action == LANE_LEFT and not can_left) or (action == LANE_RIGHT and not can_right):
         return IDLE
     return int(action)
 
@@ -73,8 +79,13 @@ def agreement(policy: str, network: str, flow: float, episodes: int):
                     guide = max(behind, key=s.get) if behind else None
                     for a in env.agents:
                         i = snap.index(a)
-                        lv, top = int(snap.speed_level[i]), int(snap.speed_level_top[i])
-                        net, formation = effective(chosen[a], lv, top), effective(asked[a], lv, top)
+                        state = (
+                            int(snap.speed_level[i]),
+                            int(snap.speed_level_top[i]),
+                            bool(snap.can_change_left[i]),
+                            bool(snap.can_change_right[i]),
+                        )
+                        net, formation = effective(chosen[a], *state), effective(asked[a], *state)
                         role = "guide" if a == guide else "ahead" if s[a] > s_m else "behind"
                         near = NEAR_M[0] <= s_m - s[a] <= NEAR_M[1]
                         key = (role, "near" if near else "far")

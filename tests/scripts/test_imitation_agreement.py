@@ -32,7 +32,7 @@ def test_bad_input_exits_2_with_one_line():
         assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
 
 
-def test_a_speed_step_that_keeps_the_speed_counts_as_idle():
+def test_a_step_that_changes_nothing_counts_as_idle():
     import importlib.util
 
     from tests.scripts.run_script import ROOT
@@ -49,3 +49,7 @@ def test_a_speed_step_that_keeps_the_speed_counts_as_idle():
     assert mod.effective(faster, 2, 1) == idle  # above a lower limit's top: the same speed
     assert mod.effective(faster, 0, 2) == faster
     assert mod.effective(left, 0, 2) == left and mod.effective(idle, 0, 0) == idle
+    right = 2
+    assert mod.effective(left, 1, 2, can_left=False) == idle  # no lane on the left
+    assert mod.effective(right, 1, 2, can_right=False) == idle
+    assert mod.effective(right, 1, 2, can_left=False) == right
