@@ -49,7 +49,7 @@ def rates(network: str, flow: float, sights: list, episodes: int) -> list[tuple[
         for sight in [None, *sights]:
             policy = CooperativePolicy() if sight is None else ViewCooperativePolicy(sight_m=sight)
             df = run_episodes(env, scripted(policy), episodes, VALIDATION_SEED, progress=False)
-            out.append((100 * df["crashed"].mean(), 100 * (1 - df["merged"].mean())))
+            out.append((100 * df["crashed"].mean(), 100 * df["merge_failed"].mean()))
     finally:
         env.close()
     return out
