@@ -4,6 +4,7 @@ AV's VelocityMap shows."""
 import numpy as np
 import pytest
 
+from symco_sumo.observe.config import VelocityMapConfig
 from symco_sumo.policies import (
     ACCELERATE,
     DECELERATE,
@@ -58,6 +59,8 @@ def test_the_guide_is_the_nearest_av_behind_that_sees_the_mission():
 def test_the_sight_is_the_frame_and_is_a_named_teacher():
     p = make_policy("cooperative_view")
     assert p.name == "cooperative_view" and p.sight_m == VIEW_SIGHT_M == (38.4, 89.6)
+    assert VelocityMapConfig.cpu().sight_m == pytest.approx(VIEW_SIGHT_M)  # the default frame
+    assert VelocityMapConfig(length_m=550.0, behind_fraction=0.2).sight_m == (110.0, 440.0)
     assert make_policy("cooperative_view", sight_m=(128, 512)).sight_m == (128.0, 512.0)
     assert make_policy("cooperative").sight_m is None
     # with a frame that reaches everyone it is the formation itself

@@ -201,6 +201,13 @@ class VelocityMapConfig:
         return int(math.floor(self.behind_fraction * self.length_px + 0.5))
 
     @property
+    def sight_m(self) -> tuple[float, float]:
+        """``(behind, ahead)`` [m]: how far the frame reaches behind and ahead of the ego's
+        centre (``behind_fraction`` of ``length_m`` behind, the rest ahead)."""
+        behind = self.behind_fraction * self.length_m
+        return behind, self.length_m - behind
+
+    @property
     def n_channels(self) -> int:
         """C: layout, AVs, HVs, mission, then attention and speed when enabled."""
         return 4 + int(self.attention_channel) + int(self.speed_channel)

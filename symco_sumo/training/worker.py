@@ -107,10 +107,7 @@ class RolloutWorker:
             from symco_sumo.policies import make_policy
 
             view = self.env.config.observation  # cooperative_view sees what the frame shows
-            sight = None
-            if isinstance(view, VelocityMapConfig):
-                b = view.behind_fraction
-                sight = (b * view.length_m, (1 - b) * view.length_m)
+            sight = view.sight_m if isinstance(view, VelocityMapConfig) else None
             self.teacher = make_policy(spec.teacher, sight_m=sight)
 
     def _q(self, net, batch: np.ndarray) -> np.ndarray:
