@@ -1,12 +1,15 @@
-"""Run one of scripts/ in a subprocess from the repository root, as a user would."""
+"""Run one of scripts/ in a subprocess from the repository root, as a user would, or load it
+as a module to call its functions."""
 
 from __future__ import annotations
 
+import importlib.util
 import subprocess
 import sys
 from pathlib import Path
+from types import ModuleType
 
-ROOT = Path(__file__).resolve().parents[2]
+from tests.conftest import ROOT
 
 
 def run_script(name: str, *args, timeout: float = 300) -> subprocess.CompletedProcess:
@@ -18,3 +21,11 @@ def run_script(name: str, *args, timeout: float = 300) -> subprocess.CompletedPr
         timeout=timeout,
         cwd=ROOT,
     )
+
+
+def load_script(name: str) -> ModuleType:
+    """``scripts/NAME`` imported as a module (its ``main`` is not run)."""
+    spec = importlib.util.spec_from_file_location(Path(name).stem, ROOT / "scripts" / name)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod

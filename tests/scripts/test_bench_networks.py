@@ -1,21 +1,16 @@
 """`scripts/bench_networks.py`'s copies arm: a pool of copies of merge_paper plays merge_paper's
 own episodes, so its per-episode ratio holds episode lengths equal."""
 
-import importlib.util
 from pathlib import Path
 
 import numpy as np
 
 from symco_sumo.environment import MergeParallelEnv
-
-SCRIPT = Path(__file__).resolve().parents[2] / "scripts" / "bench_networks.py"
+from tests.scripts.run_script import load_script
 
 
 def _bench():
-    spec = importlib.util.spec_from_file_location("bench_networks", SCRIPT)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("bench_networks.py")
 
 
 def _trace(env, seed, steps=6):

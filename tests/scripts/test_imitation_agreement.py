@@ -3,7 +3,7 @@ AVs do not, bad input is one line."""
 
 import re
 
-from tests.scripts.run_script import run_script
+from tests.scripts.run_script import load_script, run_script
 
 
 def run(*args):
@@ -33,15 +33,7 @@ def test_bad_input_exits_2_with_one_line():
 
 
 def test_a_step_that_changes_nothing_counts_as_idle():
-    import importlib.util
-
-    from tests.scripts.run_script import ROOT
-
-    spec = importlib.util.spec_from_file_location(
-        "imitation_agreement", ROOT / "scripts" / "imitation_agreement.py"
-    )
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    mod = load_script("imitation_agreement.py")
     idle, faster, slower, left = 1, 3, 4, 0
     assert mod.effective(slower, 0, 2) == idle  # the lowest level: no slower speed
     assert mod.effective(slower, 1, 2) == slower

@@ -4,24 +4,17 @@ through, and merge_curve's own shape."""
 
 from __future__ import annotations
 
-import importlib.util
-
 import pytest
 
 from symco_sumo.scenarios import NETWORKS_DIR, resolve, shipped_scenarios
 from symco_sumo.sim.network import analyze_network
-from tests.conftest import ROOT
+from tests.scripts.run_script import load_script
 
 SHIPPED = shipped_scenarios()
 
 
 def _build_script():
-    spec = importlib.util.spec_from_file_location(
-        "build_networks", ROOT / "scripts" / "build_networks.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script("build_networks.py")
 
 
 def test_three_networks_are_shipped():

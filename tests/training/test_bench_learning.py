@@ -1,17 +1,15 @@
 """scripts/bench_learning.py: the competence check and the median / speed-up table."""
 
-import importlib.util
 from pathlib import Path
 
 import pandas as pd
 import pytest
 
 from symco_sumo.training.config import TrainConfig
+from tests.scripts.run_script import ROOT, load_script
 
-_PATH = Path(__file__).resolve().parents[2] / "scripts" / "bench_learning.py"
-_spec = importlib.util.spec_from_file_location("bench_learning", _PATH)
-bench = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(bench)
+_PATH = ROOT / "scripts" / "bench_learning.py"
+bench = load_script(_PATH.name)
 
 
 def _run(tmp_path: Path, name: str, vlog: list[dict], episodes: int = 6) -> Path:
