@@ -26,8 +26,6 @@ import warnings
 
 import numpy as np
 
-NEAR_M = (-38.4, 89.6)  # the cpu VelocityMap's frame: 128 m, 30 % behind
-
 
 def effective(
     action: int, level: int, top: int, can_left: bool = True, can_right: bool = True
@@ -50,7 +48,7 @@ def agreement(policy: str, network: str, flow: float, episodes: int):
     from symco_sumo.benchmark.contenders import contender, make_player
     from symco_sumo.config import TrafficConfig
     from symco_sumo.environment import MergeParallelEnv
-    from symco_sumo.policies import CooperativePolicy
+    from symco_sumo.policies import VIEW_SIGHT_M, CooperativePolicy
     from symco_sumo.rollout import scripted
     from symco_sumo.snapshot import MISSION
 
@@ -87,7 +85,7 @@ def agreement(policy: str, network: str, flow: float, episodes: int):
                         )
                         net, formation = effective(chosen[a], *state), effective(asked[a], *state)
                         role = "guide" if a == guide else "ahead" if s[a] > s_m else "behind"
-                        near = NEAR_M[0] <= s_m - s[a] <= NEAR_M[1]
+                        near = -VIEW_SIGHT_M[0] <= s_m - s[a] <= VIEW_SIGHT_M[1]
                         key = (role, "near" if near else "far")
                         steps[key] += 1
                         agreed[key] += int(net == formation)
