@@ -82,9 +82,16 @@ class VelocityMapConfig:
 
     Every value above is relative to the ego, so the paper's map never shows how fast
     anyone drives, the ego included. ``speed_channel=True`` (not in the paper) adds one
-    channel, last, where every drawn vehicle, the ego too, has its own longitudinal
-    Frenet speed ``clip(v_s / speed_range_mps, vehicle_floor, 1)``: 30 m/s is 0.75 at
-    the default 40 m/s, and a stopped vehicle keeps the floor, so it does not vanish.
+    channel, after attention, where every drawn vehicle, the ego too, has its own
+    longitudinal Frenet speed ``clip(v_s / speed_range_mps, vehicle_floor, 1)``: 30 m/s is
+    0.75 at the default 40 m/s, and a stopped vehicle keeps the floor, so it does not vanish.
+
+    ``mission_beacon_m > 0`` (not in the paper) adds one channel, last, that marks where
+    the mission vehicle is when the frame cannot show it: one pixel at its centre, moved
+    to the nearest pixel of the frame when it lies outside (ahead, behind, or beside on a
+    ramp far to the side), with the value ``max(vehicle_floor, 1 - |s_m - s_ego| /
+    mission_beacon_m)``; not drawn beyond ``mission_beacon_m`` along the road, when the
+    ego does not know of it (V2V) or when the ego is the mission vehicle.
 
     A vehicle 20 m/s faster than the ego would get Z = 0 and vanish from the image, so
     values drawn in the vehicle channels are raised to ``vehicle_floor`` (default 1/255:
@@ -104,6 +111,8 @@ class VelocityMapConfig:
             only, not in the AV channel). The paper's final model drops it.
         speed_channel: add the absolute-speed channel (not in the paper).
         speed_range_mps: the speed drawn as 1 in the speed channel [m/s].
+        mission_beacon_m: reach of the mission-beacon channel along the road [m]; 0 (the
+            default) leaves the channel out.
         ramp_layout_value: layout value of the lanes that are not the main road's (the
             ramp, the acceleration lane) [-]; 1 = every lane alike (the paper). Below 1,
             one main lane beside its acceleration lane no longer looks like two main lanes.
@@ -131,6 +140,7 @@ class VelocityMapConfig:
     attention_channel: bool = False
     speed_channel: bool = False
     speed_range_mps: float = 40.0
+    mission_beacon_m: float = 0.0
     ramp_layout_value: float = 1.0
     background_avs: Literal["av", "hv"] = "av"
     alpha: float = DEFAULT_ALPHA
@@ -159,6 +169,7 @@ class VelocityMapConfig:
         if not isinstance(self.speed_channel, bool):
             raise ConfigError(f"speed_channel must be a bool, actual value: {self.speed_channel!r}")
         _check_positive("speed_range_mps", self.speed_range_mps)
+        _check_non_negative("mission_beacon_m", self.mission_beacon_m)
         if not (
             isinstance(self.ramp_layout_value, numbers.Real) and 0.0 < self.ramp_layout_value <= 1.0
         ):
@@ -208,9 +219,16 @@ class VelocityMapConfig:
         return behind, self.length_m - behind
 
     @property
+    def beacon_channel(self) -> bool:
+        """Whether the frame has the mission-beacon channel (``mission_beacon_m > 0``)."""
+        return self.mission_beacon_m > 0
+
+    @property
     def n_channels(self) -> int:
-        """C: layout, AVs, HVs, mission, then attention and speed when enabled."""
-        return 4 + int(self.attention_channel) + int(self.speed_channel)
+        """C: layout, AVs, HVs, mission, then attention, speed and beacon when enabled."""
+        return (
+            4 + int(self.attention_channel) + int(self.speed_channel) + int(self.beacon_channel)
+        )
 
     @property
     def frame_shape(self) -> tuple[int, int, int]:

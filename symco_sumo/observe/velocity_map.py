@@ -7,8 +7,8 @@ Frame geometry, in the Frenet frame of the main reference line (see
   columns across it (column index grows with ``d``, i.e. from the right edge to the
   left edge). ``plt.imshow(frame[c].T, origin="lower")`` shows the road driving to the
   right with the ramp below it;
-* channels, in order: layout, AVs, HVs, mission, then attention and speed when enabled
-  (:func:`channel_names`);
+* channels, in order: layout, AVs, HVs, mission, then attention, speed and the mission
+  beacon when enabled (:func:`channel_names`);
 * pixels lie on one global grid of pitch ``1 / resolution``: pixel ``k`` along ``s``
   covers ``[k, k + 1) / resolution`` metres. A frame is a window of that grid placed so
   that ``behind_px`` rows lie behind the ego's centre and the ego's ``d`` sits in the
@@ -35,7 +35,12 @@ Frame geometry, in the Frenet frame of the main reference line (see
 * ``background_avs="hv"`` draws the AVs that are not agents (``speed_level`` -1) in the
   HV channel;
 * the speed channel, when enabled, draws every vehicle of the other channels, the ego
-  included, with its own speed ``clip(v_s / speed_range_mps, vehicle_floor, 1)``.
+  included, with its own speed ``clip(v_s / speed_range_mps, vehicle_floor, 1)``;
+* the mission-beacon channel, when enabled (``mission_beacon_m > 0``), has one pixel per
+  mission vehicle the ego knows of within ``mission_beacon_m`` along the road: the pixel
+  under its centre, clipped into the frame on both axes, with the value
+  ``max(vehicle_floor, 1 - |Δs| / mission_beacon_m)``. A mission vehicle ahead of the
+  frame, or on a ramp beyond its side, still shows where and how far it is.
 """
 
 from __future__ import annotations
@@ -54,8 +59,9 @@ AV_CHANNEL = 1
 HV_CHANNEL = 2
 MISSION_CHANNEL = 3
 ATTENTION_CHANNEL = 4
-CHANNEL_NAMES = ("layout", "av", "hv", "mission", "attention")  # without the speed channel
+CHANNEL_NAMES = ("layout", "av", "hv", "mission", "attention")  # without speed and beacon
 SPEED_CHANNEL_NAME = "speed"
+BEACON_CHANNEL_NAME = "mission_beacon"
 
 # Role (Snapshot.role) -> channel of a vehicle that is not the ego.
 _ROLE_CHANNEL = np.zeros(max(HV, AV, MISSION) + 1, dtype=np.intp)
@@ -72,11 +78,12 @@ def channel_names(config: VelocityMapConfig) -> tuple[str, ...]:
     """The names of a frame's channels, in order.
 
     Example:
-        >>> channel_names(VelocityMapConfig(speed_channel=True))
-        ('layout', 'av', 'hv', 'mission', 'speed')
+        >>> channel_names(VelocityMapConfig(speed_channel=True, mission_beacon_m=512.0))
+        ('layout', 'av', 'hv', 'mission', 'speed', 'mission_beacon')
     """
     names = CHANNEL_NAMES[: 5 if config.attention_channel else 4]
-    return names + ((SPEED_CHANNEL_NAME,) if config.speed_channel else ())
+    names += (SPEED_CHANNEL_NAME,) if config.speed_channel else ()
+    return names + ((BEACON_CHANNEL_NAME,) if config.beacon_channel else ())
 
 
 def velocity_value(rel_speed: np.ndarray | float, config: VelocityMapConfig) -> np.ndarray:
@@ -163,7 +170,9 @@ class VelocityMapRasterizer(Rasterizer):
         self._behind = config.behind_px
         self._half_w = self._w / 2.0
         self._self_channel = ATTENTION_CHANNEL if config.attention_channel else AV_CHANNEL
-        self._speed_channel = config.n_channels - 1 if config.speed_channel else None
+        names = channel_names(config)
+        self._speed_channel = names.index(SPEED_CHANNEL_NAME) if config.speed_channel else None
+        self._beacon_channel = names.index(BEACON_CHANNEL_NAME) if config.beacon_channel else None
         self._frame_shape = config.frame_shape
         # Frame origin = ego position (in px) minus this, per axis (s, d).
         self._origin_offset = np.array([[self._behind], [self._half_w]], dtype=np.float64)
@@ -337,6 +346,30 @@ class VelocityMapRasterizer(Rasterizer):
             for a in np.nonzero(mission_ego)[0].tolist():
                 j = int(egos[a])
                 out[a, MISSION_CHANNEL, lo[0, a, j] : hi[0, a, j], lo[1, a, j] : hi[1, a, j]] = 1.0
+        if self._beacon_channel is not None:
+            self._draw_beacons(snap, egos, visible & ~is_ego, pos, origin, out)
+
+    def _draw_beacons(
+        self,
+        snap: Snapshot,
+        egos: np.ndarray,
+        known: np.ndarray,
+        pos: np.ndarray,
+        origin: np.ndarray,
+        out: np.ndarray,
+    ) -> None:
+        """The mission-beacon channel: each mission vehicle an ego knows of (``known``,
+        ``(A, N)``) within ``mission_beacon_m`` along the road, one pixel at its centre
+        (``pos``, global px) clipped into the frame (``origin``, ``(2, A)``), valued by
+        its closeness along the road."""
+        reach = self.config.mission_beacon_m
+        for j in np.flatnonzero(snap.role == MISSION).tolist():
+            gap = np.abs(snap.s[j] - snap.s[egos])
+            for a in np.flatnonzero(known[:, j] & (gap <= reach)).tolist():
+                i = min(max(int(np.floor(pos[0, j])) - int(origin[0, a]), 0), self._h - 1)
+                k = min(max(int(np.floor(pos[1, j])) - int(origin[1, a]), 0), self._w - 1)
+                z = max(self.config.vehicle_floor, 1.0 - float(gap[a]) / reach)
+                out[a, self._beacon_channel, i, k] = max(out[a, self._beacon_channel, i, k], z)
 
     def _draw_speeds(
         self,

@@ -512,3 +512,43 @@ def test_background_avs_join_the_humans_only_when_asked(background):
     bg_in_hv = frame[HV_CHANNEL, 229:239].any()
     assert (bg_in_av, bg_in_hv) == ((True, False) if background == "av" else (False, True))
     assert not frame[HV_CHANNEL, 149:199].any()
+
+
+def test_mission_beacon_marks_the_mission_beyond_the_frame():
+    """The beacon channel (last) has one pixel per known mission vehicle within its reach,
+    clipped into the frame, valued 1 - |Δs| / reach; the other channels are unchanged."""
+    cpu = VelocityMapConfig.cpu(speed_channel=True)
+    beacon = dataclasses.replace(cpu, mission_beacon_m=512.0)
+    assert beacon.n_channels == cpu.n_channels + 1 and not cpu.beacon_channel
+    road = make_ramp_road()
+    plain, marked = VelocityMapRasterizer(cpu, road), VelocityMapRasterizer(beacon, road)
+    # cpu frame of an ego at s = 100, d = 0: global rows 31..94 (s 62..190), columns -8..7
+    # (d -16..16), at 0.5 px/m
+    cases = {
+        "inside": (150.0, 0.0, (44, 8)),
+        "ahead, far to the side": (400.0, -40.0, (63, 0)),
+        "behind, to the left": (20.0, 30.0, (0, 15)),
+        "beyond the reach": (700.0, 0.0, None),
+    }
+    for name, (s_m, d_m, pixel) in cases.items():
+        scene = snap(
+            ids=["ego", "m"],
+            s=[100.0, s_m],
+            d=[0.0, d_m],
+            role=[AV, MISSION],
+            v_s=[25.0, 20.0],
+            speed=[25.0, 20.0],
+        )
+        frame = marked.render(scene, 0)
+        np.testing.assert_array_equal(frame[:-1], plain.render(scene, 0), err_msg=name)
+        lit = np.argwhere(frame[-1] > 0)
+        if pixel is None:
+            assert lit.size == 0, name
+            continue
+        assert [tuple(p) for p in lit] == [pixel], name
+        assert frame[-1][pixel] == pytest.approx(1.0 - abs(s_m - 100.0) / 512.0), name
+        # not known to the ego (V2V): no beacon; the mission vehicle as ego: none either
+        assert not marked.render(scene, 0, visible_mask=np.array([True, False]))[-1].any()
+        assert not marked.render(scene, 1)[-1].any()
+    with pytest.raises(ValueError, match="mission_beacon_m"):
+        VelocityMapConfig(mission_beacon_m=-1.0)
