@@ -226,9 +226,7 @@ class VelocityMapConfig:
     @property
     def n_channels(self) -> int:
         """C: layout, AVs, HVs, mission, then attention, speed and beacon when enabled."""
-        return (
-            4 + int(self.attention_channel) + int(self.speed_channel) + int(self.beacon_channel)
-        )
+        return 4 + int(self.attention_channel) + int(self.speed_channel) + int(self.beacon_channel)
 
     @property
     def frame_shape(self) -> tuple[int, int, int]:

@@ -27,7 +27,11 @@ def test_a_frame_over_the_whole_road_holds_every_step_a_point_frame_few():
 
 
 def test_bad_input_exits_2_with_one_line():
-    for args in (("merge_paper", "--frame", "5:1"), ("no_such_network",), ("merge_paper", "--width", 0)):
+    for args in (
+        ("merge_paper", "--frame", "5:1"),
+        ("no_such_network",),
+        ("merge_paper", "--width", 0),
+    ):
         r = run(*args, "--episodes", 1)
         assert r.returncode == 2, (args, r.stderr)
         assert "Traceback" not in r.stderr
