@@ -87,17 +87,17 @@ def composite(
     frame: np.ndarray,
     min_brightness: float = COMPOSITE_MIN_BRIGHTNESS,
     speed_channel: bool = False,
-    beacon_channel: bool = False,
+    beacons: int = 0,
 ) -> np.ndarray:
     """A ``(C, H, W)`` frame in [0, 1] as one RGB image ``(H, W, 3)``: per pixel the
     brightest of the channels' colours, scaled by ``b + (1 - b) * Z`` where a vehicle
     channel has value Z > 0 (``b = min_brightness``), so that a vehicle whose relative
     speed drives Z to the floor still shows. The speed channel (``speed_channel``) repeats
-    the vehicles and the mission beacon (``beacon_channel``, the last) marks the mission
-    vehicle's place; both are left out."""
+    the vehicles and the beacon channels (the last ``beacons``) mark places of vehicles;
+    both are left out."""
     f = _unit(frame)
     rgb = f[0, :, :, None] * MAP_COLOURS[0]
-    for c in range(1, f.shape[0] - int(speed_channel) - int(beacon_channel)):
+    for c in range(1, f.shape[0] - int(speed_channel) - beacons):
         z = f[c]
         shown = np.where(z > 0, min_brightness + (1.0 - min_brightness) * z, 0.0)
         np.maximum(rgb, shown[:, :, None] * MAP_COLOURS[c], out=rgb)
@@ -132,6 +132,7 @@ class EpisodeRenderer:
         self.network = network
         self.raster = rasterizer
         self.cfg = rasterizer.config
+        self._beacons = int(self.cfg.beacon_channel) + int(self.cfg.av_beacon)
         self.dpi = dpi
         self.lanes = [(lane, _lane_polygon(lane)) for lane in network.road.lanes]
         road = network.road
@@ -322,7 +323,7 @@ class EpisodeRenderer:
 
         if frame is not None and row is not None:
             rgb = composite(
-                frame, speed_channel=self.cfg.speed_channel, beacon_channel=self.cfg.beacon_channel
+                frame, speed_channel=self.cfg.speed_channel, beacons=self._beacons
             )  # (H, W, 3): rows along s, columns along d
             bottom.imshow(
                 np.transpose(rgb, (1, 0, 2)),
@@ -406,7 +407,7 @@ class EpisodeRenderer:
             bottom = np.zeros((QUICK_MAP_HEIGHT_PX, width, 3), np.uint8)
         else:
             rgb = composite(
-                frame, speed_channel=self.cfg.speed_channel, beacon_channel=self.cfg.beacon_channel
+                frame, speed_channel=self.cfg.speed_channel, beacons=self._beacons
             )  # (s, d, 3)
             image = (np.transpose(rgb, (1, 0, 2))[::-1] * 255).astype(np.uint8)  # (d up, s, 3)
             c0, c1 = int(col(s0)), int(col(s1))

@@ -109,9 +109,7 @@ def test_speed_channel_pictures(tmp_path):
     np.testing.assert_array_equal(composite(frame, speed_channel=True), composite(frame[:4]))
     assert not np.array_equal(composite(frame), composite(frame[:4]))
     six = np.random.default_rng(1).random((6, 64, 16)).astype(np.float32)  # + the beacon
-    np.testing.assert_array_equal(
-        composite(six, speed_channel=True, beacon_channel=True), composite(six[:4])
-    )
+    np.testing.assert_array_equal(composite(six, speed_channel=True, beacons=1), composite(six[:4]))
     lane = LaneStrip("main_0", np.array([0.0, 1000.0]), np.zeros(2), 4.0, True)
     road = RoadGeometry((lane,), 0.0, 1000.0, 300.0, 400.0, 4.0)
     raster = VelocityMapRasterizer(VelocityMapConfig.cpu(speed_channel=True), road)

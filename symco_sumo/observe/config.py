@@ -91,7 +91,10 @@ class VelocityMapConfig:
     to the nearest pixel of the frame when it lies outside (ahead, behind, or beside on a
     ramp far to the side), with the value ``max(vehicle_floor, 1 - |s_m - s_ego| /
     mission_beacon_m)``; not drawn beyond ``mission_beacon_m`` along the road, when the
-    ego does not know of it (V2V) or when the ego is the mission vehicle.
+    ego does not know of it (V2V) or when the ego is the mission vehicle. ``av_beacon=True``
+    adds one more, after it, that marks the AVs of the AV channel the same way (each at
+    its clipped centre, the nearest one's value where two share a pixel), so that an AV
+    can tell whether another one lies between it and a mission vehicle beyond its frame.
 
     A vehicle 20 m/s faster than the ego would get Z = 0 and vanish from the image, so
     values drawn in the vehicle channels are raised to ``vehicle_floor`` (default 1/255:
@@ -113,6 +116,7 @@ class VelocityMapConfig:
         speed_range_mps: the speed drawn as 1 in the speed channel [m/s].
         mission_beacon_m: reach of the mission-beacon channel along the road [m]; 0 (the
             default) leaves the channel out.
+        av_beacon: add the AV-beacon channel (needs ``mission_beacon_m > 0``: its reach).
         ramp_layout_value: layout value of the lanes that are not the main road's (the
             ramp, the acceleration lane) [-]; 1 = every lane alike (the paper). Below 1,
             one main lane beside its acceleration lane no longer looks like two main lanes.
@@ -141,6 +145,7 @@ class VelocityMapConfig:
     speed_channel: bool = False
     speed_range_mps: float = 40.0
     mission_beacon_m: float = 0.0
+    av_beacon: bool = False
     ramp_layout_value: float = 1.0
     background_avs: Literal["av", "hv"] = "av"
     alpha: float = DEFAULT_ALPHA
@@ -170,6 +175,13 @@ class VelocityMapConfig:
             raise ConfigError(f"speed_channel must be a bool, actual value: {self.speed_channel!r}")
         _check_positive("speed_range_mps", self.speed_range_mps)
         _check_non_negative("mission_beacon_m", self.mission_beacon_m)
+        if not isinstance(self.av_beacon, bool):
+            raise ConfigError(f"av_beacon must be a bool, actual value: {self.av_beacon!r}")
+        if self.av_beacon and not self.mission_beacon_m > 0:
+            raise ConfigError(
+                "av_beacon needs mission_beacon_m > 0 (its reach), actual value: "
+                f"{self.mission_beacon_m!r}"
+            )
         if not (
             isinstance(self.ramp_layout_value, numbers.Real) and 0.0 < self.ramp_layout_value <= 1.0
         ):
@@ -225,8 +237,9 @@ class VelocityMapConfig:
 
     @property
     def n_channels(self) -> int:
-        """C: layout, AVs, HVs, mission, then attention, speed and beacon when enabled."""
-        return 4 + int(self.attention_channel) + int(self.speed_channel) + int(self.beacon_channel)
+        """C: layout, AVs, HVs, mission, then attention, speed and the beacons when enabled."""
+        optional = (self.attention_channel, self.speed_channel, self.beacon_channel, self.av_beacon)
+        return 4 + sum(optional)
 
     @property
     def frame_shape(self) -> tuple[int, int, int]:

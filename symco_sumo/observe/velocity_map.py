@@ -40,7 +40,9 @@ Frame geometry, in the Frenet frame of the main reference line (see
   mission vehicle the ego knows of within ``mission_beacon_m`` along the road: the pixel
   under its centre, clipped into the frame on both axes, with the value
   ``max(vehicle_floor, 1 - |Δs| / mission_beacon_m)``. A mission vehicle ahead of the
-  frame, or on a ramp beyond its side, still shows where and how far it is.
+  frame, or on a ramp beyond its side, still shows where and how far it is;
+* the AV-beacon channel, when enabled (``av_beacon``), marks the other vehicles of the AV
+  channel the same way (the nearest one's value where two share a pixel).
 """
 
 from __future__ import annotations
@@ -62,6 +64,7 @@ ATTENTION_CHANNEL = 4
 CHANNEL_NAMES = ("layout", "av", "hv", "mission", "attention")  # without speed and beacon
 SPEED_CHANNEL_NAME = "speed"
 BEACON_CHANNEL_NAME = "mission_beacon"
+AV_BEACON_CHANNEL_NAME = "av_beacon"
 
 # Role (Snapshot.role) -> channel of a vehicle that is not the ego.
 _ROLE_CHANNEL = np.zeros(max(HV, AV, MISSION) + 1, dtype=np.intp)
@@ -83,7 +86,8 @@ def channel_names(config: VelocityMapConfig) -> tuple[str, ...]:
     """
     names = CHANNEL_NAMES[: 5 if config.attention_channel else 4]
     names += (SPEED_CHANNEL_NAME,) if config.speed_channel else ()
-    return names + ((BEACON_CHANNEL_NAME,) if config.beacon_channel else ())
+    names += (BEACON_CHANNEL_NAME,) if config.beacon_channel else ()
+    return names + ((AV_BEACON_CHANNEL_NAME,) if config.av_beacon else ())
 
 
 def velocity_value(rel_speed: np.ndarray | float, config: VelocityMapConfig) -> np.ndarray:
@@ -173,6 +177,7 @@ class VelocityMapRasterizer(Rasterizer):
         names = channel_names(config)
         self._speed_channel = names.index(SPEED_CHANNEL_NAME) if config.speed_channel else None
         self._beacon_channel = names.index(BEACON_CHANNEL_NAME) if config.beacon_channel else None
+        self._av_beacon_channel = names.index(AV_BEACON_CHANNEL_NAME) if config.av_beacon else None
         self._frame_shape = config.frame_shape
         # Frame origin = ego position (in px) minus this, per axis (s, d).
         self._origin_offset = np.array([[self._behind], [self._half_w]], dtype=np.float64)
@@ -346,30 +351,35 @@ class VelocityMapRasterizer(Rasterizer):
             for a in np.nonzero(mission_ego)[0].tolist():
                 j = int(egos[a])
                 out[a, MISSION_CHANNEL, lo[0, a, j] : hi[0, a, j], lo[1, a, j] : hi[1, a, j]] = 1.0
+        known = visible & ~is_ego
         if self._beacon_channel is not None:
-            self._draw_beacons(snap, egos, visible & ~is_ego, pos, origin, out)
+            marked = known & (snap.role == MISSION)[None, :]
+            self._draw_beacons(snap, egos, marked, pos, origin, out[:, self._beacon_channel])
+        if self._av_beacon_channel is not None:
+            marked = known & (channel == AV_CHANNEL)
+            self._draw_beacons(snap, egos, marked, pos, origin, out[:, self._av_beacon_channel])
 
     def _draw_beacons(
         self,
         snap: Snapshot,
         egos: np.ndarray,
-        known: np.ndarray,
+        marked: np.ndarray,
         pos: np.ndarray,
         origin: np.ndarray,
         out: np.ndarray,
     ) -> None:
-        """The mission-beacon channel: each mission vehicle an ego knows of (``known``,
-        ``(A, N)``) within ``mission_beacon_m`` along the road, one pixel at its centre
-        (``pos``, global px) clipped into the frame (``origin``, ``(2, A)``), valued by
-        its closeness along the road."""
+        """A beacon channel ``out`` ``(A, H, W)``: each vehicle ``marked`` for an ego
+        (``(A, N)``) within ``mission_beacon_m`` of it along the road, one pixel at its
+        centre (``pos``, global px) clipped into the frame (``origin``, ``(2, A)``), valued
+        by its closeness along the road; the largest value where two share a pixel."""
         reach = self.config.mission_beacon_m
-        for j in np.flatnonzero(snap.role == MISSION).tolist():
-            gap = np.abs(snap.s[j] - snap.s[egos])
-            for a in np.flatnonzero(known[:, j] & (gap <= reach)).tolist():
-                i = min(max(int(np.floor(pos[0, j])) - int(origin[0, a]), 0), self._h - 1)
-                k = min(max(int(np.floor(pos[1, j])) - int(origin[1, a]), 0), self._w - 1)
-                z = max(self.config.vehicle_floor, 1.0 - float(gap[a]) / reach)
-                out[a, self._beacon_channel, i, k] = max(out[a, self._beacon_channel, i, k], z)
+        gap = np.abs(snap.s[None, :] - snap.s[egos][:, None])  # (A, N)
+        a_idx, j_idx = np.nonzero(marked & (gap <= reach))
+        for a, j in zip(a_idx.tolist(), j_idx.tolist(), strict=True):
+            i = min(max(int(np.floor(pos[0, j])) - int(origin[0, a]), 0), self._h - 1)
+            k = min(max(int(np.floor(pos[1, j])) - int(origin[1, a]), 0), self._w - 1)
+            z = max(self.config.vehicle_floor, 1.0 - float(gap[a, j]) / reach)
+            out[a, i, k] = max(out[a, i, k], z)
 
     def _draw_speeds(
         self,

@@ -552,3 +552,37 @@ def test_mission_beacon_marks_the_mission_beyond_the_frame():
         assert not marked.render(scene, 1)[-1].any()
     with pytest.raises(ValueError, match="mission_beacon_m"):
         VelocityMapConfig(mission_beacon_m=-1.0)
+
+
+def test_av_beacon_marks_the_agents_the_av_channel_draws():
+    """The AV beacon (after the mission beacon) marks every other vehicle of the AV channel
+    within the reach at its clipped centre, the nearest one's value on a shared pixel;
+    humans, the mission vehicle and (with background_avs="hv") the traffic's AVs are not
+    marked; it needs the mission beacon's reach."""
+    cfg = VelocityMapConfig.cpu(
+        speed_channel=True, mission_beacon_m=512.0, av_beacon=True, background_avs="hv"
+    )
+    from symco_sumo.observe.velocity_map import channel_names
+
+    assert channel_names(cfg)[-2:] == ("mission_beacon", "av_beacon")
+    raster = VelocityMapRasterizer(cfg, make_ramp_road())
+    scene = snap(
+        ids=["ego", "av_near", "av_far", "av_farther", "av_behind_it", "bg_av", "hv", "m"],
+        s=[100.0, 150.0, 300.0, 400.0, 450.0, 350.0, 330.0, 500.0],
+        d=[0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0, -40.0],
+        role=[AV, AV, AV, AV, AV, AV, HV, MISSION],
+        v_s=[25.0] * 8,
+        speed=[25.0] * 8,
+        speed_level=[1, 1, 1, 1, 1, -1, -1, -1],
+    )
+    frame = raster.render(scene, 0)
+    lit = {tuple(p): frame[-1][tuple(p)] for p in np.argwhere(frame[-1] > 0)}
+    # av_near inside the frame at row 44; av_far, av_farther and av_behind_it clipped to
+    # row 63, columns 8, 9 and 8 (d 0, 3 and 0 m): av_far is nearer than av_behind_it
+    assert set(lit) == {(44, 8), (63, 8), (63, 9)}
+    assert lit[(44, 8)] == pytest.approx(1 - 50 / 512)
+    assert lit[(63, 8)] == pytest.approx(1 - 200 / 512)
+    assert lit[(63, 9)] == pytest.approx(1 - 300 / 512)
+    assert [tuple(p) for p in np.argwhere(frame[-2] > 0)] == [(63, 0)]  # the mission
+    with pytest.raises(ValueError, match="av_beacon"):
+        VelocityMapConfig(av_beacon=True)
