@@ -6,7 +6,7 @@ The output folder holds:
 - ``benchmark.json``: the suite, its networks as played, the policies, each sitting's
   commit, command and wall time;
 - ``episodes.csv``: one row per episode (policy, network, density, share, randomness,
-  seed and every metric of :mod:`symco_sumo.metrics`), rewritten after every cell;
+  seed and every metric of :mod:`symco_sumo.metrics`), rewritten after every cell, floats to six significant digits;
 - ``timing.csv``: the seconds each cell took in its worker.
 
 A rerun into the same folder plays only the cells it does not hold (new policies
@@ -25,6 +25,13 @@ from symco_sumo.resources import data_dirs
 
 CELL_KEYS = ("network", "flow_veh_h_lane", "av_share", "randomness")
 MANIFEST = "benchmark.json"
+
+
+def _six_digits(x: float) -> str:
+    """A float of episodes.csv to six significant digits (0.001 m in a 500 m distance; the
+    tables round far coarser, and a suite of a dozen policies stays a few MB), written as a
+    float (``12.0``, not ``12``) so that a column reads back with the dtype it had."""
+    return repr(float(f"{x:.6g}"))
 
 
 def resolve_networks(entries, generated_dir) -> list[tuple[str, str]]:
@@ -212,7 +219,11 @@ def run_benchmark(
                         frames.append(pd.DataFrame(rows))
                         row = dict(zip(("policy", *CELL_KEYS), keys[i], strict=True))
                         timings.append(pd.DataFrame([row | {"seconds": round(seconds, 3)}]))
-                        write_csv(episodes_path, pd.concat(frames, ignore_index=True))
+                        write_csv(
+                            episodes_path,
+                            pd.concat(frames, ignore_index=True),
+                            float_format=_six_digits,
+                        )
                         write_csv(timing_path, pd.concat(timings, ignore_index=True))
                         bar.update(suite.episodes)
         finally:
