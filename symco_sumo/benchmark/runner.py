@@ -6,7 +6,8 @@ The output folder holds:
 - ``benchmark.json``: the suite, its networks as played, the policies, each sitting's
   commit, command and wall time;
 - ``episodes.csv``: one row per episode (policy, network, density, share, randomness,
-  seed and every metric of :mod:`symco_sumo.metrics`), rewritten after every cell, floats to six significant digits;
+  seed and every metric of :mod:`symco_sumo.metrics`), rewritten after every cell,
+  floats to six significant digits;
 - ``timing.csv``: the seconds each cell took in its worker.
 
 A rerun into the same folder plays only the cells it does not hold (new policies
