@@ -375,11 +375,13 @@ class VelocityMapRasterizer(Rasterizer):
         reach = self.config.mission_beacon_m
         gap = np.abs(snap.s[None, :] - snap.s[egos][:, None])  # (A, N)
         a_idx, j_idx = np.nonzero(marked & (gap <= reach))
-        for a, j in zip(a_idx.tolist(), j_idx.tolist(), strict=True):
-            i = min(max(int(np.floor(pos[0, j])) - int(origin[0, a]), 0), self._h - 1)
-            k = min(max(int(np.floor(pos[1, j])) - int(origin[1, a]), 0), self._w - 1)
-            z = max(self.config.vehicle_floor, 1.0 - float(gap[a, j]) / reach)
-            out[a, i, k] = max(out[a, i, k], z)
+        if a_idx.size == 0:
+            return
+        centre = np.floor(pos[:, j_idx]).astype(np.int64) - origin[:, a_idx]  # (2, K)
+        i = np.clip(centre[0], 0, self._h - 1)
+        k = np.clip(centre[1], 0, self._w - 1)
+        z = np.maximum(1.0 - gap[a_idx, j_idx] / reach, self.config.vehicle_floor)
+        np.maximum.at(out, (a_idx, i, k), z.astype(out.dtype))
 
     def _draw_speeds(
         self,
