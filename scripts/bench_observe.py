@@ -5,7 +5,8 @@ Times, as the median over many repetitions (``time.perf_counter``):
 * one paper-size VelocityMap frame (4 x 512 x 64) for one AV among 16 vehicles
   (target <= 0.2 ms), drawn into a preallocated frame and into a fresh one;
 * the full paper-size observation (10-frame stack) for 4 AVs, one ``observe`` call;
-* the same for the CPU preset (4 x 64 x 16), and the occupancy grid and kinematics.
+* the same for the CPU preset (4 x 64 x 16), with the speed channel with and without the
+  mission and AV beacons, and the occupancy grid and kinematics.
 
 Usage: ``python scripts/bench_observe.py [--reps 2000]``
 """
@@ -109,6 +110,18 @@ def main() -> None:
         f"cpu observe, 4 AVs, stack {obs_cpu.space().shape}: "
         f"{median_ms(lambda: obs_cpu.observe(snap, av_rows, masks), reps):8.4f} ms"
     )
+
+    beacons = VelocityMapConfig.cpu(speed_channel=True, mission_beacon_m=512.0, av_beacon=True)
+    for label, cfg in (
+        ("speed channel", VelocityMapConfig.cpu(speed_channel=True)),
+        ("+ beacons", beacons),
+    ):
+        o = make_observer(cfg, road)
+        o.reset(snap, av_rows, masks)
+        print(
+            f"cpu observe, 4 AVs, {label}, stack {o.space().shape}: "
+            f"{median_ms(lambda o=o: o.observe(snap, av_rows, masks), reps):8.4f} ms"
+        )
 
     for name in ("occupancy_grid", "kinematics"):
         o = make_observer(name, road)
