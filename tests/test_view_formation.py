@@ -61,6 +61,11 @@ def test_the_sight_is_the_frame_and_is_a_named_teacher():
     assert p.name == "cooperative_view" and p.sight_m == VIEW_SIGHT_M == (38.4, 89.6)
     assert VelocityMapConfig.cpu().sight_m == pytest.approx(VIEW_SIGHT_M)  # the default frame
     assert VelocityMapConfig(length_m=550.0, behind_fraction=0.2).sight_m == (110.0, 440.0)
+    # the mission beacon widens what the map tells of the mission, each side to its reach
+    assert VelocityMapConfig.cpu().mission_sight_m == pytest.approx(VIEW_SIGHT_M)
+    assert VelocityMapConfig.cpu(mission_beacon_m=512.0).mission_sight_m == (512.0, 512.0)
+    wide = VelocityMapConfig(length_m=1000.0, behind_fraction=0.2, mission_beacon_m=512.0)
+    assert wide.mission_sight_m == (512.0, 800.0)
     assert make_policy("cooperative_view", sight_m=(128, 512)).sight_m == (128.0, 512.0)
     assert make_policy("cooperative").sight_m is None
     # with a frame that reaches everyone it is the formation itself

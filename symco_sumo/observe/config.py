@@ -231,6 +231,16 @@ class VelocityMapConfig:
         return behind, self.length_m - behind
 
     @property
+    def mission_sight_m(self) -> tuple[float, float]:
+        """``(behind, ahead)`` [m] along the road within which the map tells where the
+        mission vehicle is: the frame (:attr:`sight_m`), each side widened to
+        ``mission_beacon_m`` when the beacon is on (the formation limited to this view,
+        ``cooperative_view``, is then a teacher the map can be copied from)."""
+        behind, ahead = self.sight_m
+        reach = self.mission_beacon_m
+        return max(behind, reach), max(ahead, reach)
+
+    @property
     def beacon_channel(self) -> bool:
         """Whether the frame has the mission-beacon channel (``mission_beacon_m > 0``)."""
         return self.mission_beacon_m > 0

@@ -106,8 +106,8 @@ class RolloutWorker:
             from symco_sumo.observe.config import VelocityMapConfig
             from symco_sumo.policies import make_policy
 
-            view = self.env.config.observation  # cooperative_view sees what the frame shows
-            sight = view.sight_m if isinstance(view, VelocityMapConfig) else None
+            view = self.env.config.observation  # cooperative_view sees what the map shows
+            sight = view.mission_sight_m if isinstance(view, VelocityMapConfig) else None
             self.teacher = make_policy(spec.teacher, sight_m=sight)
 
     def _q(self, net, batch: np.ndarray) -> np.ndarray:

@@ -16,15 +16,15 @@ from tests.conftest import run_symco
 ENV = EnvConfig(observation=VelocityMapConfig.cpu(dtype="uint8"))
 
 
-def _worker(teacher="cooperative"):
+def _worker(teacher="cooperative", env=ENV):
     from symco_sumo.agents.networks import make_network, stack_shape
     from symco_sumo.environment import MergeParallelEnv
 
-    env = MergeParallelEnv(ENV)
-    shape = env.observation_space(env.possible_agents[0]).shape
-    n_actions = env.action_space(env.possible_agents[0]).n
-    env.close()
-    spec = WorkerSpec(ENV.to_dict(), "conv3d", tuple(shape), n_actions, 0, 0.5, teacher=teacher)
+    probe = MergeParallelEnv(env)
+    shape = probe.observation_space(probe.possible_agents[0]).shape
+    n_actions = probe.action_space(probe.possible_agents[0]).n
+    probe.close()
+    spec = WorkerSpec(env.to_dict(), "conv3d", tuple(shape), n_actions, 0, 0.5, teacher=teacher)
     weights = {
         k: v.numpy()
         for k, v in make_network("conv3d", stack_shape(shape), n_actions, width=0.5)
@@ -77,6 +77,15 @@ def test_the_view_teacher_sees_the_runs_own_frame():
     try:
         assert worker.teacher.name == "cooperative_view"
         assert worker.teacher.sight_m == pytest.approx((38.4, 89.6))  # the cpu map's frame
+    finally:
+        worker.close()
+
+
+def test_the_view_teacher_sees_as_far_as_the_beacon():
+    beacons = VelocityMapConfig.cpu(dtype="uint8", mission_beacon_m=512.0, av_beacon=True)
+    worker, _ = _worker("cooperative_view", EnvConfig(observation=beacons))
+    try:
+        assert worker.teacher.sight_m == pytest.approx((512.0, 512.0))
     finally:
         worker.close()
 
