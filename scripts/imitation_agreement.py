@@ -1,6 +1,7 @@
 """Where a network parts from the formation: action agreement on the states it reaches itself.
 
     python scripts/imitation_agreement.py POLICY NETWORK [--flow 1200] [--episodes 20]
+        [--sight BEHIND:AHEAD]
 
 POLICY (a run directory, a weights file or a shipped model's name, as `symco benchmark
 --policies` takes) drives every agent in demand traffic (AV share 0.25, HV mission, seeds
@@ -11,7 +12,11 @@ nearest behind the mission, which brakes; ``ahead``: agents ahead of it, which o
 gap; ``behind``: the others) and per whether the mission lies inside the cpu map's frame
 (38 m behind to 90 m ahead: ``near``, else ``far``), the agent steps and the share in which
 the network chose the formation's action, then the most frequent (role, formation's action,
-network's action) triples. Actions: 0 lane left, 1 idle, 2 lane right, 3 faster, 4 slower.
+network's action) triples. ``--sight BEHIND:AHEAD`` asks the formation limited to that
+stretch of road (``cooperative_view``, the teacher of a run that imitated it) instead: an
+agent that does not count the mission there has the role ``blind`` (it drives as after the
+merge), and the guide is the nearest behind among those that count it.
+Actions: 0 lane left, 1 idle, 2 lane right, 3 faster, 4 slower.
 Actions are compared by what they do: a speed step past the end of the agent's speed levels
 (slower at the lowest, faster at the top under the lane's limit) keeps its speed, and a lane
 change where there is no lane to go to keeps its lane; both count as idle.
@@ -43,12 +48,30 @@ def effective(
     return int(action)
 
 
-def agreement(policy: str, network: str, flow: float, episodes: int):
-    """``(steps, agreed, triples)``: Counters by (role, near/far) and (role, teacher, net)."""
+def _sight(text: str) -> tuple[float, float]:
+    behind, _, ahead = text.partition(":")
+    try:
+        b, a = float(behind), float(ahead)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected BEHIND:AHEAD in metres, got {text!r}") from None
+    if not (b >= 0 and a >= 0):
+        raise argparse.ArgumentTypeError(f"expected distances >= 0, got {text!r}")
+    return b, a
+
+
+def agreement(
+    policy: str,
+    network: str,
+    flow: float,
+    episodes: int,
+    sight: tuple[float, float] | None = None,
+):
+    """``(steps, agreed, triples)``: Counters by (role, near/far) and (role, teacher, net);
+    ``sight``: the teacher's (behind, ahead) [m], None for the unlimited formation."""
     from symco_sumo.benchmark.contenders import contender, make_player
     from symco_sumo.config import TrafficConfig
     from symco_sumo.environment import MergeParallelEnv
-    from symco_sumo.policies import VIEW_SIGHT_M, CooperativePolicy
+    from symco_sumo.policies import VIEW_SIGHT_M, CooperativePolicy, ViewCooperativePolicy
     from symco_sumo.rollout import scripted
     from symco_sumo.snapshot import MISSION
 
@@ -58,7 +81,8 @@ def agreement(policy: str, network: str, flow: float, episodes: int):
         traffic=TrafficConfig(demand="flow", flow_veh_h_lane=flow, av_share=0.25),
         **({"mission": "hv"} | c.env),
     )
-    student, teacher = make_player(c, env), scripted(CooperativePolicy())
+    asker = CooperativePolicy() if sight is None else ViewCooperativePolicy(sight_m=sight)
+    student, teacher = make_player(c, env), scripted(asker)
     steps: collections.Counter = collections.Counter()
     agreed: collections.Counter = collections.Counter()
     triples: collections.Counter = collections.Counter()
@@ -73,7 +97,8 @@ def agreement(policy: str, network: str, flow: float, episodes: int):
                     asked = teacher(env, obs)
                     s_m = snap.s[mission[0]]
                     s = {a: snap.s[snap.index(a)] for a in env.agents}
-                    behind = [a for a in env.agents if s[a] < s_m]
+                    sees = {a: asker.counts(snap, snap.index(a), s_m) for a in env.agents}
+                    behind = [a for a in env.agents if sees[a] and s[a] < s_m]
                     guide = max(behind, key=s.get) if behind else None
                     for a in env.agents:
                         i = snap.index(a)
@@ -84,7 +109,15 @@ def agreement(policy: str, network: str, flow: float, episodes: int):
                             bool(snap.can_change_right[i]),
                         )
                         net, formation = effective(chosen[a], *state), effective(asked[a], *state)
-                        role = "guide" if a == guide else "ahead" if s[a] > s_m else "behind"
+                        role = (
+                            "blind"
+                            if not sees[a]
+                            else "guide"
+                            if a == guide
+                            else "ahead"
+                            if s[a] > s_m
+                            else "behind"
+                        )
                         near = -VIEW_SIGHT_M[0] <= s_m - s[a] <= VIEW_SIGHT_M[1]
                         key = (role, "near" if near else "far")
                         steps[key] += 1
@@ -102,6 +135,13 @@ def main(argv=None) -> int:
     ap.add_argument("network", help="a network (any form --networks takes)")
     ap.add_argument("--flow", type=float, default=1200.0, help="veh/h per main lane")
     ap.add_argument("--episodes", type=int, default=20, help="episodes")
+    ap.add_argument(
+        "--sight",
+        type=_sight,
+        default=None,
+        metavar="BEHIND:AHEAD",
+        help="ask the formation limited to this stretch [m] (cooperative_view); default unlimited",
+    )
     args = ap.parse_args(argv)
     if args.episodes < 1:
         ap.error(f"--episodes: expected an integer >= 1, got {args.episodes}")
@@ -109,7 +149,9 @@ def main(argv=None) -> int:
 
     warnings.simplefilter("ignore", RuntimeWarning)
     try:
-        steps, agreed, triples = agreement(args.policy, args.network, args.flow, args.episodes)
+        steps, agreed, triples = agreement(
+            args.policy, args.network, args.flow, args.episodes, args.sight
+        )
     except SymcoError as e:
         print(f"imitation_agreement.py: error: {e}", file=sys.stderr)
         return 2

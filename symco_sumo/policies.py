@@ -205,7 +205,7 @@ class CooperativePolicy:
         self.open_headway_s = headway_s if open_headway_s is None else open_headway_s
         self.sight_m = None if sight_m is None else (float(sight_m[0]), float(sight_m[1]))
 
-    def _sees(self, snap: Snapshot, row: int, s_m: float) -> bool:
+    def counts(self, snap: Snapshot, row: int, s_m: float) -> bool:
         """Whether the AV ``row`` counts the mission vehicle at ``s_m`` (always, unsighted)."""
         if self.sight_m is None:
             return True
@@ -218,7 +218,7 @@ class CooperativePolicy:
         levels = levels if levels is not None else [self.middle_level] * len(rows)
         mission = np.flatnonzero(snap.role == MISSION)
         s_m = snap.s[mission[0]] if len(mission) else None
-        sees = {r: s_m is not None and self._sees(snap, r, s_m) for r in rows}
+        sees = {r: s_m is not None and self.counts(snap, r, s_m) for r in rows}
         behind = [r for r in rows if sees[r] and snap.s[r] < s_m]
         guide = max(behind, key=lambda r: snap.s[r]) if behind else None
         actions = []

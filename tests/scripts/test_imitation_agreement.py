@@ -25,6 +25,18 @@ def test_the_formation_agrees_with_itself_and_idle_avs_do_not():
     assert "(role, formation's action, network's action)" in idle.stdout
 
 
+def test_the_view_formation_agrees_with_itself_at_its_sight():
+    """With --sight the teacher is the formation limited to it: the view formation at its own
+    sight agrees everywhere, and the agents that do not count the mission are ``blind``."""
+    r = run("cooperative_view", "merge_paper", "--episodes", 2, "--sight=38.4:89.6")
+    assert r.returncode == 0, r.stderr
+    got = shares(r.stdout)
+    assert got and set(got.values()) == {100.0}
+    assert any(k.startswith("blind") for k in got)  # the mission beyond some agents' frame
+    wider = shares(run("cooperative_view", "merge_paper", "--episodes", 2, "--sight=512:512").stdout)
+    assert min(wider.values()) < 100.0  # the wider formation brakes where the frame's does not
+
+
 def test_bad_input_exits_2_with_one_line():
     for args in (("no_such_policy", "merge_paper"), ("idle", "no_such_network")):
         r = run(*args, "--episodes", 1)
