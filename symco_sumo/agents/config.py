@@ -93,6 +93,12 @@ class DQNConfig:
     """TD loss: "mse" (authors' code) or "huber" (smooth L1, delta 1); "imitation" is no
     TD loss: the cross-entropy of the network's outputs, read as logits, against the
     stored action, a teacher's label (``TrainConfig.teacher``, DAgger)."""
+    imitation_balance: float = 0.0
+    """With the ``imitation`` loss: each row's cross-entropy weighted by the count of its
+    label in the mini-batch to the power ``-imitation_balance``, the weights normalised to
+    sum to one. 0 (the default) is the plain mean; 1 gives every label present in the batch
+    the same total weight, so a rare label (the guide's braking among many idle steps) is
+    not drowned by the common ones; 0.5 is between."""
     double_dqn: bool = False
     """Select the bootstrap action with the online network (van Hasselt et al. 2016)."""
     reward_scale: float = 1.0
@@ -181,6 +187,11 @@ class DQNConfig:
             v = getattr(self, name)
             need(is_number(v) and 0 <= v <= 1, name, "in [0, 1]")
         need(self.loss in LOSSES, "loss", f"one of {LOSSES}")
+        need(
+            is_number(self.imitation_balance) and 0 <= self.imitation_balance <= 1,
+            "imitation_balance",
+            "in [0, 1]",
+        )
         need(isinstance(self.double_dqn, bool), "double_dqn", "a bool")
         need(isinstance(self.dueling, bool), "dueling", "a bool")
         need(isinstance(self.action_mask, bool), "action_mask", "a bool")

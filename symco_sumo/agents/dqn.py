@@ -94,6 +94,20 @@ def masked_q(q_values: np.ndarray, allowed: np.ndarray | None) -> np.ndarray:
     return np.where(np.asarray(allowed, dtype=bool), q_values, -np.inf)
 
 
+def imitation_loss(
+    logits: torch.Tensor, labels: torch.Tensor, balance: float = 0.0
+) -> torch.Tensor:
+    """The cross-entropy of ``logits`` (B, A) against the teacher's ``labels`` (B,), each
+    row weighted by its label's count in the batch to the power ``-balance`` (weights
+    normalised to sum to one; ``DQNConfig.imitation_balance``): 0 is the plain mean."""
+    if not balance:
+        return F.cross_entropy(logits, labels)
+    counts = torch.bincount(labels, minlength=logits.shape[1]).to(logits.dtype)
+    weights = counts[labels].pow(-balance)
+    per_row = F.cross_entropy(logits, labels, reduction="none")
+    return (weights * per_row).sum() / weights.sum()
+
+
 def resolve_device(name: str) -> torch.device:
     """``"auto"`` -> CUDA when available, else CPU; ``"cuda"`` without a GPU is an error."""
     if name == "auto":
@@ -379,7 +393,7 @@ class DQNAgent:
 
         if cfg.loss == "imitation":  # DAgger: the stored actions are a teacher's labels
             logits = self.q_network(obs)
-            loss = F.cross_entropy(logits, actions)
+            loss = imitation_loss(logits, actions, cfg.imitation_balance)
             q = logits.detach().gather(1, actions[:, None]).squeeze(1)
             target = (logits.detach().argmax(dim=1) == actions).float()  # agreement
             td = torch.zeros_like(q)

@@ -113,6 +113,25 @@ def test_the_imitation_loss_learns_the_labels():
     assert stats[-1]["target_mean"] > 0.9  # the batch's agreement
 
 
+def test_the_balanced_imitation_loss_weighs_each_label_alike():
+    import torch
+    import torch.nn.functional as F
+
+    from symco_sumo.agents.dqn import imitation_loss
+
+    logits = torch.tensor(np.random.default_rng(1).normal(size=(4, 5)), dtype=torch.float32)
+    labels = torch.tensor([1, 1, 1, 4])  # three idle rows, one braking
+    per_row = F.cross_entropy(logits, labels, reduction="none")
+    assert imitation_loss(logits, labels) == F.cross_entropy(logits, labels)  # 0: the plain mean
+    # 1: the mean over the idle rows and the braking row, each label half the weight
+    balanced = (per_row[:3].mean() + per_row[3]) / 2
+    assert float(imitation_loss(logits, labels, 1.0)) == pytest.approx(float(balanced))
+    half = (per_row[:3].sum() / 3**0.5 + per_row[3]) / (3 / 3**0.5 + 1)
+    assert float(imitation_loss(logits, labels, 0.5)) == pytest.approx(float(half))
+    with pytest.raises(ConfigError, match="imitation_balance"):
+        DQNConfig.cpu().replace(imitation_balance=1.5)
+
+
 def test_the_teacher_drives_fewer_episodes_as_training_goes_on():
     cfg = TrainConfig(
         teacher="cooperative", teacher_episodes=400, dqn=DQNConfig.cpu().replace(loss="imitation")
