@@ -15,7 +15,10 @@ the network chose the formation's action, then the most frequent (role, formatio
 network's action) triples. ``--sight BEHIND:AHEAD`` asks the formation limited to that
 stretch of road (``cooperative_view``, the teacher of a run that imitated it) instead: an
 agent that does not count the mission there has the role ``blind`` (it drives as after the
-merge), and the guide is the nearest behind among those that count it.
+merge), and the guide is the nearest behind among those that count it. With a map that has
+the mission beacon, a step beyond the frame where the agent's newest frame draws no beacon
+(it does not know of the mission over V2V, or the mission is beyond the beacon's reach) is
+``dark`` instead of ``far``.
 Actions: 0 lane left, 1 idle, 2 lane right, 3 faster, 4 slower.
 Actions are compared by what they do: a speed step past the end of the agent's speed levels
 (slower at the lowest, faster at the top under the lane's limit) keeps its speed, and a lane
@@ -59,6 +62,15 @@ def _sight(text: str) -> tuple[float, float]:
     return b, a
 
 
+def placement(near: bool, beacon: np.ndarray | None) -> str:
+    """``near`` (the mission inside the cpu frame), ``far`` or ``dark`` (beyond it and
+    ``beacon``, the agent's newest mission-beacon frame, blank); ``beacon`` None: a map
+    without the channel, never dark."""
+    if near:
+        return "near"
+    return "dark" if beacon is not None and not beacon.any() else "far"
+
+
 def agreement(
     policy: str,
     network: str,
@@ -71,6 +83,8 @@ def agreement(
     from symco_sumo.benchmark.contenders import contender, make_player
     from symco_sumo.config import TrafficConfig
     from symco_sumo.environment import MergeParallelEnv
+    from symco_sumo.observe.config import VelocityMapConfig
+    from symco_sumo.observe.velocity_map import BEACON_CHANNEL_NAME, channel_names
     from symco_sumo.policies import VIEW_SIGHT_M, CooperativePolicy, ViewCooperativePolicy
     from symco_sumo.rollout import scripted
     from symco_sumo.snapshot import MISSION
@@ -83,6 +97,9 @@ def agreement(
     )
     asker = CooperativePolicy() if sight is None else ViewCooperativePolicy(sight_m=sight)
     student, teacher = make_player(c, env), scripted(asker)
+    view = env.config.observation
+    has_beacon = isinstance(view, VelocityMapConfig) and view.beacon_channel
+    beacon = channel_names(view).index(BEACON_CHANNEL_NAME) if has_beacon else None
     steps: collections.Counter = collections.Counter()
     agreed: collections.Counter = collections.Counter()
     triples: collections.Counter = collections.Counter()
@@ -119,7 +136,8 @@ def agreement(
                             else "behind"
                         )
                         near = -VIEW_SIGHT_M[0] <= s_m - s[a] <= VIEW_SIGHT_M[1]
-                        key = (role, "near" if near else "far")
+                        drawn = None if beacon is None else np.asarray(obs[a])[beacon, -1]
+                        key = (role, placement(near, drawn))
                         steps[key] += 1
                         agreed[key] += int(net == formation)
                         triples[(role, formation, net)] += 1

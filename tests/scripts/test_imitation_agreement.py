@@ -11,7 +11,7 @@ def run(*args):
 
 
 def shares(stdout: str) -> dict[str, float]:
-    rows = re.findall(r"^(\w+)\s+(near|far)\s+(\d+) steps, agree (\d+)%", stdout, re.M)
+    rows = re.findall(r"^(\w+)\s+(near|far|dark)\s+(\d+) steps, agree (\d+)%", stdout, re.M)
     return {f"{role} {where}": float(pct) for role, where, n, pct in rows if int(n) > 0}
 
 
@@ -33,7 +33,9 @@ def test_the_view_formation_agrees_with_itself_at_its_sight():
     got = shares(r.stdout)
     assert got and set(got.values()) == {100.0}
     assert any(k.startswith("blind") for k in got)  # the mission beyond some agents' frame
-    wider = shares(run("cooperative_view", "merge_paper", "--episodes", 2, "--sight=512:512").stdout)
+    wider = shares(
+        run("cooperative_view", "merge_paper", "--episodes", 2, "--sight=512:512").stdout
+    )
     assert min(wider.values()) < 100.0  # the wider formation brakes where the frame's does not
 
 
@@ -57,3 +59,14 @@ def test_a_step_that_changes_nothing_counts_as_idle():
     assert mod.effective(left, 1, 2, can_left=False) == idle  # no lane on the left
     assert mod.effective(right, 1, 2, can_right=False) == idle
     assert mod.effective(right, 1, 2, can_left=False) == right
+
+
+def test_a_step_beyond_the_frame_without_a_beacon_is_dark():
+    import numpy as np
+
+    place = load_script("imitation_agreement.py").placement
+    blank, drawn = np.zeros((4, 2)), np.zeros((4, 2))
+    drawn[0, 1] = 0.4
+    assert place(True, blank) == "near"  # in the frame: whatever the beacon
+    assert place(False, drawn) == "far" and place(False, blank) == "dark"
+    assert place(False, None) == "far"  # a map without the beacon is never dark
