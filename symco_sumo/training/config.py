@@ -229,6 +229,11 @@ class TrainConfig:
                 f"'imitation' and only with it; got teacher {self.teacher!r}, "
                 f"loss {self.dqn.loss!r}"
             )
+        if self.dqn.imitation_balance and self.dqn.loss != "imitation":
+            raise ConfigError(
+                "TrainConfig.dqn.imitation_balance: weighs a teacher's labels, only with "
+                f"dqn.loss 'imitation'; got loss {self.dqn.loss!r}"
+            )
         need(isinstance(self.env, EnvConfig), "env", "an EnvConfig")
         need(isinstance(self.dqn, DQNConfig), "dqn", "a DQNConfig")
         if self.dqn.ensemble != 1:

@@ -149,6 +149,7 @@ def test_the_teacher_drives_fewer_episodes_as_training_goes_on():
         ({"dqn": DQNConfig.cpu().replace(loss="imitation")}, "teacher None"),
         ({"teacher": "idle", "dqn": DQNConfig.cpu().replace(loss="imitation")}, "teacher"),
         ({"teacher_episodes": -1}, "teacher_episodes"),
+        ({"dqn": DQNConfig.cpu().replace(imitation_balance=0.5)}, "imitation_balance"),
     ],
 )
 def test_a_teacher_goes_with_the_imitation_loss(changes, match):
