@@ -51,17 +51,6 @@ def effective(
     return int(action)
 
 
-def _sight(text: str) -> tuple[float, float]:
-    behind, _, ahead = text.partition(":")
-    try:
-        b, a = float(behind), float(ahead)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected BEHIND:AHEAD in metres, got {text!r}") from None
-    if not (b >= 0 and a >= 0):
-        raise argparse.ArgumentTypeError(f"expected distances >= 0, got {text!r}")
-    return b, a
-
-
 def placement(near: bool, beacon: np.ndarray | None) -> str:
     """``near`` (the mission inside the cpu frame), ``far`` or ``dark`` (beyond it and
     ``beacon``, the agent's newest mission-beacon frame, blank); ``beacon`` None: a map
@@ -148,6 +137,8 @@ def agreement(
 
 
 def main(argv=None) -> int:
+    from symco_sumo.commands.common import sight_pair
+
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("policy", help="a run directory, weights file or shipped model")
     ap.add_argument("network", help="a network (any form --networks takes)")
@@ -155,7 +146,7 @@ def main(argv=None) -> int:
     ap.add_argument("--episodes", type=int, default=20, help="episodes")
     ap.add_argument(
         "--sight",
-        type=_sight,
+        type=sight_pair,
         default=None,
         metavar="BEHIND:AHEAD",
         help="ask the formation limited to this stretch [m] (cooperative_view); default unlimited",

@@ -19,17 +19,6 @@ import sys
 import warnings
 
 
-def _sight(text: str) -> tuple[float, float]:
-    behind, _, ahead = text.partition(":")
-    try:
-        b, a = float(behind), float(ahead)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected BEHIND:AHEAD in metres, got {text!r}") from None
-    if b < 0 or a < 0:
-        raise argparse.ArgumentTypeError(f"expected distances >= 0, got {text!r}")
-    return b, a
-
-
 def rates(network: str, flow: float, sights: list, episodes: int) -> list[tuple[float, float]]:
     """(crashed %, merge failed %) of the formation, then of each limited sight."""
     from symco_sumo.config import TrafficConfig
@@ -56,6 +45,8 @@ def rates(network: str, flow: float, sights: list, episodes: int) -> list[tuple[
 
 
 def main(argv=None) -> int:
+    from symco_sumo.commands.common import sight_pair
+
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("networks", nargs="+", help="networks (any form --networks takes)")
     ap.add_argument(
@@ -65,7 +56,9 @@ def main(argv=None) -> int:
         help="veh/h per main lane (repeatable; default 1200 and 1800)",
     )
     ap.add_argument("--episodes", type=int, default=100, help="episodes per network and flow")
-    ap.add_argument("--sight", type=_sight, action="append", help="BEHIND:AHEAD [m] (repeatable)")
+    ap.add_argument(
+        "--sight", type=sight_pair, action="append", help="BEHIND:AHEAD [m] (repeatable)"
+    )
     args = ap.parse_args(argv)
     flows = args.flow or [1200.0, 1800.0]
     sights = args.sight or [(38.4, 89.6), (38.4, 512.0)]

@@ -59,6 +59,18 @@ def nonneg_float(text: str) -> float:
     return value
 
 
+def sight_pair(text: str) -> tuple[float, float]:
+    """``BEHIND:AHEAD`` [m], two distances >= 0 (a formation's sight, ``cooperative_view``)."""
+    behind, _, ahead = text.partition(":")
+    try:
+        b, a = float(behind), float(ahead)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected BEHIND:AHEAD in metres, got {text!r}") from None
+    if not (0 <= b < math.inf and 0 <= a < math.inf):
+        raise argparse.ArgumentTypeError(f"expected finite distances >= 0, got {text!r}")
+    return b, a
+
+
 def unit_float(text: str) -> float:
     value = finite_float(text)
     if not 0 <= value <= 1:

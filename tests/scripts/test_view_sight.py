@@ -27,3 +27,16 @@ def test_bad_input_exits_2_with_one_line():
         r = run(*args, "--episodes", 1)
         assert r.returncode == 2, (args, r.stderr)
         assert "Traceback" not in r.stderr and "error" in r.stderr.strip().splitlines()[-1]
+
+
+def test_a_sight_is_two_finite_distances():
+    import argparse
+
+    import pytest
+
+    from symco_sumo.commands.common import sight_pair
+
+    assert sight_pair("38.4:512") == (38.4, 512.0)
+    for bad in ("-5:1", "1:inf", "512", "a:b", "1:nan"):
+        with pytest.raises(argparse.ArgumentTypeError):
+            sight_pair(bad)
