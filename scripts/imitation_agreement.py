@@ -51,6 +51,16 @@ def effective(
     return int(action)
 
 
+def role_of(sees: bool, is_guide: bool, ahead: bool) -> str:
+    """The formation's role for an agent: ``blind`` (it does not count the mission),
+    ``guide``, ``ahead`` (of the mission) or ``behind``."""
+    if not sees:
+        return "blind"
+    if is_guide:
+        return "guide"
+    return "ahead" if ahead else "behind"
+
+
 def placement(near: bool, beacon: np.ndarray | None) -> str:
     """``near`` (the mission inside the cpu frame), ``far`` or ``dark`` (beyond it and
     ``beacon``, the agent's newest mission-beacon frame, blank); ``beacon`` None: a map
@@ -102,12 +112,9 @@ def agreement(
                 if len(mission) and not snap.mission_merged:
                     asked = teacher(env, obs)
                     s_m = snap.s[mission[0]]
-                    s = {a: snap.s[snap.index(a)] for a in env.agents}
-                    sees = {a: asker.counts(snap, snap.index(a), s_m) for a in env.agents}
-                    behind = [a for a in env.agents if sees[a] and s[a] < s_m]
-                    guide = max(behind, key=s.get) if behind else None
-                    for a in env.agents:
-                        i = snap.index(a)
+                    rows = {a: snap.index(a) for a in env.agents}
+                    sees, guide = asker.guide_among(snap, list(rows.values()), s_m)
+                    for a, i in rows.items():
                         state = (
                             int(snap.speed_level[i]),
                             int(snap.speed_level_top[i]),
@@ -115,16 +122,8 @@ def agreement(
                             bool(snap.can_change_right[i]),
                         )
                         net, formation = effective(chosen[a], *state), effective(asked[a], *state)
-                        role = (
-                            "blind"
-                            if not sees[a]
-                            else "guide"
-                            if a == guide
-                            else "ahead"
-                            if s[a] > s_m
-                            else "behind"
-                        )
-                        near = -VIEW_SIGHT_M[0] <= s_m - s[a] <= VIEW_SIGHT_M[1]
+                        role = role_of(sees[i], i == guide, snap.s[i] > s_m)
+                        near = -VIEW_SIGHT_M[0] <= s_m - snap.s[i] <= VIEW_SIGHT_M[1]
                         drawn = None if beacon is None else np.asarray(obs[a])[beacon, -1]
                         key = (role, placement(near, drawn))
                         steps[key] += 1

@@ -212,15 +212,23 @@ class CooperativePolicy:
         behind, ahead = self.sight_m
         return bool(-behind <= s_m - snap.s[row] <= ahead)
 
+    def guide_among(
+        self, snap: Snapshot, rows: list[int], s_m: float | None
+    ) -> tuple[dict[int, bool], int | None]:
+        """``(sees, guide)``: whether each of ``rows`` counts the mission vehicle at ``s_m``
+        (None: no mission, none does), and the guide AV, the nearest behind it among those
+        that count it (None when there is none)."""
+        sees = {r: s_m is not None and self.counts(snap, r, s_m) for r in rows}
+        behind = [r for r in rows if sees[r] and snap.s[r] < s_m]
+        return sees, max(behind, key=lambda r: snap.s[r]) if behind else None
+
     def __call__(
         self, snap: Snapshot, rows: list[int], levels: list[int] | None = None
     ) -> list[int]:
         levels = levels if levels is not None else [self.middle_level] * len(rows)
         mission = np.flatnonzero(snap.role == MISSION)
         s_m = snap.s[mission[0]] if len(mission) else None
-        sees = {r: s_m is not None and self.counts(snap, r, s_m) for r in rows}
-        behind = [r for r in rows if sees[r] and snap.s[r] < s_m]
-        guide = max(behind, key=lambda r: snap.s[r]) if behind else None
+        sees, guide = self.guide_among(snap, rows, s_m)
         actions = []
         for r, level in zip(rows, levels, strict=True):
             safe = gap_allows(snap, r, self.headway_s)
