@@ -93,8 +93,8 @@ def composite(
     brightest of the channels' colours, scaled by ``b + (1 - b) * Z`` where a vehicle
     channel has value Z > 0 (``b = min_brightness``), so that a vehicle whose relative
     speed drives Z to the floor still shows. The speed channel (``speed_channel``) repeats
-    the vehicles and the beacon channels (the last ``beacons``) mark places of vehicles;
-    both are left out."""
+    the vehicles and the beacon channels (the last ``beacons``, the mission role among them)
+    mark places or roles of vehicles; both are left out."""
     f = _unit(frame)
     rgb = f[0, :, :, None] * MAP_COLOURS[0]
     for c in range(1, f.shape[0] - int(speed_channel) - beacons):
@@ -132,7 +132,8 @@ class EpisodeRenderer:
         self.network = network
         self.raster = rasterizer
         self.cfg = rasterizer.config
-        self._beacons = int(self.cfg.beacon_channel) + int(self.cfg.av_beacon)
+        cfg = self.cfg
+        self._beacons = int(cfg.beacon_channel) + int(cfg.av_beacon) + int(cfg.mission_role)
         self.dpi = dpi
         self.lanes = [(lane, _lane_polygon(lane)) for lane in network.road.lanes]
         road = network.road

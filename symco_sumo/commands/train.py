@@ -634,8 +634,8 @@ def config_from_args(args):
         if args.loss is not None:
             raise ConfigError("--loss: a --teacher's labels are learned with their own loss")
         learner["loss"] = "imitation"
-    elif args.teacher_episodes is not None:
-        raise ConfigError("--teacher-episodes: expected --teacher too")
+    elif args.teacher_episodes is not None and cfg.teacher is None:
+        raise ConfigError("--teacher-episodes: expected --teacher too (or a recipe's teacher)")
     if learner:
         dqn = dqn.replace(**learner)
     if args.init_from is not None:

@@ -95,6 +95,13 @@ class VelocityMapConfig:
     adds one more, after it, that marks the AVs of the AV channel the same way (each at
     its clipped centre, the nearest one's value where two share a pixel), so that an AV
     can tell whether another one lies between it and a mission vehicle beyond its frame.
+    ``mission_role=True`` adds one more, last, uniform over the frame, that says where the
+    ego stands towards the nearest mission vehicle it knows of within ``mission_beacon_m``
+    until that has merged (:data:`~symco_sumo.observe.velocity_map.ROLE_VALUES`): 1 when no
+    other vehicle of the AV channel lies between them along the road (the *guide*), 0.25
+    behind such a one, 0.5 ahead of the mission vehicle, 0 with none known, after the merge
+    or as the mission vehicle. The same fact the beacons hold, said in every pixel rather
+    than by where two beacon pixels lie.
 
     A vehicle 20 m/s faster than the ego would get Z = 0 and vanish from the image, so
     values drawn in the vehicle channels are raised to ``vehicle_floor`` (default 1/255:
@@ -117,6 +124,7 @@ class VelocityMapConfig:
         mission_beacon_m: reach of the mission-beacon channel along the road [m]; 0 (the
             default) leaves the channel out.
         av_beacon: add the AV-beacon channel (needs ``mission_beacon_m > 0``: its reach).
+        mission_role: add the mission-role channel (needs ``mission_beacon_m > 0``).
         ramp_layout_value: layout value of the lanes that are not the main road's (the
             ramp, the acceleration lane) [-]; 1 = every lane alike (the paper). Below 1,
             one main lane beside its acceleration lane no longer looks like two main lanes.
@@ -146,6 +154,7 @@ class VelocityMapConfig:
     speed_range_mps: float = 40.0
     mission_beacon_m: float = 0.0
     av_beacon: bool = False
+    mission_role: bool = False
     ramp_layout_value: float = 1.0
     background_avs: Literal["av", "hv"] = "av"
     alpha: float = DEFAULT_ALPHA
@@ -180,6 +189,13 @@ class VelocityMapConfig:
         if self.av_beacon and not self.mission_beacon_m > 0:
             raise ConfigError(
                 "av_beacon needs mission_beacon_m > 0 (its reach), actual value: "
+                f"{self.mission_beacon_m!r}"
+            )
+        if not isinstance(self.mission_role, bool):
+            raise ConfigError(f"mission_role must be a bool, actual value: {self.mission_role!r}")
+        if self.mission_role and not self.mission_beacon_m > 0:
+            raise ConfigError(
+                "mission_role needs mission_beacon_m > 0 (its reach), actual value: "
                 f"{self.mission_beacon_m!r}"
             )
         if not (
@@ -247,8 +263,15 @@ class VelocityMapConfig:
 
     @property
     def n_channels(self) -> int:
-        """C: layout, AVs, HVs, mission, then attention, speed and the beacons when enabled."""
-        optional = (self.attention_channel, self.speed_channel, self.beacon_channel, self.av_beacon)
+        """C: layout, AVs, HVs, mission, then attention, speed, the beacons and the mission
+        role when enabled."""
+        optional = (
+            self.attention_channel,
+            self.speed_channel,
+            self.beacon_channel,
+            self.av_beacon,
+            self.mission_role,
+        )
         return 4 + sum(optional)
 
     @property

@@ -42,7 +42,12 @@ Frame geometry, in the Frenet frame of the main reference line (see
   ``max(vehicle_floor, 1 - |Δs| / mission_beacon_m)``. A mission vehicle ahead of the
   frame, or on a ramp beyond its side, still shows where and how far it is;
 * the AV-beacon channel, when enabled (``av_beacon``), marks the other vehicles of the AV
-  channel the same way (the nearest one's value where two share a pixel).
+  channel the same way (the nearest one's value where two share a pixel);
+* the mission-role channel, when enabled (``mission_role``), is one value over the whole
+  frame: the ego's place towards the nearest mission vehicle it knows of within
+  ``mission_beacon_m``, while none has merged (:data:`ROLE_VALUES`). The *guide* is an
+  ego behind it with no other vehicle of the AV channel it knows of in between; an ego
+  ahead of it is an *opener*; one behind a guide a *follower*.
 """
 
 from __future__ import annotations
@@ -65,6 +70,11 @@ CHANNEL_NAMES = ("layout", "av", "hv", "mission", "attention")  # without speed 
 SPEED_CHANNEL_NAME = "speed"
 BEACON_CHANNEL_NAME = "mission_beacon"
 AV_BEACON_CHANNEL_NAME = "av_beacon"
+ROLE_CHANNEL_NAME = "mission_role"
+
+#: The mission-role channel's value per role (none: no mission vehicle known within reach,
+#: after the merge, or the ego is the mission vehicle).
+ROLE_VALUES = {"none": 0.0, "follower": 0.25, "opener": 0.5, "guide": 1.0}
 
 # Role (Snapshot.role) -> channel of a vehicle that is not the ego.
 _ROLE_CHANNEL = np.zeros(max(HV, AV, MISSION) + 1, dtype=np.intp)
@@ -87,7 +97,8 @@ def channel_names(config: VelocityMapConfig) -> tuple[str, ...]:
     names = CHANNEL_NAMES[: 5 if config.attention_channel else 4]
     names += (SPEED_CHANNEL_NAME,) if config.speed_channel else ()
     names += (BEACON_CHANNEL_NAME,) if config.beacon_channel else ()
-    return names + ((AV_BEACON_CHANNEL_NAME,) if config.av_beacon else ())
+    names += (AV_BEACON_CHANNEL_NAME,) if config.av_beacon else ()
+    return names + ((ROLE_CHANNEL_NAME,) if config.mission_role else ())
 
 
 def velocity_value(rel_speed: np.ndarray | float, config: VelocityMapConfig) -> np.ndarray:
@@ -178,6 +189,7 @@ class VelocityMapRasterizer(Rasterizer):
         self._speed_channel = names.index(SPEED_CHANNEL_NAME) if config.speed_channel else None
         self._beacon_channel = names.index(BEACON_CHANNEL_NAME) if config.beacon_channel else None
         self._av_beacon_channel = names.index(AV_BEACON_CHANNEL_NAME) if config.av_beacon else None
+        self._role_channel = names.index(ROLE_CHANNEL_NAME) if config.mission_role else None
         self._frame_shape = config.frame_shape
         # Frame origin = ego position (in px) minus this, per axis (s, d).
         self._origin_offset = np.array([[self._behind], [self._half_w]], dtype=np.float64)
@@ -358,6 +370,31 @@ class VelocityMapRasterizer(Rasterizer):
         if self._av_beacon_channel is not None:
             marked = known & (channel == AV_CHANNEL)
             self._draw_beacons(snap, egos, marked, pos, origin, out[:, self._av_beacon_channel])
+        if self._role_channel is not None and not snap.mission_merged:
+            missions = known & (snap.role == MISSION)[None, :]
+            agents = known & (channel == AV_CHANNEL)
+            out[:, self._role_channel] = self._roles(snap, egos, missions, agents)[:, None, None]
+
+    def _roles(
+        self, snap: Snapshot, egos: np.ndarray, missions: np.ndarray, agents: np.ndarray
+    ) -> np.ndarray:
+        """Each ego's :data:`ROLE_VALUES` value ``(A,)`` towards the nearest of the
+        ``missions`` it knows of (``(A, N)``) within ``mission_beacon_m``, the ``agents``
+        (``(A, N)``) it knows of deciding whether it is the guide."""
+        ahead = snap.s[None, :] - snap.s[egos][:, None]  # (A, N): > 0 ahead of the ego
+        near = missions & (np.abs(ahead) <= self.config.mission_beacon_m)
+        values = np.zeros(egos.size, dtype=np.float32)
+        for a in np.flatnonzero(near.any(axis=1) & (snap.role[egos] != MISSION)).tolist():
+            rows = np.flatnonzero(near[a])
+            gap = ahead[a, rows[np.argmin(np.abs(ahead[a, rows]))]]
+            if gap <= 0:
+                role = "opener"
+            elif (agents[a] & (ahead[a] > 0) & (ahead[a] < gap)).any():
+                role = "follower"
+            else:
+                role = "guide"
+            values[a] = ROLE_VALUES[role]
+        return values
 
     def _draw_beacons(
         self,

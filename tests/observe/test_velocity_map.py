@@ -586,3 +586,47 @@ def test_av_beacon_marks_the_agents_the_av_channel_draws():
     assert [tuple(p) for p in np.argwhere(frame[-2] > 0)] == [(63, 0)]  # the mission
     with pytest.raises(ValueError, match="av_beacon"):
         VelocityMapConfig(av_beacon=True)
+
+
+def test_mission_role_says_guide_opener_follower_over_the_whole_frame():
+    """The mission-role channel (last) is one value per frame: 1 for the agent nearest
+    behind the mission vehicle it knows of (no other agent between), 0.25 behind such a
+    one, 0.5 ahead of it; humans and the traffic's AVs in between do not count; 0 beyond
+    the reach, when the ego does not know of it, as the mission vehicle and after the merge."""
+    from dataclasses import replace
+
+    from symco_sumo.observe.velocity_map import ROLE_VALUES, channel_names
+
+    cfg = VelocityMapConfig.cpu(
+        mission_beacon_m=512.0, av_beacon=True, mission_role=True, background_avs="hv"
+    )
+    assert channel_names(cfg)[-3:] == ("mission_beacon", "av_beacon", "mission_role")
+    raster = VelocityMapRasterizer(cfg, make_ramp_road())
+    ids = ["guide", "follower", "opener", "bg_av", "hv", "m", "far"]
+    scene = snap(
+        ids=ids,
+        s=[300.0, 250.0, 450.0, 350.0, 320.0, 400.0, -200.0],
+        d=[0.0, 0.0, 0.0, 0.0, 0.0, -40.0, 0.0],
+        role=[AV, AV, AV, AV, HV, MISSION, AV],
+        v_s=[25.0] * 7,
+        speed=[25.0] * 7,
+        speed_level=[1, 1, 1, -1, -1, -1, 1],
+    )
+    expected = {"guide": "guide", "follower": "follower", "opener": "opener", "m": "none"}
+    expected["far"] = "none"  # 600 m behind the mission: beyond the 512 m reach
+    for name, role in expected.items():
+        frame = raster.render(scene, ids.index(name))
+        assert np.all(frame[-1] == ROLE_VALUES[role]), name
+    # the follower does not know of the guide (V2V): it is the guide; not of the mission: none
+    sees = np.ones(len(ids), dtype=bool)
+    sees[0] = False
+    assert np.all(raster.render(scene, 1, visible_mask=sees)[-1] == ROLE_VALUES["guide"])
+    sees = np.ones(len(ids), dtype=bool)
+    sees[5] = False
+    assert not raster.render(scene, 1, visible_mask=sees)[-1].any()
+    assert not raster.render(replace(scene, mission_merged=True), 0)[-1].any()
+    # the other channels are those of the map without it
+    plain = VelocityMapRasterizer(replace(cfg, mission_role=False), make_ramp_road())
+    np.testing.assert_array_equal(raster.render(scene, 0)[:-1], plain.render(scene, 0))
+    with pytest.raises(ValueError, match="mission_role"):
+        VelocityMapConfig(mission_role=True)

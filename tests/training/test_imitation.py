@@ -180,3 +180,21 @@ def test_train_cli_imitates_a_teacher(tmp_path):
         bad = run_symco("train", *args, "--episodes", "1", "--out", str(tmp_path / "bad"))
         assert bad.returncode == 2 and msg in bad.stderr, bad.stderr
         assert not (tmp_path / "bad").exists()
+
+
+def test_a_recipes_teacher_takes_teacher_episodes(tmp_path):
+    """A recipe that names its teacher needs no --teacher beside --teacher-episodes."""
+    recipe = tmp_path / "recipe.toml"
+    recipe.write_text('extends = "default"\nteacher = "cooperative"\n[dqn]\nloss = "imitation"\n')
+    run = tmp_path / "run"
+    r = run_symco(
+        "train", "--config", str(recipe), "--scenario", "merge_paper", "--teacher-episodes", "2",
+        "--episodes", "2", "--learning-starts", "16", "--validate-every", "0", "--quiet",
+        "--out", str(run),
+    )  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    import json
+
+    saved = json.loads((run / "config.json").read_text())
+    saved = saved.get("config", saved)
+    assert saved["teacher"] == "cooperative" and saved["teacher_episodes"] == 2
