@@ -6,7 +6,7 @@ Times, as the median over many repetitions (``time.perf_counter``):
   (target <= 0.2 ms), drawn into a preallocated frame and into a fresh one;
 * the full paper-size observation (10-frame stack) for 4 AVs, one ``observe`` call;
 * the same for the CPU preset (4 x 64 x 16), with the speed channel with and without the
-  mission and AV beacons, and the occupancy grid and kinematics.
+  mission and AV beacons (and the mission role), and the occupancy grid and kinematics.
 
 Usage: ``python scripts/bench_observe.py [--reps 2000]``
 """
@@ -14,6 +14,7 @@ Usage: ``python scripts/bench_observe.py [--reps 2000]``
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import statistics
 import time
 from collections.abc import Callable
@@ -115,6 +116,7 @@ def main() -> None:
     for label, cfg in (
         ("speed channel", VelocityMapConfig.cpu(speed_channel=True)),
         ("+ beacons", beacons),
+        ("+ mission role", dataclasses.replace(beacons, mission_role=True)),
     ):
         o = make_observer(cfg, road)
         o.reset(snap, av_rows, masks)

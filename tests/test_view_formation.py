@@ -84,3 +84,35 @@ def test_the_frame_edges_count_as_seen(row_s):
     assert a == (DECELERATE if row_s < 200.0 else ACCELERATE)
     beyond = _scene([row_s - 1.0 if row_s < 200.0 else row_s + 1.0])
     assert view(beyond, [0], [1])[0] == IDLE
+
+
+def test_the_mission_role_channel_names_the_roles_of_the_formation_at_the_beacons_reach():
+    """On random scenes (agents 10–900 m from the mission vehicle, everyone known) the
+    map's mission-role channel names each agent's role as the formation limited to the
+    map's mission sight does: the guide, an AV ahead of the mission (opener), one behind the
+    guide that counts it (follower), or none."""
+    from symco_sumo.observe.velocity_map import ROLE_VALUES, VelocityMapRasterizer
+    from symco_sumo.snapshot import LaneStrip, RoadGeometry
+
+    cfg = VelocityMapConfig.cpu(mission_beacon_m=512.0, av_beacon=True, mission_role=True)
+    lane = LaneStrip("main_0", np.array([0.0, 3000.0]), np.zeros(2), 4.0, True)
+    raster = VelocityMapRasterizer(cfg, RoadGeometry((lane,), 0.0, 3000.0, 1400.0, 1500.0, 4.0))
+    view = ViewCooperativePolicy(sight_m=cfg.mission_sight_m)
+    rng = np.random.default_rng(7)
+    seen = set()
+    for _ in range(40):
+        n = int(rng.integers(1, 6))
+        s_avs = (1500.0 + rng.choice([-1, 1], n) * rng.uniform(10.0, 900.0, n)).tolist()
+        snap = _scene(s_avs, s_mission=1500.0)
+        rows = list(range(n))
+        sees, guide = view.guide_among(snap, rows, 1500.0)
+        for r in rows:
+            want = (
+                "guide" if r == guide
+                else "none" if not sees[r]
+                else "opener" if snap.s[r] > 1500.0
+                else "follower"
+            )  # fmt: skip
+            seen.add(want)
+            assert raster.render(snap, r)[-1, 0, 0] == ROLE_VALUES[want], (s_avs, r)
+    assert seen == set(ROLE_VALUES)
