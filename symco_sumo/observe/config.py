@@ -184,20 +184,15 @@ class VelocityMapConfig:
             raise ConfigError(f"speed_channel must be a bool, actual value: {self.speed_channel!r}")
         _check_positive("speed_range_mps", self.speed_range_mps)
         _check_non_negative("mission_beacon_m", self.mission_beacon_m)
-        if not isinstance(self.av_beacon, bool):
-            raise ConfigError(f"av_beacon must be a bool, actual value: {self.av_beacon!r}")
-        if self.av_beacon and not self.mission_beacon_m > 0:
-            raise ConfigError(
-                "av_beacon needs mission_beacon_m > 0 (its reach), actual value: "
-                f"{self.mission_beacon_m!r}"
-            )
-        if not isinstance(self.mission_role, bool):
-            raise ConfigError(f"mission_role must be a bool, actual value: {self.mission_role!r}")
-        if self.mission_role and not self.mission_beacon_m > 0:
-            raise ConfigError(
-                "mission_role needs mission_beacon_m > 0 (its reach), actual value: "
-                f"{self.mission_beacon_m!r}"
-            )
+        for name in ("av_beacon", "mission_role"):  # channels that take the beacon's reach
+            flag = getattr(self, name)
+            if not isinstance(flag, bool):
+                raise ConfigError(f"{name} must be a bool, actual value: {flag!r}")
+            if flag and not self.mission_beacon_m > 0:
+                raise ConfigError(
+                    f"{name} needs mission_beacon_m > 0 (its reach), actual value: "
+                    f"{self.mission_beacon_m!r}"
+                )
         if not (
             isinstance(self.ramp_layout_value, numbers.Real) and 0.0 < self.ramp_layout_value <= 1.0
         ):
