@@ -26,7 +26,7 @@ import numpy as np
 
 from symco_sumo.errors import ConfigError
 from symco_sumo.files import atomic_write
-from symco_sumo.observe.velocity_map import channel_names
+from symco_sumo.observe.velocity_map import MARK_CHANNEL_NAMES, channel_names
 from symco_sumo.snapshot import AV, HV, MISSION, Snapshot
 
 CHANNEL_TITLES = {
@@ -132,8 +132,7 @@ class EpisodeRenderer:
         self.network = network
         self.raster = rasterizer
         self.cfg = rasterizer.config
-        cfg = self.cfg
-        self._beacons = int(cfg.beacon_channel) + int(cfg.av_beacon) + int(cfg.mission_role)
+        self._beacons = sum(n in MARK_CHANNEL_NAMES for n in channel_names(self.cfg))
         self.dpi = dpi
         self.lanes = [(lane, _lane_polygon(lane)) for lane in network.road.lanes]
         road = network.road

@@ -122,3 +122,36 @@ def test_speed_channel_pictures(tmp_path):
         )
         widths.append(iio.imread(png).shape[1])
     assert widths[1] > widths[0]  # one panel more
+
+
+def test_the_mark_channels_stay_out_of_the_composite():
+    """The beacons and the mission role mark places and roles: the quick frame of a map
+    with them equals that of the map without them."""
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from symco_sumo.observe import VelocityMapConfig, VelocityMapRasterizer
+    from symco_sumo.render import EpisodeRenderer
+    from symco_sumo.snapshot import AV, MISSION, LaneStrip, RoadGeometry, Snapshot
+
+    lane = LaneStrip("main_0", np.array([0.0, 1000.0]), np.zeros(2), 4.0, True)
+    road = RoadGeometry((lane,), 0.0, 1000.0, 300.0, 400.0, 4.0)
+    snap = Snapshot.from_rows(
+        ids=["a", "b", "m"], s=[100.0, 60.0, 300.0], role=[AV, AV, MISSION], speed=[25.0] * 3
+    )
+    plain = VelocityMapConfig.cpu(speed_channel=True)
+    marked = VelocityMapConfig.cpu(
+        speed_channel=True, mission_beacon_m=512.0, av_beacon=True, mission_role=True
+    )
+    images = []
+    for cfg in (plain, marked):
+        r = VelocityMapRasterizer(cfg, road)
+        frame = r.render(snap, 0)
+        images.append(
+            EpisodeRenderer(SimpleNamespace(road=road, merge_s=350.0), r).quick_frame(
+                snap, "a", frame
+            )
+        )
+    assert frame[-1].max() == 1.0  # "a" is the guide: the role channel is lit
+    np.testing.assert_array_equal(images[0], images[1])

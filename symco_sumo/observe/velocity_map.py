@@ -71,6 +71,8 @@ SPEED_CHANNEL_NAME = "speed"
 BEACON_CHANNEL_NAME = "mission_beacon"
 AV_BEACON_CHANNEL_NAME = "av_beacon"
 ROLE_CHANNEL_NAME = "mission_role"
+#: The channels, last in a frame, that mark places or roles rather than draw vehicles.
+MARK_CHANNEL_NAMES = (BEACON_CHANNEL_NAME, AV_BEACON_CHANNEL_NAME, ROLE_CHANNEL_NAME)
 
 #: The mission-role channel's value per role (none: no mission vehicle known within reach,
 #: after the merge, or the ego is the mission vehicle).
